@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(Overunder VERSION 0.1.0 DESCRIPTION "Design knots, ropes and cloth in 3D from one top-down view"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OVERUNDER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(OVERUNDER_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Every executable lands in <build>/bin/.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+find_program(OVERUNDER_CCACHE ccache)
+if(OVERUNDER_CCACHE)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${OVERUNDER_CCACHE})
+endif()
+
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Svg)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED) # Debian's config has no version file: no version here.
+find_package(nlohmann_json REQUIRED)
+find_package(CGAL REQUIRED)
+
+# Regina's engine (Debian's regina-normal-dev) ships no CMake config.
+find_path(REGINA_INCLUDE_DIR regina-core.h PATH_SUFFIXES regina-normal REQUIRED)
+find_library(REGINA_ENGINE_LIBRARY NAMES regina-engine REQUIRED)
+add_library(regina::engine UNKNOWN IMPORTED)
+set_target_properties(regina::engine PROPERTIES IMPORTED_LOCATION ${REGINA_ENGINE_LIBRARY}
+                                                INTERFACE_INCLUDE_DIRECTORIES ${REGINA_INCLUDE_DIR})
+
+# Per-target warnings and sanitizers: call on every target the project builds.
+function(overunder_target_defaults target)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+    if(OVERUNDER_WARNINGS_AS_ERRORS)
+        target_compile_options(${target} PRIVATE -Werror)
+    endif()
+    if(OVERUNDER_SANITIZERS)
+        target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+        target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    endif()
+endfunction()
+
+add_subdirectory(resources)
+add_subdirectory(core)
+add_subdirectory(ui)
+add_subdirectory(app)
+
+if(PROJECT_IS_TOP_LEVEL)
+    include(CTest)
+    if(BUILD_TESTING)
+        add_subdirectory(tests)
+    endif()
+endif()

@@ -1,0 +1,10 @@
+file(GLOB OVERUNDER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
+add_executable(overunder-cli ${OVERUNDER_CLI_SOURCES})
+target_link_libraries(overunder-cli PRIVATE overunder::core)
+overunder_target_defaults(overunder-cli)
+
+if(TARGET overunder_ui)
+    add_executable(overunder gui/main.cpp)
+    target_link_libraries(overunder PRIVATE overunder::ui)
+    overunder_target_defaults(overunder)
+endif()

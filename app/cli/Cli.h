@@ -1,0 +1,70 @@
+#pragma once
+
+// overunder-cli: subcommands register themselves here; main() dispatches.
+// Exit codes: 0 success, 1 the operation cannot be done, 2 bad input (arguments or files).
+
+#include "io/SceneFormat.h"
+
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ou::cli {
+
+enum Exit : int { Success = 0, CannotDo = 1, BadInput = 2 };
+
+/// Parsed arguments of one subcommand: positionals, `--name value` options and `--flag` switches.
+class Args {
+public:
+    std::vector<std::string> positional;
+    std::map<std::string, std::string> options;
+    std::vector<std::string> flags;
+
+    bool flag(const std::string& name) const;
+    std::optional<std::string> option(const std::string& name) const;
+};
+
+struct OptionSpec {
+    std::string name; ///< without the leading "--"
+    bool takesValue = false;
+    std::string help;
+    std::string valueName = "VALUE";
+};
+
+struct Command {
+    std::string name;
+    std::string summary;
+    std::string usage; ///< after "overunder-cli NAME "
+    std::vector<OptionSpec> options;
+    std::function<int(const Args&)> run;
+};
+
+/// Register a subcommand (at static initialisation time).
+struct Registrar {
+    explicit Registrar(Command command);
+};
+
+const std::map<std::string, Command>& commands();
+
+/// The usage text of a command, for --help and for argument errors.
+std::string helpText(const Command& command);
+
+/// Print an error to stderr as "overunder-cli NAME: message".
+void error(const std::string& command, const std::string& message);
+
+/// Load the scene or print the loader's message; warnings go to stderr.
+std::optional<Scene> loadOrReport(const std::string& command, const std::string& file);
+
+/// Parse "X,Y" into two finite numbers.
+std::optional<Vec2> parsePoint2(const std::string& text);
+
+/// Print one JSON object on stdout.
+void printJson(const nlohmann::json& value);
+
+/// Save or report the error; returns the exit code.
+int saveOrReport(const std::string& command, const Scene& scene, const std::string& file);
+
+} // namespace ou::cli

@@ -1,0 +1,575 @@
+#include "io/SceneFormat.h"
+
+#include "io/MeshImport.h"
+#include "io/Text.h"
+#include "model/Polyline.h"
+
+#include <QFile>
+#include <QSaveFile>
+#include <QString>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace ou {
+
+namespace {
+
+using Json = nlohmann::json;
+
+/// A failure at a JSON path; caught at the top of parseScene and turned into the one message.
+struct FormatError {
+    std::string path;
+    std::string what;
+};
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+    throw FormatError{path, what};
+}
+
+std::string typeName(const Json& value) {
+    switch (value.type()) {
+    case Json::value_t::null:
+        return "null";
+    case Json::value_t::boolean:
+        return "a boolean";
+    case Json::value_t::string:
+        return "a string";
+    case Json::value_t::array:
+        return "an array";
+    case Json::value_t::object:
+        return "an object";
+    case Json::value_t::binary:
+        return "binary data";
+    case Json::value_t::discarded:
+        return "nothing";
+    default:
+        return "a number";
+    }
+}
+
+std::string index(const std::string& path, std::size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+}
+std::string member(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+}
+
+double finiteNumber(const Json& value, const std::string& path) {
+    if (!value.is_number()) {
+        fail(path, "expected a number, got " + typeName(value));
+    }
+    const double x = value.get<double>();
+    if (!std::isfinite(x)) {
+        fail(path, "expected a finite number");
+    }
+    return x;
+}
+
+double positiveNumber(const Json& value, const std::string& path) {
+    const double x = finiteNumber(value, path);
+    if (!(x > 0.0)) {
+        fail(path, "must be greater than 0, got " + formatNumber(x));
+    }
+    return x;
+}
+
+Vec3 point(const Json& value, const std::string& path) {
+    if (!value.is_array()) {
+        fail(path, "expected a point [x, y, z], got " + typeName(value));
+    }
+    if (value.size() != 3) {
+        fail(path, "expected a point of 3 coordinates, got " + std::to_string(value.size()));
+    }
+    return Vec3(finiteNumber(value[0], index(path, 0)), finiteNumber(value[1], index(path, 1)),
+                finiteNumber(value[2], index(path, 2)));
+}
+
+const Json& array(const Json& object, const std::string& key, const std::string& path) {
+    const auto it = object.find(key);
+    if (it == object.end()) {
+        fail(path, "missing \"" + key + "\"");
+    }
+    if (!it->is_array()) {
+        fail(member(path, key), "expected an array, got " + typeName(*it));
+    }
+    return *it;
+}
+
+bool isColor(const std::string& s) {
+    if (s.size() != 7 || s[0] != '#') {
+        return false;
+    }
+    return std::all_of(s.begin() + 1, s.end(),
+                       [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+}
+
+/// Counts elements against the scene's limit as they are read.
+struct ElementBudget {
+    std::size_t used = 0;
+    std::size_t limit = 0;
+    void take(std::size_t n, const std::string& path) {
+        used += n;
+        if (used > limit) {
+            fail(path,
+                 "the scene has more than " + std::to_string(limit) + " elements (points, vertices, faces)");
+        }
+    }
+};
+
+/// Section "Scene format v1": rope points closer than 1e-9 are merged; farther apart than the radius, the
+/// rope is resampled to an even spacing.
+void normalizeRope(Rope& rope, const std::string& path, std::vector<std::string>& warnings) {
+    constexpr double mergeDistance = 1e-9;
+    std::vector<Vec3> merged;
+    merged.reserve(rope.points.size());
+    for (const Vec3& p : rope.points) {
+        if (merged.empty() || (p - merged.back()).norm() >= mergeDistance) {
+            merged.push_back(p);
+        }
+    }
+    if (rope.closed && merged.size() > 1 && (merged.back() - merged.front()).norm() < mergeDistance) {
+        merged.pop_back();
+    }
+    if (merged.size() != rope.points.size()) {
+        warnings.push_back(path + ": merged " + std::to_string(rope.points.size() - merged.size()) +
+                           " coincident point(s)");
+    }
+    const std::size_t minimum = rope.closed ? 3 : 2;
+    if (merged.size() < minimum) {
+        fail(member(path, "points"), "a " + std::string(rope.closed ? "closed" : "open") +
+                                         " rope needs at least " + std::to_string(minimum) +
+                                         " distinct points");
+    }
+    rope.points = std::move(merged);
+
+    double longest = 0.0;
+    for (std::size_t i = 0; i < rope.segmentCount(); ++i) {
+        longest = std::max(longest, (rope.points[(i + 1) % rope.points.size()] - rope.points[i]).norm());
+    }
+    if (longest <= rope.radius) {
+        return;
+    }
+    const std::size_t before = rope.points.size();
+    rope.points = resampleEvenly(rope.points, rope.closed, rope.radius);
+    warnings.push_back(path + ": points farther apart than the radius (" + formatNumber(longest) + " > " +
+                       formatNumber(rope.radius) + "); resampled " + std::to_string(before) + " points to " +
+                       std::to_string(rope.points.size()) + " evenly spaced");
+}
+
+bool isInside(const std::filesystem::path& folder, const std::filesystem::path& file) {
+    const auto rel = file.lexically_relative(folder);
+    return !rel.empty() && *rel.begin() != "..";
+}
+
+void readCloth(const Json& object, const std::string& path, const std::filesystem::path& sceneFile,
+               Cloth& cloth, ElementBudget& budget) {
+    const auto mesh = object.find("mesh");
+    if (mesh != object.end()) {
+        if (object.contains("vertices") || object.contains("faces")) {
+            fail(path, "give either \"mesh\" or \"vertices\" and \"faces\", not both");
+        }
+        if (!mesh->is_string() || mesh->get<std::string>().empty()) {
+            fail(member(path, "mesh"), "expected a mesh file name");
+        }
+        const std::string name = mesh->get<std::string>();
+        const std::filesystem::path relative(name);
+        if (relative.is_absolute()) {
+            fail(member(path, "mesh"), "the mesh file must be given relative to the scene file");
+        }
+        std::error_code ec;
+        const auto folder =
+            std::filesystem::weakly_canonical(std::filesystem::absolute(sceneFile, ec).parent_path(), ec);
+        const auto target = std::filesystem::weakly_canonical(folder / relative, ec);
+        if (ec || !isInside(folder, target)) {
+            fail(member(path, "mesh"), "the mesh file '" + name + "' is outside the scene's folder");
+        }
+        ImportedMesh imported = importMesh(target);
+        if (!imported.error.empty()) {
+            fail(member(path, "mesh"), "'" + name + "': " + imported.error);
+        }
+        budget.take(imported.vertices.size() + imported.faces.size(), member(path, "mesh"));
+        cloth.vertices = std::move(imported.vertices);
+        cloth.faces = std::move(imported.faces);
+        cloth.meshSource = name;
+    } else {
+        const Json& vertices = array(object, "vertices", path);
+        const std::string vpath = member(path, "vertices");
+        budget.take(vertices.size(), vpath);
+        cloth.vertices.reserve(vertices.size());
+        for (std::size_t i = 0; i < vertices.size(); ++i) {
+            cloth.vertices.push_back(point(vertices[i], index(vpath, i)));
+        }
+        const Json& faces = array(object, "faces", path);
+        const std::string fpath = member(path, "faces");
+        budget.take(faces.size(), fpath);
+        cloth.faces.reserve(faces.size());
+        for (std::size_t i = 0; i < faces.size(); ++i) {
+            const Json& f = faces[i];
+            const std::string here = index(fpath, i);
+            if (!f.is_array() || f.size() != 3) {
+                fail(here, "expected a triangle [i, j, k], got " +
+                               (f.is_array() ? std::to_string(f.size()) + " indices" : typeName(f)));
+            }
+            Face face{};
+            for (int k = 0; k < 3; ++k) {
+                const Json& v = f[k];
+                if (!v.is_number_integer()) {
+                    fail(index(here, k), "expected a vertex index (an integer), got " + typeName(v));
+                }
+                const auto n = v.get<std::int64_t>();
+                if (n < 0 || n >= static_cast<std::int64_t>(cloth.vertices.size())) {
+                    fail(index(here, k), "vertex index " + std::to_string(n) +
+                                             " is out of range (the cloth has " +
+                                             std::to_string(cloth.vertices.size()) + " vertices)");
+                }
+                face[k] = static_cast<int>(n);
+            }
+            cloth.faces.push_back(face);
+        }
+    }
+    if (cloth.faces.empty()) {
+        fail(path, "a cloth needs at least one face");
+    }
+    for (std::size_t i = 0; i < cloth.faces.size(); ++i) {
+        const Face& f = cloth.faces[i];
+        const std::string here = index(member(path, "faces"), i);
+        if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) {
+            fail(here, "degenerate face: it repeats a vertex");
+        }
+        const Vec3 a = cloth.vertices[f[0]], b = cloth.vertices[f[1]], c = cloth.vertices[f[2]];
+        const double longest =
+            std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+        if ((b - a).cross(c - a).norm() <= 1e-12 * longest) {
+            fail(here, "degenerate face: its vertices are collinear (zero area)");
+        }
+    }
+}
+
+const std::set<std::string> ropeKeys = {"kind",   "id",     "name",   "color", "visible",
+                                        "active", "radius", "closed", "points"};
+const std::set<std::string> clothKeys = {"kind",   "id",        "name",     "color", "visible",
+                                         "active", "thickness", "vertices", "faces", "mesh"};
+
+SceneObject readObject(const Json& object, const std::string& path, const std::filesystem::path& sceneFile,
+                       std::size_t ordinal, ElementBudget& budget, std::vector<std::string>& warnings) {
+    if (!object.is_object()) {
+        fail(path, "expected an object, got " + typeName(object));
+    }
+    SceneObject result;
+    const auto kind = object.find("kind");
+    if (kind == object.end()) {
+        fail(path, "missing \"kind\" (\"rope\" or \"cloth\")");
+    }
+    if (!kind->is_string() || (*kind != "rope" && *kind != "cloth")) {
+        fail(member(path, "kind"), "unknown kind " + kind->dump() + " (expected \"rope\" or \"cloth\")");
+    }
+    const bool isRope = *kind == "rope";
+
+    const auto id = object.find("id");
+    if (id == object.end()) {
+        fail(path, "missing \"id\"");
+    }
+    if (!id->is_string()) {
+        fail(member(path, "id"), "expected a string, got " + typeName(*id));
+    }
+    result.id = id->get<std::string>();
+    if (result.id.empty()) {
+        fail(member(path, "id"), "the id is empty");
+    }
+    result.name = result.id;
+    if (const auto it = object.find("name"); it != object.end()) {
+        if (!it->is_string()) {
+            fail(member(path, "name"), "expected a string, got " + typeName(*it));
+        }
+        result.name = it->get<std::string>();
+    }
+    result.color = Scene::paletteColor(ordinal);
+    if (const auto it = object.find("color"); it != object.end()) {
+        if (!it->is_string() || !isColor(it->get<std::string>())) {
+            fail(member(path, "color"), "expected a colour \"#rrggbb\", got " + it->dump());
+        }
+        result.color = it->get<std::string>();
+    }
+    for (const char* flag : {"visible", "active"}) {
+        if (const auto it = object.find(flag); it != object.end()) {
+            if (!it->is_boolean()) {
+                fail(member(path, flag), "expected true or false, got " + typeName(*it));
+            }
+            (std::string(flag) == "visible" ? result.visible : result.active) = it->get<bool>();
+        }
+    }
+    for (const auto& [key, value] : object.items()) {
+        if (!(isRope ? ropeKeys : clothKeys).contains(key)) {
+            warnings.push_back(member(path, key) + ": unknown key, ignored");
+        }
+    }
+
+    if (isRope) {
+        Rope rope;
+        if (!object.contains("radius")) {
+            fail(path, "missing \"radius\"");
+        }
+        rope.radius = positiveNumber(object["radius"], member(path, "radius"));
+        if (const auto it = object.find("closed"); it != object.end()) {
+            if (!it->is_boolean()) {
+                fail(member(path, "closed"), "expected true or false, got " + typeName(*it));
+            }
+            rope.closed = it->get<bool>();
+        }
+        const Json& points = array(object, "points", path);
+        const std::string ppath = member(path, "points");
+        budget.take(points.size(), ppath);
+        const std::size_t minimum = rope.closed ? 3 : 2;
+        if (points.size() < minimum) {
+            fail(ppath, "a " + std::string(rope.closed ? "closed" : "open") + " rope needs at least " +
+                            std::to_string(minimum) + " points, got " + std::to_string(points.size()));
+        }
+        rope.points.reserve(points.size());
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            rope.points.push_back(point(points[i], index(ppath, i)));
+        }
+        normalizeRope(rope, path, warnings);
+        result.shape = std::move(rope);
+    } else {
+        Cloth cloth;
+        if (!object.contains("thickness")) {
+            fail(path, "missing \"thickness\"");
+        }
+        cloth.thickness = positiveNumber(object["thickness"], member(path, "thickness"));
+        readCloth(object, path, sceneFile, cloth, budget);
+        result.shape = std::move(cloth);
+    }
+    return result;
+}
+
+/// Line and column (from 1) of a byte offset, for syntax errors.
+std::string lineColumn(std::string_view text, std::size_t offset) {
+    offset = std::min(offset, text.size());
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < offset; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+struct TooDeep {
+    std::size_t offset;
+};
+
+} // namespace
+
+SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& file,
+                           const SceneLoadOptions& options) {
+    SceneLoadResult result;
+    const std::string name = file.string();
+    auto error = [&](const std::string& where, const std::string& what) {
+        result.scene.reset();
+        result.error = name + ": " + (where.empty() ? "" : where + ": ") + what;
+        return std::move(result);
+    };
+    if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+        return error("", "the file is empty");
+    }
+
+    Json root;
+    try {
+        // Refuse deep nesting while parsing, before anything deep is built.
+        int deepest = 0;
+        const int maxDepth = options.maxDepth;
+        root = Json::parse(text.begin(), text.end(), [&](int depth, Json::parse_event_t, Json&) {
+            deepest = std::max(deepest, depth);
+            if (depth > maxDepth) {
+                throw TooDeep{0};
+            }
+            return true;
+        });
+    } catch (const TooDeep&) {
+        return error("", "the JSON is nested deeper than " + std::to_string(options.maxDepth) + " levels");
+    } catch (const Json::parse_error& e) {
+        const bool atEnd = e.byte >= text.size();
+        std::string what = e.what();
+        // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error
+        // ...".
+        if (const auto colon = what.find(": ", what.find("parse error")); colon != std::string::npos) {
+            what = what.substr(colon + 2);
+        }
+        if (atEnd) {
+            return error("", "not valid JSON: the file ends too early (truncated?) at " +
+                                 lineColumn(text, e.byte));
+        }
+        return error("", "not valid JSON at " + lineColumn(text, e.byte > 0 ? e.byte - 1 : 0) + ": " + what);
+    } catch (const Json::exception& e) {
+        return error("", std::string("not valid JSON: ") + e.what());
+    }
+
+    try {
+        if (!root.is_object()) {
+            fail("", "expected a JSON object at the top, got " + typeName(root));
+        }
+        const auto format = root.find("format");
+        if (format == root.end()) {
+            fail("", "missing \"format\": this is not an Overunder scene");
+        }
+        if (*format != "overunder-scene") {
+            fail("format",
+                 "expected \"overunder-scene\", got " + format->dump() + ": this is not an Overunder scene");
+        }
+        const auto version = root.find("version");
+        if (version == root.end()) {
+            fail("", "missing \"version\"");
+        }
+        if (!version->is_number_integer() || version->get<std::int64_t>() < 1) {
+            fail("version", "expected a positive integer, got " + version->dump());
+        }
+        if (version->get<std::int64_t>() > sceneFormatVersion) {
+            fail("version", "the file has format version " + version->dump() +
+                                ", newer than this Overunder reads (" + std::to_string(sceneFormatVersion) +
+                                "); please update Overunder");
+        }
+        const Json& objects = array(root, "objects", "");
+        ElementBudget budget{0, options.maxElements};
+        Scene scene;
+        std::set<std::string> ids;
+        for (std::size_t i = 0; i < objects.size(); ++i) {
+            const std::string path = index("objects", i);
+            SceneObject object = readObject(objects[i], path, file, i, budget, result.warnings);
+            if (!ids.insert(object.id).second) {
+                fail(member(path, "id"), "duplicate id \"" + object.id + "\"");
+            }
+            scene.objects.push_back(std::move(object));
+        }
+        for (const auto& [key, value] : root.items()) {
+            if (key != "format" && key != "version" && key != "objects") {
+                result.warnings.push_back(key + ": unknown key, ignored");
+            }
+        }
+        for (std::string& w : result.warnings) {
+            w = name + ": " + w;
+        }
+        result.scene = std::move(scene);
+    } catch (const FormatError& e) {
+        return error(e.path, e.what);
+    } catch (const std::exception& e) {
+        return error("", e.what());
+    }
+    return result;
+}
+
+SceneLoadResult loadScene(const std::filesystem::path& file, const SceneLoadOptions& options) {
+    SceneLoadResult result;
+    std::error_code ec;
+    const auto status = std::filesystem::status(file, ec);
+    if (ec || !std::filesystem::exists(status)) {
+        result.error = file.string() + ": the file does not exist";
+        return result;
+    }
+    if (std::filesystem::is_directory(status)) {
+        result.error = file.string() + ": is a folder, not a scene file";
+        return result;
+    }
+    const auto size = std::filesystem::file_size(file, ec);
+    if (!ec && size > options.maxFileBytes) {
+        result.error = file.string() + ": the file is too large (" + std::to_string(size) + " bytes)";
+        return result;
+    }
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        result.error = file.string() + ": cannot open the file for reading";
+        return result;
+    }
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad()) {
+        result.error = file.string() + ": cannot read the file";
+        return result;
+    }
+    return parseScene(buffer.str(), file, options);
+}
+
+namespace {
+
+void writePoint(std::string& out, const Vec3& p) {
+    out += '[';
+    out += formatNumberExact(p.x());
+    out += ", ";
+    out += formatNumberExact(p.y());
+    out += ", ";
+    out += formatNumberExact(p.z());
+    out += ']';
+}
+
+void writePoints(std::string& out, const std::vector<Vec3>& points) {
+    out += '[';
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        out += i == 0 ? "\n        " : ",\n        ";
+        writePoint(out, points[i]);
+    }
+    out += "]";
+}
+
+} // namespace
+
+std::string serializeScene(const Scene& scene) {
+    std::string out;
+    out.reserve(256);
+    out += "{\n  \"format\": \"overunder-scene\",\n  \"version\": " + std::to_string(sceneFormatVersion) +
+           ",\n  \"objects\": [";
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& o = scene.objects[i];
+        out += i == 0 ? "\n    {" : ",\n    {";
+        out += "\n      \"kind\": " + Json(o.isRope() ? "rope" : "cloth").dump();
+        out += ",\n      \"id\": " + Json(o.id).dump();
+        out += ",\n      \"name\": " + Json(o.name).dump();
+        out += ",\n      \"color\": " + Json(o.color).dump();
+        out += std::string(",\n      \"visible\": ") + (o.visible ? "true" : "false");
+        out += std::string(",\n      \"active\": ") + (o.active ? "true" : "false");
+        if (o.isRope()) {
+            const Rope& r = o.rope();
+            out += ",\n      \"radius\": " + formatNumberExact(r.radius);
+            out += std::string(",\n      \"closed\": ") + (r.closed ? "true" : "false");
+            out += ",\n      \"points\": ";
+            writePoints(out, r.points);
+        } else {
+            const Cloth& c = o.cloth();
+            out += ",\n      \"thickness\": " + formatNumberExact(c.thickness);
+            out += ",\n      \"vertices\": ";
+            writePoints(out, c.vertices);
+            out += ",\n      \"faces\": [";
+            for (std::size_t f = 0; f < c.faces.size(); ++f) {
+                out += f == 0 ? "\n        [" : ",\n        [";
+                out += std::to_string(c.faces[f][0]) + ", " + std::to_string(c.faces[f][1]) + ", " +
+                       std::to_string(c.faces[f][2]) + "]";
+            }
+            out += "]";
+        }
+        out += "\n    }";
+    }
+    out += scene.objects.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    return out;
+}
+
+std::string saveScene(const Scene& scene, const std::filesystem::path& file) {
+    const std::string text = serializeScene(scene);
+    QSaveFile out(QString::fromStdString(file.string()));
+    if (!out.open(QIODevice::WriteOnly)) {
+        return file.string() + ": cannot write: " + out.errorString().toStdString();
+    }
+    if (out.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size())) {
+        out.cancelWriting();
+        return file.string() + ": cannot write: " + out.errorString().toStdString();
+    }
+    if (!out.commit()) {
+        return file.string() + ": cannot save: " + out.errorString().toStdString();
+    }
+    return {};
+}
+
+} // namespace ou

@@ -1,0 +1,52 @@
+#pragma once
+
+// The scene format v1 (`.ovu`, JSON). See README.md "Scene format" for the schema.
+
+#include "model/Scene.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ou {
+
+struct SceneLoadOptions {
+    /// Largest number of rope points, cloth vertices and cloth faces in one scene.
+    std::size_t maxElements = 10'000'000;
+    /// Deepest nesting of JSON arrays and objects accepted (a scene needs 5).
+    int maxDepth = 64;
+    /// Largest file accepted, in bytes.
+    std::uintmax_t maxFileBytes = std::uintmax_t(1) << 30;
+};
+
+/// What loading produced: a scene, or one message naming the file, the JSON path and what is wrong.
+struct SceneLoadResult {
+    std::optional<Scene> scene;
+    /// Empty on success. Otherwise "<file>: <json path>: <what is wrong>".
+    std::string error;
+    /// Things the loader changed and the user should know (resampled ropes, merged points, ignored keys).
+    std::vector<std::string> warnings;
+
+    bool ok() const { return scene.has_value(); }
+};
+
+/// Load a scene file. Never throws; never crashes on bad input.
+SceneLoadResult loadScene(const std::filesystem::path& file, const SceneLoadOptions& options = {});
+
+/// Parse scene text. `file` names the source in messages and is the base of relative mesh paths.
+SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& file,
+                           const SceneLoadOptions& options = {});
+
+/// The scene as format-v1 text. Coordinates are written so that parsing them gives the same bits.
+std::string serializeScene(const Scene& scene);
+
+/// Write the scene through a temporary file and a rename, so a failed save never damages the old file.
+/// Returns an empty string on success, otherwise the message.
+std::string saveScene(const Scene& scene, const std::filesystem::path& file);
+
+/// The current format version; files with a newer version are refused.
+inline constexpr int sceneFormatVersion = 1;
+
+} // namespace ou

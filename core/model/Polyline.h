@@ -1,0 +1,18 @@
+#pragma once
+
+// Polylines: the centrelines of ropes.
+
+#include "model/Scene.h"
+
+#include <vector>
+
+namespace ou {
+
+/// Points at an even spacing along the polyline, the spacing no larger than `maxSpacing` and as close to it
+/// as the length allows. An open polyline keeps its two ends; a closed one keeps its first point.
+std::vector<Vec3> resampleEvenly(const std::vector<Vec3>& points, bool closed, double maxSpacing);
+
+/// Arc length from the first point to each point (a closed polyline's total is in the extra last entry).
+std::vector<double> arcLengths(const std::vector<Vec3>& points, bool closed);
+
+} // namespace ou

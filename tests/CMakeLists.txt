@@ -1,0 +1,37 @@
+find_package(Qt6 REQUIRED COMPONENTS Test)
+
+# One Qt Test executable per module: overunder_add_test(test_name SOURCES... [LIBS ...]).
+function(overunder_add_test name)
+    cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE overunder::core Qt6::Test ${T_LIBS})
+    # Test data paths are fixed at build time, never relative to the working directory.
+    target_compile_definitions(${name} PRIVATE
+        OVERUNDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        OVERUNDER_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+        OVERUNDER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+        OVERUNDER_CLI="$<TARGET_FILE:overunder-cli>")
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin/tests)
+    overunder_target_defaults(${name})
+    add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+file(GLOB OVERUNDER_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
+foreach(source ${OVERUNDER_CORE_TESTS})
+    get_filename_component(name ${source} NAME_WE)
+    overunder_add_test(${name} SOURCES ${source})
+    add_dependencies(${name} overunder-cli)
+endforeach()
+
+if(TARGET overunder_ui)
+    file(GLOB OVERUNDER_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_*.cpp)
+    foreach(source ${OVERUNDER_UI_TESTS})
+        get_filename_component(name ${source} NAME_WE)
+        overunder_add_test(${name} SOURCES ${source} LIBS overunder::ui)
+    endforeach()
+endif()
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+    add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,8 @@
+# overunder-bench: Google Benchmark, one executable, lands in <build>/bin/.
+file(GLOB OVERUNDER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(OVERUNDER_BENCH_SOURCES)
+    add_executable(overunder-bench ${OVERUNDER_BENCH_SOURCES})
+    target_link_libraries(overunder-bench PRIVATE overunder::core benchmark::benchmark_main)
+    target_compile_definitions(overunder-bench PRIVATE OVERUNDER_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+    overunder_target_defaults(overunder-bench)
+endif()

@@ -1,0 +1,10 @@
+# overunder_ui: the main window, the OpenGL view, tools, undo commands and docks.
+file(GLOB OVERUNDER_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+if(OVERUNDER_UI_SOURCES)
+    add_library(overunder_ui STATIC ${OVERUNDER_UI_SOURCES})
+    add_library(overunder::ui ALIAS overunder_ui)
+    set_target_properties(overunder_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+    target_include_directories(overunder_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(overunder_ui PUBLIC overunder::core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
+    overunder_target_defaults(overunder_ui)
+endif()
