@@ -1,0 +1,18 @@
+#pragma once
+
+// Merge ids of the undo commands (QUndoCommand::id): commands with the same id may fold together.
+
+namespace ou::ui {
+
+enum CommandId {
+    SetObjectNameId = 1,
+    SetObjectVisibleId,
+    SetObjectActiveId,
+    SetObjectColorId,
+    SetRopeRadiusId,
+    SetClothThicknessId,
+    /// The moves of one drag fold into one entry.
+    DragSceneId,
+};
+
+} // namespace ou::ui

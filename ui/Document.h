@@ -1,0 +1,52 @@
+#pragma once
+
+// The open scene, its file and its undo stack. Only undo commands change the scene (through the
+// `...ForCommand` functions); everything else reads it and listens to the signals.
+
+#include "model/Scene.h"
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+namespace ou::ui {
+
+class Document : public QObject {
+    Q_OBJECT
+public:
+    explicit Document(QObject* parent = nullptr);
+
+    const Scene& scene() const { return scene_; }
+    QUndoStack* undoStack() { return &undoStack_; }
+
+    /// The file the scene was loaded from or saved to; empty for a new scene.
+    QString filePath() const { return filePath_; }
+    /// True when the scene differs from the file (the undo stack is not at its clean index).
+    bool isModified() const { return !undoStack_.isClean(); }
+
+    /// Start over with `scene` from `filePath` (empty: untitled); clears the undo history.
+    void reset(Scene scene, const QString& filePath);
+    /// Save through ou::saveScene (temporary file and rename). Returns an empty string or the message.
+    QString saveAs(const QString& filePath);
+
+    // For undo commands only.
+    void replaceSceneForCommand(Scene scene);
+    SceneObject& objectForCommand(std::size_t index) { return scene_.objects[index]; }
+    void objectChangedByCommand(std::size_t index, bool geometry);
+    void insertObjectForCommand(std::size_t index, SceneObject object);
+    SceneObject takeObjectForCommand(std::size_t index);
+
+Q_SIGNALS:
+    /// The objects were added, removed or replaced: anything indexed by object must be rebuilt.
+    void structureChanged();
+    /// One object changed: its name, flags or colour, and its shape when `geometry` is true.
+    void objectChanged(int index, bool geometry);
+    void filePathChanged(const QString& path);
+
+private:
+    Scene scene_;
+    QString filePath_;
+    QUndoStack undoStack_;
+};
+
+} // namespace ou::ui

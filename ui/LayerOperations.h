@@ -1,0 +1,46 @@
+#pragma once
+
+// The two calls the Swap and Drag tools make into core/: one function each, so that the tools do not
+// change when the layer-aware versions (core/swap, core/drag with core/physics) replace what is here.
+
+#include "Picking.h"
+#include "model/Scene.h"
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace ou::ui {
+
+struct SwapOutcome {
+    /// The scene after the swap; nullopt when there is nothing to swap there (see `message`).
+    std::optional<Scene> scene;
+    std::string message;
+};
+
+/// True when this build has the layer swap (core/swap).
+bool layerSwapAvailable();
+
+/// Section 4.1: swap the two top layers at the ground point `point`; `alternative` = 0 for the best
+/// result, 1, 2, ... for the next ones (a repeated click cycles them). May take long: runs off the UI
+/// thread and stops early when `cancel` becomes true.
+SwapOutcome swapLayersAt(const Scene& scene, const Vec2& point, int alternative,
+                         const std::atomic<bool>& cancel);
+
+/// One drag of one object, from the press to the release.
+class DragSession {
+public:
+    virtual ~DragSession() = default;
+    /// The scene with the grabbed point moved to the ground point `target`, passing over what it crosses,
+    /// or under it when `under`.
+    virtual Scene moveTo(const Vec2& target, bool under) = 0;
+    /// Describes the kind of drag for the status bar.
+    virtual std::string description() const = 0;
+};
+
+/// Start dragging at `grab` (what the press picked). `intact` moves the object rigidly (Ctrl, or a cloth's
+/// interior), otherwise the drag deforms it. Returns nullptr when the object cannot be dragged.
+std::unique_ptr<DragSession> beginDrag(const Scene& scene, const PickHit& grab, bool intact);
+
+} // namespace ou::ui

@@ -1,0 +1,465 @@
+#include "MainWindow.h"
+
+#include "LayerOperations.h"
+#include "ObjectCommands.h"
+#include "OutlinerModel.h"
+#include "PropertiesPanel.h"
+#include "Tools.h"
+#include "Viewport.h"
+#include "io/SceneFormat.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QColorDialog>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QTreeView>
+#include <QUndoView>
+
+namespace ou::ui {
+
+namespace {
+
+const char* const sceneFilter = QT_TRANSLATE_NOOP("ou", "Overunder scenes (*.ovu);;All files (*)");
+constexpr int maxRecentFiles = 8;
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), document_(new Document(this)), viewport_(new Viewport(document_, this)) {
+    setCentralWidget(viewport_);
+    setAcceptDrops(true);
+    resize(1400, 900);
+
+    auto runner = [this](const QString& label, std::function<SwapOutcome(const std::atomic<bool>&)> work,
+                         std::function<void(SwapOutcome)> done) {
+        auto result = std::make_shared<SwapOutcome>();
+        const bool started = tasks_.run(
+            label,
+            [result, work = std::move(work)](const std::atomic<bool>& cancel) { *result = work(cancel); },
+            [result, done = std::move(done)] { done(std::move(*result)); });
+        if (!started) {
+            statusBar()->showMessage(tr("Busy: wait for the running task or cancel it"), 4000);
+        }
+    };
+    swapTool_ = new SwapTool(document_, runner, this);
+    dragTool_ = new DragTool(document_, this);
+    drawRopeTool_ = new DrawRopeTool(document_, this);
+    for (Tool* tool :
+         {static_cast<Tool*>(swapTool_), static_cast<Tool*>(dragTool_), static_cast<Tool*>(drawRopeTool_)}) {
+        connect(tool, &Tool::hintChanged, this, &MainWindow::updateToolStatus);
+        connect(tool, &Tool::message, this,
+                [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+    }
+
+    createDocks();
+    createActions();
+    createStatusBar();
+
+    connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(document_, &Document::filePathChanged, this, &MainWindow::updateTitle);
+    connect(viewport_, &Viewport::hoverChanged, this,
+            [this](int layers, int) { layersLabel_->setText(tr("Layers: %1").arg(layers)); });
+    qApp->installEventFilter(this);
+    setTool(layerSwapAvailable() ? static_cast<Tool*>(swapTool_) : static_cast<Tool*>(drawRopeTool_));
+    updateTitle();
+}
+
+MainWindow::~MainWindow() {
+    qApp->removeEventFilter(this);
+    tasks_.cancel();
+    tasks_.wait();
+}
+
+// --- Actions and docks ------------------------------------------------------------------------------------
+
+void MainWindow::createActions() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QToolBar* toolbar = addToolBar(tr("Main"));
+    toolbar->setObjectName("mainToolbar");
+
+    QAction* newAction = file->addAction(tr("&New"), this, &MainWindow::newScene);
+    newAction->setShortcut(QKeySequence::New);
+    QAction* openAction = file->addAction(tr("&Open…"), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), {}, tr(sceneFilter));
+        if (!path.isEmpty()) {
+            openFile(path);
+        }
+    });
+    openAction->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    updateRecentMenu();
+    file->addSeparator();
+    QAction* saveAction = file->addAction(tr("&Save"), this, &MainWindow::save);
+    saveAction->setShortcut(QKeySequence::Save);
+    QAction* saveAsAction = file->addAction(tr("Save &As…"), this, [this] {
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Save scene as"), document_->filePath(), tr(sceneFilter));
+        if (!path.isEmpty()) {
+            saveAs(path);
+        }
+    });
+    saveAsAction->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    QAction* quitAction = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quitAction->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    QAction* deleteAction = edit->addAction(tr("&Delete"), this, &MainWindow::deleteSelection);
+    deleteAction->setShortcut(QKeySequence::Delete);
+    deleteAction->setShortcutContext(Qt::WindowShortcut);
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    toolActions_ = new QActionGroup(this);
+    auto addTool = [&](Tool* tool, const QString& shortcut) {
+        QAction* action = tools->addAction(tool->name());
+        action->setCheckable(true);
+        action->setShortcut(QKeySequence(shortcut));
+        action->setData(QVariant::fromValue(static_cast<QObject*>(tool)));
+        action->setToolTip(tool->hint());
+        toolActions_->addAction(action);
+        toolbar->addAction(action);
+        connect(action, &QAction::triggered, this, [this, tool] { setTool(tool); });
+    };
+    toolbar->addAction(newAction);
+    toolbar->addAction(openAction);
+    toolbar->addAction(saveAction);
+    toolbar->addSeparator();
+    toolbar->addAction(undo);
+    toolbar->addAction(redo);
+    toolbar->addSeparator();
+    addTool(swapTool_, "S");
+    addTool(dragTool_, "D");
+    addTool(drawRopeTool_, "R");
+    toolbar->addSeparator();
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* top = view->addAction(tr("&Top"), viewport_, &Viewport::viewTop);
+    top->setShortcut(QKeySequence("T"));
+    QAction* orbit = view->addAction(tr("&Orbit"), viewport_, &Viewport::viewOrbit);
+    orbit->setShortcut(QKeySequence("O"));
+    QAction* fit = view->addAction(tr("&Fit"), viewport_, &Viewport::viewFit);
+    fit->setShortcut(QKeySequence("F"));
+    toolbar->addAction(top);
+    toolbar->addAction(orbit);
+    toolbar->addAction(fit);
+    view->addSeparator();
+    QAction* layers = view->addAction(tr("Show &layers"));
+    layers->setCheckable(true);
+    layers->setShortcut(QKeySequence("L"));
+    // The planar map comes from core/layers; until this build has it, the action says so and stays off.
+    layers->setEnabled(false);
+    layers->setToolTip(tr("Needs the layer module (core/layers), which this build does not have yet"));
+    view->addSeparator();
+    for (QDockWidget* dock : findChildren<QDockWidget*>()) {
+        view->addAction(dock->toggleViewAction());
+    }
+}
+
+void MainWindow::createDocks() {
+    outlinerModel_ = new OutlinerModel(document_, this);
+    outliner_ = new QTreeView;
+    outliner_->setModel(outlinerModel_);
+    outliner_->setRootIsDecorated(false);
+    outliner_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    outliner_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+    outliner_->header()->setStretchLastSection(false);
+    outliner_->header()->setSectionResizeMode(OutlinerModel::NameColumn, QHeaderView::Stretch);
+    auto* outlinerDock = new QDockWidget(tr("Outliner"), this);
+    outlinerDock->setObjectName("outlinerDock");
+    outlinerDock->setWidget(outliner_);
+    addDockWidget(Qt::RightDockWidgetArea, outlinerDock);
+
+    properties_ = new PropertiesPanel(document_);
+    auto* propertiesDock = new QDockWidget(tr("Properties"), this);
+    propertiesDock->setObjectName("propertiesDock");
+    propertiesDock->setWidget(properties_);
+    addDockWidget(Qt::RightDockWidgetArea, propertiesDock);
+
+    history_ = new QUndoView(document_->undoStack());
+    history_->setEmptyLabel(tr("<opened>"));
+    auto* historyDock = new QDockWidget(tr("History"), this);
+    historyDock->setObjectName("historyDock");
+    historyDock->setWidget(history_);
+    addDockWidget(Qt::RightDockWidgetArea, historyDock);
+
+    auto selectionChanged = [this] { properties_->setObject(selectedObjectId()); };
+    connect(outliner_->selectionModel(), &QItemSelectionModel::selectionChanged, this, selectionChanged);
+    connect(outlinerModel_, &QAbstractItemModel::modelReset, this, selectionChanged);
+    connect(properties_, &PropertiesPanel::colorRequested, this, &MainWindow::chooseColor);
+    connect(properties_, &PropertiesPanel::newRopeRadiusChanged, this,
+            [this](double r) { drawRopeTool_->setRadius(r); });
+    drawRopeTool_->setRadius(properties_->newRopeRadius());
+}
+
+void MainWindow::createStatusBar() {
+    toolLabel_ = new QLabel(this);
+    modeLabel_ = new QLabel(this);
+    layersLabel_ = new QLabel(tr("Layers: 0"), this);
+    busyBar_ = new QProgressBar(this);
+    busyBar_->setRange(0, 0);
+    busyBar_->setMaximumWidth(160);
+    busyBar_->hide();
+    cancelButton_ = new QPushButton(tr("Cancel"), this);
+    cancelButton_->hide();
+    statusBar()->addWidget(toolLabel_, 1);
+    statusBar()->addPermanentWidget(busyBar_);
+    statusBar()->addPermanentWidget(cancelButton_);
+    statusBar()->addPermanentWidget(modeLabel_);
+    statusBar()->addPermanentWidget(layersLabel_);
+    connect(cancelButton_, &QPushButton::clicked, &tasks_, &BackgroundTask::cancel);
+    connect(&tasks_, &BackgroundTask::busyChanged, this, [this](bool busy, const QString& label) {
+        busyBar_->setVisible(busy);
+        busyBar_->setFormat(label);
+        busyBar_->setToolTip(label);
+        cancelButton_->setVisible(busy);
+        if (busy) {
+            statusBar()->showMessage(label + "…");
+        } else {
+            statusBar()->clearMessage();
+        }
+    });
+    setUnder(false);
+}
+
+void MainWindow::setTool(Tool* tool) {
+    tool_ = tool;
+    viewport_->setTool(tool);
+    for (QAction* action : toolActions_ ? toolActions_->actions() : QList<QAction*>{}) {
+        action->setChecked(action->data().value<QObject*>() == tool);
+    }
+    updateToolStatus();
+}
+
+QString MainWindow::statusToolText() const {
+    return toolLabel_->text();
+}
+
+QString MainWindow::statusModeText() const {
+    return modeLabel_->text();
+}
+
+QString MainWindow::statusLayersText() const {
+    return layersLabel_->text();
+}
+
+void MainWindow::updateToolStatus() {
+    if (tool_ != nullptr && toolLabel_ != nullptr) {
+        toolLabel_->setText(tr("%1: %2").arg(tool_->name(), tool_->hint()));
+    }
+}
+
+void MainWindow::setUnder(bool under) {
+    under_ = under;
+    modeLabel_->setText(under ? tr("Mode: under") : tr("Mode: over"));
+    dragTool_->setUnder(under);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::KeyPress || event->type() == QEvent::KeyRelease) {
+        const auto* key = static_cast<QKeyEvent*>(event);
+        if (key->key() == Qt::Key_Shift && !key->isAutoRepeat()) {
+            setUnder(event->type() == QEvent::KeyPress);
+        }
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+// --- Files ------------------------------------------------------------------------------------------------
+
+void MainWindow::updateTitle() {
+    const QString path = document_->filePath();
+    const QString name = path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName();
+    setWindowTitle(tr("%1[*] — Overunder").arg(name));
+    setWindowModified(document_->isModified());
+}
+
+bool MainWindow::maybeSave() {
+    if (!document_->isModified()) {
+        return true;
+    }
+    QMessageBox::StandardButton answer =
+        unsavedChangesHandler_
+            ? unsavedChangesHandler_()
+            : QMessageBox::question(
+                  this, tr("Unsaved changes"), tr("The scene has unsaved changes. Save them first?"),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) {
+        return save();
+    }
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::newScene() {
+    if (!maybeSave()) {
+        return;
+    }
+    document_->reset(Scene{}, {});
+    viewport_->viewTop();
+}
+
+void MainWindow::openFile(const QString& path) {
+    if (tasks_.isRunning()) {
+        statusBar()->showMessage(tr("Busy: wait for the running task or cancel it"), 4000);
+        return;
+    }
+    if (!maybeSave()) {
+        return;
+    }
+    auto result = std::make_shared<SceneLoadResult>();
+    tasks_.run(
+        tr("Loading %1").arg(QFileInfo(path).fileName()),
+        [result, file = path.toStdString()](const std::atomic<bool>&) { *result = loadScene(file); },
+        [this, result, path] {
+            if (!result->ok()) {
+                showError(QString::fromStdString(result->error));
+                return;
+            }
+            lastError_.clear();
+            document_->reset(std::move(*result->scene), QFileInfo(path).absoluteFilePath());
+            viewport_->viewTop();
+            addRecentFile(QFileInfo(path).absoluteFilePath());
+            if (!result->warnings.empty()) {
+                statusBar()->showMessage(QString::fromStdString(result->warnings.front()) +
+                                             (result->warnings.size() > 1
+                                                  ? tr(" (and %1 more)").arg(result->warnings.size() - 1)
+                                                  : QString()),
+                                         8000);
+            }
+            Q_EMIT fileOpened(path);
+        });
+}
+
+bool MainWindow::save() {
+    if (document_->filePath().isEmpty()) {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save scene"), {}, tr(sceneFilter));
+        return !path.isEmpty() && saveAs(path);
+    }
+    return saveAs(document_->filePath());
+}
+
+bool MainWindow::saveAs(const QString& path) {
+    const QString error = document_->saveAs(path);
+    if (!error.isEmpty()) {
+        showError(error);
+        return false;
+    }
+    addRecentFile(QFileInfo(path).absoluteFilePath());
+    statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+    return true;
+}
+
+void MainWindow::showError(const QString& message) {
+    lastError_ = message;
+    statusBar()->showMessage(message, 10000);
+    Q_EMIT errorShown(message);
+    if (errorDialogs_) {
+        // Window-modal but not blocking: the event loop (and the tests) go on.
+        auto* box = new QMessageBox(QMessageBox::Warning, tr("Overunder"), message, QMessageBox::Ok, this);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
+    }
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    QSettings settings;
+    QStringList files = settings.value("recentFiles").toStringList();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > maxRecentFiles) {
+        files.removeLast();
+    }
+    settings.setValue("recentFiles", files);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+    recentMenu_->clear();
+    const QStringList files = QSettings().value("recentFiles").toStringList();
+    for (const QString& file : files) {
+        recentMenu_->addAction(QFileInfo(file).fileName(), this, [this, file] { openFile(file); })
+            ->setToolTip(file);
+    }
+    recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (maybeSave()) {
+        tasks_.cancel();
+        event->accept();
+    } else {
+        event->ignore();
+    }
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls() && !event->mimeData()->urls().isEmpty() &&
+        event->mimeData()->urls().first().isLocalFile()) {
+        event->acceptProposedAction();
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (!urls.isEmpty() && urls.first().isLocalFile()) {
+        event->acceptProposedAction();
+        openFile(urls.first().toLocalFile());
+    }
+}
+
+// --- Editing ----------------------------------------------------------------------------------------------
+
+std::string MainWindow::selectedObjectId() const {
+    const QModelIndexList rows = outliner_->selectionModel()->selectedRows(OutlinerModel::NameColumn);
+    if (rows.isEmpty() || rows.first().row() >= int(document_->scene().objects.size())) {
+        return {};
+    }
+    return document_->scene().objects[std::size_t(rows.first().row())].id;
+}
+
+void MainWindow::deleteSelection() {
+    std::vector<std::size_t> indices;
+    for (const QModelIndex& index : outliner_->selectionModel()->selectedRows(OutlinerModel::NameColumn)) {
+        indices.push_back(std::size_t(index.row()));
+    }
+    if (indices.empty()) {
+        statusBar()->showMessage(tr("Select objects in the outliner to delete them"), 4000);
+        return;
+    }
+    document_->undoStack()->push(new RemoveObjects(document_, std::move(indices)));
+}
+
+void MainWindow::chooseColor(const std::string& id) {
+    const auto index = document_->scene().indexOf(id);
+    if (!index) {
+        return;
+    }
+    const QColor current(QString::fromStdString(document_->scene().objects[*index].color));
+    const QColor color =
+        QColorDialog::getColor(current, this, tr("Colour of %1").arg(QString::fromStdString(id)));
+    if (color.isValid()) {
+        outlinerModel_->setData(outlinerModel_->index(int(*index), OutlinerModel::NameColumn), color,
+                                OutlinerModel::ColorRole);
+    }
+}
+
+} // namespace ou::ui

@@ -1,0 +1,121 @@
+#pragma once
+
+// The main window: the view in the centre, the Outliner, History and Properties docks, menus, toolbar and
+// status bar.
+
+#include "BackgroundTask.h"
+#include "Document.h"
+
+#include <QMainWindow>
+#include <QMessageBox>
+#include <functional>
+
+class QAction;
+class QActionGroup;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QTreeView;
+class QUndoView;
+
+namespace ou::ui {
+
+class DragTool;
+class DrawRopeTool;
+class OutlinerModel;
+class PropertiesPanel;
+class SwapTool;
+class Tool;
+class Viewport;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Open a scene file (after asking about unsaved changes). Loading runs off the UI thread; on failure
+    /// the loader's message is shown (errorShown) and the open scene stays as it was.
+    void openFile(const QString& path);
+    /// Save to the current file, or ask for one. Returns false when nothing was saved.
+    bool save();
+    bool saveAs(const QString& path);
+    void newScene();
+
+    Document* document() { return document_; }
+    Viewport* viewport() { return viewport_; }
+    OutlinerModel* outlinerModel() { return outlinerModel_; }
+    QTreeView* outliner() { return outliner_; }
+    BackgroundTask* tasks() { return &tasks_; }
+    SwapTool* swapTool() { return swapTool_; }
+    DragTool* dragTool() { return dragTool_; }
+    DrawRopeTool* drawRopeTool() { return drawRopeTool_; }
+    void setTool(Tool* tool);
+
+    /// The last error shown to the user (empty: none since the last successful open).
+    QString lastError() const { return lastError_; }
+    /// When set, used instead of the modal "unsaved changes" question (tests); returns Save, Discard or
+    /// Cancel.
+    void setUnsavedChangesHandler(std::function<QMessageBox::StandardButton()> handler) {
+        unsavedChangesHandler_ = std::move(handler);
+    }
+    /// When false, errors are not shown in a message box, only emitted and written to the status bar.
+    void setErrorDialogsEnabled(bool enabled) { errorDialogs_ = enabled; }
+
+    QString statusToolText() const;
+    QString statusModeText() const;
+    QString statusLayersText() const;
+
+Q_SIGNALS:
+    void errorShown(const QString& message);
+    void fileOpened(const QString& path);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void createActions();
+    void createDocks();
+    void createStatusBar();
+    bool maybeSave();
+    void showError(const QString& message);
+    void addRecentFile(const QString& path);
+    void updateRecentMenu();
+    void updateTitle();
+    void updateToolStatus();
+    void setUnder(bool under);
+    void deleteSelection();
+    std::string selectedObjectId() const;
+    void chooseColor(const std::string& id);
+
+    Document* document_;
+    Viewport* viewport_;
+    OutlinerModel* outlinerModel_ = nullptr;
+    QTreeView* outliner_ = nullptr;
+    QUndoView* history_ = nullptr;
+    PropertiesPanel* properties_ = nullptr;
+    SwapTool* swapTool_ = nullptr;
+    DragTool* dragTool_ = nullptr;
+    DrawRopeTool* drawRopeTool_ = nullptr;
+    Tool* tool_ = nullptr;
+    BackgroundTask tasks_;
+
+    QActionGroup* toolActions_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QLabel* toolLabel_ = nullptr;
+    QLabel* modeLabel_ = nullptr;
+    QLabel* layersLabel_ = nullptr;
+    QProgressBar* busyBar_ = nullptr;
+    QPushButton* cancelButton_ = nullptr;
+
+    bool under_ = false;
+    QString lastError_;
+    bool errorDialogs_ = true;
+    std::function<QMessageBox::StandardButton()> unsavedChangesHandler_;
+};
+
+} // namespace ou::ui

@@ -1,0 +1,158 @@
+#include "RopeSketch.h"
+
+#include "model/Polyline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ou::ui {
+
+namespace {
+
+/// Height of a cloth's top surface above the ground point p, or -inf when p is outside it.
+double clothTopAt(const Cloth& cloth, const Vec2& p) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (const Face& f : cloth.faces) {
+        const Vec3& a = cloth.vertices[std::size_t(f[0])];
+        const Vec3& b = cloth.vertices[std::size_t(f[1])];
+        const Vec3& c = cloth.vertices[std::size_t(f[2])];
+        const double det = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+        if (std::abs(det) < 1e-15) {
+            continue;
+        }
+        const double u = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / det;
+        const double v = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / det;
+        if (u < 0.0 || v < 0.0 || u + v > 1.0) {
+            continue;
+        }
+        best = std::max(best, a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z()) + 0.5 * cloth.thickness);
+    }
+    return best;
+}
+
+} // namespace
+
+double restingHeight(double z, double R, double r, double d) {
+    const double reach = R + r;
+    return d < reach ? z + std::sqrt(reach * reach - d * d) : -std::numeric_limits<double>::infinity();
+}
+
+void smoothUpwards(std::vector<Vec3>& points, bool closed, int passes, const std::vector<bool>& mask) {
+    const std::size_t n = points.size();
+    for (int pass = 0; pass < passes && n >= 3; ++pass) {
+        std::vector<double> z(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool fixed = (!closed && (i == 0 || i + 1 == n)) || (!mask.empty() && !mask[i]);
+            const double prev = points[(i + n - 1) % n].z(), next = points[(i + 1) % n].z();
+            z[i] = fixed ? points[i].z()
+                         : std::max(points[i].z(), 0.25 * prev + 0.5 * points[i].z() + 0.25 * next);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            points[i].z() = z[i];
+        }
+    }
+}
+
+Rope sketchRope(const Scene& scene, const std::vector<Vec3>& stroke, const LayRopeOptions& options) {
+    Rope rope;
+    rope.radius = options.radius;
+    std::vector<Vec3> flat;
+    for (const Vec3& p : stroke) {
+        const Vec3 q(p.x(), p.y(), options.radius);
+        if (flat.empty() || (q - flat.back()).norm() > 1e-9) {
+            flat.push_back(q);
+        }
+    }
+    if (flat.size() < 2) {
+        rope.points = flat;
+        return rope;
+    }
+    const double length = arcLengths(flat, false).back();
+    const double gap = (flat.back() - flat.front()).norm();
+    rope.closed = flat.size() >= 3 && length > 4.0 * gap &&
+                  gap < options.closeDistanceInRadii * options.radius && length > 8.0 * options.radius;
+    if (rope.closed) {
+        flat.pop_back();
+    }
+    rope.points = resampleEvenly(flat, rope.closed, options.radius);
+    if (options.under) {
+        return rope;
+    }
+    // Pass over: each sphere rests on whatever visible rope or cloth lies under it.
+    for (Vec3& p : rope.points) {
+        for (const SceneObject& object : scene.objects) {
+            if (!object.visible) {
+                continue;
+            }
+            if (object.isRope()) {
+                for (const Vec3& q : object.rope().points) {
+                    const double d = std::hypot(p.x() - q.x(), p.y() - q.y());
+                    p.z() = std::max(p.z(), restingHeight(q.z(), object.rope().radius, rope.radius, d));
+                }
+            } else {
+                p.z() = std::max(p.z(), clothTopAt(object.cloth(), Vec2(p.x(), p.y())) + rope.radius);
+            }
+        }
+    }
+    smoothUpwards(rope.points, rope.closed, 3);
+    return rope;
+}
+
+LayRopeResult layRope(const Scene& scene, const std::vector<Vec3>& stroke, const LayRopeOptions& options) {
+    LayRopeResult result{scene.clone(), {}, false};
+    Rope rope = sketchRope(scene, stroke, options);
+    if (rope.points.size() < 2 || rope.length() < 2.0 * options.radius) {
+        return result;
+    }
+    if (options.under) {
+        // Pass under: lift what the new rope crosses so that it rests on the new rope.
+        for (SceneObject& object : result.scene.objects) {
+            if (!object.visible) {
+                continue;
+            }
+            if (object.isRope()) {
+                Rope& other = object.rope();
+                bool lifted = false;
+                for (Vec3& q : other.points) {
+                    for (const Vec3& p : rope.points) {
+                        const double d = std::hypot(p.x() - q.x(), p.y() - q.y());
+                        const double z = restingHeight(p.z(), rope.radius, other.radius, d);
+                        if (z > q.z()) {
+                            q.z() = z;
+                            lifted = true;
+                        }
+                    }
+                }
+                if (lifted) {
+                    smoothUpwards(other.points, other.closed, 3);
+                }
+            } else {
+                Cloth& cloth = object.cloth();
+                for (Vec3& v : cloth.vertices) {
+                    for (const Vec3& p : rope.points) {
+                        const double d = std::hypot(p.x() - v.x(), p.y() - v.y());
+                        const double reach = rope.radius + 0.5 * cloth.thickness;
+                        if (d < 2.0 * reach) {
+                            // A tent over the rope: full height above it, down to rest two reaches away.
+                            const double top = p.z() + reach;
+                            const double z = top - (top - v.z()) * std::max(0.0, d - reach) / reach;
+                            v.z() = std::max(v.z(), z);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    SceneObject object;
+    object.id = result.scene.uniqueId("rope");
+    object.name = object.id;
+    object.color = Scene::paletteColor(result.scene.objects.size());
+    result.closed = rope.closed;
+    object.shape = std::move(rope);
+    result.ropeId = object.id;
+    result.scene.objects.push_back(std::move(object));
+    return result;
+}
+
+} // namespace ou::ui

@@ -1,0 +1,230 @@
+#include "SceneMesh.h"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace ou::ui {
+
+namespace {
+
+void addVertex(TriangleMesh& mesh, const Vec3& p, const Vec3& n, double param) {
+    mesh.vertices.push_back(MeshVertex{{float(p.x()), float(p.y()), float(p.z())},
+                                       {float(n.x()), float(n.y()), float(n.z())},
+                                       float(param)});
+}
+
+void addTriangle(TriangleMesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    mesh.indices.insert(mesh.indices.end(), {a, b, c});
+}
+
+Vec3 anyPerpendicular(const Vec3& t) {
+    const Vec3 axis = std::abs(t.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
+    return t.cross(axis).normalized();
+}
+
+/// Rotate v about the unit axis by angle (Rodrigues).
+Vec3 rotate(const Vec3& v, const Vec3& axis, double angle) {
+    return v * std::cos(angle) + axis.cross(v) * std::sin(angle) +
+           axis * axis.dot(v) * (1.0 - std::cos(angle));
+}
+
+} // namespace
+
+std::vector<Vec3> smoothCurve(const std::vector<Vec3>& points, bool closed, int subdivisions) {
+    const auto n = static_cast<long>(points.size());
+    if (n < 2 || subdivisions < 1) {
+        return points;
+    }
+    auto at = [&](long i) -> Vec3 {
+        if (closed) {
+            return points[static_cast<std::size_t>(((i % n) + n) % n)];
+        }
+        // Open ends continue straight, so the curve leaves the end points along the end segments.
+        if (i < 0) {
+            return 2.0 * points[0] - points[1];
+        }
+        if (i >= n) {
+            return 2.0 * points[std::size_t(n - 1)] - points[std::size_t(n - 2)];
+        }
+        return points[static_cast<std::size_t>(i)];
+    };
+    const long segments = closed ? n : n - 1;
+    std::vector<Vec3> out;
+    out.reserve(std::size_t(segments * subdivisions + 1));
+    for (long s = 0; s < segments; ++s) {
+        const Vec3 p0 = at(s - 1), p1 = at(s), p2 = at(s + 1), p3 = at(s + 2);
+        for (int k = 0; k < subdivisions; ++k) {
+            const double t = double(k) / subdivisions, t2 = t * t, t3 = t2 * t;
+            out.push_back(0.5 * (2.0 * p1 + (p2 - p0) * t + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t2 +
+                                 (3.0 * p1 - p0 - 3.0 * p2 + p3) * t3));
+        }
+    }
+    if (!closed) {
+        out.push_back(points.back());
+    }
+    return out;
+}
+
+TriangleMesh buildRopeMesh(const Rope& rope, const TubeOptions& options) {
+    TriangleMesh mesh;
+    if (rope.points.empty()) {
+        return mesh;
+    }
+    const double r = rope.radius;
+    const int sides = std::max(3, options.sides);
+    const bool closed = rope.closed && rope.points.size() >= 3;
+    const int sub = std::max(1, options.subdivisions);
+    std::vector<Vec3> curve =
+        rope.points.size() >= 2 ? smoothCurve(rope.points, closed, sub) : std::vector<Vec3>{rope.points[0]};
+    const std::size_t m = curve.size();
+
+    // Tangents by central differences; a lone sphere gets an arbitrary axis.
+    std::vector<Vec3> tangents(m, Vec3::UnitX());
+    for (std::size_t i = 0; i < m && m > 1; ++i) {
+        const std::size_t prev = i > 0 ? i - 1 : (closed ? m - 1 : 0);
+        const std::size_t next = i + 1 < m ? i + 1 : (closed ? 0 : m - 1);
+        const Vec3 d = curve[next] - curve[prev];
+        tangents[i] = d.norm() > 1e-12 ? d.normalized() : (i > 0 ? tangents[i - 1] : Vec3::UnitX());
+    }
+
+    // Parallel transport of the normal along the curve.
+    std::vector<Vec3> normals(m);
+    normals[0] = anyPerpendicular(tangents[0]);
+    for (std::size_t i = 1; i < m; ++i) {
+        Vec3 n = normals[i - 1] - tangents[i] * tangents[i].dot(normals[i - 1]);
+        normals[i] = n.norm() > 1e-9 ? n.normalized() : anyPerpendicular(tangents[i]);
+    }
+    if (closed && m > 2) {
+        // Transport once more across the seam and spread the remaining twist evenly along the rope.
+        Vec3 n = normals[m - 1] - tangents[0] * tangents[0].dot(normals[m - 1]);
+        n.normalize();
+        const double twist = std::atan2(tangents[0].dot(n.cross(normals[0])), n.dot(normals[0]));
+        for (std::size_t i = 0; i < m; ++i) {
+            normals[i] = rotate(normals[i], tangents[i], twist * double(i) / double(m));
+        }
+    }
+
+    auto param = [&](std::size_t i) { return double(i) / sub; };
+    for (std::size_t i = 0; i < m; ++i) {
+        const Vec3 b = tangents[i].cross(normals[i]);
+        for (int k = 0; k < sides; ++k) {
+            const double a = 2.0 * std::numbers::pi * k / sides;
+            const Vec3 dir = std::cos(a) * normals[i] + std::sin(a) * b;
+            addVertex(mesh, curve[i] + r * dir, dir, param(i));
+        }
+    }
+    const std::size_t rings = closed ? m : m - 1;
+    for (std::size_t i = 0; i < rings; ++i) {
+        const auto a = std::uint32_t(i * sides), c = std::uint32_t(((i + 1) % m) * sides);
+        for (int k = 0; k < sides; ++k) {
+            const auto k1 = std::uint32_t((k + 1) % sides), k0 = std::uint32_t(k);
+            addTriangle(mesh, a + k0, a + k1, c + k1);
+            addTriangle(mesh, a + k0, c + k1, c + k0);
+        }
+    }
+    if (closed) {
+        return mesh;
+    }
+    // Hemispherical caps: rings shrinking towards a pole beyond each end.
+    const int capRings = std::max(1, options.capRings);
+    for (int end = 0; end < 2; ++end) {
+        const std::size_t i = end == 0 ? 0 : m - 1;
+        const Vec3 axis = end == 0 ? Vec3(-tangents[i]) : Vec3(tangents[i]);
+        const Vec3 b = tangents[i].cross(normals[i]);
+        auto previous = std::uint32_t(i * sides);
+        for (int ring = 1; ring <= capRings; ++ring) {
+            const double phi = 0.5 * std::numbers::pi * ring / (capRings + 1);
+            const auto first = std::uint32_t(mesh.vertices.size());
+            for (int k = 0; k < sides; ++k) {
+                const double a = 2.0 * std::numbers::pi * k / sides;
+                const Vec3 dir =
+                    std::cos(phi) * (std::cos(a) * normals[i] + std::sin(a) * b) + std::sin(phi) * axis;
+                addVertex(mesh, curve[i] + r * dir, dir, param(i));
+            }
+            for (int k = 0; k < sides; ++k) {
+                const auto k0 = std::uint32_t(k), k1 = std::uint32_t((k + 1) % sides);
+                if (end == 1) {
+                    addTriangle(mesh, previous + k0, previous + k1, first + k1);
+                    addTriangle(mesh, previous + k0, first + k1, first + k0);
+                } else {
+                    addTriangle(mesh, previous + k0, first + k1, previous + k1);
+                    addTriangle(mesh, previous + k0, first + k0, first + k1);
+                }
+            }
+            previous = first;
+        }
+        const auto pole = std::uint32_t(mesh.vertices.size());
+        addVertex(mesh, curve[i] + r * axis, axis, param(i));
+        for (int k = 0; k < sides; ++k) {
+            const auto k0 = std::uint32_t(k), k1 = std::uint32_t((k + 1) % sides);
+            if (end == 1) {
+                addTriangle(mesh, previous + k0, previous + k1, pole);
+            } else {
+                addTriangle(mesh, previous + k0, pole, previous + k1);
+            }
+        }
+    }
+    return mesh;
+}
+
+TriangleMesh buildClothMesh(const Cloth& cloth) {
+    TriangleMesh mesh;
+    const std::size_t nv = cloth.vertices.size();
+    std::vector<Vec3> normals(nv, Vec3::Zero());
+    for (const Face& f : cloth.faces) {
+        const Vec3 n =
+            (cloth.vertices[f[1]] - cloth.vertices[f[0]]).cross(cloth.vertices[f[2]] - cloth.vertices[f[0]]);
+        for (int v : f) {
+            normals[std::size_t(v)] += n; // area weighted
+        }
+    }
+    for (Vec3& n : normals) {
+        n = n.norm() > 1e-15 ? n.normalized() : Vec3::UnitZ();
+    }
+    const double h = 0.5 * cloth.thickness;
+    for (std::size_t i = 0; i < nv; ++i) {
+        addVertex(mesh, cloth.vertices[i] + h * normals[i], normals[i], -1.0);
+    }
+    for (std::size_t i = 0; i < nv; ++i) {
+        addVertex(mesh, cloth.vertices[i] - h * normals[i], -normals[i], -1.0);
+    }
+    const auto bottom = std::uint32_t(nv);
+    std::map<std::pair<int, int>, int> edgeUse;
+    for (const Face& f : cloth.faces) {
+        addTriangle(mesh, std::uint32_t(f[0]), std::uint32_t(f[1]), std::uint32_t(f[2]));
+        addTriangle(mesh, bottom + std::uint32_t(f[0]), bottom + std::uint32_t(f[2]),
+                    bottom + std::uint32_t(f[1]));
+        for (int k = 0; k < 3; ++k) {
+            const int a = f[std::size_t(k)], b = f[std::size_t((k + 1) % 3)];
+            ++edgeUse[{std::min(a, b), std::max(a, b)}];
+        }
+    }
+    // The rim: each boundary edge (used by one face) becomes a quad with its own outward normal.
+    for (const Face& f : cloth.faces) {
+        for (int k = 0; k < 3; ++k) {
+            const int a = f[std::size_t(k)], b = f[std::size_t((k + 1) % 3)];
+            if (edgeUse[{std::min(a, b), std::max(a, b)}] != 1) {
+                continue;
+            }
+            const Vec3 pa = cloth.vertices[std::size_t(a)], pb = cloth.vertices[std::size_t(b)];
+            const Vec3 up = (normals[std::size_t(a)] + normals[std::size_t(b)]).normalized();
+            Vec3 out = (pb - pa).cross(up);
+            out = out.norm() > 1e-15 ? out.normalized() : Vec3::UnitX();
+            const auto first = std::uint32_t(mesh.vertices.size());
+            addVertex(mesh, pa + h * normals[std::size_t(a)], out, -1.0);
+            addVertex(mesh, pb + h * normals[std::size_t(b)], out, -1.0);
+            addVertex(mesh, pb - h * normals[std::size_t(b)], out, -1.0);
+            addVertex(mesh, pa - h * normals[std::size_t(a)], out, -1.0);
+            addTriangle(mesh, first, first + 3, first + 2);
+            addTriangle(mesh, first, first + 2, first + 1);
+        }
+    }
+    return mesh;
+}
+
+TriangleMesh buildObjectMesh(const SceneObject& object, const TubeOptions& options) {
+    return object.isRope() ? buildRopeMesh(object.rope(), options) : buildClothMesh(object.cloth());
+}
+
+} // namespace ou::ui

@@ -1,0 +1,88 @@
+#pragma once
+
+// Draws a scene with OpenGL 3.3 core: ropes as shaded tubes, cloths as slabs, a ground plane with soft
+// contact shadows from a top-down height map, and a hover highlight. Works with whatever context is
+// current (the view's QOpenGLWidget, or an offscreen surface in tests and benchmarks).
+
+#include "Camera.h"
+#include "SceneMesh.h"
+#include "model/Scene.h"
+
+#include <QColor>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QSize>
+#include <QString>
+#include <memory>
+#include <optional>
+#include <vector>
+
+class QOpenGLShaderProgram;
+
+namespace ou::ui {
+
+/// What the view highlights under the cursor.
+struct Hover {
+    int object = -1;
+    /// Along a rope, in spheres (fractional); < 0 highlights the whole object.
+    double param = -1.0;
+};
+
+class SceneRenderer : protected QOpenGLFunctions_3_3_Core {
+public:
+    SceneRenderer();
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+    /// Compile shaders and create buffers in the current context. Returns an empty string or the error.
+    QString initialize();
+    bool isInitialized() const { return initialized_; }
+
+    /// Rebuild the meshes of the scene (call when the geometry, colours or visibility change).
+    void setScene(const Scene& scene);
+    /// A rope drawn on top of the scene while it is being sketched (nullopt: none).
+    void setPreview(const std::optional<Rope>& rope, QColor color);
+    void setHover(const Hover& hover) { hover_ = hover; }
+
+    /// Draw into the framebuffer object `fbo` (0 = the default) of `pixelSize` device pixels.
+    void render(const Camera& camera, unsigned fbo, QSize pixelSize);
+
+    /// Free the GL objects; the context must be current.
+    void release();
+
+    static QColor groundColor() { return QColor(226, 222, 212); }
+    static QColor backgroundColor() { return QColor(190, 196, 204); }
+
+private:
+    struct GpuMesh {
+        unsigned vao = 0, vbo = 0, ibo = 0;
+        int indexCount = 0;
+        QColor color;
+        bool visible = true;
+        bool isRope = false;
+        int period = 0;
+    };
+    void upload(GpuMesh& gpu, const TriangleMesh& mesh);
+    void destroy(GpuMesh& gpu);
+    void renderHeightMap();
+    void drawMeshes(QOpenGLShaderProgram& program, bool withColor);
+
+    bool initialized_ = false;
+    std::unique_ptr<QOpenGLShaderProgram> sceneProgram_;
+    std::unique_ptr<QOpenGLShaderProgram> depthProgram_;
+    std::vector<GpuMesh> meshes_;
+    GpuMesh preview_;
+    GpuMesh ground_;
+    Bounds bounds_;
+    double shadowSoftness_ = 0.5;
+    Hover hover_;
+
+    // The height map: a depth texture seen from straight above.
+    unsigned heightFbo_ = 0, heightTexture_ = 0;
+    int heightMapSize_ = 1024;
+    bool heightMapDirty_ = true;
+    QMatrix4x4 heightMapMatrix_;
+    float shadowTop_ = 1.0f, shadowRange_ = 2.0f;
+};
+
+} // namespace ou::ui

@@ -1,0 +1,263 @@
+#include "Tools.h"
+
+#include "RopeSketch.h"
+#include "SceneCommands.h"
+
+#include <map>
+
+namespace ou::ui {
+
+// --- Swap -------------------------------------------------------------------------------------------------
+
+SwapTool::SwapTool(Document* document, Runner runner, QObject* parent)
+    : Tool(document, parent), runner_(std::move(runner)) {}
+
+QString SwapTool::hint() const {
+    if (!layerSwapAvailable()) {
+        return tr("Swap needs the layer module (core/swap), which this build does not have yet");
+    }
+    return tr("Click where layers overlap to swap the top two; click again to cycle the alternatives");
+}
+
+void SwapTool::release(const ViewInput& input) {
+    if (!input.ground) {
+        return;
+    }
+    if (!layerSwapAvailable()) {
+        Q_EMIT message(hint());
+        return;
+    }
+    const Vec2 point(input.ground->x(), input.ground->y());
+    QUndoStack* stack = document_->undoStack();
+    const QUndoCommand* top = stack->index() > 0 ? stack->command(stack->index() - 1) : nullptr;
+    // A click near the previous one, with nothing done in between, asks for the next alternative.
+    const double near = 0.25;
+    const bool again =
+        lastPoint_ && top != nullptr && top == lastCommand_ && (point - *lastPoint_).norm() < near;
+    if (again) {
+        stack->undo();
+        ++alternative_;
+    } else {
+        alternative_ = 0;
+        lastPoint_ = point;
+    }
+    auto scene = std::make_shared<Scene>(document_->scene().clone());
+    const int alternative = alternative_;
+    runner_(
+        tr("Searching layer orders"),
+        [scene, point, alternative](const std::atomic<bool>& cancel) {
+            return swapLayersAt(*scene, point, alternative, cancel);
+        },
+        [this, alternative](SwapOutcome outcome) {
+            if (!outcome.scene) {
+                Q_EMIT message(QString::fromStdString(outcome.message));
+                lastCommand_ = nullptr;
+                return;
+            }
+            auto* command = new ReplaceScene(
+                document_, alternative == 0 ? tr("Swap layers") : tr("Swap layers (%1)").arg(alternative + 1),
+                std::move(*outcome.scene));
+            document_->undoStack()->push(command);
+            lastCommand_ = command;
+        });
+}
+
+// --- Drag -------------------------------------------------------------------------------------------------
+
+int DragTool::nextSerial_ = 1;
+
+DragTool::DragTool(Document* document, QObject* parent) : Tool(document, parent) {}
+
+QString DragTool::hint() const {
+    if (session_) {
+        return tr("Dragging: %1; Shift passes under, Escape cancels")
+            .arg(QString::fromStdString(session_->description()));
+    }
+    return tr("Drag a rope or a cloth's edge to pull it; Ctrl (or a cloth's interior) moves it whole; Shift "
+              "passes under");
+}
+
+namespace {
+
+/// Faces of a cloth with an edge on its boundary.
+bool isBoundaryFace(const Cloth& cloth, int face) {
+    std::map<std::pair<int, int>, int> use;
+    for (const Face& f : cloth.faces) {
+        for (int k = 0; k < 3; ++k) {
+            const int a = f[std::size_t(k)], b = f[std::size_t((k + 1) % 3)];
+            ++use[{std::min(a, b), std::max(a, b)}];
+        }
+    }
+    const Face& f = cloth.faces[std::size_t(face)];
+    for (int k = 0; k < 3; ++k) {
+        const int a = f[std::size_t(k)], b = f[std::size_t((k + 1) % 3)];
+        if (use[{std::min(a, b), std::max(a, b)}] == 1) {
+            return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+void DragTool::press(const ViewInput& input) {
+    const Scene& scene = document_->scene();
+    const std::optional<PickHit> hit = pick(scene, input.ray);
+    if (!hit || !input.ground) {
+        return;
+    }
+    const SceneObject& object = scene.objects[std::size_t(hit->object)];
+    if (!object.active) {
+        Q_EMIT message(tr("%1 is inactive; activate it in the outliner to drag it")
+                           .arg(QString::fromStdString(object.name)));
+        return;
+    }
+    const bool intact = (input.modifiers & Qt::ControlModifier) ||
+                        (object.isCloth() && !isBoundaryFace(object.cloth(), hit->fraction));
+    session_ = beginDrag(scene, *hit, intact);
+    if (!session_) {
+        return;
+    }
+    under_ = input.modifiers & Qt::ShiftModifier;
+    last_ = Vec2(input.ground->x(), input.ground->y());
+    pushed_ = false;
+    serial_ = nextSerial_++;
+    Q_EMIT hintChanged();
+}
+
+void DragTool::apply(const Vec2& target) {
+    last_ = target;
+    document_->undoStack()->push(
+        new ReplaceScene(document_, tr("Drag"), session_->moveTo(target, under_), serial_));
+    pushed_ = true;
+}
+
+void DragTool::move(const ViewInput& input) {
+    if (!session_ || !input.ground) {
+        return;
+    }
+    under_ = input.modifiers & Qt::ShiftModifier;
+    apply(Vec2(input.ground->x(), input.ground->y()));
+}
+
+void DragTool::setUnder(bool under) {
+    if (!session_ || under == under_) {
+        return;
+    }
+    under_ = under;
+    if (pushed_) {
+        apply(last_);
+    }
+}
+
+void DragTool::release(const ViewInput& input) {
+    if (!session_) {
+        return;
+    }
+    if (input.ground) {
+        under_ = input.modifiers & Qt::ShiftModifier;
+        const Vec2 target(input.ground->x(), input.ground->y());
+        if (!pushed_ || target != last_) {
+            apply(target);
+        }
+    }
+    session_.reset();
+    Q_EMIT hintChanged();
+}
+
+bool DragTool::cancel() {
+    if (!session_) {
+        return false;
+    }
+    session_.reset();
+    if (pushed_) {
+        // The merged entry of this drag is on top: undo it and let the stack drop it.
+        QUndoStack* stack = document_->undoStack();
+        const_cast<QUndoCommand*>(stack->command(stack->index() - 1))->setObsolete(true);
+        stack->undo();
+    }
+    pushed_ = false;
+    Q_EMIT hintChanged();
+    return true;
+}
+
+// --- Draw rope --------------------------------------------------------------------------------------------
+
+DrawRopeTool::DrawRopeTool(Document* document, QObject* parent) : Tool(document, parent) {}
+
+QString DrawRopeTool::hint() const {
+    if (drawing_) {
+        return under_
+                   ? tr("Drawing a rope under what it crosses (release Shift to pass over); Escape cancels")
+                   : tr("Drawing a rope over what it crosses (hold Shift to pass under); Escape cancels");
+    }
+    return tr(
+        "Sketch a stroke on the ground to lay a rope; end near the start to close it; Shift passes under");
+}
+
+void DrawRopeTool::press(const ViewInput& input) {
+    if (!input.ground) {
+        return;
+    }
+    stroke_ = {*input.ground};
+    drawing_ = true;
+    under_ = input.modifiers & Qt::ShiftModifier;
+    Q_EMIT hintChanged();
+    Q_EMIT previewChanged();
+}
+
+void DrawRopeTool::move(const ViewInput& input) {
+    if (!drawing_ || !input.ground) {
+        return;
+    }
+    const bool under = input.modifiers & Qt::ShiftModifier;
+    if (under != under_) {
+        under_ = under;
+        Q_EMIT hintChanged();
+    }
+    if ((*input.ground - stroke_.back()).norm() > 0.25 * radius_) {
+        stroke_.push_back(*input.ground);
+        Q_EMIT previewChanged();
+    }
+}
+
+void DrawRopeTool::release(const ViewInput& input) {
+    if (!drawing_) {
+        return;
+    }
+    if (input.ground && (*input.ground - stroke_.back()).norm() > 1e-9) {
+        stroke_.push_back(*input.ground);
+    }
+    under_ = input.modifiers & Qt::ShiftModifier;
+    drawing_ = false;
+    LayRopeResult result = layRope(document_->scene(), stroke_, LayRopeOptions{radius_, under_, 3.0});
+    stroke_.clear();
+    Q_EMIT previewChanged();
+    Q_EMIT hintChanged();
+    if (result.ropeId.empty()) {
+        Q_EMIT message(tr("The stroke is too short for a rope"));
+        return;
+    }
+    document_->undoStack()->push(new ReplaceScene(
+        document_, result.closed ? tr("Draw closed rope") : tr("Draw rope"), std::move(result.scene)));
+}
+
+bool DrawRopeTool::cancel() {
+    if (!drawing_) {
+        return false;
+    }
+    drawing_ = false;
+    stroke_.clear();
+    Q_EMIT previewChanged();
+    Q_EMIT hintChanged();
+    return true;
+}
+
+std::optional<Rope> DrawRopeTool::preview() const {
+    if (!drawing_ || stroke_.size() < 2) {
+        return std::nullopt;
+    }
+    return sketchRope(document_->scene(), stroke_, LayRopeOptions{radius_, under_, 3.0});
+}
+
+} // namespace ou::ui

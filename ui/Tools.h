@@ -1,0 +1,134 @@
+#pragma once
+
+// The view's tools: Swap, Drag and Draw rope. A tool turns mouse input on the view into one call on the
+// scene (LayerOperations.h, RopeSketch.h) wrapped in an undo command.
+
+#include "Document.h"
+#include "LayerOperations.h"
+#include "Picking.h"
+
+#include <QObject>
+#include <QPointF>
+#include <functional>
+#include <memory>
+#include <optional>
+
+namespace ou::ui {
+
+/// One mouse event on the view, in the terms the tools need.
+struct ViewInput {
+    /// Logical pixels, origin top left.
+    QPointF screen;
+    Ray ray;
+    /// Where the ray meets the ground (z = 0), if it does.
+    std::optional<Vec3> ground;
+    Qt::KeyboardModifiers modifiers;
+};
+
+/// Work handed to the background runner: a task (off the UI thread) and what to do with its result.
+using BackgroundJob = std::function<void(const std::atomic<bool>& cancel)>;
+
+class Tool : public QObject {
+    Q_OBJECT
+public:
+    explicit Tool(Document* document, QObject* parent = nullptr) : QObject(parent), document_(document) {}
+
+    virtual QString name() const = 0;
+    /// What the tool does now, for the status bar.
+    virtual QString hint() const = 0;
+
+    virtual void press(const ViewInput&) {}
+    virtual void move(const ViewInput&) {}
+    virtual void release(const ViewInput&) {}
+    /// Escape: abandon what is under way and restore the scene. Returns true when something was cancelled.
+    virtual bool cancel() { return false; }
+    /// True while a press-drag-release is under way.
+    virtual bool busy() const { return false; }
+
+    /// The rope being sketched, if any, drawn over the scene.
+    virtual std::optional<Rope> preview() const { return std::nullopt; }
+
+Q_SIGNALS:
+    void hintChanged();
+    void previewChanged();
+    /// A message for the user (an operation that could not be done, and why).
+    void message(const QString& text);
+
+protected:
+    Document* document_;
+};
+
+/// Swap: a click swaps the layers under the cursor; clicking again at the same place cycles the
+/// alternatives. The search runs through `runInBackground` (off the UI thread, cancellable).
+class SwapTool : public Tool {
+    Q_OBJECT
+public:
+    using Runner =
+        std::function<void(const QString& label, std::function<SwapOutcome(const std::atomic<bool>&)> work,
+                           std::function<void(SwapOutcome)> done)>;
+    SwapTool(Document* document, Runner runner, QObject* parent = nullptr);
+    QString name() const override { return tr("Swap"); }
+    QString hint() const override;
+    void release(const ViewInput& input) override;
+
+private:
+    Runner runner_;
+    std::optional<Vec2> lastPoint_;
+    int alternative_ = 0;
+    const QUndoCommand* lastCommand_ = nullptr;
+};
+
+/// Drag: left drag on an object; Ctrl (or a cloth's interior) moves it intact; Shift passes under. One
+/// undo entry per drag; Escape restores the scene from before the drag.
+class DragTool : public Tool {
+    Q_OBJECT
+public:
+    explicit DragTool(Document* document, QObject* parent = nullptr);
+    QString name() const override { return tr("Drag"); }
+    QString hint() const override;
+    void press(const ViewInput& input) override;
+    void move(const ViewInput& input) override;
+    void release(const ViewInput& input) override;
+    bool cancel() override;
+    bool busy() const override { return session_ != nullptr; }
+    /// Shift changed while dragging: redo the last move with the new mode.
+    void setUnder(bool under);
+
+private:
+    void apply(const Vec2& target);
+
+    std::unique_ptr<DragSession> session_;
+    Vec2 last_ = Vec2::Zero();
+    bool under_ = false;
+    bool pushed_ = false;
+    int serial_ = 0;
+    static int nextSerial_;
+};
+
+/// Draw rope: sketch a stroke on the ground; it becomes a rope resampled at its spacing, over what it
+/// crosses (under with Shift), closed when it ends near its start.
+class DrawRopeTool : public Tool {
+    Q_OBJECT
+public:
+    explicit DrawRopeTool(Document* document, QObject* parent = nullptr);
+    QString name() const override { return tr("Draw rope"); }
+    QString hint() const override;
+    void press(const ViewInput& input) override;
+    void move(const ViewInput& input) override;
+    void release(const ViewInput& input) override;
+    bool cancel() override;
+    bool busy() const override { return drawing_; }
+    std::optional<Rope> preview() const override;
+
+    /// Radius of the ropes drawn next, in scene units.
+    void setRadius(double radius) { radius_ = radius; }
+    double radius() const { return radius_; }
+
+private:
+    std::vector<Vec3> stroke_;
+    bool drawing_ = false;
+    bool under_ = false;
+    double radius_ = 0.5;
+};
+
+} // namespace ou::ui

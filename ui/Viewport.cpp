@@ -1,0 +1,219 @@
+#include "Viewport.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+#include <cmath>
+
+namespace ou::ui {
+
+Viewport::Viewport(Document* document, QWidget* parent) : QOpenGLWidget(parent), document_(document) {
+    setFormat(requestedFormat());
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(320, 240);
+    connect(document_, &Document::structureChanged, this, &Viewport::sceneChanged);
+    connect(document_, &Document::objectChanged, this, &Viewport::sceneChanged);
+}
+
+Viewport::~Viewport() {
+    cleanup();
+}
+
+QSurfaceFormat Viewport::requestedFormat() {
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setSamples(4);
+    return format;
+}
+
+void Viewport::cleanup() {
+    if (context() == nullptr) {
+        return;
+    }
+    makeCurrent();
+    renderer_.release();
+    doneCurrent();
+}
+
+void Viewport::setTool(Tool* tool) {
+    if (tool_ == tool) {
+        return;
+    }
+    if (tool_ != nullptr) {
+        tool_->cancel();
+        disconnect(tool_, nullptr, this, nullptr);
+    }
+    tool_ = tool;
+    if (tool_ != nullptr) {
+        connect(tool_, &Tool::previewChanged, this, [this] {
+            previewDirty_ = true;
+            update();
+        });
+    }
+    previewDirty_ = true;
+    update();
+}
+
+void Viewport::viewTop() {
+    camera_.setTopView(document_->scene().bounds());
+    fitPending_ = document_->scene().objects.empty();
+    update();
+}
+
+void Viewport::viewOrbit() {
+    camera_.setOrbitView(document_->scene().bounds());
+    update();
+}
+
+void Viewport::viewFit() {
+    camera_.fit(document_->scene().bounds());
+    update();
+}
+
+void Viewport::sceneChanged() {
+    sceneDirty_ = true;
+    if (hover_.object >= int(document_->scene().objects.size())) {
+        hover_ = Hover{};
+    }
+    update();
+}
+
+void Viewport::initializeGL() {
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::cleanup, Qt::UniqueConnection);
+    glError_ = renderer_.initialize();
+    if (!glError_.isEmpty()) {
+        qWarning("Overunder view: %s", qPrintable(glError_));
+    }
+    sceneDirty_ = true;
+    previewDirty_ = true;
+}
+
+void Viewport::resizeGL(int w, int h) {
+    // Qt reports the logical size here; the framebuffer has devicePixelRatio times as many pixels.
+    camera_.setViewportSize(QSize(w, h));
+    if (fitPending_) {
+        camera_.setTopView(document_->scene().bounds());
+    }
+}
+
+void Viewport::paintGL() {
+    if (fitPending_ && !document_->scene().objects.empty()) {
+        camera_.setTopView(document_->scene().bounds());
+        fitPending_ = false;
+    }
+    if (sceneDirty_) {
+        renderer_.setScene(document_->scene());
+        sceneDirty_ = false;
+    }
+    if (previewDirty_) {
+        const std::optional<Rope> preview = tool_ != nullptr ? tool_->preview() : std::nullopt;
+        renderer_.setPreview(
+            preview, QColor(QString::fromStdString(Scene::paletteColor(document_->scene().objects.size())))
+                         .lighter(125));
+        previewDirty_ = false;
+    }
+    renderer_.setHover(hover_);
+    const qreal dpr = devicePixelRatioF();
+    renderer_.render(camera_, defaultFramebufferObject(),
+                     QSize(int(std::lround(width() * dpr)), int(std::lround(height() * dpr))));
+}
+
+ViewInput Viewport::inputAt(QPointF position, Qt::KeyboardModifiers modifiers) const {
+    return ViewInput{position, camera_.rayAt(position), camera_.pointOnPlane(position, 0.0), modifiers};
+}
+
+void Viewport::updateHover(QPointF position) {
+    const Ray ray = camera_.rayAt(position);
+    const std::optional<PickHit> hit = pick(document_->scene(), ray);
+    Hover hover;
+    if (hit) {
+        hover.object = hit->object;
+        hover.param = hit->param;
+    }
+    if (hover.object != hover_.object || std::abs(hover.param - hover_.param) > 1e-3) {
+        hover_ = hover;
+        update();
+    }
+    Q_EMIT hoverChanged(layerCountAt(document_->scene(), ray), hover.object);
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event) {
+    lastPosition_ = event->position();
+    if (event->button() == Qt::RightButton || event->button() == Qt::MiddleButton) {
+        navigating_ = event->button();
+        return;
+    }
+    if (event->button() == Qt::LeftButton && tool_ != nullptr) {
+        tool_->press(inputAt(event->position(), event->modifiers()));
+        update();
+    }
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* event) {
+    const QPointF delta = event->position() - lastPosition_;
+    lastPosition_ = event->position();
+    if (navigating_ == Qt::RightButton) {
+        camera_.orbit(delta);
+        update();
+        return;
+    }
+    if (navigating_ == Qt::MiddleButton) {
+        camera_.pan(delta);
+        update();
+        return;
+    }
+    if ((event->buttons() & Qt::LeftButton) && tool_ != nullptr) {
+        tool_->move(inputAt(event->position(), event->modifiers()));
+    }
+    updateHover(event->position());
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() == navigating_) {
+        navigating_ = Qt::NoButton;
+        return;
+    }
+    if (event->button() == Qt::LeftButton && tool_ != nullptr) {
+        tool_->release(inputAt(event->position(), event->modifiers()));
+        update();
+    }
+}
+
+void Viewport::wheelEvent(QWheelEvent* event) {
+    const double steps = event->angleDelta().y() / 120.0;
+    camera_.zoom(std::pow(1.15, steps), event->position());
+    update();
+}
+
+void Viewport::keyPressEvent(QKeyEvent* event) {
+    if (event->key() == Qt::Key_Escape && tool_ != nullptr && tool_->cancel()) {
+        update();
+        return;
+    }
+    if (event->key() == Qt::Key_Shift) {
+        Q_EMIT underChanged(true);
+    }
+    QOpenGLWidget::keyPressEvent(event);
+}
+
+void Viewport::keyReleaseEvent(QKeyEvent* event) {
+    if (event->key() == Qt::Key_Shift) {
+        Q_EMIT underChanged(false);
+    }
+    QOpenGLWidget::keyReleaseEvent(event);
+}
+
+void Viewport::leaveEvent(QEvent* event) {
+    if (hover_.object >= 0) {
+        hover_ = Hover{};
+        update();
+    }
+    Q_EMIT hoverChanged(0, -1);
+    QOpenGLWidget::leaveEvent(event);
+}
+
+} // namespace ou::ui

@@ -1,0 +1,72 @@
+#pragma once
+
+// The 3D view: a QOpenGLWidget (OpenGL 3.3 core) that draws the document's scene and hands left-button
+// input to the current tool. Right drag orbits, middle drag pans, the wheel zooms.
+
+#include "Camera.h"
+#include "Document.h"
+#include "SceneRenderer.h"
+#include "Tools.h"
+
+#include <QOpenGLWidget>
+
+namespace ou::ui {
+
+class Viewport : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    explicit Viewport(Document* document, QWidget* parent = nullptr);
+    ~Viewport() override;
+
+    /// The surface format the view asks for: OpenGL 3.3 core, depth, 4× multisampling.
+    static QSurfaceFormat requestedFormat();
+
+    void setTool(Tool* tool);
+    Tool* tool() const { return tool_; }
+
+    Camera& camera() { return camera_; }
+    void viewTop();
+    void viewOrbit();
+    void viewFit();
+
+    /// Empty when OpenGL started, otherwise why it did not.
+    QString glError() const { return glError_; }
+
+Q_SIGNALS:
+    /// The cursor moved over the view: how many layers lie under it, and what object is there (-1: none).
+    void hoverChanged(int layers, int object);
+    /// Shift went down or up (the drag mode follows it).
+    void underChanged(bool under);
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void resizeGL(int w, int h) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+private:
+    ViewInput inputAt(QPointF position, Qt::KeyboardModifiers modifiers) const;
+    void updateHover(QPointF position);
+    void sceneChanged();
+    void cleanup();
+
+    Document* document_;
+    Tool* tool_ = nullptr;
+    Camera camera_;
+    SceneRenderer renderer_;
+    bool sceneDirty_ = true;
+    bool previewDirty_ = true;
+    bool fitPending_ = true;
+    QString glError_;
+    Qt::MouseButton navigating_ = Qt::NoButton;
+    QPointF lastPosition_;
+    Hover hover_;
+};
+
+} // namespace ou::ui
