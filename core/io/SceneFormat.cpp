@@ -345,6 +345,23 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
     return result;
 }
 
+/// The objects of the scene or of one step: each read, ids unique within the list.
+std::vector<SceneObject> readObjects(const Json& objects, const std::string& path,
+                                     const std::filesystem::path& sceneFile, ElementBudget& budget,
+                                     std::vector<std::string>& warnings) {
+    std::vector<SceneObject> result;
+    std::set<std::string> ids;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        const std::string here = index(path, i);
+        SceneObject object = readObject(objects[i], here, sceneFile, i, budget, warnings);
+        if (!ids.insert(object.id).second) {
+            fail(member(here, "id"), "duplicate id \"" + object.id + "\"");
+        }
+        result.push_back(std::move(object));
+    }
+    return result;
+}
+
 /// Line and column (from 1) of a byte offset, for syntax errors.
 std::string lineColumn(std::string_view text, std::size_t offset) {
     offset = std::min(offset, text.size());
@@ -434,20 +451,38 @@ SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& f
                                 ", newer than this Overunder reads (" + std::to_string(sceneFormatVersion) +
                                 "); please update Overunder");
         }
-        const Json& objects = array(root, "objects", "");
         ElementBudget budget{0, options.maxElements};
         Scene scene;
-        std::set<std::string> ids;
-        for (std::size_t i = 0; i < objects.size(); ++i) {
-            const std::string path = index("objects", i);
-            SceneObject object = readObject(objects[i], path, file, i, budget, result.warnings);
-            if (!ids.insert(object.id).second) {
-                fail(member(path, "id"), "duplicate id \"" + object.id + "\"");
+        scene.objects = readObjects(array(root, "objects", ""), "objects", file, budget, result.warnings);
+        if (const auto steps = root.find("steps"); steps != root.end()) {
+            if (!steps->is_array()) {
+                fail("steps", "expected an array of steps, got " + typeName(*steps));
             }
-            scene.objects.push_back(std::move(object));
+            for (std::size_t i = 0; i < steps->size(); ++i) {
+                const Json& step = (*steps)[i];
+                const std::string path = index("steps", i);
+                if (!step.is_object()) {
+                    fail(path, "expected a step {\"caption\", \"objects\"}, got " + typeName(step));
+                }
+                TyingStep parsed;
+                if (const auto caption = step.find("caption"); caption != step.end()) {
+                    if (!caption->is_string()) {
+                        fail(member(path, "caption"), "expected a string, got " + typeName(*caption));
+                    }
+                    parsed.caption = caption->get<std::string>();
+                }
+                parsed.objects = readObjects(array(step, "objects", path), member(path, "objects"), file,
+                                             budget, result.warnings);
+                for (const auto& [key, value] : step.items()) {
+                    if (key != "caption" && key != "objects") {
+                        result.warnings.push_back(member(path, key) + ": unknown key, ignored");
+                    }
+                }
+                scene.steps.push_back(std::move(parsed));
+            }
         }
         for (const auto& [key, value] : root.items()) {
-            if (key != "format" && key != "version" && key != "objects") {
+            if (key != "format" && key != "version" && key != "objects" && key != "steps") {
                 result.warnings.push_back(key + ": unknown key, ignored");
             }
         }
@@ -506,10 +541,10 @@ void writePoint(std::string& out, const Vec3& p) {
     out += ']';
 }
 
-void writePoints(std::string& out, const std::vector<Vec3>& points) {
+void writePoints(std::string& out, const std::vector<Vec3>& points, const std::string& indent) {
     out += '[';
     for (std::size_t i = 0; i < points.size(); ++i) {
-        out += i == 0 ? "\n        " : ",\n        ";
+        out += (i == 0 ? "\n" : ",\n") + indent;
         writePoint(out, points[i]);
     }
     out += "]";
@@ -517,42 +552,63 @@ void writePoints(std::string& out, const std::vector<Vec3>& points) {
 
 } // namespace
 
-std::string serializeScene(const Scene& scene) {
-    std::string out;
-    out.reserve(256);
-    out += "{\n  \"format\": \"overunder-scene\",\n  \"version\": " + std::to_string(sceneFormatVersion) +
-           ",\n  \"objects\": [";
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const SceneObject& o = scene.objects[i];
-        out += i == 0 ? "\n    {" : ",\n    {";
-        out += "\n      \"kind\": " + Json(o.isRope() ? "rope" : "cloth").dump();
-        out += ",\n      \"id\": " + Json(o.id).dump();
-        out += ",\n      \"name\": " + Json(o.name).dump();
-        out += ",\n      \"color\": " + Json(o.color).dump();
-        out += std::string(",\n      \"visible\": ") + (o.visible ? "true" : "false");
-        out += std::string(",\n      \"active\": ") + (o.active ? "true" : "false");
+namespace {
+
+void writeObjects(std::string& out, const std::vector<SceneObject>& objects, const std::string& indent) {
+    out += '[';
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        const SceneObject& o = objects[i];
+        const std::string in = indent + "  ";
+        out += (i == 0 ? "\n" : ",\n") + indent + "{";
+        out += "\n" + in + "\"kind\": " + Json(o.isRope() ? "rope" : "cloth").dump();
+        out += ",\n" + in + "\"id\": " + Json(o.id).dump();
+        out += ",\n" + in + "\"name\": " + Json(o.name).dump();
+        out += ",\n" + in + "\"color\": " + Json(o.color).dump();
+        out += ",\n" + in + "\"visible\": " + (o.visible ? "true" : "false");
+        out += ",\n" + in + "\"active\": " + (o.active ? "true" : "false");
         if (o.isRope()) {
             const Rope& r = o.rope();
-            out += ",\n      \"radius\": " + formatNumberExact(r.radius);
-            out += std::string(",\n      \"closed\": ") + (r.closed ? "true" : "false");
-            out += ",\n      \"points\": ";
-            writePoints(out, r.points);
+            out += ",\n" + in + "\"radius\": " + formatNumberExact(r.radius);
+            out += ",\n" + in + "\"closed\": " + (r.closed ? "true" : "false");
+            out += ",\n" + in + "\"points\": ";
+            writePoints(out, r.points, in + "  ");
         } else {
             const Cloth& c = o.cloth();
-            out += ",\n      \"thickness\": " + formatNumberExact(c.thickness);
-            out += ",\n      \"vertices\": ";
-            writePoints(out, c.vertices);
-            out += ",\n      \"faces\": [";
+            out += ",\n" + in + "\"thickness\": " + formatNumberExact(c.thickness);
+            out += ",\n" + in + "\"vertices\": ";
+            writePoints(out, c.vertices, in + "  ");
+            out += ",\n" + in + "\"faces\": [";
             for (std::size_t f = 0; f < c.faces.size(); ++f) {
-                out += f == 0 ? "\n        [" : ",\n        [";
+                out += (f == 0 ? "\n" : ",\n") + in + "  [";
                 out += std::to_string(c.faces[f][0]) + ", " + std::to_string(c.faces[f][1]) + ", " +
                        std::to_string(c.faces[f][2]) + "]";
             }
             out += "]";
         }
-        out += "\n    }";
+        out += "\n" + indent + "}";
     }
-    out += scene.objects.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    out += objects.empty() ? "]" : "\n" + indent.substr(0, indent.size() - 2) + "]";
+}
+
+} // namespace
+
+std::string serializeScene(const Scene& scene) {
+    std::string out =
+        "{\n  \"format\": \"overunder-scene\",\n  \"version\": " + std::to_string(sceneFormatVersion) +
+        ",\n  \"objects\": ";
+    writeObjects(out, scene.objects, "    ");
+    if (!scene.steps.empty()) {
+        out += ",\n  \"steps\": [";
+        for (std::size_t i = 0; i < scene.steps.size(); ++i) {
+            out += i == 0 ? "\n    {" : ",\n    {";
+            out += "\n      \"caption\": " + Json(scene.steps[i].caption).dump();
+            out += ",\n      \"objects\": ";
+            writeObjects(out, scene.steps[i].objects, "        ");
+            out += "\n    }";
+        }
+        out += "\n  ]";
+    }
+    out += "\n}\n";
     return out;
 }
 

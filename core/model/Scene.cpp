@@ -49,6 +49,7 @@ Bounds objectBounds(const SceneObject& object) {
 Scene Scene::clone() const {
     Scene copy;
     copy.objects = objects;
+    copy.steps = steps;
     return copy;
 }
 

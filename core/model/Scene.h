@@ -119,6 +119,14 @@ struct FractionRef {
     auto operator<=>(const FractionRef&) const = default;
 };
 
+/// One step of a knot-tying sequence (issue 9): a caption and the state of every object at that step.
+struct TyingStep {
+    std::string caption;
+    std::vector<SceneObject> objects;
+
+    bool operator==(const TyingStep&) const = default;
+};
+
 /// The scene. Heavy: copying is explicit (`clone()`), moving is cheap.
 class Scene {
 public:
@@ -131,6 +139,8 @@ public:
     Scene clone() const;
 
     std::vector<SceneObject> objects;
+    /// The tying steps recorded for this scene, in order (may be empty).
+    std::vector<TyingStep> steps;
 
     /// Index of the object with this id, or nullopt.
     std::optional<std::size_t> indexOf(const std::string& id) const;
@@ -143,7 +153,7 @@ public:
     /// The palette colour for the n-th object.
     static std::string paletteColor(std::size_t n);
 
-    bool operator==(const Scene& other) const { return objects == other.objects; }
+    bool operator==(const Scene& other) const { return objects == other.objects && steps == other.steps; }
 };
 
 } // namespace ou

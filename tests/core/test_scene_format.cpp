@@ -298,6 +298,19 @@ private Q_SLOTS:
             scene(
                 R"({"kind": "rope", "id": "r", "color": "blue", "radius": 1, "points": [[0,0,1],[1,0,1]]})"),
             "objects[0].color:", "expected a colour");
+        const std::string withSteps =
+            R"({"format": "overunder-scene", "version": 1, "objects": [], "steps": )";
+        row("steps not array", withSteps + "{}}", "steps:", "expected an array of steps");
+        row("step not object", withSteps + "[3]}", "steps[0]:", "expected a step");
+        row("step caption not string", withSteps + R"([{"caption": 1, "objects": []}]})",
+            "steps[0].caption:", "expected a string");
+        row("step without objects", withSteps + R"([{"caption": "a"}]})", "steps[0]:", "missing \"objects\"");
+        row("step bad coordinate",
+            withSteps + R"([{"caption": "a", "objects": []}, {"objects": [)" + rope +
+                R"(, {"kind": "rope", "id": "s", "radius": 1, "points": [[0,0,1],[1,0,true]]}]}]})",
+            "steps[1].objects[1].points[1][2]:", "expected a number, got a boolean");
+        row("step duplicate id", withSteps + R"([{"objects": [)" + rope + "," + rope + "]}]}",
+            "steps[0].objects[1].id:", "duplicate id");
         row("visible not bool",
             scene(R"({"kind": "rope", "id": "r", "visible": 1, "radius": 1, "points": [[0,0,1],[1,0,1]]})"),
             "objects[0].visible:", "expected true or false");
@@ -321,6 +334,28 @@ private Q_SLOTS:
         QCOMPARE(cli.exitCode, 2);
         QVERIFY2(cli.err.contains(message), qPrintable(cli.err));
         QVERIFY(cli.out.isEmpty());
+    }
+
+    void stepsSurviveSaveAndLoad() {
+        const auto loaded = loadScene(std::filesystem::path(OVERUNDER_EXAMPLES_DIR) / "square-knot.ovu");
+        QVERIFY(loaded.ok());
+        Scene s = loaded.scene->clone();
+        s.steps.push_back({"Lay the two ropes side by side", {s.objects[0]}});
+        s.steps.push_back({"Right over left \"and\" under", s.objects});
+        s.steps.push_back({"", {}});
+        s.steps[1].objects[1].points()[7].z() += 1.0 / 3.0 * 1e-3;
+        QTemporaryDir dir;
+        const std::filesystem::path file = dir.filePath("steps.ovu").toStdString();
+        QCOMPARE(saveScene(s, file), std::string());
+        const auto back = loadScene(file);
+        QVERIFY2(back.ok(), back.error.c_str());
+        QVERIFY(back.warnings.empty());
+        QCOMPARE(back.scene->steps.size(), std::size_t(3));
+        QVERIFY(*back.scene == s);
+        QVERIFY(sameBits(back.scene->steps[1].objects[1].points()[7].z(), s.steps[1].objects[1].points()[7].z()));
+        QCOMPARE(back.scene->steps[1].caption, s.steps[1].caption);
+        // A file without steps stays valid and saves without a "steps" key.
+        QVERIFY(serializeScene(*loaded.scene).find("\"steps\"") == std::string::npos);
     }
 
     void tooManyElements() {
