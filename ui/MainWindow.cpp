@@ -184,6 +184,8 @@ void MainWindow::createDocks() {
     outliner_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     outliner_->header()->setStretchLastSection(false);
     outliner_->header()->setSectionResizeMode(OutlinerModel::NameColumn, QHeaderView::Stretch);
+    outliner_->header()->setSectionResizeMode(OutlinerModel::VisibleColumn, QHeaderView::ResizeToContents);
+    outliner_->header()->setSectionResizeMode(OutlinerModel::ActiveColumn, QHeaderView::ResizeToContents);
     auto* outlinerDock = new QDockWidget(tr("Outliner"), this);
     outlinerDock->setObjectName("outlinerDock");
     outlinerDock->setWidget(outliner_);

@@ -244,7 +244,7 @@ void SceneRenderer::render(const Camera& camera, unsigned fbo, QSize pixelSize) 
     program.setUniformValue("heightMapMatrix", heightMapMatrix_);
     program.setUniformValue("shadowTop", shadowTop_);
     program.setUniformValue("shadowRange", shadowRange_);
-    program.setUniformValue("shadowSoftness", float(shadowSoftness_));
+    program.setUniformValue("shadowSoftness", float(1.5 * shadowSoftness_));
     program.setUniformValue("shadowFalloff", float(3.0 * shadowSoftness_));
     program.setUniformValue("hoverWidth", 5.0f);
     program.setUniformValue("heightMap", 0);

@@ -24,25 +24,31 @@ uniform float hoverPeriod;
 
 out vec4 fragColor;
 
-const vec2 disc[12] = vec2[](vec2(-0.326, -0.406), vec2(-0.840, -0.074), vec2(-0.696, 0.457),
-                             vec2(-0.203, 0.621), vec2(0.962, -0.195), vec2(0.473, -0.480),
-                             vec2(0.519, 0.767), vec2(0.185, -0.893), vec2(0.507, 0.064),
-                             vec2(0.896, 0.412), vec2(-0.322, -0.933), vec2(-0.792, -0.598));
+// Interleaved gradient noise: a per-pixel rotation of the sample spiral, so that the taps blur into fine
+// grain instead of showing as rings.
+float noise(vec2 pixel) {
+    return fract(52.9829189 * fract(dot(pixel, vec2(0.06711056, 0.00583715))));
+}
 
 float occlusion(vec3 p) {
     vec4 h = heightMapMatrix * vec4(p, 1.0);
     vec2 uv = h.xy * 0.5 + 0.5;
     // heightMapMatrix maps world x, y linearly: one world unit is this many uv units.
     vec2 uvPerWorld = vec2(heightMapMatrix[0][0], heightMapMatrix[1][1]) * 0.5;
-    float bias = 0.15 * shadowSoftness;
+    float bias = 0.08 * shadowSoftness;
+    float spin = 6.2831853 * noise(gl_FragCoord.xy);
+    const int taps = 16;
     float occ = 0.0;
-    for (int i = 0; i < 12; ++i) {
-        vec2 q = uv + disc[i] * shadowSoftness * uvPerWorld;
+    for (int i = 0; i < taps; ++i) {
+        // Vogel spiral: even coverage of the disc.
+        float r = sqrt((float(i) + 0.5) / float(taps));
+        float a = float(i) * 2.3999632 + spin;
+        vec2 q = uv + vec2(cos(a), sin(a)) * r * shadowSoftness * uvPerWorld;
         float above = shadowTop - texture(heightMap, q).r * shadowRange;
         float dh = above - p.z - bias;
-        occ += dh > 0.0 ? exp(-dh / shadowFalloff) : 0.0;
+        occ += smoothstep(0.0, 2.0 * bias, dh) * exp(-max(dh, 0.0) / shadowFalloff);
     }
-    return occ / 12.0;
+    return occ / float(taps);
 }
 
 void main() {
@@ -51,7 +57,8 @@ void main() {
         n = -n;
     }
     vec3 color = baseColor;
-    float shade = 1.0 - 0.62 * occlusion(worldPosition);
+    float occ = occlusion(worldPosition);
+    float shade = 1.0 - (isGround ? 0.6 : 0.5) * occ;
     if (isGround) {
         fragColor = vec4(color * shade, 1.0);
         return;
