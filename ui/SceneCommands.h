@@ -21,6 +21,9 @@ public:
     int id() const override { return dragSerial_ >= 0 ? int(DragSceneId) : -1; }
     bool mergeWith(const QUndoCommand* other) override;
 
+    /// The drag was cancelled: the next undo restores the scene and drops this entry from the stack.
+    void discardOnUndo() { discard_ = true; }
+
     const Scene& before() const { return before_; }
     const Scene& after() const { return after_; }
 
@@ -29,6 +32,7 @@ private:
     Scene before_;
     Scene after_;
     int dragSerial_;
+    bool discard_ = false;
 };
 
 } // namespace ou::ui

@@ -173,8 +173,11 @@ bool DragTool::cancel() {
     if (pushed_) {
         // The merged entry of this drag is on top: undo it and let the stack drop it.
         QUndoStack* stack = document_->undoStack();
-        const_cast<QUndoCommand*>(stack->command(stack->index() - 1))->setObsolete(true);
-        stack->undo();
+        if (auto* command =
+                dynamic_cast<ReplaceScene*>(const_cast<QUndoCommand*>(stack->command(stack->index() - 1)))) {
+            command->discardOnUndo();
+            stack->undo();
+        }
     }
     pushed_ = false;
     Q_EMIT hintChanged();

@@ -1,0 +1,395 @@
+// The main window under Xvfb with a real OpenGL view: outliner edits go through the undo stack, a bad file
+// shows the loader's message and keeps the scene, the view draws, and mouse drags on the view draw and drag
+// ropes over and under, with undo and Escape restoring the scene exactly.
+
+#include "MainWindow.h"
+#include "ObjectCommands.h"
+#include "OutlinerModel.h"
+#include "SceneProbe.h"
+#include "Tools.h"
+#include "Viewport.h"
+#include "io/SceneFormat.h"
+
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTreeView>
+#include <QtTest>
+
+using namespace ou;
+using namespace ou::ui;
+
+namespace {
+
+const QString trefoil = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/trefoil.ovu");
+
+void sendMouse(QWidget* widget, QEvent::Type type, QPointF pos, Qt::MouseButton button,
+               Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+    QMouseEvent event(type, pos, widget->mapToGlobal(pos), button, buttons, modifiers);
+    QApplication::sendEvent(widget, &event);
+}
+
+/// Press at the first point, move through the others, release at the last: a left drag on the view.
+void leftDrag(QWidget* widget, const std::vector<QPointF>& path,
+              Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+    sendMouse(widget, QEvent::MouseButtonPress, path.front(), Qt::LeftButton, Qt::LeftButton, modifiers);
+    for (std::size_t i = 1; i < path.size(); ++i) {
+        sendMouse(widget, QEvent::MouseMove, path[i], Qt::NoButton, Qt::LeftButton, modifiers);
+    }
+    sendMouse(widget, QEvent::MouseButtonRelease, path.back(), Qt::LeftButton, Qt::NoButton, modifiers);
+}
+
+/// Points between two screen positions.
+std::vector<QPointF> line(QPointF a, QPointF b, int steps = 24) {
+    std::vector<QPointF> points;
+    for (int i = 0; i <= steps; ++i) {
+        points.push_back(a + (b - a) * (double(i) / steps));
+    }
+    return points;
+}
+
+SceneObject straightRope(const std::string& id, Vec2 from, Vec2 to, double radius, const std::string& color) {
+    SceneObject object;
+    object.id = id;
+    object.name = id;
+    object.color = color;
+    Rope rope;
+    rope.radius = radius;
+    const int n = int(std::ceil((to - from).norm() / radius));
+    for (int i = 0; i <= n; ++i) {
+        const Vec2 p = from + (to - from) * (double(i) / n);
+        rope.points.emplace_back(p.x(), p.y(), radius);
+    }
+    object.shape = rope;
+    return object;
+}
+
+/// Two parallel ropes along x, at y = 0 and y = 3.
+Scene twoRopes() {
+    Scene scene;
+    scene.objects.push_back(straightRope("a", {-6, 0}, {6, 0}, 0.5, "#2980b9"));
+    scene.objects.push_back(straightRope("b", {-6, 3}, {6, 3}, 0.5, "#c0392b"));
+    return scene;
+}
+
+/// The crossings between ropes `first` and `second` (by index), each with the height of both strands.
+std::vector<test::Crossing> crossingsBetween(const Scene& scene, int first, int second) {
+    std::vector<test::Crossing> result;
+    for (const test::Crossing& c : test::crossings(scene)) {
+        if ((c.over.object == first && c.under.object == second) ||
+            (c.over.object == second && c.under.object == first)) {
+            result.push_back(c);
+        }
+    }
+    return result;
+}
+
+} // namespace
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private:
+    std::unique_ptr<MainWindow> window_;
+
+    void openAndWait(const QString& path) {
+        window_->openFile(path);
+        window_->tasks()->wait();
+    }
+
+    void showScene(Scene scene) {
+        window_->document()->reset(std::move(scene), {});
+        window_->viewport()->viewTop();
+        QCoreApplication::processEvents();
+    }
+
+    QPointF screenOf(const Vec3& world) { return window_->viewport()->camera().project(world); }
+
+private Q_SLOTS:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QSurfaceFormat::setDefaultFormat(Viewport::requestedFormat());
+    }
+
+    void init() {
+        window_ = std::make_unique<MainWindow>();
+        window_->setErrorDialogsEnabled(false);
+        window_->setUnsavedChangesHandler([] { return QMessageBox::Discard; });
+        window_->resize(900, 600);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    }
+
+    void cleanup() { window_.reset(); }
+
+    void opensAFile() {
+        QSignalSpy opened(window_.get(), &MainWindow::fileOpened);
+        openAndWait(trefoil);
+        QCOMPARE(opened.count(), 1);
+        QCOMPARE(window_->document()->scene().objects.size(), std::size_t(1));
+        QVERIFY(window_->windowTitle().contains("trefoil.ovu"));
+        QCOMPARE(window_->outlinerModel()->rowCount(), 1);
+    }
+
+    void outlinerRenameGoesThroughTheUndoStack() {
+        openAndWait(trefoil);
+        OutlinerModel* model = window_->outlinerModel();
+        QUndoStack* stack = window_->document()->undoStack();
+        const std::string before = window_->document()->scene().objects[0].name;
+        QVERIFY(
+            model->setData(model->index(0, OutlinerModel::NameColumn), "Left-hand trefoil", Qt::EditRole));
+        QCOMPARE(stack->count(), 1);
+        QCOMPARE(window_->document()->scene().objects[0].name, std::string("Left-hand trefoil"));
+        QCOMPARE(model->data(model->index(0, OutlinerModel::NameColumn), Qt::DisplayRole).toString(),
+                 QString("Left-hand trefoil"));
+        QVERIFY(window_->isWindowModified());
+        stack->undo();
+        QCOMPARE(window_->document()->scene().objects[0].name, before);
+        QVERIFY(!window_->isWindowModified());
+        stack->redo();
+        QCOMPARE(window_->document()->scene().objects[0].name, std::string("Left-hand trefoil"));
+        // An empty name is refused and pushes nothing.
+        QVERIFY(!model->setData(model->index(0, OutlinerModel::NameColumn), "  ", Qt::EditRole));
+        QCOMPARE(stack->count(), 1);
+    }
+
+    void outlinerHideGoesThroughTheUndoStackAndTheViewFollows() {
+        openAndWait(trefoil);
+        OutlinerModel* model = window_->outlinerModel();
+        QUndoStack* stack = window_->document()->undoStack();
+        const QImage shown = window_->viewport()->grabFramebuffer();
+        QVERIFY(
+            model->setData(model->index(0, OutlinerModel::VisibleColumn), Qt::Unchecked, Qt::CheckStateRole));
+        QCOMPARE(stack->count(), 1);
+        QVERIFY(!window_->document()->scene().objects[0].visible);
+        QCOMPARE(model->data(model->index(0, OutlinerModel::VisibleColumn), Qt::CheckStateRole).toInt(),
+                 int(Qt::Unchecked));
+        const QImage hidden = window_->viewport()->grabFramebuffer();
+        QVERIFY(shown != hidden);
+        stack->undo();
+        QVERIFY(window_->document()->scene().objects[0].visible);
+        QCOMPARE(window_->viewport()->grabFramebuffer(), shown);
+        // Deactivating is one more command.
+        QVERIFY(
+            model->setData(model->index(0, OutlinerModel::ActiveColumn), Qt::Unchecked, Qt::CheckStateRole));
+        QVERIFY(!window_->document()->scene().objects[0].active);
+        QCOMPARE(stack->count(), 1); // the undone hide was replaced
+    }
+
+    void propertiesRadiusEditsMergeIntoOneEntry() {
+        openAndWait(trefoil);
+        const Scene before = window_->document()->scene().clone();
+        QUndoStack* stack = window_->document()->undoStack();
+        for (double r : {0.55, 0.6, 0.65}) {
+            stack->push(radiusCommand(window_->document(), 0, r));
+        }
+        QCOMPARE(stack->count(), 1);
+        QCOMPARE(window_->document()->scene().objects[0].rope().radius, 0.65);
+        stack->undo();
+        QVERIFY(window_->document()->scene() == before);
+    }
+
+    void badFileShowsTheLoadersMessageAndKeepsTheScene() {
+        openAndWait(trefoil);
+        window_->outlinerModel()->setData(window_->outlinerModel()->index(0, 0), "Edited", Qt::EditRole);
+        const Scene before = window_->document()->scene().clone();
+        const int commands = window_->document()->undoStack()->count();
+
+        QTemporaryDir dir;
+        const QString bad = dir.filePath("broken.ovu");
+        QFile file(bad);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"format": "overunder-scene", "version": 1, "objects": [{"kind": "rope", "id": "r",
+                       "radius": -1, "points": [[0, 0, 0], [1, 0, 0]]}]})");
+        file.close();
+        const std::string expected = loadScene(bad.toStdString()).error;
+        QVERIFY(!expected.empty());
+
+        QSignalSpy errors(window_.get(), &MainWindow::errorShown);
+        openAndWait(bad);
+        QCOMPARE(errors.count(), 1);
+        QCOMPARE(errors.first().first().toString(), QString::fromStdString(expected));
+        QVERIFY(window_->lastError().contains("broken.ovu"));
+        QVERIFY(window_->document()->scene() == before);
+        QCOMPARE(window_->document()->undoStack()->count(), commands);
+        QVERIFY(window_->document()->filePath().endsWith("trefoil.ovu"));
+
+        // A file that does not exist: the same.
+        openAndWait(dir.filePath("missing.ovu"));
+        QCOMPARE(errors.count(), 2);
+        QVERIFY(window_->document()->scene() == before);
+    }
+
+    void viewDrawsTheScene() {
+        openAndWait(trefoil);
+        const QImage frame = window_->viewport()->grabFramebuffer();
+        QVERIFY(!frame.isNull());
+        QCOMPARE(frame.size(), window_->viewport()->size() * window_->viewport()->devicePixelRatio());
+        // The rope's blue is somewhere in the frame (not just ground).
+        int blue = 0;
+        for (int y = 0; y < frame.height(); y += 3) {
+            for (int x = 0; x < frame.width(); x += 3) {
+                const QColor c = frame.pixelColor(x, y);
+                blue += (c.blue() > c.red() + 40) ? 1 : 0;
+            }
+        }
+        QVERIFY2(blue > 500, qPrintable(QString("%1 blue samples").arg(blue)));
+    }
+
+    void savesThroughTheFormatAndReopens() {
+        openAndWait(trefoil);
+        window_->outlinerModel()->setData(window_->outlinerModel()->index(0, 0), "Saved", Qt::EditRole);
+        QTemporaryDir dir;
+        const QString path = dir.filePath("saved.ovu");
+        QVERIFY(window_->saveAs(path));
+        QVERIFY(!window_->isWindowModified());
+        const Scene saved = window_->document()->scene().clone();
+        openAndWait(path);
+        QVERIFY(window_->document()->scene() == saved);
+    }
+
+    void drawRopeOverAndUnderByMouse() {
+        showScene(twoRopes());
+        window_->setTool(window_->drawRopeTool());
+        window_->drawRopeTool()->setRadius(0.5);
+        QWidget* view = window_->viewport();
+        QUndoStack* stack = window_->document()->undoStack();
+        const Scene before = window_->document()->scene().clone();
+
+        // A vertical stroke across both ropes at x = -2, passing over.
+        leftDrag(view, line(screenOf({-2, -2, 0}), screenOf({-2, 5, 0})));
+        QCOMPARE(stack->count(), 1);
+        const Scene& over = window_->document()->scene();
+        QCOMPARE(over.objects.size(), std::size_t(3));
+        const Rope& drawn = over.objects[2].rope();
+        QVERIFY(!drawn.closed);
+        // Resampled evenly at the rope spacing (its radius).
+        for (std::size_t i = 0; i + 1 < drawn.points.size(); ++i) {
+            QVERIFY((drawn.points[i + 1] - drawn.points[i]).head<2>().norm() <= 0.5 + 1e-6);
+        }
+        for (int other : {0, 1}) {
+            const auto cs = crossingsBetween(over, 2, other);
+            QCOMPARE(int(cs.size()), 1);
+            QCOMPARE(cs[0].over.object, 2);
+            QVERIFY(cs[0].over.z - cs[0].under.z > 1.5 * 0.5);
+        }
+        // Undo restores the scene exactly.
+        stack->undo();
+        QVERIFY(window_->document()->scene() == before);
+
+        // With Shift: under, and the crossed ropes are lifted.
+        leftDrag(view, line(screenOf({2, -2, 0}), screenOf({2, 5, 0})), Qt::ShiftModifier);
+        const Scene& under = window_->document()->scene();
+        QCOMPARE(under.objects.size(), std::size_t(3));
+        for (int other : {0, 1}) {
+            const auto cs = crossingsBetween(under, 2, other);
+            QCOMPARE(int(cs.size()), 1);
+            QCOMPARE(cs[0].under.object, 2);
+            QVERIFY(cs[0].over.z - cs[0].under.z > 1.5 * 0.5);
+        }
+        stack->undo();
+        QVERIFY(window_->document()->scene() == before);
+    }
+
+    void drawRopeClosesALoopEndingNearItsStart() {
+        showScene(twoRopes());
+        window_->setTool(window_->drawRopeTool());
+        std::vector<QPointF> circle;
+        for (int i = 0; i <= 40; ++i) {
+            const double a = 2.0 * M_PI * i / 40.0 * 0.97;
+            circle.push_back(screenOf({3.0 * std::cos(a), 1.5 + 3.0 * std::sin(a), 0}));
+        }
+        leftDrag(window_->viewport(), circle);
+        QCOMPARE(window_->document()->scene().objects.size(), std::size_t(3));
+        QVERIFY(window_->document()->scene().objects[2].rope().closed);
+    }
+
+    void dragOverUnderAndEscapeByMouse() {
+        showScene(twoRopes());
+        window_->setTool(window_->dragTool());
+        QWidget* view = window_->viewport();
+        QUndoStack* stack = window_->document()->undoStack();
+        const Scene before = window_->document()->scene().clone();
+        const std::vector<QPointF> path = line(screenOf({0, 0, 0.5}), screenOf({0, 6, 0}));
+
+        // Pull rope a's middle across rope b: one undo entry, a passes over b.
+        leftDrag(view, path);
+        QCOMPARE(stack->count(), 1);
+        auto cs = crossingsBetween(window_->document()->scene(), 0, 1);
+        QVERIFY(!cs.empty());
+        for (const auto& c : cs) {
+            QCOMPARE(c.over.object, 0);
+            QVERIFY(c.over.z - c.under.z > 0.5);
+        }
+        stack->undo();
+        QVERIFY(window_->document()->scene() == before);
+
+        // With Shift held: a passes under b.
+        leftDrag(view, path, Qt::ShiftModifier);
+        QCOMPARE(stack->count(), 1);
+        cs = crossingsBetween(window_->document()->scene(), 0, 1);
+        QVERIFY(!cs.empty());
+        for (const auto& c : cs) {
+            QCOMPARE(c.over.object, 1);
+            QVERIFY(c.over.z - c.under.z > 0.5);
+        }
+        stack->undo();
+        QVERIFY(window_->document()->scene() == before);
+
+        // Escape during a drag restores the scene and leaves no entry behind.
+        sendMouse(view, QEvent::MouseButtonPress, path.front(), Qt::LeftButton, Qt::LeftButton);
+        for (std::size_t i = 1; i < path.size(); ++i) {
+            sendMouse(view, QEvent::MouseMove, path[i], Qt::NoButton, Qt::LeftButton);
+        }
+        QVERIFY(!(window_->document()->scene() == before));
+        QTest::keyClick(view, Qt::Key_Escape);
+        QVERIFY(window_->document()->scene() == before);
+        QCOMPARE(stack->count(), 0);
+        QVERIFY(!window_->isWindowModified());
+        sendMouse(view, QEvent::MouseButtonRelease, path.back(), Qt::LeftButton, Qt::NoButton);
+        QVERIFY(window_->document()->scene() == before);
+    }
+
+    void shiftSwitchesTheDragModeInTheStatusBar() {
+        QVERIFY(window_->statusModeText().contains("over"));
+        QTest::keyPress(window_->viewport(), Qt::Key_Shift);
+        QVERIFY(window_->statusModeText().contains("under"));
+        QTest::keyRelease(window_->viewport(), Qt::Key_Shift);
+        QVERIFY(window_->statusModeText().contains("over"));
+    }
+
+    void statusBarCountsLayersUnderTheCursor() {
+        showScene(twoRopes());
+        window_->setTool(window_->drawRopeTool());
+        // Lay a rope over both, then hover its crossing with rope a: two layers there, one beside it.
+        leftDrag(window_->viewport(), line(screenOf({-2, -2, 0}), screenOf({-2, 5, 0})));
+        sendMouse(window_->viewport(), QEvent::MouseMove, screenOf({-2, 0, 0.5}), Qt::NoButton, Qt::NoButton);
+        QCOMPARE(window_->statusLayersText(), QString("Layers: 2"));
+        sendMouse(window_->viewport(), QEvent::MouseMove, screenOf({4, 0, 0.5}), Qt::NoButton, Qt::NoButton);
+        QCOMPARE(window_->statusLayersText(), QString("Layers: 1"));
+        sendMouse(window_->viewport(), QEvent::MouseMove, screenOf({4, 1.5, 0}), Qt::NoButton, Qt::NoButton);
+        QCOMPARE(window_->statusLayersText(), QString("Layers: 0"));
+    }
+
+    void deleteRemovesTheSelectionUndoably() {
+        showScene(twoRopes());
+        const Scene before = window_->document()->scene().clone();
+        window_->outliner()->selectionModel()->select(
+            window_->outlinerModel()->index(0, 0), QItemSelectionModel::Select | QItemSelectionModel::Rows);
+        // Edit > Delete, by its shortcut.
+        QAction* deleteAction = nullptr;
+        for (QAction* action : window_->findChildren<QAction*>()) {
+            if (action->shortcut() == QKeySequence(QKeySequence::Delete)) {
+                deleteAction = action;
+            }
+        }
+        QVERIFY(deleteAction != nullptr);
+        deleteAction->trigger();
+        QCOMPARE(window_->document()->scene().objects.size(), std::size_t(1));
+        QCOMPARE(window_->document()->scene().objects[0].id, std::string("b"));
+        window_->document()->undoStack()->undo();
+        QVERIFY(window_->document()->scene() == before);
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "test_mainwindow.moc"
