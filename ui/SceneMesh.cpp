@@ -1,5 +1,6 @@
 #include "SceneMesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -74,7 +75,11 @@ TriangleMesh buildRopeMesh(const Rope& rope, const TubeOptions& options) {
     const double r = rope.radius;
     const int sides = std::max(3, options.sides);
     const bool closed = rope.closed && rope.points.size() >= 3;
-    const int sub = std::max(1, options.subdivisions);
+    double longest = 0.0;
+    for (std::size_t i = 0; i < rope.segmentCount(); ++i) {
+        longest = std::max(longest, (rope.points[(i + 1) % rope.points.size()] - rope.points[i]).norm());
+    }
+    const int sub = std::clamp(int(std::ceil(longest / (options.maxSampleSpacing * r))), 1, 8);
     std::vector<Vec3> curve =
         rope.points.size() >= 2 ? smoothCurve(rope.points, closed, sub) : std::vector<Vec3>{rope.points[0]};
     const std::size_t m = curve.size();

@@ -24,10 +24,12 @@ struct TriangleMesh {
 };
 
 struct TubeOptions {
-    /// Centreline samples per segment between two spheres (the curve is a Catmull-Rom spline through them).
-    int subdivisions = 3;
+    /// Largest distance between centreline samples, in radii: segments between spheres farther apart are
+    /// subdivided along a Catmull-Rom spline through the centres (ropes from files are spaced at most one
+    /// radius apart, so they need one sample per sphere or two).
+    double maxSampleSpacing = 0.6;
     /// Vertices around the tube.
-    int sides = 14;
+    int sides = 12;
     /// Rings in each hemispherical end cap of an open rope.
     int capRings = 4;
 };

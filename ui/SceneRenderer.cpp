@@ -2,7 +2,9 @@
 
 #include <QFile>
 #include <QOpenGLShaderProgram>
+#include <QVector4D>
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 // Shaders live in resources/resources.qrc, compiled into this static library; register them once.
@@ -64,6 +66,15 @@ QString SceneRenderer::initialize() {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
     const float nothingAbove[4] = {1.0f, 1.0f, 1.0f, 1.0f};
     glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, nothingAbove);
+    glGenTextures(1, &groundShadowTexture_);
+    glBindTexture(GL_TEXTURE_2D, groundShadowTexture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, groundShadowSize_, groundShadowSize_, 0, GL_RED, GL_FLOAT,
+                 nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
     glGenFramebuffers(1, &heightFbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, heightFbo_);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, heightTexture_, 0);
@@ -83,6 +94,7 @@ void SceneRenderer::upload(GpuMesh& gpu, const TriangleMesh& mesh) {
         glGenVertexArrays(1, &gpu.vao);
         glGenBuffers(1, &gpu.vbo);
         glGenBuffers(1, &gpu.ibo);
+        glGenBuffers(1, &gpu.occlusionVbo);
     }
     glBindVertexArray(gpu.vao);
     glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
@@ -100,6 +112,13 @@ void SceneRenderer::upload(GpuMesh& gpu, const TriangleMesh& mesh) {
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
                           reinterpret_cast<const void*>(offsetof(MeshVertex, param)));
+    // No shadow until it is baked.
+    const std::vector<float> unshaded(mesh.vertices.size(), 0.0f);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.occlusionVbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(unshaded.size() * sizeof(float)), unshaded.data(),
+                 GL_DYNAMIC_DRAW);
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
     glBindVertexArray(0);
     gpu.indexCount = int(mesh.indices.size());
 }
@@ -109,6 +128,7 @@ void SceneRenderer::destroy(GpuMesh& gpu) {
         glDeleteVertexArrays(1, &gpu.vao);
         glDeleteBuffers(1, &gpu.vbo);
         glDeleteBuffers(1, &gpu.ibo);
+        glDeleteBuffers(1, &gpu.occlusionVbo);
     }
     gpu = GpuMesh{};
 }
@@ -122,12 +142,14 @@ void SceneRenderer::setScene(const Scene& scene) {
         meshes_.pop_back();
     }
     meshes_.resize(scene.objects.size());
+    cpuMeshes_.resize(scene.objects.size());
     double radiusSum = 0.0;
     int ropes = 0;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const SceneObject& object = scene.objects[i];
         GpuMesh& gpu = meshes_[i];
-        upload(gpu, buildObjectMesh(object));
+        cpuMeshes_[i] = buildObjectMesh(object);
+        upload(gpu, cpuMeshes_[i]);
         gpu.color = QColor(QString::fromStdString(object.color));
         if (!gpu.color.isValid()) {
             gpu.color = QColor(QString::fromStdString(Scene::paletteColor(i)));
@@ -202,6 +224,75 @@ void SceneRenderer::renderHeightMap() {
     heightMapDirty_ = false;
 }
 
+float SceneRenderer::heightAbove(double u, double v) const {
+    // Outside the map nothing is above; inside, bilinear between texels (depth 0 = shadowTop).
+    const int n = heightMapSize_;
+    const double x = u * n - 0.5, y = v * n - 0.5;
+    if (x < 0.0 || y < 0.0 || x > n - 1 || y > n - 1) {
+        return shadowTop_ - shadowRange_;
+    }
+    const int x0 = int(x), y0 = int(y);
+    const int x1 = std::min(x0 + 1, n - 1), y1 = std::min(y0 + 1, n - 1);
+    const float fx = float(x - x0), fy = float(y - y0);
+    auto at = [&](int i, int j) { return heights_[std::size_t(j) * std::size_t(n) + std::size_t(i)]; };
+    const float depth =
+        (at(x0, y0) * (1 - fx) + at(x1, y0) * fx) * (1 - fy) + (at(x0, y1) * (1 - fx) + at(x1, y1) * fx) * fy;
+    return shadowTop_ - depth * shadowRange_;
+}
+
+float SceneRenderer::occlusionAt(const Vec3& p) const {
+    // A disc of taps around the point (a Vogel spiral): each occluder above darkens, less the higher it is.
+    const QVector4D h = heightMapMatrix_ * QVector4D(float(p.x()), float(p.y()), float(p.z()), 1.0f);
+    const double u = 0.5 * h.x() + 0.5, v = 0.5 * h.y() + 0.5;
+    const double uPerWorld = 0.5 * heightMapMatrix_(0, 0), vPerWorld = 0.5 * heightMapMatrix_(1, 1);
+    const double softness = 1.5 * shadowSoftness_, falloff = 3.0 * shadowSoftness_,
+                 bias = 0.08 * shadowSoftness_;
+    constexpr int taps = 24;
+    double occlusion = 0.0;
+    for (int i = 0; i < taps; ++i) {
+        const double r = std::sqrt((i + 0.5) / taps) * softness, a = i * 2.39996323;
+        const double dh =
+            heightAbove(u + std::cos(a) * r * uPerWorld, v + std::sin(a) * r * vPerWorld) - p.z() - bias;
+        if (dh > 0.0) {
+            const double s = std::min(1.0, dh / (2.0 * bias));
+            occlusion += s * s * (3.0 - 2.0 * s) * std::exp(-dh / falloff);
+        }
+    }
+    return float(occlusion / taps);
+}
+
+void SceneRenderer::bakeShadows() {
+    heights_.assign(std::size_t(heightMapSize_) * std::size_t(heightMapSize_), 1.0f);
+    glBindFramebuffer(GL_FRAMEBUFFER, heightFbo_);
+    glReadPixels(0, 0, heightMapSize_, heightMapSize_, GL_DEPTH_COMPONENT, GL_FLOAT, heights_.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    for (std::size_t i = 0; i < meshes_.size(); ++i) {
+        std::vector<float> occlusion;
+        occlusion.reserve(cpuMeshes_[i].vertices.size());
+        for (const MeshVertex& vertex : cpuMeshes_[i].vertices) {
+            const Vec3 p = Vec3(vertex.position[0], vertex.position[1], vertex.position[2]);
+            occlusion.push_back(occlusionAt(p));
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, meshes_[i].occlusionVbo);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(occlusion.size() * sizeof(float)), occlusion.data());
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    // The ground texture covers the same area as the height map.
+    const int n = groundShadowSize_;
+    std::vector<float> ground(std::size_t(n) * std::size_t(n));
+    const QMatrix4x4 inverse = heightMapMatrix_.inverted();
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            const QVector4D w =
+                inverse * QVector4D(float(2.0 * (i + 0.5) / n - 1.0), float(2.0 * (j + 0.5) / n - 1.0), 0, 1);
+            ground[std::size_t(j) * std::size_t(n) + std::size_t(i)] = occlusionAt(Vec3(w.x(), w.y(), 0.0));
+        }
+    }
+    glBindTexture(GL_TEXTURE_2D, groundShadowTexture_);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, n, n, GL_RED, GL_FLOAT, ground.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
 void SceneRenderer::drawMeshes(QOpenGLShaderProgram& program, bool withColor) {
     for (std::size_t i = 0; i < meshes_.size(); ++i) {
         const GpuMesh& gpu = meshes_[i];
@@ -227,6 +318,7 @@ void SceneRenderer::render(const Camera& camera, unsigned fbo, QSize pixelSize) 
     }
     if (heightMapDirty_) {
         renderHeightMap();
+        bakeShadows();
     }
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, pixelSize.width(), pixelSize.height());
@@ -241,17 +333,16 @@ void SceneRenderer::render(const Camera& camera, unsigned fbo, QSize pixelSize) 
     program.bind();
     program.setUniformValue("viewProjection", camera.viewProjection());
     program.setUniformValue("eye", camera.eyePosition());
-    program.setUniformValue("heightMapMatrix", heightMapMatrix_);
-    program.setUniformValue("shadowTop", shadowTop_);
-    program.setUniformValue("shadowRange", shadowRange_);
-    program.setUniformValue("shadowSoftness", float(1.5 * shadowSoftness_));
-    program.setUniformValue("shadowFalloff", float(3.0 * shadowSoftness_));
+    program.setUniformValue("groundMatrix", heightMapMatrix_);
     program.setUniformValue("hoverWidth", 5.0f);
-    program.setUniformValue("heightMap", 0);
+    program.setUniformValue("groundShadow", 0);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, heightTexture_);
+    glBindTexture(GL_TEXTURE_2D, groundShadowTexture_);
 
-    // The ground first, pushed back a little so that what touches it wins the depth test.
+    // Objects first, so that the depth test skips the ground hidden under them (llvmpipe is fill bound).
+    program.setUniformValue("isGround", false);
+    drawMeshes(program, true);
+    // The ground, pushed back a little so that what touches it wins the depth test.
     program.setUniformValue("isGround", true);
     program.setUniformValue("hoverMode", 0);
     setColor(program, "baseColor", groundColor());
@@ -261,8 +352,6 @@ void SceneRenderer::render(const Camera& camera, unsigned fbo, QSize pixelSize) 
     glDrawElements(GL_TRIANGLES, ground_.indexCount, GL_UNSIGNED_INT, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);
 
-    program.setUniformValue("isGround", false);
-    drawMeshes(program, true);
     if (preview_.visible && preview_.indexCount > 0) {
         setColor(program, "baseColor", preview_.color);
         program.setUniformValue("hoverMode", 0);
@@ -286,6 +375,7 @@ void SceneRenderer::release() {
     destroy(ground_);
     glDeleteFramebuffers(1, &heightFbo_);
     glDeleteTextures(1, &heightTexture_);
+    glDeleteTextures(1, &groundShadowTexture_);
     sceneProgram_.reset();
     depthProgram_.reset();
     initialized_ = false;

@@ -56,6 +56,8 @@ public:
 private:
     struct GpuMesh {
         unsigned vao = 0, vbo = 0, ibo = 0;
+        /// One contact-shadow value per vertex (attribute 3).
+        unsigned occlusionVbo = 0;
         int indexCount = 0;
         QColor color;
         bool visible = true;
@@ -65,12 +67,19 @@ private:
     void upload(GpuMesh& gpu, const TriangleMesh& mesh);
     void destroy(GpuMesh& gpu);
     void renderHeightMap();
+    /// Read the height map back and bake the contact shadows: per vertex for objects, a texture for the
+    /// ground.
+    void bakeShadows();
+    /// Contact shadow at a world point, 0 (nothing close above) to 1, from the read-back height map.
+    float occlusionAt(const Vec3& p) const;
+    float heightAbove(double u, double v) const;
     void drawMeshes(QOpenGLShaderProgram& program, bool withColor);
 
     bool initialized_ = false;
     std::unique_ptr<QOpenGLShaderProgram> sceneProgram_;
     std::unique_ptr<QOpenGLShaderProgram> depthProgram_;
     std::vector<GpuMesh> meshes_;
+    std::vector<TriangleMesh> cpuMeshes_;
     GpuMesh preview_;
     GpuMesh ground_;
     Bounds bounds_;
@@ -79,9 +88,12 @@ private:
 
     // The height map: a depth texture seen from straight above.
     unsigned heightFbo_ = 0, heightTexture_ = 0;
-    int heightMapSize_ = 1024;
+    int heightMapSize_ = 512;
     bool heightMapDirty_ = true;
     QMatrix4x4 heightMapMatrix_;
+    std::vector<float> heights_;
+    unsigned groundShadowTexture_ = 0;
+    int groundShadowSize_ = 160;
     float shadowTop_ = 1.0f, shadowRange_ = 2.0f;
 };
 

@@ -6,3 +6,8 @@ if(OVERUNDER_BENCH_SOURCES)
     target_compile_definitions(overunder-bench PRIVATE OVERUNDER_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
     overunder_target_defaults(overunder-bench)
 endif()
+
+# The render and pick benchmarks (bench_render.cpp) need the view's library.
+if(TARGET overunder-bench AND TARGET overunder_ui)
+    target_link_libraries(overunder-bench PRIVATE overunder::ui)
+endif()
