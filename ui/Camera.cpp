@@ -86,7 +86,7 @@ void Camera::fit(const Bounds& bounds) {
     if (isTopView()) {
         halfHeight_ = 0.5 * std::max(extent.y(), extent.x() / aspect);
     } else {
-        halfHeight_ = 0.5 * extent.norm() / std::min(1.0, aspect);
+        halfHeight_ = 0.35 * extent.norm() / std::min(1.0, aspect);
     }
     halfHeight_ = std::max(halfHeight_ * 1.08, 1e-3);
 }

@@ -159,6 +159,33 @@ private Q_SLOTS:
         }
     }
 
+    // The orbit view (perspective, tilted) sees the rope from the side: still drawn, and the ground's
+    // horizon leaves background above it.
+    void orbitViewDrawsTheSceneInPerspective() {
+        const Scene scene = loadExample("square-knot");
+        OffscreenRenderer offscreen(QSize(640, 400));
+        QVERIFY2(offscreen.error().isEmpty(), qPrintable(offscreen.error()));
+        offscreen.setScene(scene);
+        offscreen.camera().setOrbitView(scene.bounds());
+        QCOMPARE(offscreen.camera().projection(), Camera::Projection::Perspective);
+        const QImage image = offscreen.grab();
+        keep(image, "square-knot-orbit");
+        int objectPixels = 0;
+        for (int y = 0; y < image.height(); y += 2) {
+            for (int x = 0; x < image.width(); x += 2) {
+                const QColor c = image.pixelColor(x, y);
+                for (const SceneObject& object : scene.objects) {
+                    objectPixels +=
+                        colorDistanceToShades(c, QColor(QString::fromStdString(object.color))) < 0.06;
+                }
+            }
+        }
+        QVERIFY2(objectPixels > 400, qPrintable(QString("%1 object samples").arg(objectPixels)));
+        // Orbiting moves the picture.
+        offscreen.camera().orbit(QPointF(80, 0));
+        QVERIFY(offscreen.grab() != image);
+    }
+
 private:
     /// Distance from c to the nearest shade (a multiple) of `base`: lighting scales colours.
     static double colorDistanceToShades(QColor c, QColor base) {

@@ -1,0 +1,152 @@
+// Geometry behind the view: tube and cloth meshes are closed surfaces with outward normals, and picking
+// finds the strand on top and counts the layers under the cursor.
+
+#include "Picking.h"
+#include "SceneMesh.h"
+#include "SceneProbe.h"
+#include "io/SceneFormat.h"
+
+#include <QtTest>
+#include <map>
+
+using namespace ou;
+using namespace ou::ui;
+
+namespace {
+
+Scene loadExample(const QString& name) {
+    SceneLoadResult result = loadScene(QString(OVERUNDER_EXAMPLES_DIR "/%1.ovu").arg(name).toStdString());
+    if (!result.ok()) {
+        qFatal("cannot load %s: %s", qPrintable(name), result.error.c_str());
+    }
+    return std::move(*result.scene);
+}
+
+/// How many edges are not shared by exactly two triangles (0 for a closed surface).
+int openEdges(const TriangleMesh& mesh) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> use;
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = mesh.indices[t + std::size_t(k)],
+                                b = mesh.indices[t + std::size_t((k + 1) % 3)];
+            ++use[{std::min(a, b), std::max(a, b)}];
+        }
+    }
+    int open = 0;
+    for (const auto& [edge, count] : use) {
+        open += count != 2;
+    }
+    return open;
+}
+
+Ray down(double x, double y) {
+    return Ray{Vec3(x, y, 100.0), Vec3(0, 0, -1)};
+}
+
+} // namespace
+
+class TestGeometry : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void ropeTubesAreClosedWithOutwardNormals_data() {
+        QTest::addColumn<bool>("closed");
+        QTest::newRow("closed rope") << true;
+        QTest::newRow("open rope with caps") << false;
+    }
+
+    void ropeTubesAreClosedWithOutwardNormals() {
+        QFETCH(bool, closed);
+        Rope rope;
+        rope.radius = 0.5;
+        rope.closed = closed;
+        for (int i = 0; i < 40; ++i) {
+            // A full loop when closed, three quarters of it when open (so the end caps stay apart).
+            const double a = (closed ? 2.0 : 1.5) * M_PI * i / 40.0;
+            // A twisted loop in 3D so that parallel transport has a real twist to spread at the seam.
+            rope.points.emplace_back(4.0 * std::cos(a), 3.0 * std::sin(a),
+                                     0.5 + 1.5 * std::sin(2 * a) * std::sin(2 * a));
+        }
+        const TriangleMesh mesh = buildRopeMesh(rope);
+        QVERIFY(!mesh.vertices.empty());
+        QCOMPARE(openEdges(mesh), 0);
+        // A much denser sampling of the same spline than the mesh uses.
+        const std::vector<Vec3> curve = smoothCurve(rope.points, closed, 24);
+        for (const MeshVertex& v : mesh.vertices) {
+            const Vec3 p(v.position[0], v.position[1], v.position[2]);
+            const Vec3 n(v.normal[0], v.normal[1], v.normal[2]);
+            QVERIFY(std::abs(n.norm() - 1.0) < 1e-5);
+            // Every vertex lies one radius from the centreline (a little less from a sample beside its ring).
+            double nearest = 1e9;
+            Vec3 centre = curve.front();
+            for (const Vec3& c : curve) {
+                if ((p - c).norm() < nearest) {
+                    nearest = (p - c).norm();
+                    centre = c;
+                }
+            }
+            QVERIFY2(nearest <= rope.radius + 1e-5 && nearest > 0.9 * rope.radius,
+                     qPrintable(QString::number(nearest)));
+            QVERIFY((p - centre).dot(n) > 0.0);
+        }
+    }
+
+    void clothSlabIsClosedAndAsThickAsTheCloth() {
+        Cloth cloth;
+        cloth.thickness = 0.1;
+        for (int j = 0; j <= 4; ++j) {
+            for (int i = 0; i <= 4; ++i) {
+                cloth.vertices.emplace_back(i, j, 0.05);
+            }
+        }
+        for (int j = 0; j < 4; ++j) {
+            for (int i = 0; i < 4; ++i) {
+                const int a = j * 5 + i;
+                cloth.faces.push_back({a, a + 1, a + 6});
+                cloth.faces.push_back({a, a + 6, a + 5});
+            }
+        }
+        const TriangleMesh mesh = buildClothMesh(cloth);
+        double lo = 1e9, hi = -1e9;
+        for (const MeshVertex& v : mesh.vertices) {
+            lo = std::min(lo, double(v.position[2]));
+            hi = std::max(hi, double(v.position[2]));
+        }
+        QVERIFY(std::abs(hi - lo - cloth.thickness) < 1e-6);
+        QVERIFY(std::abs(lo) < 1e-6);
+        // Top, bottom and a rim of 16 boundary edges × 2 triangles.
+        QCOMPARE(mesh.indices.size() / 3, std::size_t(2 * cloth.faces.size() + 2 * 16));
+    }
+
+    void pickFindsTheStrandOnTopAtEachTrefoilCrossing() {
+        const Scene scene = loadExample("trefoil");
+        const auto crossings = test::crossings(scene);
+        QCOMPARE(int(crossings.size()), 3);
+        const int n = int(scene.objects[0].rope().points.size());
+        for (const test::Crossing& c : crossings) {
+            const auto hit = pick(scene, down(c.point.x(), c.point.y()));
+            QVERIFY(hit.has_value());
+            double d = std::abs(hit->param - c.over.param);
+            d = std::min(d, n - d);
+            QVERIFY2(
+                d < 2.0,
+                qPrintable(QString("picked at %1, over strand at %2").arg(hit->param).arg(c.over.param)));
+            QCOMPARE(layerCountAt(scene, down(c.point.x(), c.point.y())), 2);
+        }
+        // On a single strand: one layer; far outside: none.
+        const Vec3 p = scene.objects[0].rope().points[0];
+        QCOMPARE(layerCountAt(scene, down(p.x(), p.y())), 1);
+        QCOMPARE(layerCountAt(scene, down(1000, 1000)), 0);
+        QVERIFY(!pick(scene, down(1000, 1000)).has_value());
+    }
+
+    void hiddenObjectsAreNotPicked() {
+        Scene scene = loadExample("trefoil");
+        const Vec3 p = scene.objects[0].rope().points[10];
+        QVERIFY(pick(scene, down(p.x(), p.y())).has_value());
+        scene.objects[0].visible = false;
+        QVERIFY(!pick(scene, down(p.x(), p.y())).has_value());
+    }
+};
+
+QTEST_MAIN(TestGeometry)
+#include "test_geometry.moc"
