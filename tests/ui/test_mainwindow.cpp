@@ -10,6 +10,7 @@
 #include "Viewport.h"
 #include "io/SceneFormat.h"
 
+#include <QDir>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -37,6 +38,14 @@ void leftDrag(QWidget* widget, const std::vector<QPointF>& path,
         sendMouse(widget, QEvent::MouseMove, path[i], Qt::NoButton, Qt::LeftButton, modifiers);
     }
     sendMouse(widget, QEvent::MouseButtonRelease, path.back(), Qt::LeftButton, Qt::NoButton, modifiers);
+}
+
+/// Save the view's frame when OVERUNDER_TEST_IMAGES names a folder (to look at what the test saw).
+void keep(QOpenGLWidget* view, const QString& name) {
+    const QByteArray folder = qgetenv("OVERUNDER_TEST_IMAGES");
+    if (!folder.isEmpty()) {
+        view->grabFramebuffer().save(QDir(QString::fromLocal8Bit(folder)).filePath(name + ".png"));
+    }
 }
 
 /// Points between two screen positions.
@@ -257,6 +266,7 @@ private Q_SLOTS:
 
         // A vertical stroke across both ropes at x = -2, passing over.
         leftDrag(view, line(screenOf({-2, -2, 0}), screenOf({-2, 5, 0})));
+        keep(window_->viewport(), "draw-over");
         QCOMPARE(stack->count(), 1);
         const Scene& over = window_->document()->scene();
         QCOMPARE(over.objects.size(), std::size_t(3));
@@ -278,6 +288,7 @@ private Q_SLOTS:
 
         // With Shift: under, and the crossed ropes are lifted.
         leftDrag(view, line(screenOf({2, -2, 0}), screenOf({2, 5, 0})), Qt::ShiftModifier);
+        keep(window_->viewport(), "draw-under");
         const Scene& under = window_->document()->scene();
         QCOMPARE(under.objects.size(), std::size_t(3));
         for (int other : {0, 1}) {
@@ -313,6 +324,7 @@ private Q_SLOTS:
 
         // Pull rope a's middle across rope b: one undo entry, a passes over b.
         leftDrag(view, path);
+        keep(window_->viewport(), "drag-over");
         QCOMPARE(stack->count(), 1);
         auto cs = crossingsBetween(window_->document()->scene(), 0, 1);
         QVERIFY(!cs.empty());
@@ -325,6 +337,7 @@ private Q_SLOTS:
 
         // With Shift held: a passes under b.
         leftDrag(view, path, Qt::ShiftModifier);
+        keep(window_->viewport(), "drag-under");
         QCOMPARE(stack->count(), 1);
         cs = crossingsBetween(window_->document()->scene(), 0, 1);
         QVERIFY(!cs.empty());
