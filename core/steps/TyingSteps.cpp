@@ -1,0 +1,133 @@
+#include "steps/TyingSteps.h"
+
+#include "model/Polyline.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ou::steps {
+
+TyingStep capture(const Scene& scene, std::string caption) {
+    return TyingStep{std::move(caption), scene.objects};
+}
+
+namespace {
+
+const SceneObject* findById(const std::vector<SceneObject>& objects, const std::string& id) {
+    const auto it =
+        std::find_if(objects.begin(), objects.end(), [&](const SceneObject& o) { return o.id == id; });
+    return it == objects.end() ? nullptr : &*it;
+}
+
+/// The points of `rope` at `count` even arc-length stations (its own count gives its own points).
+std::vector<Vec3> stations(const Rope& rope, std::size_t count) {
+    if (count == rope.points.size()) {
+        return rope.points;
+    }
+    const std::vector<double> s = arcLengths(rope.points, rope.closed);
+    const double total = s.back();
+    std::vector<Vec3> out;
+    out.reserve(count);
+    const std::size_t intervals = rope.closed ? count : count - 1;
+    std::size_t seg = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+        const double target = intervals == 0 ? 0.0 : total * double(k) / double(intervals);
+        while (seg + 2 < s.size() && s[seg + 1] < target) {
+            ++seg;
+        }
+        const double length = s[seg + 1] - s[seg];
+        const double u = length > 0.0 ? std::clamp((target - s[seg]) / length, 0.0, 1.0) : 0.0;
+        out.push_back(rope.points[seg] +
+                      u * (rope.points[(seg + 1) % rope.points.size()] - rope.points[seg]));
+    }
+    return out;
+}
+
+double ease(double t) {
+    return t * t * (3.0 - 2.0 * t);
+}
+
+} // namespace
+
+std::vector<SceneObject> interpolate(const TyingStep& from, const TyingStep& to, double t) {
+    t = std::isfinite(t) ? std::clamp(t, 0.0, 1.0) : 0.0;
+    if (t <= 0.0) {
+        return from.objects;
+    }
+    if (t >= 1.0) {
+        return to.objects;
+    }
+    const double w = ease(t);
+    std::vector<SceneObject> result;
+    for (const SceneObject& target : to.objects) {
+        const SceneObject* source = findById(from.objects, target.id);
+        if (!source || source->kind() != target.kind()) {
+            if (t >= 0.5) {
+                result.push_back(target);
+            }
+            continue;
+        }
+        SceneObject mixed = target;
+        if (target.isRope()) {
+            const std::vector<Vec3> a = stations(source->rope(), target.rope().points.size());
+            Rope& r = mixed.rope();
+            for (std::size_t i = 0; i < r.points.size(); ++i) {
+                r.points[i] = (1.0 - w) * a[i] + w * target.rope().points[i];
+            }
+            r.radius = (1.0 - w) * source->rope().radius + w * target.rope().radius;
+        } else if (source->cloth().vertices.size() == target.cloth().vertices.size() &&
+                   source->cloth().faces == target.cloth().faces) {
+            Cloth& c = mixed.cloth();
+            for (std::size_t i = 0; i < c.vertices.size(); ++i) {
+                c.vertices[i] = (1.0 - w) * source->cloth().vertices[i] + w * target.cloth().vertices[i];
+            }
+        } else if (t < 0.5) {
+            mixed = *source;
+        }
+        result.push_back(std::move(mixed));
+    }
+    // Objects that leave: kept for the first half.
+    if (t < 0.5) {
+        for (const SceneObject& source : from.objects) {
+            if (!findById(to.objects, source.id)) {
+                result.push_back(source);
+            }
+        }
+    }
+    return result;
+}
+
+std::vector<MotionArrow> motionArrows(const TyingStep& from, const TyingStep& to, double minDistance) {
+    std::vector<MotionArrow> arrows;
+    for (const SceneObject& target : to.objects) {
+        const SceneObject* source = findById(from.objects, target.id);
+        if (!source || source->kind() != target.kind()) {
+            continue;
+        }
+        std::vector<Vec3> before;
+        if (target.isRope()) {
+            before = stations(source->rope(), target.rope().points.size());
+        } else if (source->cloth().vertices.size() == target.cloth().vertices.size()) {
+            before = source->cloth().vertices;
+        } else {
+            continue;
+        }
+        const std::vector<Vec3>& after = target.points();
+        MotionArrow arrow;
+        arrow.objectId = target.id;
+        for (std::size_t i = 0; i < after.size(); ++i) {
+            const double d = (after[i] - before[i]).head<2>().norm();
+            if (d > arrow.distance) {
+                arrow.distance = d;
+                arrow.start = before[i].head<2>();
+                arrow.end = after[i].head<2>();
+            }
+        }
+        if (arrow.distance > minDistance) {
+            arrows.push_back(arrow);
+        }
+    }
+    return arrows;
+}
+
+} // namespace ou::steps
