@@ -31,8 +31,12 @@ find_package(CGAL REQUIRED)
 find_path(REGINA_INCLUDE_DIR regina-core.h PATH_SUFFIXES regina-normal REQUIRED)
 find_library(REGINA_ENGINE_LIBRARY NAMES regina-engine REQUIRED)
 add_library(regina::engine UNKNOWN IMPORTED)
+# Regina's headers use GMP inline, so whoever includes them links GMP too.
+find_library(GMP_LIBRARY NAMES gmp REQUIRED)
+find_library(GMPXX_LIBRARY NAMES gmpxx REQUIRED)
 set_target_properties(regina::engine PROPERTIES IMPORTED_LOCATION ${REGINA_ENGINE_LIBRARY}
-                                                INTERFACE_INCLUDE_DIRECTORIES ${REGINA_INCLUDE_DIR})
+                                                INTERFACE_INCLUDE_DIRECTORIES ${REGINA_INCLUDE_DIR}
+                                                INTERFACE_LINK_LIBRARIES "${GMPXX_LIBRARY};${GMP_LIBRARY}")
 
 # Per-target warnings and sanitizers: call on every target the project builds.
 function(overunder_target_defaults target)

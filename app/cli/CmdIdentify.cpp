@@ -1,0 +1,73 @@
+// overunder-cli identify: which knot or link the ropes of a scene form.
+
+#include "Cli.h"
+#include "knot/Identify.h"
+
+#include <iostream>
+
+namespace ou::cli {
+namespace {
+
+int runIdentify(const Args& args) {
+    if (args.positional.size() != 1) {
+        error("identify", "expected one scene file (see --help)");
+        return BadInput;
+    }
+    const auto scene = loadOrReport("identify", args.positional[0]);
+    if (!scene) {
+        return BadInput;
+    }
+    knot::IdentifyOptions options;
+    if (args.flag("each-rope")) {
+        options.diagram.closure = knot::Closure::EachRope;
+    }
+    options.useCensus = !args.flag("no-census");
+    const knot::KnotIdentification id = knot::identify(*scene, options);
+    for (const std::string& w : id.warnings) {
+        std::cerr << "warning: " << w << std::endl;
+    }
+    if (args.flag("json")) {
+        nlohmann::json lk = nlohmann::json::array();
+        for (const knot::LinkingNumber& l : id.linkingNumbers) {
+            lk.push_back({{"components", {l.a + 1, l.b + 1}}, {"value", l.value}});
+        }
+        nlohmann::json j = {{"components", id.components},
+                            {"crossings", id.crossings},
+                            {"simplified_crossings", id.simplifiedCrossings},
+                            {"writhe", id.writhe},
+                            {"linking_numbers", lk},
+                            {"jones", id.jones},
+                            {"homfly", id.homfly},
+                            {"knot", id.knot.empty() ? nlohmann::json(nullptr) : nlohmann::json(id.knot)},
+                            {"name", id.name.empty() ? nlohmann::json(nullptr) : nlohmann::json(id.name)},
+                            {"mirror", id.mirror},
+                            {"chirality_known", id.chiralityKnown},
+                            {"in_table", id.inTable},
+                            {"candidates", id.candidates},
+                            {"note", id.note}};
+        printJson(j);
+        return Success;
+    }
+    std::cout << id.summary() << "\n";
+    std::cout << "  components " << id.components << ", crossings " << id.crossings << " ("
+              << id.simplifiedCrossings << " after simplification), writhe " << id.writhe << "\n";
+    if (!id.jones.empty()) {
+        std::cout << "  Jones   " << id.jones << "\n  HOMFLY  " << id.homfly << "\n";
+    }
+    if (!id.note.empty()) {
+        std::cout << "  " << id.note << "\n";
+    }
+    return Success;
+}
+
+const Registrar identify{
+    {"identify",
+     "Name the knot or link of a scene's ropes (open ropes are closed outside the picture).",
+     "SCENE [--json] [--each-rope] [--no-census]",
+     {{"json", false, "print one JSON object instead of text"},
+      {"each-rope", false, "close every open rope by itself (one component per rope)"},
+      {"no-census", false, "do not search Regina's census of 11 to 14 crossings"}},
+     runIdentify}};
+
+} // namespace
+} // namespace ou::cli

@@ -1,0 +1,533 @@
+#include "knot/Diagram.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace ou::knot {
+
+bool DiagramComponent::isClosingSegment(std::size_t i) const {
+    const std::size_t n = points.size();
+    return sources[i % n].object < 0 || sources[(i + 1) % n].object < 0;
+}
+
+int Diagram::writhe() const {
+    int sum = 0;
+    for (const Crossing& c : crossings) {
+        sum += c.sign;
+    }
+    return sum;
+}
+
+int Diagram::linkingNumber(int a, int b) const {
+    int sum = 0;
+    for (const Crossing& c : crossings) {
+        if ((c.over.component == a && c.under.component == b) ||
+            (c.over.component == b && c.under.component == a)) {
+            sum += c.sign;
+        }
+    }
+    return sum / 2;
+}
+
+namespace {
+
+Vec2 xy(const Vec3& p) {
+    return {p.x(), p.y()};
+}
+
+double cross2(const Vec2& a, const Vec2& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
+/// Twice the signed area of (a, b, c). Always called with the same argument order for the same segment, so
+/// that a vertex shared by two segments gets the same value in both tests.
+double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+/// The side of a point with respect to a line; a point exactly on the line counts as being on the left. This
+/// is a consistent perturbation: a strand through a vertex of another crosses it once or twice, never zero
+/// or one-and-a-half times.
+bool leftOf(double o) {
+    return o >= 0.0;
+}
+
+/// Drop points that project onto the previous one (and the last onto the first of a closed chain).
+void dropProjectedDuplicates(std::vector<Vec3>& points, std::vector<PointSource>& sources, double eps,
+                             bool closed) {
+    std::vector<Vec3> p;
+    std::vector<PointSource> s;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (!p.empty() && (xy(points[i]) - xy(p.back())).norm() <= eps) {
+            continue;
+        }
+        p.push_back(points[i]);
+        s.push_back(sources[i]);
+    }
+    while (closed && p.size() > 1 && (xy(p.back()) - xy(p.front())).norm() <= eps) {
+        p.pop_back();
+        s.pop_back();
+    }
+    points = std::move(p);
+    sources = std::move(s);
+}
+
+struct OpenRope {
+    int object = -1;
+    std::vector<Vec3> points;
+    std::vector<PointSource> sources;
+    /// Outward unit tangent at each end (0: start, 1: end) and where its ray meets the closing circle.
+    Vec2 tangent[2];
+    double angle[2] = {0.0, 0.0};
+};
+
+/// Outward tangent at one end, averaged over about two sphere diameters to be robust to jitter.
+Vec2 endTangent(const std::vector<Vec3>& pts, bool atStart, double radius) {
+    const std::size_t n = pts.size();
+    const Vec2 end = xy(atStart ? pts.front() : pts.back());
+    Vec2 inner = end;
+    for (std::size_t k = 1; k < n; ++k) {
+        inner = xy(atStart ? pts[k] : pts[n - 1 - k]);
+        if ((inner - end).norm() >= 4.0 * radius) {
+            break;
+        }
+    }
+    Vec2 d = end - inner;
+    if (d.norm() == 0.0) {
+        d = Vec2(1.0, 0.0);
+    }
+    return d.normalized();
+}
+
+/// Distance along the ray from p (inside the circle) in direction d to the circle.
+double rayToCircle(const Vec2& p, const Vec2& d, const Vec2& centre, double radius) {
+    const Vec2 w = p - centre;
+    const double b = w.dot(d);
+    const double c = w.squaredNorm() - radius * radius;
+    return -b + std::sqrt(std::max(0.0, b * b - c));
+}
+
+struct EndRef {
+    int rope = 0;
+    int side = 0;
+    auto operator<=>(const EndRef&) const = default;
+};
+
+struct ClosingArc {
+    EndRef from, to;
+    /// Plane points from just outside `from` to just outside `to`.
+    std::vector<Vec2> points;
+};
+
+/// Count components when rope ends are joined by `partner`.
+int countComponents(int ropes, const std::map<EndRef, EndRef>& partner) {
+    std::vector<bool> seen(ropes, false);
+    int count = 0;
+    for (int r = 0; r < ropes; ++r) {
+        if (seen[r]) {
+            continue;
+        }
+        ++count;
+        EndRef at{r, 1};
+        seen[r] = true;
+        for (;;) {
+            const EndRef next = partner.at(at);
+            if (next == EndRef{r, 0}) {
+                break;
+            }
+            seen[next.rope] = true;
+            at = {next.rope, 1 - next.side};
+        }
+    }
+    return count;
+}
+
+class DiagramBuilder {
+public:
+    Diagram diagram;
+
+    void addClosedChain(std::vector<Vec3> points, std::vector<PointSource> sources, std::string id,
+                        std::string color) {
+        DiagramComponent c;
+        c.points = std::move(points);
+        c.sources = std::move(sources);
+        c.objectIds.push_back(std::move(id));
+        c.color = std::move(color);
+        diagram.components.push_back(std::move(c));
+    }
+
+    void findCrossings();
+    void orderPassages();
+};
+
+void DiagramBuilder::findCrossings() {
+    struct Segment {
+        int component;
+        int index;
+        Vec2 a, b;
+        double za, zb;
+    };
+    std::vector<Segment> segments;
+    Bounds box;
+    for (std::size_t ci = 0; ci < diagram.components.size(); ++ci) {
+        const auto& pts = diagram.components[ci].points;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const Vec3& a = pts[i];
+            const Vec3& b = pts[(i + 1) % pts.size()];
+            segments.push_back({int(ci), int(i), xy(a), xy(b), a.z(), b.z()});
+            box.add(a);
+        }
+    }
+    if (segments.size() < 2) {
+        return;
+    }
+    const double width = std::max(box.max.x() - box.min.x(), 1e-12);
+    const double height = std::max(box.max.y() - box.min.y(), 1e-12);
+    const double scale = std::max(width, height);
+    const double tieEps = 1e-12 * std::max(scale, box.max.z() - box.min.z());
+
+    // Broad phase: a uniform grid with about one segment per cell.
+    double total = 0.0;
+    for (const Segment& s : segments) {
+        total += (s.b - s.a).norm();
+    }
+    double cell = std::max(2.0 * total / double(segments.size()), scale / 2048.0);
+    cell = std::max(cell, std::sqrt(width * height / (4.0 * double(segments.size()))));
+    const int gx = int(width / cell) + 1;
+    const int gy = int(height / cell) + 1;
+    std::vector<std::vector<int>> grid(std::size_t(gx) * std::size_t(gy));
+    const auto cellOf = [&](double x, double y) {
+        const int cx = std::clamp(int((x - box.min.x()) / cell), 0, gx - 1);
+        const int cy = std::clamp(int((y - box.min.y()) / cell), 0, gy - 1);
+        return std::pair{cx, cy};
+    };
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+        const Segment& s = segments[k];
+        const auto [x0, y0] = cellOf(std::min(s.a.x(), s.b.x()), std::min(s.a.y(), s.b.y()));
+        const auto [x1, y1] = cellOf(std::max(s.a.x(), s.b.x()), std::max(s.a.y(), s.b.y()));
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                grid[std::size_t(y) * gx + x].push_back(int(k));
+            }
+        }
+    }
+
+    const auto adjacent = [&](const Segment& p, const Segment& q) {
+        if (p.component != q.component) {
+            return false;
+        }
+        const int n = int(diagram.components[p.component].points.size());
+        const int d = std::abs(p.index - q.index);
+        return d <= 1 || d == n - 1;
+    };
+
+    for (int y = 0; y < gy; ++y) {
+        for (int x = 0; x < gx; ++x) {
+            const auto& list = grid[std::size_t(y) * gx + x];
+            for (std::size_t i = 0; i < list.size(); ++i) {
+                for (std::size_t j = i + 1; j < list.size(); ++j) {
+                    const Segment& p = segments[list[i]];
+                    const Segment& q = segments[list[j]];
+                    // Test each pair once: in the cell holding the low corner of the overlap of the boxes.
+                    const auto [ox, oy] =
+                        cellOf(std::max(std::min(p.a.x(), p.b.x()), std::min(q.a.x(), q.b.x())),
+                               std::max(std::min(p.a.y(), p.b.y()), std::min(q.a.y(), q.b.y())));
+                    if (ox != x || oy != y || adjacent(p, q)) {
+                        continue;
+                    }
+                    const double pq0 = orient(p.a, p.b, q.a), pq1 = orient(p.a, p.b, q.b);
+                    const double qp0 = orient(q.a, q.b, p.a), qp1 = orient(q.a, q.b, p.b);
+                    if (leftOf(pq0) == leftOf(pq1) || leftOf(qp0) == leftOf(qp1)) {
+                        continue;
+                    }
+                    const double t = std::clamp(qp0 / (qp0 - qp1), 0.0, 1.0);
+                    const double u = std::clamp(pq0 / (pq0 - pq1), 0.0, 1.0);
+                    const double zp = p.za + t * (p.zb - p.za);
+                    const double zq = q.za + u * (q.zb - q.za);
+                    Crossing c;
+                    c.point = p.a + t * (p.b - p.a);
+                    const StrandPoint sp{p.component, p.index, t}, sq{q.component, q.index, u};
+                    bool pOver = zp > zq;
+                    if (std::abs(zp - zq) <= tieEps) {
+                        c.tie = true;
+                        pOver = std::pair(p.component, p.index) < std::pair(q.component, q.index);
+                    }
+                    c.over = pOver ? sp : sq;
+                    c.under = pOver ? sq : sp;
+                    c.overZ = pOver ? zp : zq;
+                    c.underZ = pOver ? zq : zp;
+                    const Vec2 dOver = pOver ? Vec2(p.b - p.a) : Vec2(q.b - q.a);
+                    const Vec2 dUnder = pOver ? Vec2(q.b - q.a) : Vec2(p.b - p.a);
+                    c.sign = cross2(dOver, dUnder) > 0.0 ? 1 : -1;
+                    const auto& cp = diagram.components[p.component];
+                    const auto& cq = diagram.components[q.component];
+                    c.onClosure = cp.isClosingSegment(p.index) || cq.isClosingSegment(q.index);
+                    diagram.crossings.push_back(c);
+                }
+            }
+        }
+    }
+    int ties = 0;
+    for (const Crossing& c : diagram.crossings) {
+        ties += c.tie ? 1 : 0;
+    }
+    if (ties > 0) {
+        diagram.warnings.push_back(std::to_string(ties) +
+                                   " crossing(s) where both strands are at the same height: the strand "
+                                   "that comes first in the scene is taken to be on top");
+    }
+}
+
+void DiagramBuilder::orderPassages() {
+    auto& d = diagram;
+    d.passages.assign(d.components.size(), {});
+    for (std::size_t k = 0; k < d.crossings.size(); ++k) {
+        const Crossing& c = d.crossings[k];
+        d.passages[c.over.component].push_back({int(k), true, c.over});
+        d.passages[c.under.component].push_back({int(k), false, c.under});
+    }
+    for (auto& list : d.passages) {
+        std::sort(list.begin(), list.end(), [](const Passage& a, const Passage& b) {
+            return std::tie(a.at.segment, a.at.t, a.crossing, a.over) <
+                   std::tie(b.at.segment, b.at.t, b.crossing, b.over);
+        });
+    }
+    // Renumber the crossings in the order they are first met.
+    std::vector<int> newIndex(d.crossings.size(), -1);
+    int next = 0;
+    for (const auto& list : d.passages) {
+        for (const Passage& p : list) {
+            if (newIndex[p.crossing] < 0) {
+                newIndex[p.crossing] = next++;
+            }
+        }
+    }
+    std::vector<Crossing> ordered(d.crossings.size());
+    for (std::size_t k = 0; k < d.crossings.size(); ++k) {
+        ordered[newIndex[k]] = d.crossings[k];
+    }
+    d.crossings = std::move(ordered);
+    for (auto& list : d.passages) {
+        for (Passage& p : list) {
+            p.crossing = newIndex[p.crossing];
+        }
+    }
+}
+
+} // namespace
+
+Diagram buildDiagram(const Scene& scene, const DiagramOptions& options) {
+    DiagramBuilder builder;
+    std::vector<OpenRope> open;
+    Bounds box;
+    double maxRadius = 0.0;
+    for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
+        const SceneObject& o = scene.objects[oi];
+        if (!o.isRope() || (!o.active && !options.includeInactive) ||
+            (!o.visible && !options.includeHidden)) {
+            continue;
+        }
+        const Rope& rope = o.rope();
+        for (const Vec3& p : rope.points) {
+            box.add(p);
+        }
+        maxRadius = std::max(maxRadius, rope.radius);
+    }
+    const double eps = box.empty() ? 0.0 : 1e-12 * std::max(1.0, (box.max - box.min).norm());
+
+    for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
+        const SceneObject& o = scene.objects[oi];
+        if (!o.isRope() || (!o.active && !options.includeInactive) ||
+            (!o.visible && !options.includeHidden)) {
+            continue;
+        }
+        const Rope& rope = o.rope();
+        std::vector<Vec3> pts = rope.points;
+        std::vector<PointSource> src;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            src.push_back({int(oi), int(i)});
+        }
+        dropProjectedDuplicates(pts, src, eps, rope.closed);
+        if (pts.size() < 2) {
+            builder.diagram.warnings.push_back("rope '" + o.id +
+                                               "' has fewer than two distinct points seen " +
+                                               "from above: left out of the knot diagram");
+            continue;
+        }
+        if (rope.closed && pts.size() >= 3) {
+            builder.addClosedChain(std::move(pts), std::move(src), o.id, o.color);
+        } else {
+            OpenRope r;
+            r.object = int(oi);
+            r.tangent[0] = endTangent(pts, true, rope.radius);
+            r.tangent[1] = endTangent(pts, false, rope.radius);
+            r.points = std::move(pts);
+            r.sources = std::move(src);
+            open.push_back(std::move(r));
+        }
+    }
+
+    if (!open.empty()) {
+        // The closing circle lies well outside the picture.
+        const Vec2 centre = 0.5 * (xy(box.min) + xy(box.max));
+        const double extent = std::max((xy(box.max) - xy(box.min)).norm(), 1e-9);
+        const double radius = 0.75 * extent + 4.0 * maxRadius + 1e-9;
+        const double step = extent * 1e-3;
+        for (OpenRope& r : open) {
+            for (int side = 0; side < 2; ++side) {
+                const Vec2 p = xy(side == 0 ? r.points.front() : r.points.back());
+                const double s = rayToCircle(p, r.tangent[side], centre, radius);
+                const Vec2 hit = p + s * r.tangent[side] - centre;
+                r.angle[side] = std::atan2(hit.y(), hit.x());
+            }
+        }
+        std::vector<EndRef> ends;
+        for (int k = 0; k < int(open.size()); ++k) {
+            ends.push_back({k, 0});
+            ends.push_back({k, 1});
+        }
+        std::sort(ends.begin(), ends.end(), [&](const EndRef& a, const EndRef& b) {
+            return std::pair(open[a.rope].angle[a.side], a) < std::pair(open[b.rope].angle[b.side], b);
+        });
+        // Candidate pairings: neighbours (0,1)(2,3)... or (1,2)(3,4)...(last,0); or each rope by itself.
+        std::vector<std::pair<EndRef, EndRef>> pairs;
+        if (options.closure == Closure::EachRope) {
+            for (int k = 0; k < int(open.size()); ++k) {
+                pairs.push_back({{k, 1}, {k, 0}});
+            }
+        } else {
+            const int n = int(ends.size());
+            std::vector<std::pair<EndRef, EndRef>> a, b;
+            std::map<EndRef, EndRef> pa, pb;
+            for (int i = 0; i < n; i += 2) {
+                a.push_back({ends[i], ends[i + 1]});
+                b.push_back({ends[i + 1], ends[(i + 2) % n]});
+            }
+            for (const auto& [x, y] : a) {
+                pa[x] = y;
+                pa[y] = x;
+            }
+            for (const auto& [x, y] : b) {
+                pb[x] = y;
+                pb[y] = x;
+            }
+            const int ca = countComponents(int(open.size()), pa);
+            const int cb = countComponents(int(open.size()), pb);
+            pairs = cb < ca ? b : a;
+        }
+        std::map<EndRef, EndRef> partner;
+        std::map<std::pair<EndRef, EndRef>, ClosingArc> arcs;
+        for (std::size_t k = 0; k < pairs.size(); ++k) {
+            const auto [e, f] = pairs[k];
+            partner[e] = f;
+            partner[f] = e;
+            // Each closing arc on its own circle, so that arcs of different pairs never overlap.
+            const double rk = radius * (1.0 + 0.05 * double(k));
+            const OpenRope& re = open[e.rope];
+            const OpenRope& rf = open[f.rope];
+            const Vec2 pe = xy(e.side == 0 ? re.points.front() : re.points.back());
+            const Vec2 pf = xy(f.side == 0 ? rf.points.front() : rf.points.back());
+            const Vec2 de = re.tangent[e.side], df = rf.tangent[f.side];
+            const Vec2 he = pe + rayToCircle(pe, de, centre, rk) * de;
+            const Vec2 hf = pf + rayToCircle(pf, df, centre, rk) * df;
+            double a0 = std::atan2((he - centre).y(), (he - centre).x());
+            double a1 = std::atan2((hf - centre).y(), (hf - centre).x());
+            // Neighbour pairs go counterclockwise from the first end to the second; a rope closed by itself
+            // takes the shorter way.
+            double sweep = a1 - a0;
+            if (options.closure == Closure::EachRope) {
+                while (sweep > std::numbers::pi) {
+                    sweep -= 2.0 * std::numbers::pi;
+                }
+                while (sweep < -std::numbers::pi) {
+                    sweep += 2.0 * std::numbers::pi;
+                }
+            } else {
+                while (sweep < 0.0) {
+                    sweep += 2.0 * std::numbers::pi;
+                }
+            }
+            ClosingArc arc{e, f, {}};
+            arc.points.push_back(pe + step * de);
+            arc.points.push_back(he);
+            const int samples = std::max(2, int(std::ceil(std::abs(sweep) / (std::numbers::pi / 36.0))));
+            for (int i = 1; i < samples; ++i) {
+                const double a = a0 + sweep * double(i) / double(samples);
+                arc.points.push_back(centre + rk * Vec2(std::cos(a), std::sin(a)));
+            }
+            arc.points.push_back(hf);
+            arc.points.push_back(pf + step * df);
+            arcs[{e, f}] = arc;
+        }
+
+        // Walk the components: start at the lowest unused rope, at its start, along its own direction.
+        const double zTop = box.max.z() + 10.0 * extent;
+        std::vector<bool> used(open.size(), false);
+        int arcLevel = 0;
+        for (int r0 = 0; r0 < int(open.size()); ++r0) {
+            if (used[r0]) {
+                continue;
+            }
+            DiagramComponent c;
+            c.color = scene.objects[open[r0].object].color;
+            EndRef at{r0, 0};
+            do {
+                const OpenRope& r = open[at.rope];
+                used[at.rope] = true;
+                c.objectIds.push_back(scene.objects[r.object].id);
+                const std::size_t n = r.points.size();
+                for (std::size_t i = 0; i < n; ++i) {
+                    const std::size_t k = at.side == 0 ? i : n - 1 - i;
+                    c.points.push_back(r.points[k]);
+                    c.sources.push_back(r.sources[k]);
+                }
+                const EndRef out{at.rope, 1 - at.side};
+                const EndRef in = partner.at(out);
+                std::vector<Vec2> pts;
+                if (arcs.count({out, in})) {
+                    pts = arcs.at({out, in}).points;
+                } else {
+                    pts = arcs.at({in, out}).points;
+                    std::reverse(pts.begin(), pts.end());
+                }
+                // The closing arc rises monotonically, above everything and above earlier arcs.
+                const double z0 = zTop + 3.0 * extent * double(arcLevel++);
+                for (std::size_t i = 0; i < pts.size(); ++i) {
+                    const double z = z0 + extent * double(i) / double(pts.size() - 1);
+                    c.points.push_back(Vec3(pts[i].x(), pts[i].y(), z));
+                    c.sources.push_back({});
+                }
+                at = in;
+            } while (!(at == EndRef{r0, 0}));
+            dropProjectedDuplicates(c.points, c.sources, eps, true);
+            builder.diagram.components.push_back(std::move(c));
+        }
+    }
+
+    builder.findCrossings();
+    builder.orderPassages();
+    return std::move(builder.diagram);
+}
+
+Diagram buildDiagram(const std::vector<std::vector<Vec3>>& closedCurves) {
+    DiagramBuilder builder;
+    for (std::size_t k = 0; k < closedCurves.size(); ++k) {
+        std::vector<Vec3> pts = closedCurves[k];
+        std::vector<PointSource> src;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            src.push_back({int(k), int(i)});
+        }
+        dropProjectedDuplicates(pts, src, 0.0, true);
+        if (pts.size() >= 3) {
+            builder.addClosedChain(std::move(pts), std::move(src), "curve-" + std::to_string(k + 1),
+                                   Scene::paletteColor(k));
+        }
+    }
+    builder.findCrossings();
+    builder.orderPassages();
+    return std::move(builder.diagram);
+}
+
+} // namespace ou::knot

@@ -1,0 +1,640 @@
+#include "knot/Identify.h"
+
+#include "knot/Invariants.h"
+#include "knot/KnotTableData.h"
+#include "knot/ReginaLink.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <link/examplelink.h>
+#include <map>
+#include <mutex>
+#include <packet/packet.h>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+namespace ou::knot {
+
+namespace {
+
+using Poly = regina::Laurent<regina::Integer>;
+using Poly2 = regina::Laurent2<regina::Integer>;
+
+// ---------------------------------------------------------------------------------------------------------
+// A hash of the Jones polynomial that is multiplicative under connected sum: its value at √t = x0 modulo a
+// prime. Used only to find candidate factor pairs quickly; every candidate is then checked exactly.
+
+constexpr std::uint64_t hashPrime = 2147483647ULL; // 2^31 − 1
+constexpr std::uint64_t hashPoint = 1234567ULL;
+
+std::uint64_t mulMod(std::uint64_t a, std::uint64_t b) {
+    return a * b % hashPrime;
+}
+
+std::uint64_t powMod(std::uint64_t a, std::uint64_t e) {
+    std::uint64_t r = 1;
+    while (e) {
+        if (e & 1) {
+            r = mulMod(r, a);
+        }
+        a = mulMod(a, a);
+        e >>= 1;
+    }
+    return r;
+}
+
+std::uint64_t invMod(std::uint64_t a) {
+    return powMod(a, hashPrime - 2);
+}
+
+std::uint64_t jonesHash(const Poly& p) {
+    if (p.isZero()) {
+        return 0;
+    }
+    const std::uint64_t inv = invMod(hashPoint);
+    std::uint64_t sum = 0;
+    for (long e = p.minExp(); e <= p.maxExp(); ++e) {
+        const regina::Integer& c = p[e];
+        if (c.isZero()) {
+            continue;
+        }
+        regina::Integer m = c % regina::Integer(long(hashPrime));
+        if (m < 0) {
+            m += regina::Integer(long(hashPrime));
+        }
+        const std::uint64_t cv = std::uint64_t(m.longValue());
+        const std::uint64_t xe =
+            e >= 0 ? powMod(hashPoint, std::uint64_t(e)) : powMod(inv, std::uint64_t(-e));
+        sum = (sum + mulMod(cv, xe)) % hashPrime;
+    }
+    return sum;
+}
+
+Poly mirrored(Poly p) {
+    p.invertX();
+    return p;
+}
+
+Poly2 mirrored(Poly2 p) {
+    p.invertX();
+    return p;
+}
+
+/// The bracket up to sign and a power of A: an invariant of unoriented link diagrams up to the framing,
+/// so it compares links whatever the orientation of their components.
+Poly normalisedBracket(Poly p) {
+    if (p.isZero()) {
+        return p;
+    }
+    p.shift(-p.minExp());
+    if (p[0] < 0) {
+        p.negate();
+    }
+    return p;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The tables.
+
+struct TableEntry {
+    std::string name;
+    int crossingNumber = 0;
+    bool amphichiral = false;
+    Poly jones;
+    Poly2 homfly;
+    Poly2 homflyMirror;
+};
+
+struct LinkEntry {
+    std::string name;
+    int components = 0;
+    int crossingNumber = 0;
+    Poly bracket, bracketMirror;
+};
+
+std::vector<std::vector<std::string>> readTsv(const char* text) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(text);
+    std::string line;
+    bool header = true;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') {
+            continue;
+        }
+        if (header) {
+            header = false;
+            continue;
+        }
+        std::vector<std::string> fields;
+        std::string field;
+        std::istringstream ls(line);
+        while (std::getline(ls, field, '\t')) {
+            fields.push_back(field);
+        }
+        if (line.back() == '\t') {
+            fields.emplace_back();
+        }
+        rows.push_back(std::move(fields));
+    }
+    return rows;
+}
+
+int crossingNumberOf(const std::string& name) {
+    return std::stoi(name.substr(0, name.find('_')));
+}
+
+/// The closure of a braid on `strands` strands; generator i > 0 is σ_i (a positive crossing, the strand in
+/// position i passing over the one in position i + 1), −i its inverse.
+regina::Link braidClosure(int strands, const std::vector<int>& word) {
+    std::vector<int> signs;
+    std::vector<std::vector<int>> along(strands); // passages of the strand that starts in each position
+    std::vector<int> at(strands);                 // which starting strand is in each position
+    for (int i = 0; i < strands; ++i) {
+        at[i] = i;
+    }
+    for (std::size_t k = 0; k < word.size(); ++k) {
+        const int g = std::abs(word[k]) - 1;
+        const bool positive = word[k] > 0;
+        const int crossing = int(k) + 1;
+        signs.push_back(positive ? 1 : -1);
+        along[at[g]].push_back(positive ? crossing : -crossing);
+        along[at[g + 1]].push_back(positive ? -crossing : crossing);
+        std::swap(at[g], at[g + 1]);
+    }
+    std::vector<int> endsAt(strands); // starting strand -> position where it ends
+    for (int p = 0; p < strands; ++p) {
+        endsAt[at[p]] = p;
+    }
+    std::vector<bool> used(strands, false);
+    std::vector<std::vector<int>> components;
+    for (int s = 0; s < strands; ++s) {
+        if (used[s]) {
+            continue;
+        }
+        std::vector<int> seq;
+        for (int cur = s; !used[cur]; cur = endsAt[cur]) {
+            used[cur] = true;
+            seq.insert(seq.end(), along[cur].begin(), along[cur].end());
+        }
+        components.push_back(std::move(seq));
+    }
+    return regina::Link::fromData(signs.begin(), signs.end(), components.begin(), components.end());
+}
+
+struct Tables {
+    std::vector<TableEntry> knots;
+    std::vector<LinkEntry> links;
+    std::map<std::string, std::string> common;
+    /// Jones hash of each nontrivial knot in each chirality -> (index, mirror).
+    std::unordered_multimap<std::uint64_t, std::pair<int, bool>> byJonesHash;
+    std::vector<std::uint64_t> hash, hashMirror;
+};
+
+const Tables& tables() {
+    static const Tables t = [] {
+        Tables t;
+        std::set<std::string> amphichiral;
+        for (const auto& row : readTsv(data::amphichiralTsv)) {
+            amphichiral.insert(row.at(0));
+        }
+        for (const auto& row : readTsv(data::rolfsenBraidsTsv)) {
+            TableEntry e;
+            e.name = row.at(0);
+            e.crossingNumber = crossingNumberOf(e.name);
+            e.amphichiral = amphichiral.count(e.name) > 0;
+            std::vector<int> word;
+            std::istringstream ws(row.size() > 2 ? row[2] : "");
+            std::string g;
+            while (std::getline(ws, g, ',')) {
+                if (!g.empty()) {
+                    word.push_back(std::stoi(g));
+                }
+            }
+            const regina::Link link = braidClosure(std::stoi(row.at(1)), word);
+            e.jones = link.jones();
+            e.homfly = link.homfly();
+            e.homflyMirror = mirrored(e.homfly);
+            t.knots.push_back(std::move(e));
+        }
+        for (std::size_t i = 0; i < t.knots.size(); ++i) {
+            const TableEntry& e = t.knots[i];
+            t.hash.push_back(jonesHash(e.jones));
+            t.hashMirror.push_back(jonesHash(mirrored(e.jones)));
+            if (e.crossingNumber > 0) {
+                t.byJonesHash.emplace(t.hash.back(), std::pair(int(i), false));
+                t.byJonesHash.emplace(t.hashMirror.back(), std::pair(int(i), true));
+            }
+        }
+        for (const auto& row : readTsv(data::commonKnotNamesTsv)) {
+            if (row.size() > 1 && !row[1].empty()) {
+                t.common[row[0]] = row[1].substr(0, row[1].find(';'));
+            }
+        }
+        const auto addLink = [&](std::string name, int crossings, const regina::Link& link) {
+            LinkEntry l;
+            l.name = std::move(name);
+            l.components = int(link.countComponents());
+            l.crossingNumber = crossings;
+            l.bracket = normalisedBracket(link.bracket());
+            l.bracketMirror = normalisedBracket(mirrored(link.bracket()));
+            t.links.push_back(std::move(l));
+        };
+        addLink("L2a1", 2, regina::ExampleLink::hopf());
+        addLink("L5a1", 5, regina::ExampleLink::whitehead());
+        addLink("L6a4", 6, regina::ExampleLink::borromean());
+        return t;
+    }();
+    return t;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Regina's census of prime knots with 11 to 14 crossings, loaded on first use.
+
+struct CensusKnot {
+    std::string name;
+    const regina::Link* link = nullptr;
+    std::optional<Poly> jones;
+};
+
+struct Census {
+    std::mutex mutex;
+    bool loaded = false;
+    std::string error;
+    std::shared_ptr<regina::Packet> root;
+    std::map<int, std::vector<CensusKnot>> bySize;
+};
+
+Census& census() {
+    static Census c;
+    return c;
+}
+
+/// "11ah_001 (DT: 11a_247)" -> "11a_247"; "13ah_0042" -> "13ah_0042".
+std::string censusName(const std::string& label) {
+    const auto dt = label.find("(DT: ");
+    if (dt != std::string::npos) {
+        const auto end = label.find(')', dt);
+        return label.substr(dt + 5, end - dt - 5);
+    }
+    return label.substr(0, label.find(' '));
+}
+
+struct Candidate {
+    std::string knot; ///< with stars
+    bool mirror = false;
+    int crossingNumber = 0;
+    bool chiralityKnown = true;
+};
+
+std::vector<Candidate> censusCandidates(const std::filesystem::path& file, int maxCrossings,
+                                        const Poly& jones, const Poly2& homfly, std::string& note) {
+    Census& c = census();
+    std::lock_guard lock(c.mutex);
+    if (!c.loaded) {
+        c.loaded = true;
+        std::error_code ec;
+        if (!std::filesystem::exists(file, ec)) {
+            c.error = "Regina's knot census (" + file.string() + ") is not installed";
+        } else {
+            c.root = regina::open(file.string().c_str());
+            if (!c.root) {
+                c.error = "Regina could not read its knot census " + file.string();
+            } else {
+                for (auto& p : *c.root) {
+                    if (auto* l = dynamic_cast<regina::PacketOf<regina::Link>*>(&p)) {
+                        const regina::Link& link = *l;
+                        if (link.size() >= 11 && link.countComponents() == 1) {
+                            c.bySize[int(link.size())].push_back({censusName(p.label()), &link, {}});
+                        }
+                    }
+                }
+            }
+        }
+    }
+    if (!c.error.empty()) {
+        note = c.error;
+        return {};
+    }
+    const Poly jonesMirror = mirrored(jones);
+    std::vector<Candidate> out;
+    for (auto& [size, knots] : c.bySize) {
+        if (size > maxCrossings) {
+            break;
+        }
+        for (CensusKnot& k : knots) {
+            if (!k.jones) {
+                k.jones = k.link->jones();
+            }
+            const bool same = *k.jones == jones, mirror = *k.jones == jonesMirror;
+            if (!same && !mirror) {
+                continue;
+            }
+            const Poly2& h = k.link->homfly();
+            const bool hs = same && h == homfly, hm = mirror && mirrored(h) == homfly;
+            if (hs && hm) {
+                out.push_back({k.name, false, size, false});
+            } else if (hs || hm) {
+                out.push_back({hm ? k.name + "*" : k.name, hm, size, true});
+            }
+        }
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------------------
+
+std::string star(const std::string& name, bool mirror) {
+    return mirror ? name + "*" : name;
+}
+
+/// Prime knots of the Rolfsen table that fit.
+std::vector<Candidate> primeCandidates(const Poly2& homfly, int maxCrossings) {
+    std::vector<Candidate> out;
+    for (const TableEntry& e : tables().knots) {
+        if (e.crossingNumber > maxCrossings) {
+            continue;
+        }
+        const bool same = e.homfly == homfly, mirror = e.homflyMirror == homfly;
+        if (same && mirror) {
+            out.push_back({e.name, false, e.crossingNumber, e.amphichiral});
+        } else if (same || mirror) {
+            out.push_back(
+                {star(e.name, mirror && !e.amphichiral), mirror && !e.amphichiral, e.crossingNumber, true});
+        }
+    }
+    return out;
+}
+
+/// Connected sums of two nontrivial table knots that fit (crossing numbers adding up to at most the bound).
+std::vector<Candidate> compositeCandidates(const Poly& jones, const Poly2& homfly, int maxCrossings) {
+    const Tables& t = tables();
+    const std::uint64_t h = jonesHash(jones);
+    std::set<std::string> seen;
+    std::vector<Candidate> out;
+    if (h == 0) {
+        return out;
+    }
+    for (std::size_t i = 0; i < t.knots.size(); ++i) {
+        const TableEntry& a = t.knots[i];
+        if (a.crossingNumber == 0 || a.crossingNumber + 3 > maxCrossings) {
+            continue;
+        }
+        for (int am = 0; am < 2; ++am) {
+            const std::uint64_t ha = am ? t.hashMirror[i] : t.hash[i];
+            if (ha == 0) {
+                continue;
+            }
+            const std::uint64_t need = mulMod(h, invMod(ha));
+            const auto range = t.byJonesHash.equal_range(need);
+            for (auto it = range.first; it != range.second; ++it) {
+                const auto [j, bm] = it->second;
+                const TableEntry& b = t.knots[j];
+                if (a.crossingNumber + b.crossingNumber > maxCrossings) {
+                    continue;
+                }
+                const Poly2 product = (am ? a.homflyMirror : a.homfly) * (bm ? b.homflyMirror : b.homfly);
+                if (!(product == homfly)) {
+                    continue;
+                }
+                std::string fa = star(a.name, am && !a.amphichiral), fb = star(b.name, bm && !b.amphichiral);
+                const auto key = [](const std::string& s) { return std::pair(crossingNumberOf(s), s); };
+                if (key(fb) < key(fa)) {
+                    std::swap(fa, fb);
+                }
+                const std::string name = fa + "#" + fb;
+                if (seen.insert(name).second) {
+                    out.push_back({name, false, a.crossingNumber + b.crossingNumber, true});
+                }
+            }
+        }
+    }
+    return out;
+}
+
+std::string mirrorOfComposite(const std::string& name) {
+    std::vector<std::string> parts;
+    std::istringstream in(name);
+    std::string f;
+    while (std::getline(in, f, '#')) {
+        const bool starred = !f.empty() && f.back() == '*';
+        std::string base = starred ? f.substr(0, f.size() - 1) : f;
+        const auto& knots = tables().knots;
+        const auto it =
+            std::find_if(knots.begin(), knots.end(), [&](const TableEntry& e) { return e.name == base; });
+        const bool amph = it != knots.end() && it->amphichiral;
+        parts.push_back(starred || amph ? base : base + "*");
+    }
+    std::sort(parts.begin(), parts.end(), [](const std::string& a, const std::string& b) {
+        return std::pair(crossingNumberOf(a), a) < std::pair(crossingNumberOf(b), b);
+    });
+    std::string out;
+    for (const auto& p : parts) {
+        out += (out.empty() ? "" : "#") + p;
+    }
+    return out;
+}
+
+void nameComposite(KnotIdentification& r) {
+    const auto& common = tables().common;
+    if (auto it = common.find(r.knot); it != common.end()) {
+        r.name = it->second;
+        r.mirror = false;
+        return;
+    }
+    if (auto it = common.find(mirrorOfComposite(r.knot)); it != common.end()) {
+        r.name = it->second;
+        r.mirror = true;
+    }
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+    std::string s;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+    }
+    return s;
+}
+
+void identifyKnot(KnotIdentification& r, regina::Link& link, const IdentifyOptions& options) {
+    const Poly& jones = link.jones();
+    const Poly2 homfly = link.homfly();
+    int n = int(link.size());
+    std::vector<Candidate> found;
+    std::string censusNote;
+    const auto search = [&] {
+        found = primeCandidates(homfly, n);
+        const auto composite = compositeCandidates(jones, homfly, n);
+        found.insert(found.end(), composite.begin(), composite.end());
+        if (found.empty() && n >= 11 && options.useCensus) {
+            found = censusCandidates(options.censusFile, std::min(n, 14), jones, homfly, censusNote);
+        }
+    };
+    search();
+    if (found.size() != 1 && n > 0 && n <= options.exhaustiveSimplifyUpTo) {
+        regina::Link copy(link, false);
+        if (copy.simplifyExhaustive(1)) {
+            n = int(copy.size());
+            r.simplifiedCrossings = n;
+            search();
+        }
+    }
+    if (found.size() == 1) {
+        const Candidate& c = found.front();
+        r.knot = c.knot;
+        r.mirror = c.mirror;
+        r.inTable = true;
+        if (r.knot.find('#') != std::string::npos) {
+            nameComposite(r);
+            r.note = "a composite knot: the invariants are those of " + r.knot +
+                     " and of no prime knot in the table";
+        } else {
+            r.name = commonName(r.knot.back() == '*' ? r.knot.substr(0, r.knot.size() - 1) : r.knot);
+            r.chiralityKnown = c.chiralityKnown;
+            if (!c.chiralityKnown) {
+                r.note = "the invariants cannot tell " + r.knot + " from its mirror image";
+            }
+        }
+        if (r.knot == "0_1") {
+            r.name = "unknot";
+        }
+        return;
+    }
+    if (found.empty()) {
+        r.note = "not in the table: no knot up to 10 crossings";
+        if (options.useCensus && n >= 11) {
+            r.note +=
+                censusNote.empty() ? " or in Regina's census up to 14 crossings" : " (" + censusNote + ")";
+        } else if (n >= 11) {
+            r.note += " (the census of 11 to 14 crossings was not searched)";
+        }
+        r.note += " has these invariants";
+        if (n > 14) {
+            r.note += "; the diagram still has " + std::to_string(n) + " crossings after simplification";
+        }
+        return;
+    }
+    for (const Candidate& c : found) {
+        r.candidates.push_back(c.knot);
+    }
+    r.note = "the invariants do not tell " + joinNames(r.candidates) + " apart";
+}
+
+void identifyLink(KnotIdentification& r, regina::Link& link) {
+    const int n = int(link.size());
+    if (n == 0) {
+        r.knot = "unlink";
+        r.name = std::to_string(r.components) + "-component unlink";
+        r.inTable = true;
+        return;
+    }
+    const Poly b = normalisedBracket(link.bracket());
+    std::vector<const LinkEntry*> same, mirror;
+    for (const LinkEntry& l : tables().links) {
+        if (l.components != r.components || l.crossingNumber > n) {
+            continue;
+        }
+        if (l.bracket == b) {
+            same.push_back(&l);
+        }
+        if (l.bracketMirror == b) {
+            mirror.push_back(&l);
+        }
+    }
+    if (same.size() + mirror.size() == 0) {
+        r.note = "not in the table: a " + std::to_string(r.components) +
+                 "-component link that is none of the Hopf link, the Whitehead link and the Borromean rings";
+        return;
+    }
+    const LinkEntry* l = same.empty() ? mirror.front() : same.front();
+    if (same.size() + mirror.size() > 2 || (same.size() == 1 && mirror.size() == 1 && same[0] != mirror[0])) {
+        r.note = "the invariants fit several links of the table";
+        return;
+    }
+    const bool isMirror = same.empty();
+    r.knot = star(l->name, isMirror);
+    r.mirror = isMirror;
+    r.inTable = true;
+    r.name = commonName(l->name);
+}
+
+} // namespace
+
+std::string KnotIdentification::summary() const {
+    if (components == 0) {
+        return "no rope";
+    }
+    std::string s;
+    if (!knot.empty()) {
+        s = knot == "0_1" ? "unknot" : knot == "unlink" ? name : knot;
+        std::string extra = knot == "0_1" || knot == "unlink" ? "" : name;
+        if (mirror) {
+            extra += extra.empty() ? "mirror image" : ", mirror image";
+        }
+        if (!extra.empty()) {
+            s += " (" + extra + ")";
+        }
+    } else if (!candidates.empty()) {
+        s = joinNames(candidates) + "?";
+    } else {
+        s = components == 1 ? "knot not in the table"
+                            : std::to_string(components) + "-component link, not in the table";
+    }
+    if (components > 1) {
+        for (const LinkingNumber& l : linkingNumbers) {
+            s += ", lk(" + std::to_string(l.a + 1) + "," + std::to_string(l.b + 1) +
+                 ") = " + std::to_string(l.value);
+        }
+    }
+    return s;
+}
+
+KnotIdentification identify(const Diagram& diagram, const IdentifyOptions& options) {
+    KnotIdentification r;
+    r.components = int(diagram.components.size());
+    r.crossings = int(diagram.crossingCount());
+    r.writhe = diagram.writhe();
+    r.warnings = diagram.warnings;
+    for (int a = 0; a < r.components; ++a) {
+        for (int b = a + 1; b < r.components; ++b) {
+            r.linkingNumbers.push_back({a, b, diagram.linkingNumber(a, b)});
+        }
+    }
+    if (r.components == 0) {
+        r.note = "the scene has no rope";
+        return r;
+    }
+    regina::Link link = detail::toRegina(diagram);
+    r.jones = detail::jonesText(link.jones());
+    r.homfly = detail::homflyText(link.homfly());
+    r.bracket = detail::bracketText(link.bracket());
+    link.intelligentSimplify();
+    r.simplifiedCrossings = int(link.size());
+    if (r.components == 1) {
+        identifyKnot(r, link, options);
+    } else {
+        identifyLink(r, link);
+    }
+    return r;
+}
+
+KnotIdentification identify(const Scene& scene, const IdentifyOptions& options) {
+    return identify(buildDiagram(scene, options.diagram), options);
+}
+
+std::vector<TableKnot> rolfsenTable() {
+    std::vector<TableKnot> out;
+    for (const TableEntry& e : tables().knots) {
+        out.push_back({e.name, e.crossingNumber, e.amphichiral, detail::jonesText(e.jones),
+                       detail::homflyText(e.homfly)});
+    }
+    return out;
+}
+
+std::string commonName(const std::string& tableName) {
+    const auto& common = tables().common;
+    const auto it = common.find(tableName);
+    return it == common.end() ? std::string() : it->second;
+}
+
+} // namespace ou::knot

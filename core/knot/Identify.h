@@ -1,0 +1,94 @@
+#pragma once
+
+// Which knot or link a scene holds: simplify the diagram with Regina's moves, compute its invariants and look
+// them up in the knot tables.
+//
+// Names: Rolfsen names n_k up to 10 crossings with the chirality of the Knot Atlas table (its 3_1 is the
+// left-handed trefoil, so the right-handed trefoil is "3_1*"); a trailing "*" marks the mirror image.
+// Composite knots are products of two table knots, "3_1#3_1*" (the square knot). Knots of 11 to 14
+// crossings come from Regina's census (Dowker–Thistlethwaite names such as "11a_247", Regina's names such as
+// "13ah_0042" above 12 crossings; the census's chirality is Regina's). Links: "L2a1" (Hopf link), "L5a1"
+// (Whitehead link), "L6a4" (Borromean rings), and unlinks.
+//
+// Honesty: knots are matched on the HOMFLY-PT polynomial (and the Jones polynomial for the census), which
+// are invariants, so a match is only a name when it is the only table entry that fits the invariants and
+// the crossing count of the simplified diagram. Otherwise `candidates` lists every entry that fits and
+// `knot` stays empty.
+
+#include "knot/Diagram.h"
+#include "model/Scene.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ou::knot {
+
+struct IdentifyOptions {
+    DiagramOptions diagram;
+    /// Look knots that simplify to 11..14 crossings up in Regina's census. Loading the census takes about a
+    /// second, and computing its Jones polynomials up to a few seconds more for 13 and 14 crossings, once per
+    /// process; the app's live status bar turns this off.
+    bool useCensus = true;
+    /// Regina's knot census (Debian's regina-normal package).
+    std::filesystem::path censusFile = "/usr/share/regina-normal/examples/knot-census.rga";
+    /// Try Regina's exhaustive simplification (slower) when the greedy moves leave at most this many
+    /// crossings and no unique name was found.
+    int exhaustiveSimplifyUpTo = 14;
+};
+
+struct LinkingNumber {
+    int a = 0, b = 0; ///< component indices, a < b
+    int value = 0;
+};
+
+struct KnotIdentification {
+    int components = 0;
+    /// Crossings of the diagram as drawn.
+    int crossings = 0;
+    /// Crossings after Regina's simplification (an upper bound on the crossing number).
+    int simplifiedCrossings = 0;
+    int writhe = 0;
+    std::vector<LinkingNumber> linkingNumbers;
+    /// Polynomials as text (see Invariants.h); empty for an empty scene.
+    std::string jones, homfly, bracket;
+    /// Table name: "0_1", "3_1*", "3_1#3_1*", "L2a1", "11a_247", "unlink"; empty when not identified.
+    std::string knot;
+    /// Everyday name: "trefoil", "square knot", "Hopf link", ...; empty when there is none.
+    std::string name;
+    /// True when `knot` names a table entry (or a product of two) that alone fits the invariants.
+    bool inTable = false;
+    /// True when the knot is the mirror image of the table's entry.
+    bool mirror = false;
+    /// False when the invariants cannot tell the knot from its mirror image and the table does not know
+    /// it to be amphichiral (the knot is then named without "*").
+    bool chiralityKnown = true;
+    /// When the invariants fit several entries: all of them. The knot is then not named.
+    std::vector<std::string> candidates;
+    /// A sentence for the user: what was found, or why nothing was named.
+    std::string note;
+    /// Warnings from building the diagram.
+    std::vector<std::string> warnings;
+
+    /// Short text for a status bar: "3_1* (trefoil, mirror image)", "unknot", "2-component link, lk = 1".
+    std::string summary() const;
+};
+
+KnotIdentification identify(const Diagram& diagram, const IdentifyOptions& options = {});
+KnotIdentification identify(const Scene& scene, const IdentifyOptions& options = {});
+
+/// One entry of the Rolfsen table, with its invariants as Regina computes them from the braid closure.
+struct TableKnot {
+    std::string name;
+    int crossingNumber = 0;
+    bool amphichiral = false;
+    std::string jones, homfly;
+};
+
+/// The Rolfsen table as loaded (for tests and for the user guide).
+std::vector<TableKnot> rolfsenTable();
+
+/// The everyday name of a table name ("3_1" → "trefoil"), or empty.
+std::string commonName(const std::string& tableName);
+
+} // namespace ou::knot

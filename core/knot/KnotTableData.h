@@ -1,0 +1,14 @@
+#pragma once
+
+// The knot name tables of resources/knots/, compiled into the library (see resources/knots/embed_tables.py).
+
+namespace ou::knot::data {
+
+/// resources/knots/rolfsen-braids.tsv: the Rolfsen table up to 10 crossings as braid words.
+extern const char* const rolfsenBraidsTsv;
+/// resources/knots/common-knot-names.tsv: everyday names of small knots and links.
+extern const char* const commonKnotNamesTsv;
+/// resources/knots/amphichiral.tsv: the amphichiral knots of the Rolfsen table.
+extern const char* const amphichiralTsv;
+
+} // namespace ou::knot::data
