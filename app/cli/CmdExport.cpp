@@ -1,0 +1,90 @@
+// overunder-cli export: the knot diagram as a picture or codes, or the tubes and cloth as OBJ.
+
+#include "Cli.h"
+#include "io/export/Exporter.h"
+
+#include <QtGui/QGuiApplication>
+#include <iostream>
+#include <memory>
+
+namespace ou::cli {
+namespace {
+
+std::string formatList() {
+    std::string s;
+    for (const std::string& n : io::exporterNames()) {
+        s += (s.empty() ? "" : "|") + n;
+    }
+    return s;
+}
+
+int runExport(const Args& args) {
+    if (args.positional.size() != 1) {
+        error("export", "expected one scene file (see --help)");
+        return BadInput;
+    }
+    const auto format = args.option("format");
+    const auto output = args.option("output");
+    if (!format || !output) {
+        error("export", "needs --format " + formatList() + " and -o OUT");
+        return BadInput;
+    }
+    std::unique_ptr<io::Exporter> exporter = io::createExporter(*format);
+    if (!exporter) {
+        error("export", "unknown format '" + *format + "' (one of " + formatList() + ")");
+        return BadInput;
+    }
+    io::ExportOptions options;
+    options.crossingNumbers = args.flag("numbers");
+    options.orientationArrows = args.flag("arrows");
+    if (args.flag("each-rope")) {
+        options.diagram.closure = knot::Closure::EachRope;
+    }
+    if (const auto width = args.option("width")) {
+        try {
+            std::size_t used = 0;
+            options.imageWidth = std::stoi(*width, &used);
+            if (used != width->size() || options.imageWidth < 16 || options.imageWidth > 20000) {
+                throw std::invalid_argument("range");
+            }
+        } catch (const std::exception&) {
+            error("export", "--width needs a whole number of pixels from 16 to 20000, not '" + *width + "'");
+            return BadInput;
+        }
+    }
+    const auto scene = loadOrReport("export", args.positional[0]);
+    if (!scene) {
+        return BadInput;
+    }
+    // PNG and PDF paint text with Qt's fonts, which need a QGuiApplication; no window is shown.
+    std::unique_ptr<QGuiApplication> app;
+    if ((*format == "png" || *format == "pdf") && !QCoreApplication::instance()) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        }
+        static int argc = 1;
+        static char name[] = "overunder-cli";
+        static char* argv[] = {name, nullptr};
+        app = std::make_unique<QGuiApplication>(argc, argv);
+    }
+    if (!exporter->write(*scene, *output, options)) {
+        error("export", exporter->errorString());
+        return CannotDo;
+    }
+    return Success;
+}
+
+const Registrar exportCommand{
+    {"export",
+     "Write the knot diagram (svg, pdf, png, tikz), its codes (pd, gauss, dt) or the 3D tubes and cloth "
+     "(obj).",
+     "SCENE --format " + formatList() + " -o OUT [--numbers] [--arrows] [--width PX] [--each-rope]",
+     {{"format", true, "the output format: " + formatList(), "FORMAT"},
+      {"numbers", false, "print crossing numbers beside the crossings (pictures)"},
+      {"arrows", false, "draw the orientation of each component (pictures)"},
+      {"width", true, "picture width in pixels (svg, png, pdf points; default 800)", "PX"},
+      {"each-rope", false, "close every open rope by itself (one component per rope)"}},
+     runExport}};
+
+} // namespace
+} // namespace ou::cli

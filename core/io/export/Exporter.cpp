@@ -1,0 +1,226 @@
+#include "io/export/Exporter.h"
+
+#include "io/export/Picture.h"
+#include "io/export/TextFormats.h"
+
+#include <QtCore/QSaveFile>
+#include <QtGui/QGuiApplication>
+#include <QtGui/QImage>
+#include <QtGui/QPageSize>
+#include <QtGui/QPainter>
+#include <QtGui/QPainterPath>
+#include <QtGui/QPdfWriter>
+#include <functional>
+
+namespace ou::io {
+
+namespace {
+
+QString qPath(const std::filesystem::path& file) {
+    return QString::fromStdString(file.string());
+}
+
+/// Open a QSaveFile (the old file stays until commit) or say why not.
+bool openSave(QSaveFile& out, const std::filesystem::path& file, std::string& error) {
+    out.setFileName(qPath(file));
+    if (!out.open(QIODevice::WriteOnly)) {
+        error = file.string() + ": cannot write: " + out.errorString().toStdString();
+        return false;
+    }
+    return true;
+}
+
+bool commit(QSaveFile& out, const std::filesystem::path& file, std::string& error) {
+    if (!out.commit()) {
+        error = file.string() + ": cannot write: " + out.errorString().toStdString();
+        return false;
+    }
+    return true;
+}
+
+class TextExporter : public Exporter {
+public:
+    TextExporter(std::string name, std::string filter, std::string suffix)
+        : name_(std::move(name)), filter_(std::move(filter)), suffix_(std::move(suffix)) {}
+
+    std::string name() const override { return name_; }
+    std::string fileFilter() const override { return filter_; }
+    std::string suffix() const override { return suffix_; }
+
+    bool write(const Scene& scene, const std::filesystem::path& file, const ExportOptions& options) override {
+        error_.clear();
+        std::string reason;
+        const std::string text = exportText(name_, scene, options, reason);
+        if (!reason.empty()) {
+            error_ = reason;
+            return false;
+        }
+        QSaveFile out;
+        if (!openSave(out, file, error_)) {
+            return false;
+        }
+        if (out.write(text.data(), qint64(text.size())) != qint64(text.size())) {
+            error_ = file.string() + ": cannot write: " + out.errorString().toStdString();
+            return false;
+        }
+        return commit(out, file, error_);
+    }
+
+private:
+    std::string name_, filter_, suffix_;
+};
+
+/// Paint the picture with QPainter (page units are the painter's units).
+void paint(QPainter& painter, const detail::Picture& p) {
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.fillRect(QRectF(0, 0, p.width, p.height), Qt::white);
+    const auto color = [&](int c) {
+        return QColor(QString::fromStdString(c < int(p.colors.size()) && p.colors[c].size() == 7
+                                                 ? p.colors[c]
+                                                 : Scene::paletteColor(std::size_t(c))));
+    };
+    for (const detail::Picture::Strand& s : p.strands) {
+        QPainterPath path(QPointF(s.points[0].x(), s.points[0].y()));
+        for (std::size_t i = 1; i < s.points.size(); ++i) {
+            path.lineTo(s.points[i].x(), s.points[i].y());
+        }
+        painter.setPen(QPen(color(s.component), p.lineWidth, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPath(path);
+    }
+    painter.setPen(Qt::NoPen);
+    for (const detail::Picture::Arrow& a : p.arrows) {
+        painter.setBrush(color(a.component));
+        const QPointF tri[3] = {{a.tip.x(), a.tip.y()}, {a.left.x(), a.left.y()}, {a.right.x(), a.right.y()}};
+        painter.drawPolygon(tri, 3);
+    }
+    if (!p.labels.empty()) {
+        QFont font(QStringLiteral("sans-serif"));
+        font.setPixelSize(std::max(1, int(std::lround(p.fontSize))));
+        painter.setFont(font);
+        painter.setPen(Qt::black);
+        for (const detail::Picture::Label& l : p.labels) {
+            const QRectF box(l.at.x() - 2.0 * p.fontSize, l.at.y() - p.fontSize, 4.0 * p.fontSize,
+                             2.0 * p.fontSize);
+            painter.drawText(box, Qt::AlignCenter, QString::fromStdString(l.text));
+        }
+    }
+}
+
+class PainterExporter : public Exporter {
+public:
+    explicit PainterExporter(bool pdf) : pdf_(pdf) {}
+
+    std::string name() const override { return pdf_ ? "pdf" : "png"; }
+    std::string fileFilter() const override {
+        return pdf_ ? "PDF knot diagram (*.pdf)" : "PNG knot diagram (*.png)";
+    }
+    std::string suffix() const override { return pdf_ ? "pdf" : "png"; }
+
+    bool write(const Scene& scene, const std::filesystem::path& file, const ExportOptions& options) override {
+        error_.clear();
+        if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance())) {
+            error_ = "PDF and PNG export paint with Qt and need a QGuiApplication (the app and overunder-cli "
+                     "create one)";
+            return false;
+        }
+        if (options.imageWidth < 16 || options.imageWidth > 20000) {
+            error_ =
+                "image width must be between 16 and 20000 pixels, not " + std::to_string(options.imageWidth);
+            return false;
+        }
+        const detail::Picture p = detail::layOut(scene, options, double(options.imageWidth));
+        QSaveFile out;
+        if (!openSave(out, file, error_)) {
+            return false;
+        }
+        if (pdf_) {
+            // One point per page unit: the page is as large as the picture.
+            QPdfWriter writer(&out);
+            writer.setResolution(72);
+            writer.setPageSize(QPageSize(QSizeF(p.width, p.height), QPageSize::Point));
+            writer.setPageMargins(QMarginsF(0, 0, 0, 0));
+            writer.setCreator(QStringLiteral("Overunder"));
+            writer.setTitle(QStringLiteral("Knot diagram"));
+            QPainter painter(&writer);
+            paint(painter, p);
+            painter.end();
+        } else {
+            QImage image(int(std::lround(p.width)), std::max(1, int(std::lround(p.height))),
+                         QImage::Format_ARGB32_Premultiplied);
+            image.fill(Qt::white);
+            QPainter painter(&image);
+            paint(painter, p);
+            painter.end();
+            if (!image.save(&out, "PNG")) {
+                error_ = file.string() + ": cannot encode the PNG image";
+                return false;
+            }
+        }
+        return commit(out, file, error_);
+    }
+
+private:
+    bool pdf_;
+};
+
+} // namespace
+
+std::unique_ptr<Exporter> createExporter(const std::string& name) {
+    if (name == "svg") {
+        return std::make_unique<TextExporter>("svg", "SVG knot diagram (*.svg)", "svg");
+    }
+    if (name == "pdf") {
+        return std::make_unique<PainterExporter>(true);
+    }
+    if (name == "png") {
+        return std::make_unique<PainterExporter>(false);
+    }
+    if (name == "tikz") {
+        return std::make_unique<TextExporter>("tikz", "TikZ picture for LaTeX (*.tikz *.tex)", "tikz");
+    }
+    if (name == "pd") {
+        return std::make_unique<TextExporter>("pd", "PD code (*.txt)", "txt");
+    }
+    if (name == "gauss") {
+        return std::make_unique<TextExporter>("gauss", "Gauss code (*.txt)", "txt");
+    }
+    if (name == "dt") {
+        return std::make_unique<TextExporter>("dt", "DT code (*.txt)", "txt");
+    }
+    if (name == "obj") {
+        return std::make_unique<TextExporter>("obj", "Wavefront OBJ of tubes and cloth (*.obj)", "obj");
+    }
+    return nullptr;
+}
+
+std::vector<std::string> exporterNames() {
+    return {"svg", "pdf", "png", "tikz", "pd", "gauss", "dt", "obj"};
+}
+
+std::string exportText(const std::string& format, const Scene& scene, const ExportOptions& options,
+                       std::string& error) {
+    error.clear();
+    if (format == "svg") {
+        return detail::svgText(scene, options);
+    }
+    if (format == "tikz") {
+        return detail::tikzText(scene, options);
+    }
+    if (format == "pd") {
+        return detail::pdFileText(scene, options);
+    }
+    if (format == "gauss") {
+        return detail::gaussFileText(scene, options);
+    }
+    if (format == "dt") {
+        return detail::dtFileText(scene, options, error).value_or(std::string());
+    }
+    if (format == "obj") {
+        return detail::objText(scene, options);
+    }
+    error = "'" + format + "' is not a text format";
+    return {};
+}
+
+} // namespace ou::io

@@ -1,0 +1,61 @@
+#pragma once
+
+// Exporters: the knot diagram as a picture (SVG, PDF, PNG, TikZ), its codes as text (PD, Gauss, DT) and the
+// 3D tubes and cloth as OBJ. Each sits behind one interface, so the app's File > Export and overunder-cli
+// export list whatever is registered.
+
+#include "knot/Diagram.h"
+#include "model/Scene.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ou::io {
+
+struct ExportOptions {
+    /// Print the crossing numbers (as in the codes) beside the crossings.
+    bool crossingNumbers = false;
+    /// Draw one arrow per component showing its orientation (the orientation the codes use).
+    bool orientationArrows = false;
+    /// Width of PNG images in pixels (the height follows the picture); SVG uses it as its width in px.
+    int imageWidth = 800;
+    /// How the knot diagram is made from the ropes (closure of open ropes, hidden or inactive ropes).
+    knot::DiagramOptions diagram;
+    /// Sides of the polygon around each rope sphere in OBJ tubes (>= 3).
+    int tubeSides = 12;
+};
+
+class Exporter {
+public:
+    virtual ~Exporter() = default;
+    /// The format's short name, as `overunder-cli export --format` takes it ("svg").
+    virtual std::string name() const = 0;
+    /// For a file dialog: "SVG knot diagram (*.svg)".
+    virtual std::string fileFilter() const = 0;
+    /// The file suffix, without the dot ("svg").
+    virtual std::string suffix() const = 0;
+    /// Write the scene to the file, replacing it only when the whole file is written. On failure returns
+    /// false and leaves the reason in errorString(); the old file is then untouched.
+    virtual bool write(const Scene& scene, const std::filesystem::path& file,
+                       const ExportOptions& options) = 0;
+    /// Why the last write failed (empty after a success).
+    std::string errorString() const { return error_; }
+
+protected:
+    std::string error_;
+};
+
+/// A new exporter for a format name, or nullptr.
+std::unique_ptr<Exporter> createExporter(const std::string& name);
+
+/// The names of all formats, in menu order: svg, pdf, png, tikz, pd, gauss, dt, obj.
+std::vector<std::string> exporterNames();
+
+/// The picture and text formats as text (for the text formats and for tests): the SVG document, the TikZ
+/// picture, the codes. Empty with `error` set when the format cannot express the scene (DT of a link).
+std::string exportText(const std::string& format, const Scene& scene, const ExportOptions& options,
+                       std::string& error);
+
+} // namespace ou::io

@@ -1,0 +1,100 @@
+#include "io/export/Picture.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ou::io::detail {
+
+namespace {
+
+/// Douglas–Peucker: drop points closer than `tolerance` to the line through their neighbours.
+void simplify(const std::vector<Vec2>& in, std::size_t a, std::size_t b, double tolerance,
+              std::vector<bool>& keep) {
+    if (b <= a + 1) {
+        return;
+    }
+    const Vec2 d = in[b] - in[a];
+    const double len = d.norm();
+    double worst = -1.0;
+    std::size_t at = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+        const Vec2 w = in[i] - in[a];
+        const double dist = len > 0.0 ? std::abs(d.x() * w.y() - d.y() * w.x()) / len : w.norm();
+        if (dist > worst) {
+            worst = dist;
+            at = i;
+        }
+    }
+    if (worst > tolerance) {
+        keep[at] = true;
+        simplify(in, a, at, tolerance, keep);
+        simplify(in, at, b, tolerance, keep);
+    }
+}
+
+std::vector<Vec2> simplified(const std::vector<Vec2>& in, double tolerance) {
+    if (in.size() < 3) {
+        return in;
+    }
+    std::vector<bool> keep(in.size(), false);
+    keep.front() = keep.back() = true;
+    simplify(in, 0, in.size() - 1, tolerance, keep);
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        if (keep[i]) {
+            out.push_back(in[i]);
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidth) {
+    const knot::Diagram diagram = knot::buildDiagram(scene, options.diagram);
+    const knot::DiagramDrawing drawing = knot::drawDiagram(diagram, knot::largestRopeRadius(scene));
+    Picture p;
+    p.colors = drawing.colors;
+    p.gapCount = drawing.gapCount;
+    if (drawing.strands.empty()) {
+        p.width = pageWidth;
+        p.height = pageWidth / 4.0;
+        return p;
+    }
+    const double margin = 3.0 * drawing.gap;
+    const Vec2 size = drawing.max - drawing.min + Vec2::Constant(2.0 * margin);
+    p.scale = pageWidth / size.x();
+    p.width = pageWidth;
+    p.height = size.y() * p.scale;
+    p.lineWidth = 0.3 * drawing.gap * p.scale;
+    p.fontSize = 1.2 * drawing.gap * p.scale;
+    const auto page = [&](const Vec2& w) {
+        return Vec2((w.x() - drawing.min.x() + margin) * p.scale,
+                    (drawing.max.y() + margin - w.y()) * p.scale);
+    };
+    const double tolerance = 0.02 * drawing.gap;
+    for (const knot::DrawnStrand& s : drawing.strands) {
+        Picture::Strand out{s.component, {}};
+        for (const Vec2& w : simplified(s.points, tolerance)) {
+            out.points.push_back(page(w));
+        }
+        p.strands.push_back(std::move(out));
+    }
+    if (options.crossingNumbers) {
+        for (const knot::CrossingMark& c : drawing.crossings) {
+            p.labels.push_back({page(c.point + Vec2(1.3, 1.3) * drawing.gap), std::to_string(c.number)});
+        }
+    }
+    if (options.orientationArrows) {
+        const double a = 1.0 * drawing.gap;
+        for (const knot::OrientationArrow& arrow : drawing.arrows) {
+            const Vec2 n(-arrow.direction.y(), arrow.direction.x());
+            const Vec2 base = arrow.point - a * arrow.direction;
+            p.arrows.push_back({arrow.component, page(arrow.point + a * arrow.direction),
+                                page(base + 0.8 * a * n), page(base - 0.8 * a * n)});
+        }
+    }
+    return p;
+}
+
+} // namespace ou::io::detail

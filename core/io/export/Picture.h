@@ -1,0 +1,43 @@
+#pragma once
+
+// Inside core/io/export: the knot drawing placed on a page, shared by the picture exporters.
+
+#include "io/export/Exporter.h"
+#include "knot/Drawing.h"
+
+#include <string>
+#include <vector>
+
+namespace ou::io::detail {
+
+/// The drawing in page coordinates: origin top left, y down, units of the page (px, pt or cm).
+struct Picture {
+    double width = 0.0, height = 0.0;
+    /// Page units per scene unit.
+    double scale = 1.0;
+    double lineWidth = 1.0;
+    double fontSize = 10.0;
+    struct Strand {
+        int component = 0;
+        std::vector<Vec2> points;
+    };
+    std::vector<Strand> strands;
+    struct Label {
+        Vec2 at;
+        std::string text;
+    };
+    std::vector<Label> labels;
+    struct Arrow {
+        int component = 0;
+        Vec2 tip, left, right;
+    };
+    std::vector<Arrow> arrows;
+    std::vector<std::string> colors;
+    int gapCount = 0;
+};
+
+/// Lay the scene's knot drawing out on a page `pageWidth` units wide (y flipped so that the page shows the
+/// view from above).
+Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidth);
+
+} // namespace ou::io::detail

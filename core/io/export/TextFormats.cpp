@@ -1,0 +1,261 @@
+#include "io/export/TextFormats.h"
+
+#include "io/export/Picture.h"
+#include "knot/Codes.h"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace ou::io::detail {
+
+namespace {
+
+std::string fixed(double x, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, x);
+    std::string s = buf;
+    if (s == "-0" || s.rfind("-0.", 0) == 0) {
+        // "-0.00" reads badly and differs between platforms: print zero without a sign.
+        bool allZero = true;
+        for (char c : s) {
+            allZero = allZero && (c == '-' || c == '0' || c == '.');
+        }
+        if (allZero) {
+            s.erase(0, 1);
+        }
+    }
+    return s;
+}
+
+std::string general(double x) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return buf;
+}
+
+std::string color(const std::vector<std::string>& colors, int component) {
+    return component < int(colors.size()) && colors[component].size() == 7 ? colors[component]
+                                                                           : Scene::paletteColor(component);
+}
+
+} // namespace
+
+std::string svgText(const Scene& scene, const ExportOptions& options) {
+    const Picture p = layOut(scene, options, double(options.imageWidth));
+    const auto pt = [](const Vec2& v) { return fixed(v.x(), 2) + " " + fixed(v.y(), 2); };
+    std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(p.width, 0) + "\" height=\"" +
+         fixed(p.height, 0) + "\" viewBox=\"0 0 " + fixed(p.width, 2) + " " + fixed(p.height, 2) + "\">\n";
+    s += "  <title>Knot diagram</title>\n";
+    s += "  <desc>Exported by Overunder: the ropes seen from above, each under-strand broken at its "
+         "crossing (" +
+         std::to_string(p.gapCount) + " crossings).</desc>\n";
+    s += "  <rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+    s += "  <g fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\" stroke-width=\"" +
+         fixed(p.lineWidth, 2) + "\">\n";
+    for (const Picture::Strand& strand : p.strands) {
+        s += "    <path class=\"strand\" data-component=\"" + std::to_string(strand.component + 1) +
+             "\" stroke=\"" + color(p.colors, strand.component) + "\" d=\"M " + pt(strand.points.front());
+        for (std::size_t i = 1; i < strand.points.size(); ++i) {
+            s += " L " + pt(strand.points[i]);
+        }
+        s += "\"/>\n";
+    }
+    s += "  </g>\n";
+    if (!p.arrows.empty()) {
+        s += "  <g class=\"arrows\" stroke=\"none\">\n";
+        for (const Picture::Arrow& a : p.arrows) {
+            s += "    <path fill=\"" + color(p.colors, a.component) + "\" d=\"M " + pt(a.tip) + " L " +
+                 pt(a.left) + " L " + pt(a.right) + " Z\"/>\n";
+        }
+        s += "  </g>\n";
+    }
+    if (!p.labels.empty()) {
+        s += "  <g class=\"crossing-numbers\" font-family=\"sans-serif\" font-size=\"" +
+             fixed(p.fontSize, 2) +
+             "\" text-anchor=\"middle\" dominant-baseline=\"central\" fill=\"#000000\">\n";
+        for (const Picture::Label& l : p.labels) {
+            s += "    <text x=\"" + fixed(l.at.x(), 2) + "\" y=\"" + fixed(l.at.y(), 2) + "\">" + l.text +
+                 "</text>\n";
+        }
+        s += "  </g>\n";
+    }
+    return s + "</svg>\n";
+}
+
+std::string tikzText(const Scene& scene, const ExportOptions& options) {
+    // 8 cm wide; TikZ's y axis points up, so flip the page's y back.
+    const Picture p = layOut(scene, options, 8.0);
+    const auto pt = [&](const Vec2& v) {
+        std::string r("(");
+        r += fixed(v.x(), 3);
+        r += ",";
+        r += fixed(p.height - v.y(), 3);
+        r += ")";
+        return r;
+    };
+    std::string s =
+        "% Knot diagram exported by Overunder (\\usepackage{tikz}; each under-strand is broken at its "
+        "crossing)\n";
+    s += "\\begin{tikzpicture}[x=1cm, y=1cm, line cap=round, line join=round]\n";
+    for (std::size_t c = 0; c < p.colors.size(); ++c) {
+        std::string hex = color(p.colors, int(c)).substr(1);
+        for (char& ch : hex) {
+            ch = char(std::toupper(static_cast<unsigned char>(ch)));
+        }
+        s += "\\definecolor{component" + std::string(1, char('A' + c % 26)) +
+             (c >= 26 ? std::to_string(c / 26) : "") + "}{HTML}{" + hex + "}\n";
+    }
+    const auto name = [](int c) {
+        return "component" + std::string(1, char('A' + c % 26)) + (c >= 26 ? std::to_string(c / 26) : "");
+    };
+    const double pt_per_cm = 72.27 / 2.54;
+    for (const Picture::Strand& strand : p.strands) {
+        s += "\\draw[" + name(strand.component) + ", line width=" + fixed(p.lineWidth * pt_per_cm, 2) +
+             "pt] " + pt(strand.points.front());
+        for (std::size_t i = 1; i < strand.points.size(); ++i) {
+            s += (i % 6 == 0 ? "\n    -- " : " -- ") + pt(strand.points[i]);
+        }
+        s += ";\n";
+    }
+    for (const Picture::Arrow& a : p.arrows) {
+        s += "\\fill[" + name(a.component) + "] " + pt(a.tip) + " -- " + pt(a.left) + " -- " + pt(a.right) +
+             " -- cycle;\n";
+    }
+    for (const Picture::Label& l : p.labels) {
+        s += "\\node[font=\\footnotesize] at " + pt(l.at) + " {" + l.text + "};\n";
+    }
+    return s + "\\end{tikzpicture}\n";
+}
+
+std::string pdFileText(const Scene& scene, const ExportOptions& options) {
+    const knot::Diagram d = knot::buildDiagram(scene, options.diagram);
+    std::string s = knot::pdText(knot::pdCode(d)) + "\n";
+    int bare = 0;
+    for (const auto& list : d.passages) {
+        bare += list.empty() ? 1 : 0;
+    }
+    if (bare > 0) {
+        s += "# and " + std::to_string(bare) +
+             " component(s) without crossings, which a PD code cannot show\n";
+    }
+    return s;
+}
+
+std::string gaussFileText(const Scene& scene, const ExportOptions& options) {
+    return knot::gaussText(knot::buildDiagram(scene, options.diagram));
+}
+
+std::optional<std::string> dtFileText(const Scene& scene, const ExportOptions& options, std::string& error) {
+    const knot::Diagram d = knot::buildDiagram(scene, options.diagram);
+    if (d.components.size() != 1) {
+        error = "a DT code describes a knot, and this scene's ropes form " +
+                std::to_string(d.components.size()) + " components";
+        return std::nullopt;
+    }
+    if (d.crossings.empty()) {
+        return std::string("\n");
+    }
+    return *knot::dtCode(d) + "\n";
+}
+
+std::string objText(const Scene& scene, const ExportOptions& options) {
+    const int sides = std::max(3, options.tubeSides);
+    std::string s = "# Exported by Overunder: ropes as tubes around their sphere centres, cloths as their "
+                    "mid-surface. z is up.\n";
+    std::size_t base = 1; // OBJ counts vertices from 1
+    const auto vertex = [&](const Vec3& v) {
+        s += "v " + general(v.x()) + " " + general(v.y()) + " " + general(v.z()) + "\n";
+    };
+    const auto face = [&](std::size_t a, std::size_t b, std::size_t c) {
+        s += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + "\n";
+    };
+    for (const SceneObject& o : scene.objects) {
+        if (!o.visible) {
+            continue;
+        }
+        if (o.isCloth()) {
+            const Cloth& cloth = o.cloth();
+            s += "o " + o.id + "\n";
+            for (const Vec3& v : cloth.vertices) {
+                vertex(v);
+            }
+            for (const Face& f : cloth.faces) {
+                face(base + f[0], base + f[1], base + f[2]);
+            }
+            base += cloth.vertices.size();
+            continue;
+        }
+        const Rope& rope = o.rope();
+        const std::size_t n = rope.points.size();
+        if (n < 2) {
+            continue;
+        }
+        const bool closed = rope.closed && n >= 3;
+        s += "o " + o.id + "\n";
+        // Tangents, then frames by parallel transport (a closed rope's leftover twist spread along it).
+        std::vector<Vec3> tangent(n), normal(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3& prev = closed ? rope.points[(i + n - 1) % n] : rope.points[i == 0 ? 0 : i - 1];
+            const Vec3& next = closed ? rope.points[(i + 1) % n] : rope.points[std::min(i + 1, n - 1)];
+            Vec3 t = next - prev;
+            tangent[i] = t.norm() > 0.0 ? t.normalized() : Vec3::UnitX();
+        }
+        const auto perpendicular = [](const Vec3& t, const Vec3& hint) {
+            Vec3 v = hint - hint.dot(t) * t;
+            if (v.norm() < 1e-6) {
+                v = Vec3::UnitX() - t.x() * t;
+                if (v.norm() < 1e-6) {
+                    v = Vec3::UnitY() - t.y() * t;
+                }
+            }
+            return Vec3(v.normalized());
+        };
+        normal[0] = perpendicular(tangent[0], Vec3::UnitZ());
+        for (std::size_t i = 1; i < n; ++i) {
+            normal[i] = perpendicular(tangent[i], normal[i - 1]);
+        }
+        if (closed) {
+            const Vec3 back = perpendicular(tangent[0], normal[n - 1]);
+            const double twist = std::atan2(tangent[0].dot(normal[0].cross(back)), normal[0].dot(back));
+            for (std::size_t i = 1; i < n; ++i) {
+                const double a = -twist * double(i) / double(n);
+                const Vec3 b = tangent[i].cross(normal[i]);
+                normal[i] = std::cos(a) * normal[i] + std::sin(a) * b;
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3 b = tangent[i].cross(normal[i]);
+            for (int j = 0; j < sides; ++j) {
+                const double a = 2.0 * std::numbers::pi * double(j) / double(sides);
+                vertex(rope.points[i] + rope.radius * (std::cos(a) * normal[i] + std::sin(a) * b));
+            }
+        }
+        const auto ring = [&](std::size_t i, int j) {
+            return base + (i % n) * sides + std::size_t(j % sides);
+        };
+        const std::size_t segments = closed ? n : n - 1;
+        for (std::size_t i = 0; i < segments; ++i) {
+            for (int j = 0; j < sides; ++j) {
+                face(ring(i, j), ring(i, j + 1), ring(i + 1, j + 1));
+                face(ring(i, j), ring(i + 1, j + 1), ring(i + 1, j));
+            }
+        }
+        std::size_t count = n * sides;
+        if (!closed) {
+            vertex(rope.points.front());
+            vertex(rope.points.back());
+            const std::size_t c0 = base + count, c1 = base + count + 1;
+            for (int j = 0; j < sides; ++j) {
+                face(c0, ring(0, j + 1), ring(0, j));
+                face(c1, ring(n - 1, j), ring(n - 1, j + 1));
+            }
+            count += 2;
+        }
+        base += count;
+    }
+    return s;
+}
+
+} // namespace ou::io::detail

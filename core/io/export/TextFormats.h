@@ -1,0 +1,20 @@
+#pragma once
+
+// Inside core/io/export: the formats that are text, as strings.
+
+#include "io/export/Exporter.h"
+
+#include <optional>
+#include <string>
+
+namespace ou::io::detail {
+
+std::string svgText(const Scene& scene, const ExportOptions& options);
+std::string tikzText(const Scene& scene, const ExportOptions& options);
+std::string pdFileText(const Scene& scene, const ExportOptions& options);
+std::string gaussFileText(const Scene& scene, const ExportOptions& options);
+/// nullopt with `error` set for a link.
+std::optional<std::string> dtFileText(const Scene& scene, const ExportOptions& options, std::string& error);
+std::string objText(const Scene& scene, const ExportOptions& options);
+
+} // namespace ou::io::detail

@@ -1,0 +1,58 @@
+#pragma once
+
+// The picture of a knot diagram as in the knot tables: each component a line, broken where it passes under
+// another strand. Shared by the SVG, TikZ, PDF and PNG exporters (core/io/export/) and the app.
+
+#include "knot/Diagram.h"
+
+#include <string>
+#include <vector>
+
+namespace ou::knot {
+
+struct DrawingOptions {
+    /// Half the length of the gap cut into the under-strand at each crossing, in scene units; 0 picks 1.6 ×
+    /// the largest rope radius (or 1.5 % of the picture's size when there is no rope radius).
+    double gap = 0.0;
+};
+
+/// One unbroken stretch of a component, in world (x, y).
+struct DrawnStrand {
+    int component = -1;
+    std::vector<Vec2> points;
+};
+
+struct CrossingMark {
+    int number = 0; ///< from 1, as in the codes
+    Vec2 point = Vec2::Zero();
+    int sign = 0;
+};
+
+struct OrientationArrow {
+    int component = -1;
+    Vec2 point = Vec2::Zero();
+    /// Unit direction of the component at `point`.
+    Vec2 direction = Vec2::UnitX();
+};
+
+struct DiagramDrawing {
+    std::vector<DrawnStrand> strands;
+    std::vector<CrossingMark> crossings;
+    std::vector<OrientationArrow> arrows;
+    /// Colour of each component ("#rrggbb").
+    std::vector<std::string> colors;
+    /// Bounds of the drawn strands, in world (x, y).
+    Vec2 min = Vec2::Zero(), max = Vec2::Zero();
+    /// The gap used (half length, scene units): a natural unit for line widths.
+    double gap = 0.0;
+
+    /// Number of gaps drawn (one per crossing whose under-strand is drawn).
+    int gapCount = 0;
+};
+
+DiagramDrawing drawDiagram(const Diagram& diagram, double ropeRadius, const DrawingOptions& options = {});
+
+/// The largest radius of the ropes in the scene (0 when there is none).
+double largestRopeRadius(const Scene& scene);
+
+} // namespace ou::knot
