@@ -626,7 +626,7 @@ std::vector<TableKnot> rolfsenTable() {
     std::vector<TableKnot> out;
     for (const TableEntry& e : tables().knots) {
         out.push_back({e.name, e.crossingNumber, e.amphichiral, detail::jonesText(e.jones),
-                       detail::homflyText(e.homfly)});
+                       detail::homflyText(e.homfly), detail::jonesText(mirrored(e.jones))});
     }
     return out;
 }

@@ -83,6 +83,8 @@ struct TableKnot {
     int crossingNumber = 0;
     bool amphichiral = false;
     std::string jones, homfly;
+    /// The Jones polynomial of the mirror image.
+    std::string jonesMirror;
 };
 
 /// The Rolfsen table as loaded (for tests and for the user guide).
