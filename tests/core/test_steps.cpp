@@ -1,8 +1,15 @@
 // Tying steps: capture, interpolation for replay, and the arrows of a step sheet.
 
 #include "io/SceneFormat.h"
+#include "steps/StepSheet.h"
 #include "steps/TyingSteps.h"
 
+#include <QGuiApplication>
+#include <QImage>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace ou;
@@ -15,6 +22,58 @@ Scene example(const char* name) {
         qFatal("%s", result.error.c_str());
     }
     return std::move(*result.scene);
+}
+
+/// The overhand knot tied in three steps from a straight rope (positions interpolated for the middle step).
+Scene overhandSteps() {
+    Scene s = example("overhand.ovu");
+    TyingStep knot = steps::capture(s, "Tuck the end through the loop and pull");
+    TyingStep straight = knot;
+    auto& points = straight.objects[0].rope().points;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        points[i] = Vec3(-20.0 + 0.25 * double(i), -22.0, 0.5);
+    }
+    straight.caption = "Lay the rope straight";
+    TyingStep middle{"Bring the end round", steps::interpolate(straight, knot, 0.5)};
+    s.steps = {straight, middle, knot};
+    return s;
+}
+
+QString pdfText(const QString& pdf) {
+    QProcess p;
+    p.start("pdftotext", {"-layout", pdf, "-"});
+    p.waitForFinished(30000);
+    // Captions may wrap: compare with single spaces.
+    return QString::fromUtf8(p.readAllStandardOutput()).simplified();
+}
+
+int pdfPages(const QString& pdf) {
+    QProcess p;
+    p.start("pdfinfo", {pdf});
+    p.waitForFinished(30000);
+    const QString info = QString::fromUtf8(p.readAllStandardOutput());
+    for (const QString& line : info.split('\n')) {
+        if (line.startsWith("Pages:")) {
+            return line.mid(6).trimmed().toInt();
+        }
+    }
+    return -1;
+}
+
+/// Pixels of the image close to the colour, below the title and caption band (the top 30 %).
+int pixelsNear(const QImage& image, const QColor& color) {
+    int n = 0;
+    for (int y = image.height() * 3 / 10; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (std::abs(c.red() - color.red()) + std::abs(c.green() - color.green()) +
+                    std::abs(c.blue() - color.blue()) <
+                40) {
+                ++n;
+            }
+        }
+    }
+    return n;
 }
 
 } // namespace
@@ -103,7 +162,111 @@ private Q_SLOTS:
         QVERIFY((arrows[0].end - arrows[0].start - Vec2(0, 3)).norm() < 1e-9);
         QVERIFY(steps::motionArrows(a, a, 0.01).empty());
     }
+
+    void pdfHasOnePagePerStepWithCaptions() {
+        QVERIFY2(!QStandardPaths::findExecutable("pdftotext").isEmpty(),
+                 "pdftotext (poppler-utils) is needed");
+        const Scene s = overhandSteps();
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath("sheet.pdf");
+        QCOMPARE(steps::writeStepSheetPdf(s, pdf.toStdString()), std::string());
+        QCOMPARE(pdfPages(pdf), 3);
+        const QString text = pdfText(pdf);
+        for (const TyingStep& step : s.steps) {
+            QVERIFY2(text.contains(QString::fromStdString(step.caption)), qPrintable(text));
+        }
+        QVERIFY(text.contains("Step 1") && text.contains("Step 3"));
+        // The grid layout: 3 steps in a 2 x 2 grid fit on one page; a 1 x 2 grid needs two.
+        steps::StepSheetOptions grid;
+        grid.grid = true;
+        grid.columns = 2;
+        grid.rows = 2;
+        QCOMPARE(steps::writeStepSheetPdf(s, pdf.toStdString(), grid), std::string());
+        QCOMPARE(pdfPages(pdf), 1);
+        QVERIFY(pdfText(pdf).contains("Bring the end round"));
+        grid.columns = 1;
+        QCOMPARE(steps::writeStepSheetPdf(s, pdf.toStdString(), grid), std::string());
+        QCOMPARE(pdfPages(pdf), 2);
+    }
+
+    void pngPerStepShowsTheRope() {
+        const Scene s = overhandSteps();
+        QTemporaryDir dir;
+        std::vector<std::filesystem::path> files;
+        const auto base = std::filesystem::path(dir.path().toStdString()) / "step.png";
+        QCOMPARE(steps::writeStepImages(s, base, "png", {}, &files), std::string());
+        QCOMPARE(files.size(), std::size_t(3));
+        QCOMPARE(files[0].filename().string(), std::string("step-01.png"));
+        const QColor rope(QString::fromStdString(s.objects[0].color));
+        for (const auto& file : files) {
+            QImage image(QString::fromStdString(file.string()));
+            QVERIFY(!image.isNull());
+            QCOMPARE(image.width(), 800);
+            // Not blank: the rope is drawn in its colour.
+            QVERIFY2(pixelsNear(image, rope) > 500, file.c_str());
+        }
+        // Steps 1 and 2 move the rope on: they carry an arrow (dark grey); the last step has none.
+        const QColor arrow(40, 40, 40);
+        QVERIFY(pixelsNear(QImage(QString::fromStdString(files[0].string())), arrow) > 20);
+        steps::StepSheetOptions plain;
+        plain.arrows = false;
+        QCOMPARE(steps::writeStepImages(s, base, "png", plain, nullptr), std::string());
+        const int withArrow = pixelsNear(QImage(QString::fromStdString(files[0].string())), arrow);
+        QVERIFY(withArrow < 20);
+    }
+
+    void svgPerStepParses() {
+        const Scene s = overhandSteps();
+        QTemporaryDir dir;
+        std::vector<std::filesystem::path> files;
+        QCOMPARE(steps::writeStepImages(s, std::filesystem::path(dir.path().toStdString()) / "s.svg", "svg",
+                                        {}, &files),
+                 std::string());
+        QCOMPARE(files.size(), std::size_t(3));
+        for (const auto& file : files) {
+            QSvgRenderer svg(QString::fromStdString(file.string()));
+            QVERIFY(svg.isValid());
+        }
+    }
+
+    void noStepsIsRefusedAndChangesNothing() {
+        const Scene s = example("trefoil.ovu");
+        QTemporaryDir dir;
+        const auto file = std::filesystem::path(dir.path().toStdString()) / "x.pdf";
+        QVERIFY(QString::fromStdString(steps::writeStepSheetPdf(s, file)).contains("no tying steps"));
+        QVERIFY(!std::filesystem::exists(file));
+        QVERIFY(!steps::writeStepImages(s, file, "gif").empty());
+    }
+
+    void cliSteps() {
+        const Scene s = overhandSteps();
+        QTemporaryDir dir;
+        const QString scene = dir.filePath("steps.ovu");
+        QCOMPARE(saveScene(s, scene.toStdString()), std::string());
+        QProcess p;
+        p.start(OVERUNDER_CLI,
+                {"steps", scene, "--format", "pdf", "--grid", "2x2", "-o", dir.filePath("s.pdf")});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 0);
+        QCOMPARE(pdfPages(dir.filePath("s.pdf")), 1);
+        p.start(OVERUNDER_CLI,
+                {"steps", scene, "--format", "pdf", "--grid", "0x3", "-o", dir.filePath("t.pdf")});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 2);
+        p.start(OVERUNDER_CLI, {"steps", QString(OVERUNDER_EXAMPLES_DIR) + "/trefoil.ovu", "--format", "png",
+                                "-o", dir.filePath("u.png")});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 1);
+        QVERIFY(QString::fromUtf8(p.readAllStandardError()).contains("no tying steps"));
+    }
 };
 
-QTEST_GUILESS_MAIN(TestSteps)
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QGuiApplication app(argc, argv);
+    TestSteps test;
+    return QTest::qExec(&test, argc, argv);
+}
 #include "test_steps.moc"

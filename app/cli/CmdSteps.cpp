@@ -1,0 +1,99 @@
+// overunder-cli steps: the step sheet of a knot-tying sequence, as a PDF or one PNG or SVG per step.
+
+#include "Cli.h"
+#include "steps/StepSheet.h"
+
+#include <QtGui/QGuiApplication>
+#include <iostream>
+#include <memory>
+
+namespace ou::cli {
+namespace {
+
+std::optional<std::pair<int, int>> parseGrid(const std::string& text) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) {
+        return std::nullopt;
+    }
+    try {
+        std::size_t a = 0, b = 0;
+        const int columns = std::stoi(text.substr(0, x), &a);
+        const int rows = std::stoi(text.substr(x + 1), &b);
+        if (a != x || b != text.size() - x - 1 || columns < 1 || rows < 1 || columns * rows > 64) {
+            return std::nullopt;
+        }
+        return std::make_pair(columns, rows);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
+int runSteps(const Args& args) {
+    if (args.positional.size() != 1) {
+        error("steps", "expected one scene file (see --help)");
+        return BadInput;
+    }
+    const auto format = args.option("format");
+    const auto output = args.option("output");
+    if (!format || !output) {
+        error("steps", "needs --format pdf|png|svg and -o OUT");
+        return BadInput;
+    }
+    if (*format != "pdf" && *format != "png" && *format != "svg") {
+        error("steps", "unknown format '" + *format + "' (pdf, png or svg)");
+        return BadInput;
+    }
+    steps::StepSheetOptions options;
+    options.arrows = !args.flag("no-arrows");
+    if (const auto grid = args.option("grid")) {
+        const auto cells = parseGrid(*grid);
+        if (!cells) {
+            error("steps",
+                  "--grid needs COLUMNSxROWS with at most 64 cells, such as 2x3, not '" + *grid + "'");
+            return BadInput;
+        }
+        options.grid = true;
+        options.columns = cells->first;
+        options.rows = cells->second;
+    }
+    const auto scene = loadOrReport("steps", args.positional[0]);
+    if (!scene) {
+        return BadInput;
+    }
+    if (scene->steps.empty()) {
+        error("steps", args.positional[0] + ": the scene has no tying steps");
+        return CannotDo;
+    }
+    const auto app = guiForPainting();
+    std::vector<std::filesystem::path> written;
+    const std::string message = *format == "pdf"
+                                    ? steps::writeStepSheetPdf(*scene, *output, options)
+                                    : steps::writeStepImages(*scene, *output, *format, options, &written);
+    if (!message.empty()) {
+        error("steps", message);
+        return CannotDo;
+    }
+    if (*format == "pdf") {
+        written.push_back(*output);
+    }
+    for (const auto& file : written) {
+        std::cout << file.string() << "\n";
+    }
+    return Success;
+}
+
+const Registrar stepsCommand{
+    {"steps",
+     "Export the scene's tying steps: a PDF step sheet (one page per step, or a grid), or one PNG or SVG "
+     "knot "
+     "diagram per step (OUT-01.png, OUT-02.png, ...), with arrows where the moving strand goes next.",
+     "SCENE --format pdf|png|svg -o OUT [--grid COLUMNSxROWS] [--no-arrows]",
+     {{"format", true, "pdf, png or svg", "FORMAT"},
+      {"output", true, "the output file (same as -o); for png and svg the base name of the numbered files",
+       "OUT"},
+      {"grid", true, "PDF: a grid of steps per page, such as 2x3", "CxR"},
+      {"no-arrows", false, "leave out the arrows showing where the moving strand goes"}},
+     runSteps}};
+
+} // namespace
+} // namespace ou::cli

@@ -1,0 +1,273 @@
+#include "steps/StepSheet.h"
+
+#include "knot/Drawing.h"
+#include "steps/TyingSteps.h"
+
+#include <QtCore/QBuffer>
+#include <QtCore/QCoreApplication>
+#include <QtCore/QSaveFile>
+#include <QtGui/QGuiApplication>
+#include <QtGui/QImage>
+#include <QtGui/QPainter>
+#include <QtGui/QPainterPath>
+#include <QtGui/QPdfWriter>
+#include <QtSvg/QSvgGenerator>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace ou::steps {
+
+namespace {
+
+/// One step ready to paint: its knot drawing and the arrows to the next step, in world (x, y).
+struct StepPicture {
+    std::string title;
+    std::string caption;
+    knot::DiagramDrawing drawing;
+    std::vector<MotionArrow> arrows;
+};
+
+struct Sheet {
+    std::vector<StepPicture> steps;
+    /// Bounds of every step together, so that all steps are drawn at one scale and place.
+    Vec2 min = Vec2::Zero(), max = Vec2::Zero();
+    double radius = 0.0;
+};
+
+Scene sceneOf(const TyingStep& step) {
+    Scene scene;
+    scene.objects = step.objects;
+    return scene;
+}
+
+Sheet prepare(const Scene& scene, const StepSheetOptions& options) {
+    Sheet sheet;
+    bool first = true;
+    for (const TyingStep& step : scene.steps) {
+        sheet.radius = std::max(sheet.radius, knot::largestRopeRadius(sceneOf(step)));
+    }
+    for (std::size_t i = 0; i < scene.steps.size(); ++i) {
+        const TyingStep& step = scene.steps[i];
+        StepPicture picture;
+        picture.title = "Step " + std::to_string(i + 1);
+        picture.caption = step.caption;
+        const Scene stepScene = sceneOf(step);
+        picture.drawing = knot::drawDiagram(knot::buildDiagram(stepScene), sheet.radius);
+        if (options.arrows && i + 1 < scene.steps.size()) {
+            picture.arrows = motionArrows(step, scene.steps[i + 1], options.arrowThreshold * sheet.radius);
+        }
+        if (!picture.drawing.strands.empty()) {
+            sheet.min = first ? picture.drawing.min : sheet.min.cwiseMin(picture.drawing.min);
+            sheet.max = first ? picture.drawing.max : sheet.max.cwiseMax(picture.drawing.max);
+            first = false;
+        }
+        for (const MotionArrow& a : picture.arrows) {
+            sheet.min = sheet.min.cwiseMin(a.end);
+            sheet.max = sheet.max.cwiseMax(a.end);
+        }
+        sheet.steps.push_back(std::move(picture));
+    }
+    if (first) {
+        sheet.min = Vec2(-1, -1);
+        sheet.max = Vec2(1, 1);
+    }
+    return sheet;
+}
+
+QColor colorOf(const knot::DiagramDrawing& d, int component) {
+    const std::string& c = component >= 0 && component < int(d.colors.size()) ? d.colors[component] : "";
+    return QColor(
+        QString::fromStdString(c.size() == 7 ? c : Scene::paletteColor(std::size_t(std::max(0, component)))));
+}
+
+/// Paint one step into `box` (painter units): number and caption on top, the diagram below, seen from above.
+void paintStep(QPainter& painter, const Sheet& sheet, const StepPicture& step, const QRectF& box) {
+    // About 13 pt on an A4 page, and proportionally smaller in a grid cell or a small image.
+    const double textHeight = std::max(10.0, std::min(box.height() * 0.06, box.width() * 0.035));
+    QFont font(QStringLiteral("sans-serif"));
+    font.setPixelSize(std::max(1, int(std::lround(textHeight * 0.7))));
+    painter.setFont(font);
+    painter.setPen(Qt::black);
+    const QRectF titleBox(box.left(), box.top(), box.width(), textHeight);
+    QFont bold = font;
+    bold.setBold(true);
+    painter.setFont(bold);
+    painter.drawText(titleBox, Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(step.title));
+    painter.setFont(font);
+    const QRectF captionBox(box.left(), box.top() + textHeight, box.width(), 2.0 * textHeight);
+    painter.drawText(captionBox, Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
+                     QString::fromStdString(step.caption));
+
+    const QRectF area(box.left(), box.top() + 3.2 * textHeight, box.width(), box.height() - 3.2 * textHeight);
+    const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
+    const double margin = 0.05;
+    const double scale = std::min(area.width() / size.x(), area.height() / size.y()) * (1.0 - 2.0 * margin);
+    const QPointF centre = area.center();
+    const Vec2 mid = 0.5 * (sheet.min + sheet.max);
+    const auto page = [&](const Vec2& w) {
+        return QPointF(centre.x() + (w.x() - mid.x()) * scale, centre.y() - (w.y() - mid.y()) * scale);
+    };
+    const double lineWidth = std::max(1.0, 0.9 * sheet.radius * scale);
+
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    for (const knot::DrawnStrand& s : step.drawing.strands) {
+        if (s.points.size() < 2) {
+            continue;
+        }
+        QPainterPath path(page(s.points[0]));
+        for (std::size_t i = 1; i < s.points.size(); ++i) {
+            path.lineTo(page(s.points[i]));
+        }
+        painter.setPen(
+            QPen(colorOf(step.drawing, s.component), lineWidth, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPath(path);
+    }
+    // Arrows: where the moving strand goes next, dashed, with a head.
+    for (const MotionArrow& a : step.arrows) {
+        const QPointF from = page(a.start), to = page(a.end);
+        const QPointF d = to - from;
+        const double length = std::hypot(d.x(), d.y());
+        if (length < 1.0) {
+            continue;
+        }
+        const QPointF u = d / length, n(-u.y(), u.x());
+        const double head = std::min(length * 0.4, 4.0 * lineWidth);
+        QPen pen(QColor(40, 40, 40), std::max(1.0, 0.4 * lineWidth), Qt::DashLine, Qt::RoundCap);
+        painter.setPen(pen);
+        painter.drawLine(from, to - u * head * 0.8);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(QColor(40, 40, 40));
+        const QPointF tri[3] = {to, to - u * head + n * head * 0.45, to - u * head - n * head * 0.45};
+        painter.drawPolygon(tri, 3);
+    }
+    painter.restore();
+}
+
+bool haveGuiApplication() {
+    return qobject_cast<QGuiApplication*>(QCoreApplication::instance()) != nullptr;
+}
+
+std::optional<std::string> checkInput(const Scene& scene, const StepSheetOptions& options) {
+    if (scene.steps.empty()) {
+        return "the scene has no tying steps (add steps in the app's Steps dock)";
+    }
+    if (!haveGuiApplication()) {
+        return "painting the step sheet needs a QGuiApplication (the app and overunder-cli create one)";
+    }
+    if (options.grid && (options.columns < 1 || options.rows < 1 || options.columns * options.rows > 64)) {
+        return "the grid must have between 1 and 64 cells";
+    }
+    if (options.imageWidth < 16 || options.imageWidth > 20000) {
+        return "the image width must be between 16 and 20000 pixels";
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+std::string writeStepSheetPdf(const Scene& scene, const std::filesystem::path& file,
+                              const StepSheetOptions& options) {
+    if (const auto problem = checkInput(scene, options)) {
+        return file.string() + ": " + *problem;
+    }
+    const Sheet sheet = prepare(scene, options);
+    QSaveFile out(QString::fromStdString(file.string()));
+    if (!out.open(QIODevice::WriteOnly)) {
+        return file.string() + ": cannot write: " + out.errorString().toStdString();
+    }
+    {
+        QPdfWriter writer(&out);
+        writer.setPageSize(QPageSize(QPageSize::A4));
+        writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
+        writer.setResolution(144);
+        writer.setCreator(QStringLiteral("Overunder"));
+        writer.setTitle(QStringLiteral("Tying steps"));
+        QPainter painter(&writer);
+        const QRectF pageBox(QPointF(0, 0), QSizeF(writer.width(), writer.height()));
+        const int perPage = options.grid ? options.columns * options.rows : 1;
+        const int columns = options.grid ? options.columns : 1;
+        const int rows = options.grid ? options.rows : 1;
+        const double cellW = pageBox.width() / columns, cellH = pageBox.height() / rows;
+        for (std::size_t i = 0; i < sheet.steps.size(); ++i) {
+            const int slot = int(i % std::size_t(perPage));
+            if (i > 0 && slot == 0) {
+                writer.newPage();
+            }
+            const QRectF cell(pageBox.left() + (slot % columns) * cellW,
+                              pageBox.top() + (slot / columns) * cellH, cellW, cellH);
+            const double pad = options.grid ? 0.04 * std::min(cellW, cellH) : 0.0;
+            paintStep(painter, sheet, sheet.steps[i], cell.adjusted(pad, pad, -pad, -pad));
+        }
+        painter.end();
+    }
+    if (!out.commit()) {
+        return file.string() + ": cannot save: " + out.errorString().toStdString();
+    }
+    return {};
+}
+
+std::filesystem::path stepFileName(const std::filesystem::path& base, std::size_t index, std::size_t count) {
+    const int digits = std::max(2, int(std::to_string(count).size()));
+    std::string number = std::to_string(index + 1);
+    number.insert(0, std::size_t(std::max(0, digits - int(number.size()))), '0');
+    std::filesystem::path name = base;
+    name.replace_filename(base.stem().string() + "-" + number + base.extension().string());
+    return name;
+}
+
+std::string writeStepImages(const Scene& scene, const std::filesystem::path& base, const std::string& format,
+                            const StepSheetOptions& options, std::vector<std::filesystem::path>* written) {
+    if (format != "png" && format != "svg") {
+        return "unknown step image format '" + format + "' (png or svg)";
+    }
+    if (const auto problem = checkInput(scene, options)) {
+        return base.string() + ": " + *problem;
+    }
+    const Sheet sheet = prepare(scene, options);
+    const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
+    const int width = options.imageWidth;
+    // The diagram's aspect, plus the title and caption band on top.
+    const int height = std::clamp(int(std::lround(width * size.y() / size.x() / 0.8)), 16, 4 * width);
+    for (std::size_t i = 0; i < sheet.steps.size(); ++i) {
+        const std::filesystem::path file = stepFileName(base, i, sheet.steps.size());
+        QSaveFile out(QString::fromStdString(file.string()));
+        if (!out.open(QIODevice::WriteOnly)) {
+            return file.string() + ": cannot write: " + out.errorString().toStdString();
+        }
+        const QRectF box(0.04 * width, 0.04 * width, width * 0.92, height - 0.08 * width);
+        if (format == "png") {
+            QImage image(width, height, QImage::Format_ARGB32_Premultiplied);
+            image.fill(Qt::white);
+            QPainter painter(&image);
+            paintStep(painter, sheet, sheet.steps[i], box);
+            painter.end();
+            if (!image.save(&out, "PNG")) {
+                out.cancelWriting();
+                return file.string() + ": cannot encode the PNG image";
+            }
+        } else {
+            QSvgGenerator svg;
+            svg.setOutputDevice(&out);
+            svg.setSize(QSize(width, height));
+            svg.setViewBox(QRect(0, 0, width, height));
+            svg.setTitle(QString::fromStdString(sheet.steps[i].title));
+            svg.setDescription(QString::fromStdString(sheet.steps[i].caption));
+            QPainter painter(&svg);
+            painter.fillRect(QRectF(0, 0, width, height), Qt::white);
+            paintStep(painter, sheet, sheet.steps[i], box);
+            painter.end();
+        }
+        if (!out.commit()) {
+            return file.string() + ": cannot save: " + out.errorString().toStdString();
+        }
+        if (written) {
+            written->push_back(file);
+        }
+    }
+    return {};
+}
+
+} // namespace ou::steps
