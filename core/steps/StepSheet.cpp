@@ -84,7 +84,7 @@ QColor colorOf(const knot::DiagramDrawing& d, int component) {
 /// Paint one step into `box` (painter units): number and caption on top, the diagram below, seen from above.
 void paintStep(QPainter& painter, const Sheet& sheet, const StepPicture& step, const QRectF& box) {
     // About 13 pt on an A4 page, and proportionally smaller in a grid cell or a small image.
-    const double textHeight = std::max(10.0, std::min(box.height() * 0.06, box.width() * 0.035));
+    const double textHeight = std::max(10.0, std::min(box.height() * 0.07, box.width() * 0.04));
     QFont font(QStringLiteral("sans-serif"));
     font.setPixelSize(std::max(1, int(std::lround(textHeight * 0.7))));
     painter.setFont(font);
