@@ -13,6 +13,8 @@ enum CommandId {
     SetClothThicknessId,
     /// The moves of one drag fold into one entry.
     DragSceneId,
+    /// Renaming one step (typing in its caption).
+    RenameStepId,
 };
 
 } // namespace ou::ui

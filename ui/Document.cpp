@@ -12,6 +12,7 @@ void Document::reset(Scene scene, const QString& filePath) {
     filePath_ = filePath;
     undoStack_.setClean();
     Q_EMIT structureChanged();
+    Q_EMIT stepsChanged();
     Q_EMIT filePathChanged(filePath_);
 }
 
@@ -27,8 +28,17 @@ QString Document::saveAs(const QString& filePath) {
 }
 
 void Document::replaceSceneForCommand(Scene scene) {
+    const bool stepsDiffer = !(scene.steps == scene_.steps);
     scene_ = std::move(scene);
     Q_EMIT structureChanged();
+    if (stepsDiffer) {
+        Q_EMIT stepsChanged();
+    }
+}
+
+void Document::setStepsForCommand(std::vector<TyingStep> steps) {
+    scene_.steps = std::move(steps);
+    Q_EMIT stepsChanged();
 }
 
 void Document::objectChangedByCommand(std::size_t index, bool geometry) {

@@ -35,6 +35,7 @@ public:
     void objectChangedByCommand(std::size_t index, bool geometry);
     void insertObjectForCommand(std::size_t index, SceneObject object);
     SceneObject takeObjectForCommand(std::size_t index);
+    void setStepsForCommand(std::vector<TyingStep> steps);
 
 Q_SIGNALS:
     /// The objects were added, removed or replaced: anything indexed by object must be rebuilt.
@@ -42,6 +43,8 @@ Q_SIGNALS:
     /// One object changed: its name, flags or colour, and its shape when `geometry` is true.
     void objectChanged(int index, bool geometry);
     void filePathChanged(const QString& path);
+    /// The tying steps changed (added, removed, moved, renamed, replaced, or a new scene).
+    void stepsChanged();
 
 private:
     Scene scene_;

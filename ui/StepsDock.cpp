@@ -1,0 +1,272 @@
+#include "StepsDock.h"
+
+#include "StepCommands.h"
+#include "steps/TyingSteps.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QListWidget>
+#include <QSlider>
+#include <QStyle>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <cmath>
+
+namespace ou::ui {
+
+namespace {
+constexpr int sliderUnitsPerStep = 100;
+constexpr int frameMilliseconds = 16;
+
+QToolButton* button(QWidget* parent, const QString& text, const QString& tip, QStyle::StandardPixmap icon) {
+    auto* b = new QToolButton(parent);
+    b->setText(text);
+    b->setToolTip(tip);
+    b->setIcon(parent->style()->standardIcon(icon));
+    b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    b->setAutoRaise(true);
+    return b;
+}
+} // namespace
+
+StepsDock::StepsDock(Document* document, QWidget* parent) : QWidget(parent), document_(document) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+
+    auto* edits = new QHBoxLayout;
+    add_ = button(this, tr("Add step"), tr("Capture the scene as a new step after the selected one"),
+                  QStyle::SP_FileDialogNewFolder);
+    replace_ = button(this, tr("Replace"), tr("Replace the selected step by the scene as it is now"),
+                      QStyle::SP_BrowserReload);
+    delete_ = button(this, tr("Delete"), tr("Delete the selected step"), QStyle::SP_TrashIcon);
+    up_ = button(this, QString(), tr("Move the selected step up"), QStyle::SP_ArrowUp);
+    down_ = button(this, QString(), tr("Move the selected step down"), QStyle::SP_ArrowDown);
+    for (QToolButton* b : {add_, replace_, delete_, up_, down_}) {
+        edits->addWidget(b);
+    }
+    edits->addStretch();
+    layout->addLayout(edits);
+
+    list_ = new QListWidget(this);
+    list_->setSelectionMode(QAbstractItemView::SingleSelection);
+    list_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+    list_->setToolTip(tr("Double-click a step to edit its caption; select it to see it in the view"));
+    layout->addWidget(list_, 1);
+
+    record_ = new QCheckBox(tr("Record a step after every operation"), this);
+    record_->setToolTip(tr("Each completed swap, drag or drawn rope adds a step (prune them later)"));
+    layout->addWidget(record_);
+
+    auto* replay = new QHBoxLayout;
+    play_ = button(this, tr("Play"), tr("Replay the steps as an animation"), QStyle::SP_MediaPlay);
+    speed_ = new QComboBox(this);
+    speed_->setToolTip(tr("Replay speed"));
+    for (const auto& [label, factor] : {std::pair{"0.5×", 0.5}, {"1×", 1.0}, {"2×", 2.0}, {"4×", 4.0}}) {
+        speed_->addItem(QString::fromUtf8(label), factor);
+    }
+    speed_->setCurrentIndex(1);
+    slider_ = new QSlider(Qt::Horizontal, this);
+    slider_->setToolTip(tr("Replay position"));
+    replay->addWidget(play_);
+    replay->addWidget(speed_);
+    replay->addWidget(slider_, 1);
+    layout->addLayout(replay);
+
+    connect(add_, &QToolButton::clicked, this, &StepsDock::addStep);
+    connect(replace_, &QToolButton::clicked, this, &StepsDock::replaceSelected);
+    connect(delete_, &QToolButton::clicked, this, &StepsDock::deleteSelected);
+    connect(up_, &QToolButton::clicked, this, [this] { moveSelected(-1); });
+    connect(down_, &QToolButton::clicked, this, [this] { moveSelected(+1); });
+    connect(play_, &QToolButton::clicked, this, [this] { isPlaying() ? pause() : play(); });
+    connect(slider_, &QSlider::valueChanged, this, [this](int value) {
+        if (!rebuilding_ && !isPlaying()) {
+            setPosition(double(value) / sliderUnitsPerStep);
+        }
+    });
+    connect(list_, &QListWidget::itemSelectionChanged, this, &StepsDock::selectionChanged);
+    connect(list_, &QListWidget::itemChanged, this, &StepsDock::itemEdited);
+    connect(document_, &Document::stepsChanged, this, &StepsDock::rebuild);
+    connect(document_, &Document::structureChanged, this, &StepsDock::updateButtons);
+    timer_.setInterval(frameMilliseconds);
+    connect(&timer_, &QTimer::timeout, this, &StepsDock::tick);
+    rebuild();
+}
+
+bool StepsDock::autoRecord() const {
+    return record_->isChecked();
+}
+void StepsDock::setAutoRecord(bool on) {
+    record_->setChecked(on);
+}
+
+int StepsDock::selectedRow() const {
+    const auto items = list_->selectedItems();
+    return items.isEmpty() ? -1 : list_->row(items.first());
+}
+
+void StepsDock::rebuild() {
+    const int keep = selectedRow();
+    rebuilding_ = true;
+    list_->clear();
+    const auto& steps = document_->scene().steps;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        auto* item = new QListWidgetItem(QString::fromStdString(steps[i].caption), list_);
+        item->setFlags(item->flags() | Qt::ItemIsEditable);
+        item->setData(Qt::UserRole, int(i));
+        item->setToolTip(tr("Step %1").arg(i + 1));
+    }
+    slider_->setRange(0, std::max(0, int(steps.size()) - 1) * sliderUnitsPerStep);
+    if (keep >= 0 && keep < list_->count()) {
+        list_->setCurrentRow(keep);
+    }
+    rebuilding_ = false;
+    if (steps.size() < 2 && isPlaying()) {
+        pause();
+    }
+    if (previewing_) {
+        selectionChanged();
+    }
+    updateButtons();
+}
+
+void StepsDock::updateButtons() {
+    const int row = selectedRow();
+    const int count = list_->count();
+    replace_->setEnabled(row >= 0);
+    delete_->setEnabled(row >= 0);
+    up_->setEnabled(row > 0);
+    down_->setEnabled(row >= 0 && row + 1 < count);
+    play_->setEnabled(count >= 2);
+    slider_->setEnabled(count >= 2);
+    play_->setText(isPlaying() ? tr("Pause") : tr("Play"));
+    play_->setIcon(style()->standardIcon(isPlaying() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+}
+
+void StepsDock::addStep() {
+    const int row = selectedRow();
+    const int index = row >= 0 ? row + 1 : list_->count();
+    document_->undoStack()->push(addStepCommand(document_, index, tr("Step %1").arg(index + 1)));
+    list_->setCurrentRow(index);
+}
+
+void StepsDock::replaceSelected() {
+    if (QUndoCommand* c = replaceStepCommand(document_, selectedRow())) {
+        document_->undoStack()->push(c);
+    }
+}
+
+void StepsDock::deleteSelected() {
+    const int row = selectedRow();
+    if (QUndoCommand* c = removeStepCommand(document_, row)) {
+        document_->undoStack()->push(c);
+        if (list_->count() > 0) {
+            list_->setCurrentRow(std::min(row, list_->count() - 1));
+        }
+    }
+}
+
+void StepsDock::moveSelected(int delta) {
+    const int row = selectedRow();
+    if (QUndoCommand* c = moveStepCommand(document_, row, row + delta)) {
+        document_->undoStack()->push(c);
+        list_->setCurrentRow(row + delta);
+    }
+}
+
+void StepsDock::itemEdited(QListWidgetItem* item) {
+    if (rebuilding_) {
+        return;
+    }
+    const int row = list_->row(item);
+    if (QUndoCommand* c = renameStepCommand(document_, row, item->text())) {
+        document_->undoStack()->push(c);
+    }
+}
+
+void StepsDock::selectionChanged() {
+    if (rebuilding_) {
+        return;
+    }
+    updateButtons();
+    const int row = selectedRow();
+    if (row < 0) {
+        clearPreview();
+        return;
+    }
+    if (!isPlaying()) {
+        position_ = row;
+        rebuilding_ = true;
+        slider_->setValue(row * sliderUnitsPerStep);
+        rebuilding_ = false;
+    }
+    previewing_ = true;
+    Q_EMIT previewRequested(document_->scene().steps[std::size_t(row)].objects);
+}
+
+void StepsDock::clearPreview() {
+    if (isPlaying()) {
+        pause();
+    }
+    if (previewing_) {
+        previewing_ = false;
+        Q_EMIT previewCleared();
+    }
+}
+
+void StepsDock::play() {
+    const int count = int(document_->scene().steps.size());
+    if (count < 2) {
+        return;
+    }
+    if (position_ >= count - 1) {
+        position_ = 0.0;
+    }
+    timer_.start();
+    updateButtons();
+}
+
+void StepsDock::pause() {
+    timer_.stop();
+    updateButtons();
+}
+
+void StepsDock::tick() {
+    const int count = int(document_->scene().steps.size());
+    const double speed = speed_->currentData().toDouble();
+    double next = position_ + speed * frameMilliseconds / 1000.0 / secondsPerStep;
+    if (next >= count - 1) {
+        next = count - 1;
+        pause();
+    }
+    setPosition(next);
+}
+
+void StepsDock::setPosition(double steps) {
+    const auto& all = document_->scene().steps;
+    if (all.empty() || !std::isfinite(steps)) {
+        return;
+    }
+    position_ = std::clamp(steps, 0.0, double(all.size() - 1));
+    const auto k = std::size_t(std::floor(position_));
+    const double t = position_ - double(k);
+    rebuilding_ = true;
+    slider_->setValue(int(std::lround(position_ * sliderUnitsPerStep)));
+    rebuilding_ = false;
+    previewing_ = true;
+    if (k + 1 < all.size()) {
+        Q_EMIT previewRequested(steps::interpolate(all[k], all[k + 1], t));
+    } else {
+        Q_EMIT previewRequested(all[k].objects);
+    }
+}
+
+void StepsDock::operationFinished(const QString& label) {
+    if (!autoRecord()) {
+        return;
+    }
+    const int index = list_->count();
+    document_->undoStack()->push(addStepCommand(document_, index, label));
+}
+
+} // namespace ou::ui
