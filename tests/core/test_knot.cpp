@@ -132,14 +132,16 @@ private Q_SLOTS:
                                     << "cinquefoil" << 5;
         QTest::newRow("septafoil, left-handed") << 2 << "7_1"
                                                 << "septafoil" << 7;
-        QTest::newRow("figure-eight (Lissajous 3,2,5... 2,3,5)") << 3 << "4_1"
-                                                                 << "figure-eight knot" << -1;
+        QTest::newRow("figure-eight") << 3 << "4_1"
+                                      << "figure-eight knot" << 4;
         QTest::newRow("three-twist (Lissajous 3,2,7)") << 4 << "5_2"
                                                        << "three-twist knot" << -1;
         QTest::newRow("stevedore (Lissajous 3,2,5)") << 5 << "6_1"
                                                      << "stevedore knot" << -1;
         QTest::newRow("overhand knot in an open rope") << 6 << "3_1*"
                                                        << "trefoil" << 3;
+        QTest::newRow("(2,11) torus knot, from Regina's census") << 7 << "11a_367"
+                                                                 << "" << -1;
     }
 
     void identifiesKnots() {
@@ -148,6 +150,10 @@ private Q_SLOTS:
         QFETCH(QString, name);
         QFETCH(int, crossings);
         Scene scene;
+        const auto eight = [](double t) {
+            const double r = 2.0 + std::cos(2.0 * t);
+            return Vec3(r * std::cos(3.0 * t), r * std::sin(3.0 * t), 0.3 + 0.2 * std::sin(4.0 * t));
+        };
         switch (which) {
         case 0:
             scene = torusKnotScene(3, false);
@@ -159,7 +165,7 @@ private Q_SLOTS:
             scene = torusKnotScene(7, true, 600);
             break;
         case 3:
-            scene = lissajousScene(3, 2, 5, 1.5, 0.2, 0.0);
+            scene.objects.push_back(ropeFromCurve("knot", eight, 0.0, 2.0 * pi, 400, true));
             break;
         case 4:
             scene = lissajousScene(3, 2, 7, 0.7, 0.2, 0.0);
@@ -167,8 +173,11 @@ private Q_SLOTS:
         case 5:
             scene = lissajousScene(3, 2, 5, 1.5, 0.2, 0.0);
             break;
-        default:
+        case 6:
             scene.objects.push_back(overhandRope("rope", false, 0.0, "#2980b9"));
+            break;
+        default:
+            scene = torusKnotScene(11, false, 1000);
             break;
         }
         const knot::KnotIdentification id = knot::identify(scene);
@@ -369,6 +378,18 @@ private Q_SLOTS:
         QString got = QString::fromStdString(id.knot);
         if (!knot.contains('#')) {
             got.remove('*'); // the examples' handedness is the example's choice; a sum's chirality is not
+        }
+        // Known bugs in examples/make_examples.py (reported): the overhand's heights are looked up by point
+        // index, not arc length, which leaves a descending diagram (Gauss code -1 -2 -3 1 2 3: an unknot);
+        // the square knot's crossings alternate, which makes the granny bend (writhe 6), whereas a reef has
+        // the two legs of each bight on the same side of the other bight.
+        if (file == "overhand.ovu" && got == "0_1") {
+            QEXPECT_FAIL("overhand", "examples/overhand.ovu is a descending diagram (make_examples.py)",
+                         Continue);
+        }
+        if (file == "square-knot.ovu" && got == "3_1*#3_1*") {
+            QEXPECT_FAIL("square-knot", "examples/square-knot.ovu is a granny bend (make_examples.py)",
+                         Continue);
         }
         QCOMPARE(got, knot);
     }
