@@ -51,13 +51,28 @@ DiagramDrawing drawDiagram(const Diagram& d, double ropeRadius, const DrawingOpt
         const double length = s[n];
         // Cuts around the under-passages, as arc-length intervals (a cut may wrap past the start).
         std::vector<std::pair<double, double>> cuts;
-        for (const Passage& p : d.passages[ci]) {
+        const auto& passages = d.passages[ci];
+        std::vector<double> where;
+        for (const Passage& p : passages) {
+            where.push_back(s[p.at.segment] + p.at.t * (s[p.at.segment + 1] - s[p.at.segment]));
+        }
+        for (std::size_t k = 0; k < passages.size(); ++k) {
+            const Passage& p = passages[k];
             if (p.over || d.crossings[p.crossing].onClosure) {
                 continue;
             }
             ++out.gapCount;
-            const double at = s[p.at.segment] + p.at.t * (s[p.at.segment + 1] - s[p.at.segment]);
-            double a = at - out.gap, b = at + out.gap;
+            const double at = where[k];
+            // A gap never reaches halfway to the next passage, so that every crossing keeps its own gap.
+            double half = out.gap;
+            if (passages.size() > 1) {
+                const std::size_t m = passages.size();
+                const double next = std::fmod(where[(k + 1) % m] - at + 2.0 * length, length);
+                const double prev = std::fmod(at - where[(k + m - 1) % m] + 2.0 * length, length);
+                half =
+                    std::min(half, 0.45 * std::min(next > 0.0 ? next : length, prev > 0.0 ? prev : length));
+            }
+            double a = at - half, b = at + half;
             if (a < 0.0) {
                 cuts.push_back({a + length, length});
                 a = 0.0;
@@ -79,7 +94,7 @@ DiagramDrawing drawDiagram(const Diagram& d, double ropeRadius, const DrawingOpt
         };
         // Walk the segments, splitting them at cut boundaries; keep what is outside cuts and not closing.
         std::vector<DrawnStrand> pieces;
-        DrawnStrand current{int(ci), {}};
+        DrawnStrand current{int(ci), -1, {}};
         const auto flush = [&] {
             if (current.points.size() >= 2) {
                 pieces.push_back(current);
@@ -117,6 +132,7 @@ DiagramDrawing drawDiagram(const Diagram& d, double ropeRadius, const DrawingOpt
                     continue;
                 }
                 if (current.points.empty()) {
+                    current.object = c.sources[i].object;
                     current.points.push_back(pointAt(i, a));
                 }
                 current.points.push_back(pointAt(i, b));

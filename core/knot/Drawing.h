@@ -19,6 +19,8 @@ struct DrawingOptions {
 /// One unbroken stretch of a component, in world (x, y).
 struct DrawnStrand {
     int component = -1;
+    /// The rope it belongs to (index in Scene::objects; for curves given directly, the curve index).
+    int object = -1;
     std::vector<Vec2> points;
 };
 

@@ -74,23 +74,19 @@ private:
 void paint(QPainter& painter, const detail::Picture& p) {
     painter.setRenderHint(QPainter::Antialiasing);
     painter.fillRect(QRectF(0, 0, p.width, p.height), Qt::white);
-    const auto color = [&](int c) {
-        return QColor(QString::fromStdString(c < int(p.colors.size()) && p.colors[c].size() == 7
-                                                 ? p.colors[c]
-                                                 : Scene::paletteColor(std::size_t(c))));
-    };
     for (const detail::Picture::Strand& s : p.strands) {
         QPainterPath path(QPointF(s.points[0].x(), s.points[0].y()));
         for (std::size_t i = 1; i < s.points.size(); ++i) {
             path.lineTo(s.points[i].x(), s.points[i].y());
         }
-        painter.setPen(QPen(color(s.component), p.lineWidth, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        painter.setPen(QPen(QColor(QString::fromStdString(s.color)), p.lineWidth, Qt::SolidLine, Qt::RoundCap,
+                            Qt::RoundJoin));
         painter.setBrush(Qt::NoBrush);
         painter.drawPath(path);
     }
     painter.setPen(Qt::NoPen);
     for (const detail::Picture::Arrow& a : p.arrows) {
-        painter.setBrush(color(a.component));
+        painter.setBrush(QColor(QString::fromStdString(a.color)));
         const QPointF tri[3] = {{a.tip.x(), a.tip.y()}, {a.left.x(), a.left.y()}, {a.right.x(), a.right.y()}};
         painter.drawPolygon(tri, 3);
     }

@@ -74,7 +74,14 @@ Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidt
     };
     const double tolerance = 0.02 * drawing.gap;
     for (const knot::DrawnStrand& s : drawing.strands) {
-        Picture::Strand out{s.component, {}};
+        std::string color = s.component < int(p.colors.size()) ? p.colors[s.component] : std::string();
+        if (s.object >= 0 && s.object < int(scene.objects.size())) {
+            color = scene.objects[s.object].color;
+        }
+        if (color.size() != 7 || color[0] != '#') {
+            color = Scene::paletteColor(std::size_t(s.component));
+        }
+        Picture::Strand out{s.component, color, {}};
         for (const Vec2& w : simplified(s.points, tolerance)) {
             out.points.push_back(page(w));
         }
@@ -90,7 +97,14 @@ Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidt
         for (const knot::OrientationArrow& arrow : drawing.arrows) {
             const Vec2 n(-arrow.direction.y(), arrow.direction.x());
             const Vec2 base = arrow.point - a * arrow.direction;
-            p.arrows.push_back({arrow.component, page(arrow.point + a * arrow.direction),
+            std::string color = Scene::paletteColor(std::size_t(arrow.component));
+            for (const Picture::Strand& s : p.strands) {
+                if (s.component == arrow.component) {
+                    color = s.color;
+                    break;
+                }
+            }
+            p.arrows.push_back({arrow.component, color, page(arrow.point + a * arrow.direction),
                                 page(base + 0.8 * a * n), page(base - 0.8 * a * n)});
         }
     }

@@ -19,6 +19,8 @@ struct Picture {
     double fontSize = 10.0;
     struct Strand {
         int component = 0;
+        /// "#rrggbb": the colour of the rope the strand belongs to.
+        std::string color;
         std::vector<Vec2> points;
     };
     std::vector<Strand> strands;
@@ -29,6 +31,7 @@ struct Picture {
     std::vector<Label> labels;
     struct Arrow {
         int component = 0;
+        std::string color;
         Vec2 tip, left, right;
     };
     std::vector<Arrow> arrows;

@@ -3,6 +3,7 @@
 #include "io/export/Picture.h"
 #include "knot/Codes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -34,11 +35,6 @@ std::string general(double x) {
     return buf;
 }
 
-std::string color(const std::vector<std::string>& colors, int component) {
-    return component < int(colors.size()) && colors[component].size() == 7 ? colors[component]
-                                                                           : Scene::paletteColor(component);
-}
-
 } // namespace
 
 std::string svgText(const Scene& scene, const ExportOptions& options) {
@@ -56,7 +52,7 @@ std::string svgText(const Scene& scene, const ExportOptions& options) {
          fixed(p.lineWidth, 2) + "\">\n";
     for (const Picture::Strand& strand : p.strands) {
         s += "    <path class=\"strand\" data-component=\"" + std::to_string(strand.component + 1) +
-             "\" stroke=\"" + color(p.colors, strand.component) + "\" d=\"M " + pt(strand.points.front());
+             "\" stroke=\"" + strand.color + "\" d=\"M " + pt(strand.points.front());
         for (std::size_t i = 1; i < strand.points.size(); ++i) {
             s += " L " + pt(strand.points[i]);
         }
@@ -66,8 +62,8 @@ std::string svgText(const Scene& scene, const ExportOptions& options) {
     if (!p.arrows.empty()) {
         s += "  <g class=\"arrows\" stroke=\"none\">\n";
         for (const Picture::Arrow& a : p.arrows) {
-            s += "    <path fill=\"" + color(p.colors, a.component) + "\" d=\"M " + pt(a.tip) + " L " +
-                 pt(a.left) + " L " + pt(a.right) + " Z\"/>\n";
+            s += "    <path fill=\"" + a.color + "\" d=\"M " + pt(a.tip) + " L " + pt(a.left) + " L " +
+                 pt(a.right) + " Z\"/>\n";
         }
         s += "  </g>\n";
     }
@@ -99,28 +95,34 @@ std::string tikzText(const Scene& scene, const ExportOptions& options) {
         "% Knot diagram exported by Overunder (\\usepackage{tikz}; each under-strand is broken at its "
         "crossing)\n";
     s += "\\begin{tikzpicture}[x=1cm, y=1cm, line cap=round, line join=round]\n";
-    for (std::size_t c = 0; c < p.colors.size(); ++c) {
-        std::string hex = color(p.colors, int(c)).substr(1);
-        for (char& ch : hex) {
-            ch = char(std::toupper(static_cast<unsigned char>(ch)));
-        }
-        s += "\\definecolor{component" + std::string(1, char('A' + c % 26)) +
-             (c >= 26 ? std::to_string(c / 26) : "") + "}{HTML}{" + hex + "}\n";
-    }
-    const auto name = [](int c) {
-        return "component" + std::string(1, char('A' + c % 26)) + (c >= 26 ? std::to_string(c / 26) : "");
+    // One TikZ colour per rope colour, named in order of appearance.
+    std::vector<std::string> palette;
+    const auto name = [&](const std::string& color) {
+        auto it = std::find(palette.begin(), palette.end(), color);
+        const std::size_t k = std::size_t(it - palette.begin());
+        return "ropecolor" + std::string(1, char('A' + k % 26)) + (k >= 26 ? std::to_string(k / 26) : "");
     };
+    for (const Picture::Strand& strand : p.strands) {
+        if (std::find(palette.begin(), palette.end(), strand.color) == palette.end()) {
+            palette.push_back(strand.color);
+            std::string hex = strand.color.substr(1);
+            for (char& ch : hex) {
+                ch = char(std::toupper(static_cast<unsigned char>(ch)));
+            }
+            s += "\\definecolor{" + name(strand.color) + "}{HTML}{" + hex + "}\n";
+        }
+    }
     const double pt_per_cm = 72.27 / 2.54;
     for (const Picture::Strand& strand : p.strands) {
-        s += "\\draw[" + name(strand.component) + ", line width=" + fixed(p.lineWidth * pt_per_cm, 2) +
-             "pt] " + pt(strand.points.front());
+        s += "\\draw[" + name(strand.color) + ", line width=" + fixed(p.lineWidth * pt_per_cm, 2) + "pt] " +
+             pt(strand.points.front());
         for (std::size_t i = 1; i < strand.points.size(); ++i) {
             s += (i % 6 == 0 ? "\n    -- " : " -- ") + pt(strand.points[i]);
         }
         s += ";\n";
     }
     for (const Picture::Arrow& a : p.arrows) {
-        s += "\\fill[" + name(a.component) + "] " + pt(a.tip) + " -- " + pt(a.left) + " -- " + pt(a.right) +
+        s += "\\fill[" + name(a.color) + "] " + pt(a.tip) + " -- " + pt(a.left) + " -- " + pt(a.right) +
              " -- cycle;\n";
     }
     for (const Picture::Label& l : p.labels) {

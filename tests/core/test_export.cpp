@@ -1,0 +1,274 @@
+// Exporters: SVG, TikZ, PDF, PNG pictures of the knot diagram, the codes as text, OBJ tubes and cloth.
+
+#include "KnotScenes.h"
+#include "io/SceneFormat.h"
+#include "io/export/Exporter.h"
+#include "knot/Diagram.h"
+
+#include <QtCore/QFile>
+#include <QtCore/QProcess>
+#include <QtCore/QTemporaryDir>
+#include <QtCore/QXmlStreamReader>
+#include <QtGui/QGuiApplication>
+#include <QtGui/QImage>
+#include <QtTest/QtTest>
+
+using namespace ou;
+using namespace ou::test;
+
+namespace {
+
+QString readFile(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        return {};
+    }
+    return QString::fromUtf8(f.readAll());
+}
+
+QString golden(const QString& name) {
+    return QStringLiteral(OVERUNDER_TEST_DATA_DIR "/knot/") + name;
+}
+
+void compareGolden(const std::string& actual, const QString& name) {
+    if (qEnvironmentVariableIsSet("OVERUNDER_UPDATE_GOLDEN")) {
+        QFile f(golden(name));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(actual.data(), qint64(actual.size()));
+        return;
+    }
+    const QString expected = readFile(golden(name));
+    QVERIFY2(!expected.isEmpty(), qPrintable("missing golden file " + golden(name)));
+    QCOMPARE(QString::fromStdString(actual), expected);
+}
+
+struct SvgStrands {
+    int strands = 0;
+    QList<QPointF> ends; ///< both end points of every strand path
+    bool ok = false;
+};
+
+/// Parse the SVG (it must be well-formed XML) and collect its strand paths ("M x y L x y ...").
+SvgStrands parseSvg(const QString& svg) {
+    SvgStrands out;
+    QXmlStreamReader xml(svg);
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (xml.isStartElement() && xml.name() == QStringLiteral("path") &&
+            xml.attributes().value("class") == QStringLiteral("strand")) {
+            ++out.strands;
+            const QStringList tokens = xml.attributes().value("d").toString().split(' ', Qt::SkipEmptyParts);
+            QList<QPointF> points;
+            for (int i = 0; i + 2 < tokens.size(); i += 3) {
+                points.push_back({tokens[i + 1].toDouble(), tokens[i + 2].toDouble()});
+            }
+            if (!points.isEmpty()) {
+                out.ends.push_back(points.front());
+                out.ends.push_back(points.back());
+            }
+        }
+    }
+    out.ok = !xml.hasError();
+    return out;
+}
+
+} // namespace
+
+class TestExport : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void everyFormatIsRegistered() {
+        for (const std::string& name : io::exporterNames()) {
+            const auto e = io::createExporter(name);
+            QVERIFY2(e, name.c_str());
+            QCOMPARE(e->name(), name);
+            QVERIFY(
+                QString::fromStdString(e->fileFilter()).contains("*." + QString::fromStdString(e->suffix())));
+        }
+        QVERIFY(!io::createExporter("bmp"));
+    }
+
+    void svgMatchesGoldenFile() {
+        std::string error;
+        io::ExportOptions options;
+        compareGolden(io::exportText("svg", torusKnotScene(3, false), options, error), "trefoil-right.svg");
+        options.crossingNumbers = options.orientationArrows = true;
+        compareGolden(io::exportText("svg", hopfScene(), options, error), "hopf-numbers-arrows.svg");
+    }
+
+    void svgHasOneGapPerCrossing_data() {
+        QTest::addColumn<int>("which");
+        QTest::newRow("trefoil") << 0;
+        QTest::newRow("cinquefoil") << 1;
+        QTest::newRow("Hopf link") << 2;
+        QTest::newRow("Borromean rings, turned (8 crossings)") << 3;
+    }
+
+    void svgHasOneGapPerCrossing() {
+        QFETCH(int, which);
+        const Scene scene = which == 0   ? torusKnotScene(3, false)
+                            : which == 1 ? torusKnotScene(5, false, 400)
+                            : which == 2 ? hopfScene()
+                                         : borromeanScene();
+        const int crossings = int(knot::buildDiagram(scene).crossingCount());
+        QVERIFY(crossings >= 2);
+        std::string error;
+        const SvgStrands svg = parseSvg(QString::fromStdString(io::exportText("svg", scene, {}, error)));
+        QVERIFY(svg.ok);
+        // Closed curves: every gap ends one strand and starts the next, so strands = gaps = crossings.
+        QCOMPARE(svg.strands, crossings);
+        // And every strand end is at a gap: another strand end is just across it.
+        for (int i = 0; i < svg.ends.size(); ++i) {
+            double nearest = 1e9;
+            for (int j = 0; j < svg.ends.size(); ++j) {
+                if (j != i) {
+                    nearest = std::min(nearest, QLineF(svg.ends[i], svg.ends[j]).length());
+                }
+            }
+            QVERIFY2(nearest < 60.0, qPrintable(QString::number(nearest)));
+        }
+    }
+
+    void tikzMatchesGoldenFile() {
+        std::string error;
+        io::ExportOptions options;
+        options.crossingNumbers = true;
+        const std::string tikz = io::exportText("tikz", torusKnotScene(3, false), options, error);
+        QVERIFY(tikz.find("\\begin{tikzpicture}") != std::string::npos);
+        compareGolden(tikz, "trefoil-right.tikz");
+    }
+
+    void codesMatchGoldenFiles() {
+        QTemporaryDir dir;
+        const Scene scene = torusKnotScene(3, false);
+        std::string all;
+        for (const char* format : {"pd", "gauss", "dt"}) {
+            const auto e = io::createExporter(format);
+            const QString file = dir.filePath(format);
+            QVERIFY2(e->write(scene, file.toStdString(), {}), e->errorString().c_str());
+            all += "# " + std::string(format) + "\n" + readFile(file).toStdString();
+        }
+        compareGolden(all, "trefoil-right.txt");
+    }
+
+    void dtOfALinkFailsAndKeepsTheOldFile() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("codes.txt");
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("old");
+        }
+        const auto e = io::createExporter("dt");
+        QVERIFY(!e->write(hopfScene(), file.toStdString(), {}));
+        QVERIFY(QString::fromStdString(e->errorString()).contains("2 components"));
+        QCOMPARE(readFile(file), QStringLiteral("old"));
+    }
+
+    void unwritablePlaceIsAnError() {
+        const auto e = io::createExporter("svg");
+        QVERIFY(!e->write(torusKnotScene(3, false), "/nonexistent-directory/x.svg", {}));
+        QVERIFY(QString::fromStdString(e->errorString()).contains("/nonexistent-directory/x.svg"));
+    }
+
+    void pngIsAPictureOfTheRopes() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("trefoil.png");
+        io::ExportOptions options;
+        options.imageWidth = 300;
+        options.crossingNumbers = true;
+        const auto e = io::createExporter("png");
+        QVERIFY2(e->write(torusKnotScene(3, false), file.toStdString(), options), e->errorString().c_str());
+        const QImage image(file);
+        QCOMPARE(image.width(), 300);
+        QVERIFY(image.height() > 200);
+        QCOMPARE(image.pixelColor(0, 0), QColor(Qt::white)); // the margin
+        int rope = 0;
+        for (int y = 0; y < image.height(); ++y) {
+            for (int x = 0; x < image.width(); ++x) {
+                rope += image.pixelColor(x, y) == QColor("#2980b9") ? 1 : 0;
+            }
+        }
+        QVERIFY2(rope > 1000, qPrintable(QString::number(rope)));
+    }
+
+    void pdfIsAPdf() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("trefoil.pdf");
+        const auto e = io::createExporter("pdf");
+        QVERIFY2(e->write(torusKnotScene(3, false), file.toStdString(), {}), e->errorString().c_str());
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray bytes = f.readAll();
+        QVERIFY(bytes.startsWith("%PDF-"));
+        QVERIFY(bytes.size() > 500);
+    }
+
+    void objHasTubesAndCloth() {
+        Scene scene = torusKnotScene(3, false, 50);
+        scene.objects.push_back(overhandRope("open", true, 8.0, "#c0392b"));
+        SceneObject cloth;
+        cloth.id = "sheet";
+        cloth.shape = Cloth{0.05, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 2}, {1, 3, 2}}, ""};
+        scene.objects.push_back(cloth);
+        std::string error;
+        io::ExportOptions options;
+        options.tubeSides = 8;
+        const QString obj = QString::fromStdString(io::exportText("obj", scene, options, error));
+        const std::size_t openPoints = scene.objects[1].rope().points.size();
+        int vertices = 0, faces = 0, objects = 0;
+        bool inRange = true;
+        const int expectedVertices = 50 * 8 + int(openPoints) * 8 + 2 + 4;
+        for (const QString& line : obj.split('\n')) {
+            if (line.startsWith("v ")) {
+                ++vertices;
+            } else if (line.startsWith("f ")) {
+                ++faces;
+                for (const QString& index : line.mid(2).split(' ')) {
+                    inRange = inRange && index.toInt() >= 1 && index.toInt() <= expectedVertices;
+                }
+            } else if (line.startsWith("o ")) {
+                ++objects;
+            }
+        }
+        QCOMPARE(objects, 3);
+        QCOMPARE(vertices, expectedVertices);
+        // Closed tube: 2 triangles per side per segment; open tube: one segment fewer plus two caps; cloth.
+        QCOMPARE(faces, 50 * 8 * 2 + int(openPoints - 1) * 8 * 2 + 2 * 8 + 2);
+        QVERIFY(inRange);
+    }
+
+    void cliExportWritesEveryFormat() {
+        QTemporaryDir dir;
+        const QString scene = dir.filePath("trefoil.ovu");
+        QVERIFY(saveScene(torusKnotScene(3, false), scene.toStdString()).empty());
+        for (const std::string& format : io::exporterNames()) {
+            const QString out = dir.filePath("out." + QString::fromStdString(format));
+            QProcess cli;
+            cli.start(QStringLiteral(OVERUNDER_CLI),
+                      {"export", scene, "--format", QString::fromStdString(format), "-o", out, "--numbers"});
+            QVERIFY(cli.waitForFinished(30000));
+            QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+            QVERIFY2(QFile(out).size() > 0, format.c_str());
+        }
+        QProcess bad;
+        bad.start(QStringLiteral(OVERUNDER_CLI),
+                  {"export", scene, "--format", "bmp", "-o", dir.filePath("x")});
+        QVERIFY(bad.waitForFinished(30000));
+        QCOMPARE(bad.exitCode(), 2);
+        QVERIFY(bad.readAllStandardError().contains("unknown format"));
+    }
+};
+
+int main(int argc, char** argv) {
+    // PNG and PDF painting needs a QGuiApplication; no window is shown.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QGuiApplication app(argc, argv);
+    TestExport test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_export.moc"
