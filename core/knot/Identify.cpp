@@ -605,11 +605,13 @@ KnotIdentification identify(const Diagram& diagram, const IdentifyOptions& optio
         return r;
     }
     regina::Link link = detail::toRegina(diagram);
-    r.jones = detail::jonesText(link.jones());
-    r.homfly = detail::homflyText(link.homfly());
+    // The bracket belongs to the diagram as drawn; the Jones and HOMFLY-PT polynomials are invariants, so they
+    // are computed on the simplified diagram, which is much cheaper for a tangled scene.
     r.bracket = detail::bracketText(link.bracket());
     link.intelligentSimplify();
     r.simplifiedCrossings = int(link.size());
+    r.jones = detail::jonesText(link.jones());
+    r.homfly = detail::homflyText(link.homfly());
     if (r.components == 1) {
         identifyKnot(r, link, options);
     } else {
