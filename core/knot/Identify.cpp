@@ -501,14 +501,15 @@ void identifyKnot(KnotIdentification& r, regina::Link& link, const IdentifyOptio
         return;
     }
     if (found.empty()) {
-        r.note = "not in the table: no knot up to 10 crossings";
-        if (options.useCensus && n >= 11) {
-            r.note +=
-                censusNote.empty() ? " or in Regina's census up to 14 crossings" : " (" + censusNote + ")";
+        r.note = "not in the table: no knot of the Rolfsen table (up to 10 crossings), nor a sum of two, has "
+                 "these invariants";
+        if (n >= 11 && !options.useCensus) {
+            r.note += "; Regina's census of 11 to 14 crossings was not searched";
+        } else if (n >= 11 && !censusNote.empty()) {
+            r.note += "; " + censusNote;
         } else if (n >= 11) {
-            r.note += " (the census of 11 to 14 crossings was not searched)";
+            r.note += ", and no knot of Regina's census of 11 to " + std::to_string(std::min(n, 14)) + " crossings";
         }
-        r.note += " has these invariants";
         if (n > 14) {
             r.note += "; the diagram still has " + std::to_string(n) + " crossings after simplification";
         }

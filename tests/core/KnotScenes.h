@@ -8,6 +8,7 @@
 #include <functional>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace ou::test {
 
@@ -117,6 +118,65 @@ inline Scene lissajousScene(int nx, int ny, int nz, double px, double py, double
         },
         0.0, 2.0 * pi, 1200, true));
     return s;
+}
+
+} // namespace ou::test
+
+namespace ou::test {
+
+/// The closure of a braid as ropes lying around a circle: strand position p at radius 3 + p, generator i > 0
+/// (σ_i) a positive crossing where the strands in positions i − 1 and i (from 0) swap, the one moving
+/// outwards passing over; −i its inverse. One closed rope per component.
+inline Scene closedBraidScene(int strands, const std::vector<int>& word) {
+    Scene scene;
+    const int m = std::max<int>(1, int(word.size()));
+    const int perSlot = 24;
+    std::vector<bool> used(strands, false);
+    // Where the strand entering the braid at position p leaves it.
+    std::vector<int> perm(strands);
+    for (int p = 0; p < strands; ++p) {
+        int q = p;
+        for (int g : word) {
+            const int a = std::abs(g) - 1;
+            q = q == a ? a + 1 : q == a + 1 ? a : q;
+        }
+        perm[p] = q;
+    }
+    for (int p0 = 0; p0 < strands; ++p0) {
+        if (used[p0]) {
+            continue;
+        }
+        SceneObject o;
+        o.id = "strand-" + std::to_string(scene.objects.size() + 1);
+        o.color = Scene::paletteColor(scene.objects.size());
+        Rope rope;
+        rope.radius = 0.1;
+        rope.closed = true;
+        for (int p = p0; !used[p]; p = perm[p]) {
+            used[p] = true;
+            int q = p;
+            for (int k = 0; k < m; ++k) {
+                const int g = word.empty() ? 0 : word[k];
+                const int a = std::abs(g) - 1;
+                const bool moves = g != 0 && (q == a || q == a + 1);
+                const int to = !moves ? q : q == a ? a + 1 : a;
+                const bool outward = to > q;
+                const bool over = moves && (g > 0) == outward;
+                for (int j = 0; j < perSlot; ++j) {
+                    const double u = double(j) / perSlot;
+                    const double theta = 2.0 * pi * (k + u) / m;
+                    const double blend = 0.5 - 0.5 * std::cos(pi * u);
+                    const double r = 3.0 + q + (to - q) * blend;
+                    const double lift = moves ? (over ? 0.2 : -0.2) * std::sin(pi * u) : 0.0;
+                    rope.points.push_back({r * std::cos(theta), r * std::sin(theta), 0.3 + lift});
+                }
+                q = to;
+            }
+        }
+        o.shape = rope;
+        scene.objects.push_back(std::move(o));
+    }
+    return scene;
 }
 
 } // namespace ou::test

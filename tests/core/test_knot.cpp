@@ -195,6 +195,75 @@ private Q_SLOTS:
         QVERIFY(id.inTable);
     }
 
+    // Every knot of the Rolfsen table, laid out as a closed braid of ropes, is named correctly, or the
+    // candidates name it when the invariants cannot decide; never a wrong name.
+    void everyRolfsenKnotAsRopesIsNamed() {
+        QStringList rows = QString::fromUtf8(knot::data::rolfsenBraidsTsv).split('\n', Qt::SkipEmptyParts);
+        knot::IdentifyOptions options;
+        options.useCensus = false;
+        int named = 0, ambiguous = 0, knots = 0;
+        QStringList undecided;
+        for (const QString& row : rows) {
+            const QStringList f = row.split('\t');
+            if (row.startsWith('#') || f[0] == "name") {
+                continue;
+            }
+            std::vector<int> word;
+            for (const QString& g : f.value(2).split(',', Qt::SkipEmptyParts)) {
+                word.push_back(g.toInt());
+            }
+            const Scene scene = closedBraidScene(f[1].toInt(), word);
+            const knot::Diagram d = knot::buildDiagram(scene);
+            QCOMPARE(int(d.crossingCount()), int(word.size()));
+            const knot::KnotIdentification id = knot::identify(d, options);
+            ++knots;
+            QCOMPARE(id.components, 1);
+            if (!id.knot.empty()) {
+                QVERIFY2(QString::fromStdString(id.knot) == f[0],
+                         qPrintable(f[0] + " named " + id.knot.c_str()));
+                ++named;
+            } else {
+                QVERIFY2(std::find(id.candidates.begin(), id.candidates.end(), f[0].toStdString()) !=
+                             id.candidates.end(),
+                         qPrintable(f[0] + ": " + id.note.c_str()));
+                ++ambiguous;
+                undecided << f[0];
+            }
+        }
+        QCOMPARE(knots, 250);
+        qInfo("%d named, %d left to candidates: %s", named, ambiguous, qPrintable(undecided.join(' ')));
+        QVERIFY(named >= 240);
+    }
+
+    void linksAsClosedBraids_data() {
+        QTest::addColumn<int>("strands");
+        QTest::addColumn<QString>("word");
+        QTest::addColumn<QString>("link");
+        QTest::addColumn<int>("components");
+        QTest::newRow("Hopf link") << 2 << "1,1"
+                                   << "L2a1" << 2;
+        QTest::newRow("Borromean rings") << 3 << "1,-2,1,-2,1,-2"
+                                         << "L6a4" << 3;
+        QTest::newRow("Whitehead link") << 3 << "1,1,-2,1,-2"
+                                        << "L5a1" << 2;
+        QTest::newRow("2-component unlink") << 2 << "1,-1"
+                                            << "unlink" << 2;
+    }
+
+    void linksAsClosedBraids() {
+        QFETCH(int, strands);
+        QFETCH(QString, word);
+        QFETCH(QString, link);
+        QFETCH(int, components);
+        std::vector<int> w;
+        for (const QString& g : word.split(',')) {
+            w.push_back(g.toInt());
+        }
+        const knot::KnotIdentification id = knot::identify(closedBraidScene(strands, w));
+        QCOMPARE(id.components, components);
+        QCOMPARE(QString::fromStdString(id.knot).remove('*'), link);
+    }
+
     void swappingOneCrossingOfTheTrefoilUnknotsIt() {
         const Scene scene = trefoilWithOneCrossingSwapped();
         const knot::Diagram d = knot::buildDiagram(scene);
