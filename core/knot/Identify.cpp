@@ -11,7 +11,9 @@
 #include <mutex>
 #include <packet/packet.h>
 #include <set>
+#include <snappea/snappeatriangulation.h>
 #include <sstream>
+#include <triangulation/dim3.h>
 #include <unordered_map>
 
 namespace ou::knot {
@@ -104,6 +106,8 @@ struct TableEntry {
     Poly jones;
     Poly2 homfly;
     Poly2 homflyMirror;
+    int strands = 1;
+    std::vector<int> braid;
 };
 
 struct LinkEntry {
@@ -211,7 +215,9 @@ const Tables& tables() {
                     word.push_back(std::stoi(g));
                 }
             }
-            const regina::Link link = braidClosure(std::stoi(row.at(1)), word);
+            e.strands = std::stoi(row.at(1));
+            e.braid = word;
+            const regina::Link link = braidClosure(e.strands, word);
             e.jones = link.jones();
             e.homfly = link.homfly();
             e.homflyMirror = mirrored(e.homfly);
@@ -456,6 +462,112 @@ std::string joinNames(const std::vector<std::string>& names) {
     return s;
 }
 
+/// The isomorphism signature of Regina's simplified triangulation of the knot's complement. Equal signatures
+/// mean homeomorphic complements, hence (Gordon–Luecke) the same knot up to mirror image; different ones
+/// prove nothing, since simplification need not reach the same triangulation.
+std::string complementSignature(const regina::Link& link) {
+    return link.complement(true).isoSig();
+}
+
+/// The table knot or connected sum a candidate names, as a Regina link; nullopt for census names.
+std::optional<regina::Link> candidateLink(const std::string& name) {
+    std::optional<regina::Link> result;
+    std::istringstream in(name);
+    std::string factor;
+    while (std::getline(in, factor, '#')) {
+        const bool starred = !factor.empty() && factor.back() == '*';
+        const std::string base = starred ? factor.substr(0, factor.size() - 1) : factor;
+        const auto& knots = tables().knots;
+        const auto it =
+            std::find_if(knots.begin(), knots.end(), [&](const TableEntry& e) { return e.name == base; });
+        if (it == knots.end()) {
+            return std::nullopt;
+        }
+        regina::Link l = braidClosure(it->strands, it->braid);
+        if (starred) {
+            l.reflect();
+        }
+        if (result) {
+            result->composeWith(l);
+        } else {
+            result = std::move(l);
+        }
+    }
+    return result;
+}
+
+/// The hyperbolic volume of the complement when SnapPea (inside Regina) finds a geometric structure.
+std::optional<double> hyperbolicVolume(const regina::Link& link) {
+    try {
+        const regina::SnapPeaTriangulation snap(link);
+        if (snap.isNull() || snap.solutionType() != regina::SnapPeaTriangulation::geometric_solution) {
+            return std::nullopt;
+        }
+        return snap.volume();
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
+/// Drop the candidates whose complement has a different hyperbolic volume from the knot's (both found by
+/// SnapPea with a geometric solution; the volumes of knots up to 10 crossings differ by far more than the
+/// tolerance when they differ at all), and every connected sum when the knot is hyperbolic.
+bool ruleOutByVolume(std::vector<Candidate>& found, const regina::Link& link) {
+    const auto own = hyperbolicVolume(link);
+    if (!own) {
+        return false;
+    }
+    std::vector<Candidate> kept;
+    for (const Candidate& c : found) {
+        if (c.knot.find('#') != std::string::npos) {
+            continue; // a hyperbolic knot is prime
+        }
+        const auto l = candidateLink(c.knot);
+        const auto v = l ? hyperbolicVolume(*l) : std::nullopt;
+        if (!v || std::abs(*v - *own) <= 1e-6 * std::max(1.0, *own)) {
+            kept.push_back(c);
+        }
+    }
+    if (kept.empty() || kept.size() == found.size()) {
+        return false;
+    }
+    found = std::move(kept);
+    return true;
+}
+
+/// Keep the one candidate whose complement is the knot's, when exactly one is.
+bool decideByComplement(std::vector<Candidate>& found, const regina::Link& link) {
+    static std::mutex mutex;
+    static std::map<std::string, std::string> cache;
+    std::vector<std::string> sigs;
+    for (const Candidate& c : found) {
+        std::lock_guard lock(mutex);
+        auto it = cache.find(c.knot);
+        if (it == cache.end()) {
+            const auto l = candidateLink(c.knot);
+            if (!l) {
+                return false;
+            }
+            it = cache.emplace(c.knot, complementSignature(*l)).first;
+        }
+        sigs.push_back(it->second);
+    }
+    const std::string own = complementSignature(link);
+    int matches = 0;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < sigs.size(); ++i) {
+        if (sigs[i] == own) {
+            ++matches;
+            at = i;
+        }
+    }
+    if (matches != 1) {
+        return false;
+    }
+    found = {found[at]};
+    return true;
+}
+
 void identifyKnot(KnotIdentification& r, regina::Link& link, const IdentifyOptions& options) {
     const Poly& jones = link.jones();
     const Poly2 homfly = link.homfly();
@@ -479,6 +591,17 @@ void identifyKnot(KnotIdentification& r, regina::Link& link, const IdentifyOptio
             search();
         }
     }
+    std::vector<std::string> ruledOut;
+    if (found.size() > 1) {
+        for (const Candidate& c : found) {
+            ruledOut.push_back(c.knot);
+        }
+        if (decideByComplement(found, link) || (ruleOutByVolume(found, link) && found.size() == 1)) {
+            ruledOut.erase(std::find(ruledOut.begin(), ruledOut.end(), found.front().knot));
+        } else {
+            ruledOut.clear();
+        }
+    }
     if (found.size() == 1) {
         const Candidate& c = found.front();
         r.knot = c.knot;
@@ -498,6 +621,11 @@ void identifyKnot(KnotIdentification& r, regina::Link& link, const IdentifyOptio
         if (r.knot == "0_1") {
             r.name = "unknot";
         }
+        if (!ruledOut.empty()) {
+            r.note += std::string(r.note.empty() ? "" : "; ") + "the polynomials also fit " +
+                      joinNames(ruledOut) + ", but only the complement of " + r.knot +
+                      " is the knot's (Regina's triangulations)";
+        }
         return;
     }
     if (found.empty()) {
@@ -508,7 +636,8 @@ void identifyKnot(KnotIdentification& r, regina::Link& link, const IdentifyOptio
         } else if (n >= 11 && !censusNote.empty()) {
             r.note += "; " + censusNote;
         } else if (n >= 11) {
-            r.note += ", and no knot of Regina's census of 11 to " + std::to_string(std::min(n, 14)) + " crossings";
+            r.note +=
+                ", and no knot of Regina's census of 11 to " + std::to_string(std::min(n, 14)) + " crossings";
         }
         if (n > 14) {
             r.note += "; the diagram still has " + std::to_string(n) + " crossings after simplification";
@@ -606,8 +735,8 @@ KnotIdentification identify(const Diagram& diagram, const IdentifyOptions& optio
         return r;
     }
     regina::Link link = detail::toRegina(diagram);
-    // The bracket belongs to the diagram as drawn; the Jones and HOMFLY-PT polynomials are invariants, so they
-    // are computed on the simplified diagram, which is much cheaper for a tangled scene.
+    // The bracket belongs to the diagram as drawn; the Jones and HOMFLY-PT polynomials are invariants, so
+    // they are computed on the simplified diagram, which is much cheaper for a tangled scene.
     r.bracket = detail::bracketText(link.bracket());
     link.intelligentSimplify();
     r.simplifiedCrossings = int(link.size());

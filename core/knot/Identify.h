@@ -10,10 +10,13 @@
 // "13ah_0042" above 12 crossings; the census's chirality is Regina's). Links: "L2a1" (Hopf link), "L5a1"
 // (Whitehead link), "L6a4" (Borromean rings), and unlinks.
 //
-// Honesty: knots are matched on the HOMFLY-PT polynomial (and the Jones polynomial for the census), which
-// are invariants, so a match is only a name when it is the only table entry that fits the invariants and
-// the crossing count of the simplified diagram. Otherwise `candidates` lists every entry that fits and
-// `knot` stays empty.
+// Honesty: knots are matched on the HOMFLY-PT polynomial (and the Jones polynomial for the census), with the
+// crossing count of the simplified diagram as a bound on the crossing number. When several table entries
+// fit (5_1 and 10_132, 10_25 and 10_56, 9_12 and 4_1#5_2, ...), the knot complement decides where it can:
+// an equal isomorphism signature of Regina's simplified triangulations proves the same knot up to mirror
+// image, and a different hyperbolic volume (SnapPea, inside Regina) or a hyperbolic knot against a connected
+// sum rules a candidate out. What is still undecided is not named: `candidates` lists every entry that
+// fits and `knot` stays empty. Connected sums of more than two table knots are not recognised.
 
 #include "knot/Diagram.h"
 #include "model/Scene.h"

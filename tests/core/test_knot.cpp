@@ -232,7 +232,7 @@ private Q_SLOTS:
         }
         QCOMPARE(knots, 250);
         qInfo("%d named, %d left to candidates: %s", named, ambiguous, qPrintable(undecided.join(' ')));
-        QVERIFY(named >= 240);
+        QCOMPARE(named, 250); // the complement and its volume settle what the polynomials leave open
     }
 
     void linksAsClosedBraids_data() {
