@@ -1,0 +1,88 @@
+// overunder-cli settle: let the simulation bring a scene to rest.
+
+#include "Cli.h"
+#include "io/Text.h"
+#include "physics/Simulator.h"
+
+#include <cmath>
+#include <iostream>
+
+namespace ou::cli {
+namespace {
+
+std::optional<double> parseNumber(const std::string& text) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used != text.size() || !std::isfinite(v)) {
+            return std::nullopt;
+        }
+        return v;
+    } catch (...) {
+        return std::nullopt;
+    }
+}
+
+int runSettle(const Args& args) {
+    if (args.positional.size() != 1) {
+        error("settle", "expected one scene file (see --help)");
+        return BadInput;
+    }
+    const auto output = args.option("output");
+    if (!output) {
+        error("settle", "missing -o OUT (see --help)");
+        return BadInput;
+    }
+    physics::SettleOptions options;
+    if (const auto steps = args.option("max-steps")) {
+        const auto v = parseNumber(*steps);
+        if (!v || *v < 1 || *v > 1e7 || std::floor(*v) != *v) {
+            error("settle", "--max-steps needs a whole number from 1 to 10000000, not '" + *steps + "'");
+            return BadInput;
+        }
+        options.maxSteps = static_cast<int>(*v);
+    }
+    if (const auto tolerance = args.option("tolerance")) {
+        const auto v = parseNumber(*tolerance);
+        if (!v || !(*v > 0)) {
+            error("settle", "--tolerance needs a positive number, not '" + *tolerance + "'");
+            return BadInput;
+        }
+        options.tolerance = *v;
+    }
+    auto scene = loadOrReport("settle", args.positional[0]);
+    if (!scene) {
+        return BadInput;
+    }
+    const physics::SettleReport report = physics::settle(*scene, options);
+    if (const int code = saveOrReport("settle", *scene, *output); code != Success) {
+        return code;
+    }
+    if (args.flag("json")) {
+        printJson({{"file", args.positional[0]},
+                   {"output", *output},
+                   {"converged", report.converged},
+                   {"steps", report.steps},
+                   {"finalMotion", report.finalMotion},
+                   {"milliseconds", report.milliseconds}});
+    } else {
+        std::cout << (report.converged ? "settled" : "step limit reached") << " after " << report.steps
+                  << " steps (final motion " << formatNumber(report.finalMotion) << ", "
+                  << formatNumber(report.milliseconds) << " ms); wrote " << *output << "\n";
+    }
+    return Success;
+}
+
+const Registrar settleCommand{
+    {"settle",
+     "Run the simulation until the scene is at rest (or the step limit) and write the result.",
+     "SCENE -o OUT [--max-steps N] [--tolerance X] [--json]",
+     {{"output", true, "the settled scene (also -o)", "OUT"},
+      {"max-steps", true, "step limit (default 2000)", "N"},
+      {"tolerance", true, "rest when no point moves more than X times the smallest radius in a step (1e-3)",
+       "X"},
+      {"json", false, "print steps, convergence, final motion and time as JSON"}},
+     runSettle}};
+
+} // namespace
+} // namespace ou::cli

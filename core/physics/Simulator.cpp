@@ -1,0 +1,853 @@
+#include "physics/Simulator.h"
+
+#include "physics/BroadPhase.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace ou::physics {
+namespace {
+
+using Mat3 = Eigen::Matrix3d;
+using Quat = Eigen::Quaterniond;
+
+bool finite(const Vec3& v) {
+    return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
+
+Vec3 clampLength(const Vec3& v, double limit) {
+    const double n = v.norm();
+    return n > limit ? Vec3(v * (limit / n)) : v;
+}
+
+// The rotation closest to A, by the iteration of Müller, Bender, Chentanez and Macklin (2016, "A robust
+// method to extract the rotational part of deformations"), warm-started from the cluster's previous rotation.
+void extractRotation(const Mat3& a, Quat& q, int iterations) {
+    for (int k = 0; k < iterations; ++k) {
+        const Mat3 r = q.toRotationMatrix();
+        const Vec3 torque = r.col(0).cross(a.col(0)) + r.col(1).cross(a.col(1)) + r.col(2).cross(a.col(2));
+        const double scale =
+            std::abs(r.col(0).dot(a.col(0)) + r.col(1).dot(a.col(1)) + r.col(2).dot(a.col(2)));
+        const Vec3 omega = torque / (scale + 1e-12);
+        const double angle = omega.norm();
+        if (!(angle > 1e-12) || !std::isfinite(angle)) {
+            break;
+        }
+        q = Quat(Eigen::AngleAxisd(angle, omega / angle)) * q;
+        q.normalize();
+    }
+}
+
+// Closest point of triangle (a, b, c) to p, as barycentric weights; `interior` when it is inside the face.
+Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, bool& interior) {
+    interior = false;
+    const Vec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0 && d2 <= 0) {
+        return {1, 0, 0};
+    }
+    const Vec3 bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0 && d4 <= d3) {
+        return {0, 1, 0};
+    }
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+        const double v = d1 / (d1 - d3);
+        return {1 - v, v, 0};
+    }
+    const Vec3 cp = p - c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0 && d5 <= d6) {
+        return {0, 0, 1};
+    }
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+        const double w = d2 / (d2 - d6);
+        return {1 - w, 0, w};
+    }
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+        const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        return {0, 1 - w, w};
+    }
+    const double denom = va + vb + vc;
+    if (!(std::abs(denom) > 0)) {
+        return {1, 0, 0};
+    }
+    const double v = vb / denom, w = vc / denom;
+    interior = true;
+    return {1 - v - w, v, w};
+}
+
+// Closest points of segments p0p1 and q0q1: parameters s, t in [0, 1].
+void closestOnSegments(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1, double& s, double& t) {
+    const Vec3 d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
+    const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+    const double c = d1.dot(r), b = d1.dot(d2);
+    const double denom = a * e - b * b;
+    s = (denom > 1e-12 * a * e) ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.5;
+    t = e > 0 ? (b * s + f) / e : 0.0;
+    if (t < 0) {
+        t = 0;
+        s = a > 0 ? std::clamp(-c / a, 0.0, 1.0) : 0.0;
+    } else if (t > 1) {
+        t = 1;
+        s = a > 0 ? std::clamp((b - c) / a, 0.0, 1.0) : 0.0;
+    }
+}
+
+struct Constraint {
+    int a, b;
+    double rest;
+};
+
+struct RopeInfo {
+    int object;
+    int begin, count;
+    bool closed;
+    double radius;
+    double length; // rest length along the chain, including the closing segment
+};
+
+} // namespace
+
+bool areChainNeighbours(double arcDistance, double radius) {
+    return arcDistance < 2.0 * radius * (1.0 + 1e-6);
+}
+
+struct Simulator::State {
+    // Per point (all objects, in scene order).
+    std::vector<Vec3> x, prev, start, v, delta;
+    std::vector<double> invMass, contact, size, arc, clusterWeight;
+    std::vector<int> object, ropeOf; // ropeOf: index into ropes, or -1 for cloth
+    std::vector<int> objectBegin;    // per object, first point; plus the end
+    std::vector<RopeInfo> ropes;
+    std::vector<Constraint> chain;         // rope segments, rope by rope in order
+    std::vector<int> chainBegin;           // per rope, first constraint; plus the end
+    std::vector<Constraint> edges;         // cloth edges
+    std::vector<std::array<int, 3>> faces; // global point indices
+    std::vector<int> edgeFace;             // a face adjacent to each cloth edge
+    // Clusters: members and rest offsets from the rest centroid.
+    std::vector<int> clusterBegin, members;
+    std::vector<Vec3> restOffset;
+    std::vector<Quat> rotation;
+    // Contacts found by the broad phase for this step.
+    std::vector<std::pair<int, int>> candidates, sphereSphere, sphereFace, vertexFace, edgeEdge;
+    SpatialHash hash;
+    std::vector<Box> boxes;
+    std::vector<std::size_t> signature;
+
+    static std::vector<std::size_t> signatureOf(const Scene& scene) {
+        std::vector<std::size_t> s;
+        for (const SceneObject& o : scene.objects) {
+            s.push_back(o.isRope() ? 1 : 2);
+            s.push_back(o.pointCount());
+            s.push_back(o.isRope() ? (o.rope().closed ? 1 : 0) : o.cloth().faces.size());
+        }
+        return s;
+    }
+
+    void build(const Scene& scene);
+    void capture(const Scene& scene, const SimulationOptions& options);
+};
+
+void Simulator::State::build(const Scene& scene) {
+    *this = State{};
+    signature = signatureOf(scene);
+    int n = 0;
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        objectBegin.push_back(n);
+        n += static_cast<int>(scene.objects[k].pointCount());
+    }
+    objectBegin.push_back(n);
+    const auto N = static_cast<std::size_t>(n);
+    x.resize(N);
+    v.assign(N, Vec3::Zero());
+    invMass.assign(N, 1.0);
+    contact.resize(N);
+    size.resize(N);
+    arc.assign(N, 0.0);
+    object.resize(N);
+    ropeOf.assign(N, -1);
+    chainBegin.clear();
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        const SceneObject& o = scene.objects[k];
+        const int begin = objectBegin[k], count = objectBegin[k + 1] - begin;
+        for (int i = begin; i < begin + count; ++i) {
+            object[i] = static_cast<int>(k);
+            x[i] = o.points()[i - begin];
+        }
+        if (o.isRope()) {
+            const Rope& rope = o.rope();
+            const int r = static_cast<int>(ropes.size());
+            ropes.push_back({static_cast<int>(k), begin, count, rope.closed && count > 2, rope.radius, 0.0});
+            for (int i = begin; i < begin + count; ++i) {
+                contact[i] = rope.radius;
+                size[i] = rope.radius;
+                ropeOf[i] = r;
+            }
+        } else {
+            const Cloth& cloth = o.cloth();
+            for (int i = begin; i < begin + count; ++i) {
+                contact[i] = 0.5 * cloth.thickness;
+                size[i] = cloth.thickness;
+            }
+            // Edges, each once, in a deterministic order.
+            std::vector<std::array<int, 3>> halfEdges; // (min, max, face)
+            for (std::size_t f = 0; f < cloth.faces.size(); ++f) {
+                const Face& face = cloth.faces[f];
+                faces.push_back({face[0] + begin, face[1] + begin, face[2] + begin});
+                for (int e = 0; e < 3; ++e) {
+                    const int a = face[e] + begin, b = face[(e + 1) % 3] + begin;
+                    halfEdges.push_back({std::min(a, b), std::max(a, b), static_cast<int>(faces.size() - 1)});
+                }
+            }
+            std::sort(halfEdges.begin(), halfEdges.end());
+            for (std::size_t e = 0; e < halfEdges.size(); ++e) {
+                if (e > 0 && halfEdges[e][0] == halfEdges[e - 1][0] &&
+                    halfEdges[e][1] == halfEdges[e - 1][1]) {
+                    continue;
+                }
+                if (halfEdges[e][0] == halfEdges[e][1]) {
+                    continue;
+                }
+                edges.push_back({halfEdges[e][0], halfEdges[e][1], 0.0});
+                edgeFace.push_back(halfEdges[e][2]);
+            }
+        }
+    }
+    for (std::size_t r = 0; r < ropes.size(); ++r) {
+        chainBegin.push_back(static_cast<int>(chain.size()));
+        const RopeInfo& rope = ropes[r];
+        for (int i = 0; i + 1 < rope.count; ++i) {
+            chain.push_back({rope.begin + i, rope.begin + i + 1, 0.0});
+        }
+        if (rope.closed) {
+            chain.push_back({rope.begin + rope.count - 1, rope.begin, 0.0});
+        }
+    }
+    chainBegin.push_back(static_cast<int>(chain.size()));
+    prev = x;
+    start = x;
+    delta.assign(N, Vec3::Zero());
+}
+
+void Simulator::State::capture(const Scene& scene, const SimulationOptions& options) {
+    for (Constraint& c : chain) {
+        c.rest = (x[c.b] - x[c.a]).norm();
+    }
+    for (Constraint& c : edges) {
+        c.rest = (x[c.b] - x[c.a]).norm();
+    }
+    for (RopeInfo& rope : ropes) {
+        double s = 0.0;
+        for (int i = 0; i < rope.count; ++i) {
+            arc[rope.begin + i] = s;
+            if (i + 1 < rope.count) {
+                s += (x[rope.begin + i + 1] - x[rope.begin + i]).norm();
+            }
+        }
+        if (rope.closed) {
+            s += (x[rope.begin] - x[rope.begin + rope.count - 1]).norm();
+        }
+        rope.length = s;
+    }
+    // Clusters.
+    clusterBegin.clear();
+    members.clear();
+    const int half = std::max(1, options.ropeClusterHalfWidth);
+    for (const RopeInfo& rope : ropes) {
+        const int n = rope.count;
+        if (n == 0) {
+            continue;
+        }
+        if (n <= 2 * half + 1) {
+            clusterBegin.push_back(static_cast<int>(members.size()));
+            for (int i = 0; i < n; ++i) {
+                members.push_back(rope.begin + i);
+            }
+            continue;
+        }
+        if (rope.closed) {
+            for (int s = 0; s < n; s += half) {
+                clusterBegin.push_back(static_cast<int>(members.size()));
+                for (int i = s - half; i <= s + half; ++i) {
+                    members.push_back(rope.begin + ((i % n) + n) % n);
+                }
+            }
+        } else {
+            for (int s = 0;; s += half) {
+                const int first = std::min(s, n - 1 - 2 * half);
+                clusterBegin.push_back(static_cast<int>(members.size()));
+                for (int i = first; i <= first + 2 * half; ++i) {
+                    members.push_back(rope.begin + i);
+                }
+                if (first + 2 * half >= n - 1) {
+                    break;
+                }
+            }
+        }
+    }
+    // Cloth: a maximal independent set of centres; each cluster is the centre's two-ring.
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        if (!scene.objects[k].isCloth()) {
+            continue;
+        }
+        const int begin = objectBegin[k], count = objectBegin[k + 1] - begin;
+        std::vector<std::vector<int>> ring(static_cast<std::size_t>(count));
+        for (const Face& f : scene.objects[k].cloth().faces) {
+            for (int e = 0; e < 3; ++e) {
+                ring[f[e]].push_back(f[(e + 1) % 3]);
+                ring[f[(e + 1) % 3]].push_back(f[e]);
+            }
+        }
+        for (auto& r : ring) {
+            std::sort(r.begin(), r.end());
+            r.erase(std::unique(r.begin(), r.end()), r.end());
+        }
+        std::vector<char> covered(static_cast<std::size_t>(count), 0);
+        std::vector<int> mark(static_cast<std::size_t>(count), -1);
+        for (int c = 0; c < count; ++c) {
+            if (covered[c]) {
+                continue;
+            }
+            covered[c] = 1;
+            std::vector<int> cluster{c};
+            mark[c] = c;
+            for (int a : ring[c]) {
+                covered[a] = 1;
+                if (mark[a] != c) {
+                    mark[a] = c;
+                    cluster.push_back(a);
+                }
+            }
+            const std::size_t oneRing = cluster.size();
+            for (std::size_t i = 1; i < oneRing; ++i) {
+                for (int b : ring[cluster[i]]) {
+                    if (mark[b] != c) {
+                        mark[b] = c;
+                        cluster.push_back(b);
+                    }
+                }
+            }
+            if (cluster.size() < 3) {
+                continue;
+            }
+            std::sort(cluster.begin(), cluster.end());
+            clusterBegin.push_back(static_cast<int>(members.size()));
+            for (int m : cluster) {
+                members.push_back(begin + m);
+            }
+        }
+    }
+    clusterBegin.push_back(static_cast<int>(members.size()));
+    const std::size_t clusters = clusterBegin.size() - 1;
+    restOffset.resize(members.size());
+    rotation.assign(clusters, Quat::Identity());
+    clusterWeight.assign(x.size(), 0.0);
+    for (std::size_t c = 0; c < clusters; ++c) {
+        Vec3 centre = Vec3::Zero();
+        for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
+            centre += x[members[m]];
+        }
+        centre /= static_cast<double>(clusterBegin[c + 1] - clusterBegin[c]);
+        for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
+            restOffset[m] = x[members[m]] - centre;
+            clusterWeight[members[m]] += 1.0;
+        }
+    }
+    for (double& w : clusterWeight) {
+        w = w > 0 ? 1.0 / w : 0.0;
+    }
+}
+
+Simulator::Simulator(Scene& scene, const SimulationOptions& options)
+    : scene_(scene), options_(options), state_(new State) {
+    options_.solverIterations = std::clamp(options_.solverIterations, 1, 1000);
+    options_.timeStep =
+        std::isfinite(options_.timeStep) ? std::clamp(options_.timeStep, 1e-6, 1.0) : 1.0 / 60;
+    captureRestShape();
+}
+
+Simulator::~Simulator() {
+    delete state_;
+}
+
+void Simulator::captureRestShape() {
+    State& s = *state_;
+    if (s.signature != State::signatureOf(scene_) || s.x.empty()) {
+        s.build(scene_);
+    }
+    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
+        const auto& pts = scene_.objects[k].points();
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            if (finite(pts[i])) {
+                s.x[s.objectBegin[k] + i] = pts[i];
+            }
+        }
+    }
+    s.capture(scene_, options_);
+}
+
+Vec3 Simulator::position(int object, int point) const {
+    const auto& objects = scene_.objects;
+    if (object < 0 || object >= static_cast<int>(objects.size()) || point < 0 ||
+        point >= static_cast<int>(objects[object].pointCount())) {
+        return Vec3::Zero();
+    }
+    return objects[object].points()[point];
+}
+
+bool Simulator::setDrag(const DragTarget& drag) {
+    const auto& objects = scene_.objects;
+    if (drag.object < 0 || drag.object >= static_cast<int>(objects.size()) || drag.point < 0 ||
+        drag.point >= static_cast<int>(objects[drag.object].pointCount()) || !finite(drag.target)) {
+        return false;
+    }
+    DragTarget d = drag;
+    std::erase_if(d.heldDepths, [&](const std::pair<int, double>& h) {
+        return h.first < 0 || h.first >= static_cast<int>(objects[drag.object].pointCount()) ||
+               !std::isfinite(h.second);
+    });
+    drag_ = std::move(d);
+    return true;
+}
+
+void Simulator::setDragDepth(double z) {
+    if (drag_ && std::isfinite(z)) {
+        drag_->target.z() = z;
+    }
+}
+
+void Simulator::clearDrag() {
+    drag_.reset();
+}
+
+void Simulator::step() {
+    State& s = *state_;
+    if (s.signature != State::signatureOf(scene_)) {
+        captureRestShape();
+        drag_.reset();
+    }
+    const std::size_t n = s.x.size();
+    // Pick up edits made to the scene between steps.
+    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
+        const auto& pts = scene_.objects[k].points();
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            if (finite(pts[i])) {
+                s.x[s.objectBegin[k] + i] = pts[i];
+            }
+        }
+    }
+    s.start = s.x;
+    std::fill(s.invMass.begin(), s.invMass.end(), 1.0);
+
+    // The drag: move the dragged point (or the whole object) towards the target, a bounded distance.
+    int dragged = -1;
+    Vec3 draggedAt = Vec3::Zero();
+    if (drag_) {
+        dragged = s.objectBegin[drag_->object] + drag_->point;
+        const Vec3 move = clampLength(drag_->target - s.x[dragged], options_.maxDragStep * s.size[dragged]);
+        if (drag_->intact) {
+            for (int i = s.objectBegin[drag_->object]; i < s.objectBegin[drag_->object + 1]; ++i) {
+                s.x[i] += move;
+            }
+        } else {
+            s.x[dragged] += move;
+        }
+        draggedAt = s.x[dragged];
+        s.invMass[dragged] = 0.0;
+    }
+
+    // Prediction: gravity, damping, a velocity clamp.
+    const double dt = options_.timeStep;
+    const double keep = 1.0 - std::clamp(options_.damping, 0.0, 1.0);
+    s.prev = s.x;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (s.invMass[i] == 0.0) {
+            s.v[i].setZero();
+            continue;
+        }
+        Vec3 v = s.v[i];
+        v.z() -= options_.gravity * dt;
+        v *= keep;
+        v = clampLength(v, options_.maxStepMotion * s.size[i] / dt);
+        if (!finite(v)) {
+            v.setZero();
+        }
+        s.v[i] = v;
+        s.x[i] += v * dt;
+    }
+
+    // Broad phase, once per step, over the swept boxes with a margin.
+    const int np = static_cast<int>(n), nf = static_cast<int>(s.faces.size());
+    s.boxes.resize(n + s.faces.size() + s.edges.size());
+    double cell = 0.0;
+    for (int i = 0; i < np; ++i) {
+        const double pad = s.contact[i] + options_.collisionMargin * s.size[i];
+        s.boxes[i] = {s.x[i].cwiseMin(s.prev[i]) - Vec3::Constant(pad),
+                      s.x[i].cwiseMax(s.prev[i]) + Vec3::Constant(pad)};
+        cell = std::max(cell, 2.0 * pad);
+    }
+    auto spanBox = [&](std::initializer_list<int> pts, double pad) {
+        Box b{Vec3::Constant(std::numeric_limits<double>::infinity()),
+              Vec3::Constant(-std::numeric_limits<double>::infinity())};
+        for (int p : pts) {
+            b.min = b.min.cwiseMin(s.x[p]).cwiseMin(s.prev[p]);
+            b.max = b.max.cwiseMax(s.x[p]).cwiseMax(s.prev[p]);
+        }
+        b.min -= Vec3::Constant(pad);
+        b.max += Vec3::Constant(pad);
+        return b;
+    };
+    for (int f = 0; f < nf; ++f) {
+        const auto& F = s.faces[f];
+        s.boxes[np + f] =
+            spanBox({F[0], F[1], F[2]}, s.contact[F[0]] + options_.collisionMargin * s.size[F[0]]);
+    }
+    for (std::size_t e = 0; e < s.edges.size(); ++e) {
+        const Constraint& E = s.edges[e];
+        s.boxes[np + nf + e] = spanBox({E.a, E.b}, s.contact[E.a] + options_.collisionMargin * s.size[E.a]);
+    }
+    s.hash.build(s.boxes, cell);
+    s.candidates.clear();
+    s.sphereSphere.clear();
+    s.sphereFace.clear();
+    s.vertexFace.clear();
+    s.edgeEdge.clear();
+    auto accept = [&](int a, int b) {
+        if (b < np) { // two points: spheres of ropes
+            const int ra = s.ropeOf[a], rb = s.ropeOf[b];
+            if (ra < 0 || rb < 0) {
+                return false;
+            }
+            if (ra == rb) {
+                const RopeInfo& rope = s.ropes[ra];
+                double d = std::abs(s.arc[a] - s.arc[b]);
+                if (rope.closed) {
+                    d = std::min(d, rope.length - d);
+                }
+                if (areChainNeighbours(d, rope.radius)) {
+                    return false;
+                }
+            }
+            s.sphereSphere.emplace_back(a, b);
+            return false;
+        }
+        if (a < np && b < np + nf) { // a point and a face
+            const auto& F = s.faces[b - np];
+            if (s.ropeOf[a] >= 0) {
+                s.sphereFace.emplace_back(a, b - np);
+            } else if (a != F[0] && a != F[1] && a != F[2]) {
+                s.vertexFace.emplace_back(a, b - np);
+            }
+            return false;
+        }
+        if (a >= np + nf) { // two cloth edges without a common vertex
+            const Constraint& e1 = s.edges[a - np - nf];
+            const Constraint& e2 = s.edges[b - np - nf];
+            if (e1.a != e2.a && e1.a != e2.b && e1.b != e2.a && e1.b != e2.b) {
+                s.edgeEdge.emplace_back(a - np - nf, b - np - nf);
+            }
+        }
+        return false;
+    };
+    s.hash.overlappingPairs(s.candidates, accept);
+
+    // Constraint projection.
+    const int iterations = options_.solverIterations;
+    const double stiffness = std::clamp(options_.shapeStiffness, 0.0, 1.0);
+    const double vertical = std::clamp(options_.verticalShapeWeight, 0.0, 1.0);
+    const std::size_t clusters = s.clusterBegin.empty() ? 0 : s.clusterBegin.size() - 1;
+    const int draggedRope = dragged >= 0 ? s.ropeOf[dragged] : -1;
+    auto limit = [&](int i, int j) {
+        return options_.maxCollisionCorrection * std::min(s.size[i], s.size[j]);
+    };
+    for (int it = 0; it < iterations; ++it) {
+        // Shape matching (Müller et al. 2005), the corrections of overlapping clusters averaged.
+        if (stiffness > 0 && clusters > 0) {
+            std::fill(s.delta.begin(), s.delta.end(), Vec3::Zero());
+            for (std::size_t c = 0; c < clusters; ++c) {
+                const int b = s.clusterBegin[c], e = s.clusterBegin[c + 1];
+                Vec3 centre = Vec3::Zero();
+                for (int m = b; m < e; ++m) {
+                    centre += s.x[s.members[m]];
+                }
+                centre /= static_cast<double>(e - b);
+                Mat3 a = Mat3::Zero();
+                for (int m = b; m < e; ++m) {
+                    a.noalias() += (s.x[s.members[m]] - centre) * s.restOffset[m].transpose();
+                }
+                extractRotation(a, s.rotation[c], 2);
+                const Mat3 r = s.rotation[c].toRotationMatrix();
+                for (int m = b; m < e; ++m) {
+                    s.delta[s.members[m]] += r * s.restOffset[m] + centre - s.x[s.members[m]];
+                }
+            }
+            for (std::size_t i = 0; i < n; ++i) {
+                if (s.invMass[i] > 0) {
+                    Vec3 d = s.delta[i] * (stiffness * s.clusterWeight[i]);
+                    d.z() *= vertical;
+                    s.x[i] += d;
+                }
+            }
+        }
+
+        // Collisions.
+        for (const auto& [i, j] : s.sphereSphere) {
+            const double minD = s.contact[i] + s.contact[j];
+            const Vec3 d = s.x[i] - s.x[j];
+            const double len = d.norm();
+            if (len >= minD) {
+                continue;
+            }
+            const double w = s.invMass[i] + s.invMass[j];
+            if (w == 0) {
+                continue;
+            }
+            Vec3 normal;
+            if (len > 1e-9 * minD) {
+                normal = d / len;
+            } else {
+                const Vec3 dp = s.prev[i] - s.prev[j];
+                normal = dp.norm() > 1e-9 * minD ? Vec3(dp.normalized()) : Vec3(0, 0, 1);
+            }
+            const double corr = std::min(minD - len, limit(i, j)) / w;
+            s.x[i] += normal * (corr * s.invMass[i]);
+            s.x[j] -= normal * (corr * s.invMass[j]);
+        }
+        auto pushFromFace = [&](int p, int f, bool interiorOnly) {
+            const auto& F = s.faces[f];
+            const double minD = s.contact[p] + s.contact[F[0]];
+            bool interior = false;
+            const Vec3 bary = closestOnTriangle(s.x[p], s.x[F[0]], s.x[F[1]], s.x[F[2]], interior);
+            if (interiorOnly && !interior) {
+                return;
+            }
+            const Vec3 closest = bary[0] * s.x[F[0]] + bary[1] * s.x[F[1]] + bary[2] * s.x[F[2]];
+            const Vec3 diff = s.x[p] - closest;
+            const double len = diff.norm();
+            if (len >= minD) {
+                return;
+            }
+            Vec3 normal;
+            double distance;
+            const Vec3 faceNormal = (s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]);
+            if (interior || len <= 1e-9 * minD) {
+                // The side the point was on at the start of the step.
+                const Vec3 prevNormal = (s.prev[F[1]] - s.prev[F[0]]).cross(s.prev[F[2]] - s.prev[F[0]]);
+                const Vec3 prevClosest =
+                    bary[0] * s.prev[F[0]] + bary[1] * s.prev[F[1]] + bary[2] * s.prev[F[2]];
+                double side = (s.prev[p] - prevClosest).dot(prevNormal);
+                if (side == 0) {
+                    side = diff.dot(faceNormal);
+                }
+                const double fn = faceNormal.norm();
+                if (!(fn > 0)) {
+                    return;
+                }
+                normal = faceNormal / fn * (side < 0 ? -1.0 : 1.0);
+                distance = diff.dot(normal);
+            } else {
+                normal = diff / len;
+                distance = len;
+            }
+            if (distance >= minD) {
+                return;
+            }
+            const double w = s.invMass[p] + bary[0] * bary[0] * s.invMass[F[0]] +
+                             bary[1] * bary[1] * s.invMass[F[1]] + bary[2] * bary[2] * s.invMass[F[2]];
+            if (!(w > 0)) {
+                return;
+            }
+            const double lambda = std::min(minD - distance, limit(p, F[0])) / w;
+            s.x[p] += normal * (lambda * s.invMass[p]);
+            for (int k = 0; k < 3; ++k) {
+                s.x[F[k]] -= normal * (lambda * bary[k] * s.invMass[F[k]]);
+            }
+        };
+        for (const auto& [p, f] : s.sphereFace) {
+            pushFromFace(p, f, false);
+        }
+        for (const auto& [p, f] : s.vertexFace) {
+            pushFromFace(p, f, true);
+        }
+        for (const auto& [e1, e2] : s.edgeEdge) {
+            const Constraint& A = s.edges[e1];
+            const Constraint& B = s.edges[e2];
+            double u = 0, t = 0;
+            closestOnSegments(s.x[A.a], s.x[A.b], s.x[B.a], s.x[B.b], u, t);
+            if (u <= 0 || u >= 1 || t <= 0 || t >= 1) {
+                continue; // the vertex-face contacts handle the ends
+            }
+            const double minD = s.contact[A.a] + s.contact[B.a];
+            const Vec3 pa = s.x[A.a] + u * (s.x[A.b] - s.x[A.a]);
+            const Vec3 pb = s.x[B.a] + t * (s.x[B.b] - s.x[B.a]);
+            const Vec3 diff = pa - pb;
+            if (diff.squaredNorm() >= minD * minD) {
+                continue;
+            }
+            const Vec3 prevDiff = (s.prev[A.a] + u * (s.prev[A.b] - s.prev[A.a])) -
+                                  (s.prev[B.a] + t * (s.prev[B.b] - s.prev[B.a]));
+            Vec3 normal;
+            if (prevDiff.norm() > 1e-9 * minD) {
+                normal = prevDiff.normalized();
+            } else if (diff.norm() > 1e-9 * minD) {
+                normal = diff.normalized();
+            } else {
+                continue;
+            }
+            // Neighbouring edges of one flat sheet are close within the sheet's plane: not a contact.
+            auto faceNormalOf = [&](int e) {
+                const auto& F = s.faces[s.edgeFace[e]];
+                return Vec3((s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]).normalized());
+            };
+            if (std::abs(normal.dot(faceNormalOf(e1))) < 0.5 &&
+                std::abs(normal.dot(faceNormalOf(e2))) < 0.5) {
+                continue;
+            }
+            const double distance = diff.dot(normal);
+            if (distance >= minD) {
+                continue;
+            }
+            const double wa = (1 - u) * (1 - u) * s.invMass[A.a] + u * u * s.invMass[A.b];
+            const double wb = (1 - t) * (1 - t) * s.invMass[B.a] + t * t * s.invMass[B.b];
+            if (!(wa + wb > 0)) {
+                continue;
+            }
+            const double lambda = std::min(minD - distance, limit(A.a, B.a)) / (wa + wb);
+            s.x[A.a] += normal * (lambda * (1 - u) * s.invMass[A.a]);
+            s.x[A.b] += normal * (lambda * u * s.invMass[A.b]);
+            s.x[B.a] -= normal * (lambda * (1 - t) * s.invMass[B.a]);
+            s.x[B.b] -= normal * (lambda * t * s.invMass[B.b]);
+        }
+
+        // Distance constraints: rope chains and cloth edges.
+        for (std::size_t r = 0; r < s.ropes.size(); ++r) {
+            const int cb = s.chainBegin[r], ce = s.chainBegin[r + 1];
+            if (static_cast<int>(r) == draggedRope) {
+                // Follow the leader outwards from the dragged sphere: exact lengths in one sweep.
+                const RopeInfo& rope = s.ropes[r];
+                const int local = dragged - rope.begin;
+                auto follow = [&](int from, int to, double rest) {
+                    const Vec3 d = s.x[to] - s.x[from];
+                    const double len = d.norm();
+                    if (len > 1e-12) {
+                        s.x[to] = s.x[from] + d * (rest / len);
+                    }
+                };
+                if (!rope.closed) {
+                    for (int i = local; i + 1 < rope.count; ++i) {
+                        follow(rope.begin + i, rope.begin + i + 1, s.chain[cb + i].rest);
+                    }
+                    for (int i = local; i > 0; --i) {
+                        follow(rope.begin + i, rope.begin + i - 1, s.chain[cb + i - 1].rest);
+                    }
+                    continue;
+                }
+            }
+            const bool forward = (it % 2) == 0;
+            for (int k = 0; k < ce - cb; ++k) {
+                const Constraint& c = s.chain[forward ? cb + k : ce - 1 - k];
+                const Vec3 d = s.x[c.b] - s.x[c.a];
+                const double len = d.norm();
+                const double w = s.invMass[c.a] + s.invMass[c.b];
+                if (!(len > 1e-12) || w == 0) {
+                    continue;
+                }
+                const Vec3 corr = d * ((len - c.rest) / (len * w));
+                s.x[c.a] += corr * s.invMass[c.a];
+                s.x[c.b] -= corr * s.invMass[c.b];
+            }
+        }
+        for (const Constraint& c : s.edges) {
+            const Vec3 d = s.x[c.b] - s.x[c.a];
+            const double len = d.norm();
+            const double w = s.invMass[c.a] + s.invMass[c.b];
+            if (!(len > 1e-12) || w == 0) {
+                continue;
+            }
+            const Vec3 corr = d * ((len - c.rest) / (len * w));
+            s.x[c.a] += corr * s.invMass[c.a];
+            s.x[c.b] -= corr * s.invMass[c.b];
+        }
+
+        // The ground, the held depths and the dragged point.
+        for (std::size_t i = 0; i < n; ++i) {
+            if (s.x[i].z() < s.contact[i]) {
+                s.x[i].z() = s.contact[i];
+            }
+        }
+        if (drag_) {
+            const int begin = s.objectBegin[drag_->object];
+            for (const auto& [p, z] : drag_->heldDepths) {
+                s.x[begin + p].z() = std::max(z, s.contact[begin + p]);
+            }
+            s.x[dragged] = draggedAt;
+        }
+    }
+
+    // Velocities from the motion; friction for points on the ground.
+    double motion = 0.0;
+    bool bad = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!finite(s.x[i])) {
+            bad = true;
+            break;
+        }
+        Vec3 v = (s.x[i] - s.prev[i]) / dt;
+        if (s.x[i].z() <= s.contact[i] * (1.0 + 1e-9)) {
+            v.x() *= 1.0 - options_.groundFriction;
+            v.y() *= 1.0 - options_.groundFriction;
+        }
+        s.v[i] = s.invMass[i] == 0.0 ? Vec3::Zero() : v;
+        motion = std::max(motion, (s.x[i] - s.start[i]).norm());
+    }
+    if (bad || !std::isfinite(motion)) {
+        // Never let a non-finite value reach the scene: undo the step and stop all motion.
+        s.x = s.start;
+        std::fill(s.v.begin(), s.v.end(), Vec3::Zero());
+        motion = 0.0;
+    }
+    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
+        auto& pts = scene_.objects[k].points();
+        std::copy(s.x.begin() + s.objectBegin[k], s.x.begin() + s.objectBegin[k + 1], pts.begin());
+    }
+    lastMotion_ = motion;
+    ++steps_;
+}
+
+SettleReport settle(Scene& scene, const SettleOptions& options) {
+    const auto started = std::chrono::steady_clock::now();
+    SettleReport report;
+    double smallest = std::numeric_limits<double>::infinity();
+    std::size_t points = 0;
+    for (const SceneObject& o : scene.objects) {
+        smallest = std::min(smallest, o.isRope() ? o.rope().radius : 0.5 * o.cloth().thickness);
+        points += o.pointCount();
+    }
+    if (points == 0) {
+        report.converged = true;
+        return report;
+    }
+    const double tolerance = options.tolerance * smallest;
+    Simulator sim(scene, options.simulation);
+    const int maxSteps = std::max(0, options.maxSteps);
+    const int minSteps = std::clamp(options.minSteps, 0, maxSteps);
+    while (report.steps < maxSteps) {
+        sim.step();
+        ++report.steps;
+        report.finalMotion = sim.lastMotion();
+        if (report.steps >= minSteps && report.finalMotion < tolerance) {
+            report.converged = true;
+            break;
+        }
+    }
+    report.milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    return report;
+}
+
+} // namespace ou::physics

@@ -1,0 +1,146 @@
+#pragma once
+
+// The simulation that settles every operation (paper section 4): shape matching (Müller et al. 2005) over
+// overlapping clusters, distance constraints along rope chains and cloth edges, position-based collision
+// projection (sphere-sphere, sphere-face, vertex-face, edge-edge), the ground and gravity.
+//
+// Conventions: z is up, the ground is z = 0. A rope sphere of radius r rests at z >= r, a cloth's mid-surface
+// at z >= t/2. The simulation is deterministic: the same scene and the same calls give the same bits.
+
+#include "model/Scene.h"
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ou::physics {
+
+/// How the simulation steps. Lengths "× size" are relative to the size of each point: the sphere radius of a
+/// rope, the thickness of a cloth.
+struct SimulationOptions {
+    /// Time step, in seconds.
+    double timeStep = 1.0 / 60.0;
+    /// Gauss-Seidel iterations of the constraint projection per step.
+    int solverIterations = 4;
+    /// Shape-matching stiffness per iteration, in [0, 1]: the fraction of the way to the goal positions.
+    double shapeStiffness = 0.3;
+    /// Fraction of the shape-matching correction applied along z, in [0, 1]. Small, so that what the rest
+    /// shape keeps is the top view (the knot, the fold) while gravity drapes strands over what lies below;
+    /// 0 by default, so z follows gravity, the ground and the collisions alone.
+    double verticalShapeWeight = 0.0;
+    /// Rope clusters: spheres on each side of a cluster's centre (a cluster has 2 × halfWidth + 1 spheres);
+    /// clusters start every halfWidth spheres, so each sphere belongs to two or three clusters.
+    int ropeClusterHalfWidth = 3;
+    /// Velocity damping per step, in [0, 1).
+    double damping = 0.06;
+    /// Extra damping of the horizontal velocity of points touching the ground (friction), in [0, 1).
+    double groundFriction = 0.3;
+    /// Gravity along −z, in scene units per second squared.
+    double gravity = 9.81;
+    /// Broad-phase margin × size: pairs closer than this at the start of a step are checked in every
+    /// iteration.
+    double collisionMargin = 0.5;
+    /// Largest correction of one collision in one iteration × size: interpenetrating input is pushed apart
+    /// over several steps instead of exploding.
+    double maxCollisionCorrection = 0.2;
+    /// Largest motion of any point in one step × size (a velocity clamp).
+    double maxStepMotion = 0.5;
+    /// Largest motion of a dragged point towards its target in one step × size.
+    double maxDragStep = 0.5;
+};
+
+/// One drag: a point of an object follows a target.
+struct DragTarget {
+    /// Object index in the scene.
+    int object = -1;
+    /// Point index in the object: a sphere of a rope or a vertex of a cloth.
+    int point = -1;
+    /// Where the point goes: x, y in the view, z its depth (z up). Reached at most `maxDragStep` per step.
+    /// Use `Simulator::position()` to keep the current depth.
+    Vec3 target = Vec3::Zero();
+    /// Intact drag: the whole object moves rigidly with the point. Otherwise (boundary, deformable drag) the
+    /// point alone is held and the rest of the object follows through the simulation.
+    bool intact = false;
+    /// Further points of the dragged object whose depth the caller sets (layer-aware intact drags adjust
+    /// the advancing front): point index and z. Each is held at that depth for the step.
+    std::vector<std::pair<int, double>> heldDepths;
+};
+
+/// The stateful simulator of one scene. It keeps a reference to the scene and writes the positions back
+/// after every step; the scene must outlive it. Edits of point positions between steps are picked up.
+class Simulator {
+public:
+    explicit Simulator(Scene& scene, const SimulationOptions& options = {});
+    ~Simulator();
+    Simulator(const Simulator&) = delete;
+    Simulator& operator=(const Simulator&) = delete;
+
+    /// Take the current shape of every object as its rest shape (cluster shapes, chain and edge lengths).
+    /// Called by the constructor; call again at the start of each interaction.
+    void captureRestShape();
+
+    /// One time step. Velocities persist between steps.
+    void step();
+
+    /// Drag a point (replaces any current drag). A target that is not finite, or an object or point that
+    /// does not exist, is ignored and the call returns false.
+    bool setDrag(const DragTarget& drag);
+    /// Change the depth (z) of the current drag's target.
+    void setDragDepth(double z);
+    void clearDrag();
+    const std::optional<DragTarget>& drag() const { return drag_; }
+
+    /// Largest distance any point moved in the last step, in scene units (0 before the first step).
+    double lastMotion() const { return lastMotion_; }
+    /// Steps taken since construction.
+    std::int64_t stepCount() const { return steps_; }
+
+    /// Current position of a point of an object.
+    Vec3 position(int object, int point) const;
+
+    const SimulationOptions& options() const { return options_; }
+    Scene& scene() { return scene_; }
+
+private:
+    struct State;
+    Scene& scene_;
+    SimulationOptions options_;
+    State* state_ = nullptr;
+    std::optional<DragTarget> drag_;
+    double lastMotion_ = 0.0;
+    std::int64_t steps_ = 0;
+};
+
+/// When `settle` stops.
+struct SettleOptions {
+    SimulationOptions simulation;
+    /// Motion below which the scene is at rest: the largest motion of a point in one step, as a fraction of
+    /// the smallest size in the scene (sphere radius, half cloth thickness).
+    double tolerance = 1e-3;
+    /// The step limit.
+    int maxSteps = 2000;
+    /// At least this many steps, so that a scene let go at rest gets time to start moving.
+    int minSteps = 10;
+};
+
+struct SettleReport {
+    /// True when the motion fell below the tolerance; false when the step limit was reached.
+    bool converged = false;
+    int steps = 0;
+    /// The last step's largest motion of a point, in scene units.
+    double finalMotion = 0.0;
+    /// Wall-clock time, in milliseconds (the only part of the result that is not deterministic).
+    double milliseconds = 0.0;
+};
+
+/// Settle the scene: capture its rest shape and step until motion stops or the step limit is reached.
+SettleReport settle(Scene& scene, const SettleOptions& options = {});
+
+/// Two spheres of one rope are chain neighbours, exempt from collisions with each other, when their arc
+/// distance along the rope (the shorter way round for a closed rope) is less than 2r. A relative tolerance
+/// of 1e-6 absorbs rounding in evenly spaced ropes.
+bool areChainNeighbours(double arcDistance, double radius);
+
+} // namespace ou::physics
