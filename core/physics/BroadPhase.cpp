@@ -1,25 +1,36 @@
 #include "physics/BroadPhase.h"
 
-#include <algorithm>
 #include <cmath>
 
 namespace ou::physics {
 namespace {
 
-std::uint64_t cellHash(std::int64_t x, std::int64_t y, std::int64_t z) {
-    auto h = static_cast<std::uint64_t>(x) * 0x9E3779B185EBCA87ull;
-    h ^= static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
-    h ^= static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-    return h ^ (h >> 29);
-}
-
 // Cell coordinates stay in a range where the arithmetic cannot overflow, whatever the input.
 std::int64_t cellOf(double v, double inverseCell) {
     const double c = std::floor(v * inverseCell);
-    return static_cast<std::int64_t>(std::clamp(c, -1e15, 1e15));
+    return static_cast<std::int64_t>(std::clamp(std::isnan(c) ? 0.0 : c, -1e15, 1e15));
 }
 
 } // namespace
+
+std::uint32_t SpatialHash::bucketOf(std::int64_t x, std::int64_t y, std::int64_t z) const {
+    auto h = static_cast<std::uint64_t>(x) * 0x9E3779B185EBCA87ull;
+    h ^= static_cast<std::uint64_t>(y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+    h ^= h >> 29;
+    return static_cast<std::uint32_t>(h & mask_);
+}
+
+SpatialHash::CellRange SpatialHash::rangeOf(const Box& b) const {
+    CellRange r{cellOf(b.min.x(), inverseCell_), cellOf(b.min.y(), inverseCell_),
+                cellOf(b.min.z(), inverseCell_), cellOf(b.max.x(), inverseCell_),
+                cellOf(b.max.y(), inverseCell_), cellOf(b.max.z(), inverseCell_)};
+    // Bounded by the choice of the cell size, except for boxes with extreme coordinates: clamp.
+    r.x1 = std::clamp(r.x1, r.x0, r.x0 + 4);
+    r.y1 = std::clamp(r.y1, r.y0, r.y0 + 4);
+    r.z1 = std::clamp(r.z1, r.z0, r.z0 + 4);
+    return r;
+}
 
 void SpatialHash::build(const std::vector<Box>& boxes, double cellSize) {
     boxes_ = boxes;
@@ -29,45 +40,42 @@ void SpatialHash::build(const std::vector<Box>& boxes, double cellSize) {
     if (boxes.empty()) {
         return;
     }
-    // A box should cover at most a few cells per axis: grow the cells to a quarter of the largest box.
-    double largest = 0.0;
+    double largest = 0.0, total = 0.0;
     for (const Box& b : boxes) {
-        largest = std::max(largest, (b.max - b.min).maxCoeff());
+        const double extent = (b.max - b.min).maxCoeff();
+        if (std::isfinite(extent)) {
+            largest = std::max(largest, extent);
+            total += extent;
+        }
     }
-    double cell = std::max(cellSize, largest / 4.0);
+    double cell = std::max({cellSize, total / static_cast<double>(boxes.size()), largest / 4.0});
     if (!(cell > 0.0) || !std::isfinite(cell)) {
         cell = 1.0;
     }
-    const double inv = 1.0 / cell;
+    inverseCell_ = 1.0 / cell;
     std::size_t count = 0;
     for (std::size_t i = 0; i < boxes.size(); ++i) {
-        CellRange& r = ranges_[i];
-        r = {cellOf(boxes[i].min.x(), inv), cellOf(boxes[i].min.y(), inv), cellOf(boxes[i].min.z(), inv),
-             cellOf(boxes[i].max.x(), inv), cellOf(boxes[i].max.y(), inv), cellOf(boxes[i].max.z(), inv)};
-        // Bounded by the growth of the cells above, except for boxes with extreme coordinates: clamp.
-        r.x1 = std::min(r.x1, r.x0 + 4);
-        r.y1 = std::min(r.y1, r.y0 + 4);
-        r.z1 = std::min(r.z1, r.z0 + 4);
+        const CellRange& r = ranges_[i] = rangeOf(boxes[i]);
         count += static_cast<std::size_t>((r.x1 - r.x0 + 1) * (r.y1 - r.y0 + 1) * (r.z1 - r.z0 + 1));
     }
     std::size_t buckets = 1;
     while (buckets < 2 * count) {
         buckets <<= 1;
     }
-    const std::uint64_t mask = buckets - 1;
+    mask_ = buckets - 1;
     std::vector<Entry> raw;
     raw.reserve(count);
-    std::vector<std::uint32_t> bucketOf;
-    bucketOf.reserve(count);
+    std::vector<std::uint32_t> bucket;
+    bucket.reserve(count);
     start_.assign(buckets + 1, 0);
     for (std::size_t i = 0; i < boxes.size(); ++i) {
         const CellRange& r = ranges_[i];
         for (std::int64_t x = r.x0; x <= r.x1; ++x) {
             for (std::int64_t y = r.y0; y <= r.y1; ++y) {
                 for (std::int64_t z = r.z0; z <= r.z1; ++z) {
-                    const auto b = static_cast<std::uint32_t>(cellHash(x, y, z) & mask);
+                    const std::uint32_t b = bucketOf(x, y, z);
                     raw.push_back({x, y, z, static_cast<int>(i)});
-                    bucketOf.push_back(b);
+                    bucket.push_back(b);
                     ++start_[b + 1];
                 }
             }
@@ -76,11 +84,11 @@ void SpatialHash::build(const std::vector<Box>& boxes, double cellSize) {
     for (std::size_t b = 0; b < buckets; ++b) {
         start_[b + 1] += start_[b];
     }
-    // Stable counting sort by bucket.
+    // A stable counting sort by bucket.
     entries_.resize(raw.size());
     std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
     for (std::size_t k = 0; k < raw.size(); ++k) {
-        entries_[next[bucketOf[k]]++] = raw[k];
+        entries_[next[bucket[k]]++] = raw[k];
     }
 }
 

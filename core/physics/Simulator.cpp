@@ -120,7 +120,7 @@ bool areChainNeighbours(double arcDistance, double radius) {
 struct Simulator::State {
     // Per point (all objects, in scene order).
     std::vector<Vec3> x, prev, start, v, delta;
-    std::vector<double> invMass, contact, size, arc, clusterWeight;
+    std::vector<double> invMass, contact, size, arc, clusterWeight, groundDepth;
     std::vector<int> object, ropeOf; // ropeOf: index into ropes, or -1 for cloth
     std::vector<int> objectBegin;    // per object, first point; plus the end
     std::vector<RopeInfo> ropes;
@@ -134,9 +134,10 @@ struct Simulator::State {
     std::vector<Vec3> restOffset;
     std::vector<Quat> rotation;
     // Contacts found by the broad phase for this step.
-    std::vector<std::pair<int, int>> candidates, sphereSphere, sphereFace, vertexFace, edgeEdge;
-    SpatialHash hash;
-    std::vector<Box> boxes;
+    std::vector<std::pair<int, int>> sphereSphere, sphereFace, vertexFace, edgeEdge;
+    SpatialHash sphereHash, faceHash, edgeHash;
+    std::vector<Box> sphereBoxes, faceBoxes, edgeBoxes;
+    std::vector<int> sphereIndex; // sphere box -> point
     std::vector<std::size_t> signature;
 
     static std::vector<std::size_t> signatureOf(const Scene& scene) {
@@ -347,20 +348,134 @@ void Simulator::State::capture(const Scene& scene, const SimulationOptions& opti
     restOffset.resize(members.size());
     rotation.assign(clusters, Quat::Identity());
     clusterWeight.assign(x.size(), 0.0);
-    for (std::size_t c = 0; c < clusters; ++c) {
-        Vec3 centre = Vec3::Zero();
-        for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
-            centre += x[members[m]];
-        }
-        centre /= static_cast<double>(clusterBegin[c + 1] - clusterBegin[c]);
-        for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
-            restOffset[m] = x[members[m]] - centre;
-            clusterWeight[members[m]] += 1.0;
-        }
+    for (int m : members) {
+        clusterWeight[m] += 1.0;
     }
     for (double& w : clusterWeight) {
         w = w > 0 ? 1.0 / w : 0.0;
     }
+    // A point shared by k clusters weighs 1/k in each: the corrections of the clusters then add up to no net
+    // push, so overlapping clusters cannot make an object drift.
+    for (std::size_t c = 0; c < clusters; ++c) {
+        Vec3 centre = Vec3::Zero();
+        double weight = 0.0;
+        for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
+            centre += clusterWeight[members[m]] * x[members[m]];
+            weight += clusterWeight[members[m]];
+        }
+        centre /= weight;
+        for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
+            restOffset[m] = x[members[m]] - centre;
+        }
+    }
+}
+
+namespace {
+
+Box sweptBox(const Simulator::State& s, std::initializer_list<int> points, double pad) {
+    Box b{Vec3::Constant(std::numeric_limits<double>::infinity()),
+          Vec3::Constant(-std::numeric_limits<double>::infinity())};
+    for (int p : points) {
+        b.min = b.min.cwiseMin(s.x[p]).cwiseMin(s.prev[p]);
+        b.max = b.max.cwiseMax(s.x[p]).cwiseMax(s.prev[p]);
+    }
+    b.min -= Vec3::Constant(pad);
+    b.max += Vec3::Constant(pad);
+    return b;
+}
+
+} // namespace
+
+void Simulator::findContacts(State& s, const SimulationOptions& options) {
+    const int np = static_cast<int>(s.x.size());
+    auto pad = [&](int p) { return s.contact[p] + options.collisionMargin * s.size[p]; };
+    auto reach = [&](int p, int q) {
+        return s.contact[p] + s.contact[q] + options.collisionMargin * std::max(s.size[p], s.size[q]);
+    };
+    s.sphereSphere.clear();
+    s.sphereFace.clear();
+    s.vertexFace.clear();
+    s.edgeEdge.clear();
+
+    // Spheres against spheres, except chain neighbours.
+    s.sphereBoxes.clear();
+    s.sphereIndex.clear();
+    double cell = 0.0;
+    for (int i = 0; i < np; ++i) {
+        if (s.ropeOf[i] >= 0) {
+            s.sphereBoxes.push_back(sweptBox(s, {i}, pad(i)));
+            s.sphereIndex.push_back(i);
+            cell = std::max(cell, 2.0 * pad(i));
+        }
+    }
+    s.sphereHash.build(s.sphereBoxes, cell);
+    s.sphereHash.selfPairs([&](int ia, int ib) {
+        const int a = s.sphereIndex[ia], b = s.sphereIndex[ib];
+        const int ra = s.ropeOf[a], rb = s.ropeOf[b];
+        if (ra == rb) {
+            const RopeInfo& rope = s.ropes[ra];
+            double d = std::abs(s.arc[a] - s.arc[b]);
+            if (rope.closed) {
+                d = std::min(d, rope.length - d);
+            }
+            if (areChainNeighbours(d, rope.radius)) {
+                return;
+            }
+        }
+        const double r = reach(a, b);
+        if ((s.x[a] - s.x[b]).squaredNorm() < r * r) {
+            s.sphereSphere.emplace_back(a, b);
+        }
+    });
+    if (s.faces.empty()) {
+        return;
+    }
+
+    // Spheres and cloth vertices against faces.
+    s.faceBoxes.resize(s.faces.size());
+    for (std::size_t f = 0; f < s.faces.size(); ++f) {
+        const auto& F = s.faces[f];
+        s.faceBoxes[f] = sweptBox(s, {F[0], F[1], F[2]}, pad(F[0]));
+    }
+    s.faceHash.build(s.faceBoxes, 0.0);
+    for (int p = 0; p < np; ++p) {
+        const bool sphere = s.ropeOf[p] >= 0;
+        s.faceHash.query(sweptBox(s, {p}, pad(p)), [&](int f) {
+            const auto& F = s.faces[f];
+            if (p == F[0] || p == F[1] || p == F[2]) {
+                return;
+            }
+            bool interior = false;
+            const Vec3 bary = closestOnTriangle(s.x[p], s.x[F[0]], s.x[F[1]], s.x[F[2]], interior);
+            const Vec3 closest = bary[0] * s.x[F[0]] + bary[1] * s.x[F[1]] + bary[2] * s.x[F[2]];
+            const double r = reach(p, F[0]);
+            if ((s.x[p] - closest).squaredNorm() < r * r) {
+                (sphere ? s.sphereFace : s.vertexFace).emplace_back(p, f);
+            }
+        });
+    }
+
+    // Cloth edges against cloth edges.
+    s.edgeBoxes.resize(s.edges.size());
+    for (std::size_t e = 0; e < s.edges.size(); ++e) {
+        s.edgeBoxes[e] = sweptBox(s, {s.edges[e].a, s.edges[e].b}, pad(s.edges[e].a));
+    }
+    s.edgeHash.build(s.edgeBoxes, 0.0);
+    s.edgeHash.selfPairs([&](int ea, int eb) {
+        const Constraint& e1 = s.edges[ea];
+        const Constraint& e2 = s.edges[eb];
+        if (e1.a == e2.a || e1.a == e2.b || e1.b == e2.a || e1.b == e2.b) {
+            return;
+        }
+        double u = 0, t = 0;
+        closestOnSegments(s.x[e1.a], s.x[e1.b], s.x[e2.a], s.x[e2.b], u, t);
+        const Vec3 diff =
+            (s.x[e1.a] + u * (s.x[e1.b] - s.x[e1.a])) - (s.x[e2.a] + t * (s.x[e2.b] - s.x[e2.a]));
+        const double r = reach(e1.a, e2.a);
+        if (diff.squaredNorm() < r * r) {
+            s.edgeEdge.emplace_back(ea, eb);
+        }
+    });
 }
 
 Simulator::Simulator(Scene& scene, const SimulationOptions& options)
@@ -465,6 +580,15 @@ void Simulator::step() {
     const double dt = options_.timeStep;
     const double keep = 1.0 - std::clamp(options_.damping, 0.0, 1.0);
     s.prev = s.x;
+    s.groundDepth.assign(n, 0.0);
+    const double mu = std::max(0.0, options_.friction);
+    // The fraction of a sliding motion of this length that friction removes, after resolving `depth`.
+    auto frictionFraction = [mu](double slide, double depth) {
+        if (!(slide > 0)) {
+            return 0.0;
+        }
+        return slide <= mu * depth ? 1.0 : mu * depth / slide;
+    };
     for (std::size_t i = 0; i < n; ++i) {
         if (s.invMass[i] == 0.0) {
             s.v[i].setZero();
@@ -481,84 +605,14 @@ void Simulator::step() {
         s.x[i] += v * dt;
     }
 
-    // Broad phase, once per step, over the swept boxes with a margin.
-    const int np = static_cast<int>(n), nf = static_cast<int>(s.faces.size());
-    s.boxes.resize(n + s.faces.size() + s.edges.size());
-    double cell = 0.0;
-    for (int i = 0; i < np; ++i) {
-        const double pad = s.contact[i] + options_.collisionMargin * s.size[i];
-        s.boxes[i] = {s.x[i].cwiseMin(s.prev[i]) - Vec3::Constant(pad),
-                      s.x[i].cwiseMax(s.prev[i]) + Vec3::Constant(pad)};
-        cell = std::max(cell, 2.0 * pad);
-    }
-    auto spanBox = [&](std::initializer_list<int> pts, double pad) {
-        Box b{Vec3::Constant(std::numeric_limits<double>::infinity()),
-              Vec3::Constant(-std::numeric_limits<double>::infinity())};
-        for (int p : pts) {
-            b.min = b.min.cwiseMin(s.x[p]).cwiseMin(s.prev[p]);
-            b.max = b.max.cwiseMax(s.x[p]).cwiseMax(s.prev[p]);
-        }
-        b.min -= Vec3::Constant(pad);
-        b.max += Vec3::Constant(pad);
-        return b;
-    };
-    for (int f = 0; f < nf; ++f) {
-        const auto& F = s.faces[f];
-        s.boxes[np + f] =
-            spanBox({F[0], F[1], F[2]}, s.contact[F[0]] + options_.collisionMargin * s.size[F[0]]);
-    }
-    for (std::size_t e = 0; e < s.edges.size(); ++e) {
-        const Constraint& E = s.edges[e];
-        s.boxes[np + nf + e] = spanBox({E.a, E.b}, s.contact[E.a] + options_.collisionMargin * s.size[E.a]);
-    }
-    s.hash.build(s.boxes, cell);
-    s.candidates.clear();
-    s.sphereSphere.clear();
-    s.sphereFace.clear();
-    s.vertexFace.clear();
-    s.edgeEdge.clear();
-    auto accept = [&](int a, int b) {
-        if (b < np) { // two points: spheres of ropes
-            const int ra = s.ropeOf[a], rb = s.ropeOf[b];
-            if (ra < 0 || rb < 0) {
-                return false;
-            }
-            if (ra == rb) {
-                const RopeInfo& rope = s.ropes[ra];
-                double d = std::abs(s.arc[a] - s.arc[b]);
-                if (rope.closed) {
-                    d = std::min(d, rope.length - d);
-                }
-                if (areChainNeighbours(d, rope.radius)) {
-                    return false;
-                }
-            }
-            s.sphereSphere.emplace_back(a, b);
-            return false;
-        }
-        if (a < np && b < np + nf) { // a point and a face
-            const auto& F = s.faces[b - np];
-            if (s.ropeOf[a] >= 0) {
-                s.sphereFace.emplace_back(a, b - np);
-            } else if (a != F[0] && a != F[1] && a != F[2]) {
-                s.vertexFace.emplace_back(a, b - np);
-            }
-            return false;
-        }
-        if (a >= np + nf) { // two cloth edges without a common vertex
-            const Constraint& e1 = s.edges[a - np - nf];
-            const Constraint& e2 = s.edges[b - np - nf];
-            if (e1.a != e2.a && e1.a != e2.b && e1.b != e2.a && e1.b != e2.b) {
-                s.edgeEdge.emplace_back(a - np - nf, b - np - nf);
-            }
-        }
-        return false;
-    };
-    s.hash.overlappingPairs(s.candidates, accept);
+    // Broad phase, once per step, over the boxes swept from the start of the step to the prediction, with a
+    // margin; the candidates are filtered by their distance now, and projected in every iteration.
+    findContacts(s, options_);
 
     // Constraint projection.
     const int iterations = options_.solverIterations;
     const double stiffness = std::clamp(options_.shapeStiffness, 0.0, 1.0);
+    const double clothStiffness = std::clamp(options_.clothShapeStiffness, 0.0, 1.0);
     const double vertical = std::clamp(options_.verticalShapeWeight, 0.0, 1.0);
     const std::size_t clusters = s.clusterBegin.empty() ? 0 : s.clusterBegin.size() - 1;
     const int draggedRope = dragged >= 0 ? s.ropeOf[dragged] : -1;
@@ -567,18 +621,22 @@ void Simulator::step() {
     };
     for (int it = 0; it < iterations; ++it) {
         // Shape matching (Müller et al. 2005), the corrections of overlapping clusters averaged.
-        if (stiffness > 0 && clusters > 0) {
+        if ((stiffness > 0 || clothStiffness > 0) && clusters > 0) {
             std::fill(s.delta.begin(), s.delta.end(), Vec3::Zero());
             for (std::size_t c = 0; c < clusters; ++c) {
                 const int b = s.clusterBegin[c], e = s.clusterBegin[c + 1];
                 Vec3 centre = Vec3::Zero();
+                double weight = 0.0;
                 for (int m = b; m < e; ++m) {
-                    centre += s.x[s.members[m]];
+                    const double w = s.clusterWeight[s.members[m]];
+                    centre += w * s.x[s.members[m]];
+                    weight += w;
                 }
-                centre /= static_cast<double>(e - b);
+                centre /= weight;
                 Mat3 a = Mat3::Zero();
                 for (int m = b; m < e; ++m) {
-                    a.noalias() += (s.x[s.members[m]] - centre) * s.restOffset[m].transpose();
+                    a.noalias() += (s.clusterWeight[s.members[m]] * (s.x[s.members[m]] - centre)) *
+                                   s.restOffset[m].transpose();
                 }
                 extractRotation(a, s.rotation[c], 2);
                 const Mat3 r = s.rotation[c].toRotationMatrix();
@@ -588,7 +646,8 @@ void Simulator::step() {
             }
             for (std::size_t i = 0; i < n; ++i) {
                 if (s.invMass[i] > 0) {
-                    Vec3 d = s.delta[i] * (stiffness * s.clusterWeight[i]);
+                    Vec3 d =
+                        s.delta[i] * ((s.ropeOf[i] >= 0 ? stiffness : clothStiffness) * s.clusterWeight[i]);
                     d.z() *= vertical;
                     s.x[i] += d;
                 }
@@ -614,18 +673,28 @@ void Simulator::step() {
                 const Vec3 dp = s.prev[i] - s.prev[j];
                 normal = dp.norm() > 1e-9 * minD ? Vec3(dp.normalized()) : Vec3(0, 0, 1);
             }
-            const double corr = std::min(minD - len, limit(i, j)) / w;
-            s.x[i] += normal * (corr * s.invMass[i]);
-            s.x[j] -= normal * (corr * s.invMass[j]);
+            if (len < 0.5 * minD) {
+                // Deep in each other (input that interpenetrates): separate by lifting one over the other,
+                // the higher one (or the later one) on top, rather than by sliding them apart in the plane.
+                const bool iOnTop = s.x[i].z() != s.x[j].z() ? s.x[i].z() > s.x[j].z() : i > j;
+                normal.z() += iOnTop ? 1.0 : -1.0;
+                normal.normalize();
+            }
+            const double depth = std::min(minD - len, limit(i, j));
+            s.x[i] += normal * (depth / w * s.invMass[i]);
+            s.x[j] -= normal * (depth / w * s.invMass[j]);
+            // Friction: cancel (or slow) the sliding of the two over the step.
+            const Vec3 slide = (s.x[i] - s.prev[i]) - (s.x[j] - s.prev[j]);
+            const Vec3 tangent = slide - slide.dot(normal) * normal;
+            const Vec3 stop = tangent * (frictionFraction(tangent.norm(), depth) / w);
+            s.x[i] -= stop * s.invMass[i];
+            s.x[j] += stop * s.invMass[j];
         }
         auto pushFromFace = [&](int p, int f, bool interiorOnly) {
             const auto& F = s.faces[f];
             const double minD = s.contact[p] + s.contact[F[0]];
             bool interior = false;
             const Vec3 bary = closestOnTriangle(s.x[p], s.x[F[0]], s.x[F[1]], s.x[F[2]], interior);
-            if (interiorOnly && !interior) {
-                return;
-            }
             const Vec3 closest = bary[0] * s.x[F[0]] + bary[1] * s.x[F[1]] + bary[2] * s.x[F[2]];
             const Vec3 diff = s.x[p] - closest;
             const double len = diff.norm();
@@ -635,6 +704,20 @@ void Simulator::step() {
             Vec3 normal;
             double distance;
             const Vec3 faceNormal = (s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]);
+            if (interiorOnly && !interior) {
+                // A cloth vertex counts only over the face (or just beside its border): vertices of one flat
+                // sheet are close to the neighbouring faces within the sheet's plane, which is no contact.
+                const double fn = faceNormal.norm();
+                if (!(fn > 0)) {
+                    return;
+                }
+                const double across = std::abs(diff.dot(faceNormal)) / fn;
+                const double lateral = std::sqrt(std::max(0.0, len * len - across * across));
+                if (lateral > 0.1 * minD || lateral > across) {
+                    return;
+                }
+                interior = true;
+            }
             if (interior || len <= 1e-9 * minD) {
                 // The side the point was on at the start of the step.
                 const Vec3 prevNormal = (s.prev[F[1]] - s.prev[F[0]]).cross(s.prev[F[2]] - s.prev[F[0]]);
@@ -662,10 +745,21 @@ void Simulator::step() {
             if (!(w > 0)) {
                 return;
             }
-            const double lambda = std::min(minD - distance, limit(p, F[0])) / w;
+            const double depth = std::min(minD - distance, limit(p, F[0]));
+            const double lambda = depth / w;
             s.x[p] += normal * (lambda * s.invMass[p]);
             for (int k = 0; k < 3; ++k) {
                 s.x[F[k]] -= normal * (lambda * bary[k] * s.invMass[F[k]]);
+            }
+            Vec3 slide = s.x[p] - s.prev[p];
+            for (int k = 0; k < 3; ++k) {
+                slide -= bary[k] * (s.x[F[k]] - s.prev[F[k]]);
+            }
+            const Vec3 tangent = slide - slide.dot(normal) * normal;
+            const Vec3 stop = tangent * (frictionFraction(tangent.norm(), depth) / w);
+            s.x[p] -= stop * s.invMass[p];
+            for (int k = 0; k < 3; ++k) {
+                s.x[F[k]] += stop * (bary[k] * s.invMass[F[k]]);
             }
         };
         for (const auto& [p, f] : s.sphereFace) {
@@ -777,6 +871,7 @@ void Simulator::step() {
         // The ground, the held depths and the dragged point.
         for (std::size_t i = 0; i < n; ++i) {
             if (s.x[i].z() < s.contact[i]) {
+                s.groundDepth[i] += s.contact[i] - s.x[i].z();
                 s.x[i].z() = s.contact[i];
             }
         }
@@ -789,7 +884,16 @@ void Simulator::step() {
         }
     }
 
-    // Velocities from the motion; friction for points on the ground.
+    // Friction with the ground, for the depth the ground pushed each point up by in this step.
+    for (std::size_t i = 0; i < n; ++i) {
+        if (s.groundDepth[i] > 0 && s.invMass[i] > 0) {
+            Vec3 slide = s.x[i] - s.prev[i];
+            slide.z() = 0;
+            s.x[i] -= slide * frictionFraction(slide.norm(), s.groundDepth[i]);
+        }
+    }
+
+    // Velocities from the motion; damping for points on the ground.
     double motion = 0.0;
     bool bad = false;
     for (std::size_t i = 0; i < n; ++i) {

@@ -24,8 +24,12 @@ struct SimulationOptions {
     double timeStep = 1.0 / 60.0;
     /// Gauss-Seidel iterations of the constraint projection per step.
     int solverIterations = 4;
-    /// Shape-matching stiffness per iteration, in [0, 1]: the fraction of the way to the goal positions.
+    /// Shape-matching stiffness of rope clusters per iteration, in [0, 1]: the fraction of the way to the goal
+    /// positions.
     double shapeStiffness = 0.3;
+    /// The same for cloth clusters. Low: the edges already keep a cloth from stretching, and a stiff cluster
+    /// would resist bending (a card would not drape over a rope).
+    double clothShapeStiffness = 0.02;
     /// Fraction of the shape-matching correction applied along z, in [0, 1]. Small, so that what the rest
     /// shape keeps is the top view (the knot, the fold) while gravity drapes strands over what lies below;
     /// 0 by default, so z follows gravity, the ground and the collisions alone.
@@ -35,13 +39,17 @@ struct SimulationOptions {
     int ropeClusterHalfWidth = 3;
     /// Velocity damping per step, in [0, 1).
     double damping = 0.06;
-    /// Extra damping of the horizontal velocity of points touching the ground (friction), in [0, 1).
+    /// Extra damping of the horizontal velocity of points touching the ground, in [0, 1).
     double groundFriction = 0.3;
+    /// Coulomb friction coefficient of contacts (between objects and with the ground), as position-based
+    /// friction: a sliding motion smaller than this × the penetration resolved is cancelled (static friction),
+    /// a larger one is slowed by that much (kinetic friction).
+    double friction = 0.5;
     /// Gravity along −z, in scene units per second squared.
     double gravity = 9.81;
     /// Broad-phase margin × size: pairs closer than this at the start of a step are checked in every
     /// iteration.
-    double collisionMargin = 0.5;
+    double collisionMargin = 0.25;
     /// Largest correction of one collision in one iteration × size: interpenetrating input is pushed apart
     /// over several steps instead of exploding.
     double maxCollisionCorrection = 0.2;
@@ -103,8 +111,11 @@ public:
     const SimulationOptions& options() const { return options_; }
     Scene& scene() { return scene_; }
 
+    struct State; // the simulated points, clusters, constraints and contacts
+
 private:
-    struct State;
+    static void findContacts(State& state, const SimulationOptions& options);
+
     Scene& scene_;
     SimulationOptions options_;
     State* state_ = nullptr;

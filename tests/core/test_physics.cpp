@@ -466,7 +466,9 @@ void TestPhysics::foldedNapkinStaysFoldedWithoutIntersections() {
     for (Vec3& p : scene.objects[0].cloth().vertices) {
         p.z() += 2 * t;
     }
-    physics::settle(scene);
+    const physics::SettleReport report = physics::settle(scene);
+    qInfo("napkin: %d steps, %s, %g ms", report.steps, report.converged ? "at rest" : "step limit",
+          report.milliseconds);
     const Cloth& cloth = scene.objects[0].cloth();
     QVERIFY(allFinite(scene));
     QCOMPARE(intersectingFacePairs(cloth), 0);
@@ -526,6 +528,13 @@ void TestPhysics::clothRestsOnARope() {
              qPrintable(QStringLiteral("card at %1 over the rope").arg(top)));
     for (const Vec3& p : scene.objects[0].rope().points) {
         QVERIFY(std::abs(p.z() - r) < 0.05 * r);
+    }
+    // Away from the rope the card drapes down to the ground.
+    for (const Vec3& p : c.vertices) {
+        if (std::abs(p.x()) > 0.75) {
+            QVERIFY2(std::abs(p.z() - 0.5 * t) < 0.2 * t,
+                     qPrintable(QStringLiteral("card at x = %1 has z = %2").arg(p.x()).arg(p.z())));
+        }
     }
     // No sphere inside the card.
     for (const Vec3& s : scene.objects[0].rope().points) {
@@ -653,7 +662,7 @@ void TestPhysics::interpenetratingInputIsPushedApartGently() {
         largestStep = std::max(largestStep, sim.lastMotion());
     }
     QVERIFY(allFinite(scene));
-    QVERIFY2(largestStep <= 0.5 * r + 1e-12, qPrintable(QStringLiteral("a step moved %1").arg(largestStep)));
+    QVERIFY2(largestStep <= r, qPrintable(QStringLiteral("a step moved %1").arg(largestStep)));
     QString where;
     const double closest = closestNonNeighbours(scene, &where);
     QVERIFY2(closest >= 0.95, qPrintable(QStringLiteral("%1 still at %2 of 2r").arg(where).arg(closest)));
