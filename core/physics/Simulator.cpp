@@ -113,10 +113,6 @@ struct RopeInfo {
 
 } // namespace
 
-bool areChainNeighbours(double arcDistance, double radius) {
-    return arcDistance < 2.0 * radius * (1.0 + 1e-6);
-}
-
 struct Simulator::State {
     // Per point (all objects, in scene order).
     std::vector<Vec3> x, prev, start, v, delta;
@@ -138,6 +134,8 @@ struct Simulator::State {
     SpatialHash sphereHash, faceHash, edgeHash;
     std::vector<Box> sphereBoxes, faceBoxes, edgeBoxes;
     std::vector<int> sphereIndex; // sphere box -> point
+    std::vector<Vec3> built;      // positions when the contact lists were found
+    bool contactsStale = true;
     std::vector<std::size_t> signature;
 
     static std::vector<std::size_t> signatureOf(const Scene& scene) {
@@ -372,12 +370,12 @@ void Simulator::State::capture(const Scene& scene, const SimulationOptions& opti
 
 namespace {
 
-Box sweptBox(const Simulator::State& s, std::initializer_list<int> points, double pad) {
+Box paddedBox(const Simulator::State& s, std::initializer_list<int> points, double pad) {
     Box b{Vec3::Constant(std::numeric_limits<double>::infinity()),
           Vec3::Constant(-std::numeric_limits<double>::infinity())};
     for (int p : points) {
-        b.min = b.min.cwiseMin(s.x[p]).cwiseMin(s.prev[p]);
-        b.max = b.max.cwiseMax(s.x[p]).cwiseMax(s.prev[p]);
+        b.min = b.min.cwiseMin(s.x[p]);
+        b.max = b.max.cwiseMax(s.x[p]);
     }
     b.min -= Vec3::Constant(pad);
     b.max += Vec3::Constant(pad);
@@ -403,7 +401,7 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
     double cell = 0.0;
     for (int i = 0; i < np; ++i) {
         if (s.ropeOf[i] >= 0) {
-            s.sphereBoxes.push_back(sweptBox(s, {i}, pad(i)));
+            s.sphereBoxes.push_back(paddedBox(s, {i}, pad(i)));
             s.sphereIndex.push_back(i);
             cell = std::max(cell, 2.0 * pad(i));
         }
@@ -435,12 +433,12 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
     s.faceBoxes.resize(s.faces.size());
     for (std::size_t f = 0; f < s.faces.size(); ++f) {
         const auto& F = s.faces[f];
-        s.faceBoxes[f] = sweptBox(s, {F[0], F[1], F[2]}, pad(F[0]));
+        s.faceBoxes[f] = paddedBox(s, {F[0], F[1], F[2]}, pad(F[0]));
     }
     s.faceHash.build(s.faceBoxes, 0.0);
     for (int p = 0; p < np; ++p) {
         const bool sphere = s.ropeOf[p] >= 0;
-        s.faceHash.query(sweptBox(s, {p}, pad(p)), [&](int f) {
+        s.faceHash.query(paddedBox(s, {p}, pad(p)), [&](int f) {
             const auto& F = s.faces[f];
             if (p == F[0] || p == F[1] || p == F[2]) {
                 return;
@@ -458,7 +456,7 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
     // Cloth edges against cloth edges.
     s.edgeBoxes.resize(s.edges.size());
     for (std::size_t e = 0; e < s.edges.size(); ++e) {
-        s.edgeBoxes[e] = sweptBox(s, {s.edges[e].a, s.edges[e].b}, pad(s.edges[e].a));
+        s.edgeBoxes[e] = paddedBox(s, {s.edges[e].a, s.edges[e].b}, pad(s.edges[e].a));
     }
     s.edgeHash.build(s.edgeBoxes, 0.0);
     s.edgeHash.selfPairs([&](int ea, int eb) {
@@ -504,6 +502,7 @@ void Simulator::captureRestShape() {
         }
     }
     s.capture(scene_, options_);
+    s.contactsStale = true;
 }
 
 Vec3 Simulator::position(int object, int point) const {
@@ -605,9 +604,19 @@ void Simulator::step() {
         s.x[i] += v * dt;
     }
 
-    // Broad phase, once per step, over the boxes swept from the start of the step to the prediction, with a
-    // margin; the candidates are filtered by their distance now, and projected in every iteration.
-    findContacts(s, options_);
+    // Broad phase: the pairs closer than their contact distance plus a margin, kept over several steps (a
+    // Verlet list) until some point has moved more than 40% of the margin since they were found, so that no
+    // pair outside the list can have come into contact.
+    bool rebuild = s.contactsStale || s.built.size() != n;
+    for (std::size_t i = 0; i < n && !rebuild; ++i) {
+        const double allowed = 0.4 * options_.collisionMargin * s.size[i];
+        rebuild = (s.x[i] - s.built[i]).squaredNorm() > allowed * allowed;
+    }
+    if (rebuild) {
+        findContacts(s, options_);
+        s.built = s.x;
+        s.contactsStale = false;
+    }
 
     // Constraint projection.
     const int iterations = options_.solverIterations;
@@ -638,7 +647,7 @@ void Simulator::step() {
                     a.noalias() += (s.clusterWeight[s.members[m]] * (s.x[s.members[m]] - centre)) *
                                    s.restOffset[m].transpose();
                 }
-                extractRotation(a, s.rotation[c], 2);
+                extractRotation(a, s.rotation[c], 1);
                 const Mat3 r = s.rotation[c].toRotationMatrix();
                 for (int m = b; m < e; ++m) {
                     s.delta[s.members[m]] += r * s.restOffset[m] + centre - s.x[s.members[m]];

@@ -24,8 +24,8 @@ struct SimulationOptions {
     double timeStep = 1.0 / 60.0;
     /// Gauss-Seidel iterations of the constraint projection per step.
     int solverIterations = 4;
-    /// Shape-matching stiffness of rope clusters per iteration, in [0, 1]: the fraction of the way to the goal
-    /// positions.
+    /// Shape-matching stiffness of rope clusters per iteration, in [0, 1]: the fraction of the way to the
+    /// goal positions.
     double shapeStiffness = 0.3;
     /// The same for cloth clusters. Low: the edges already keep a cloth from stretching, and a stiff cluster
     /// would resist bending (a card would not drape over a rope).
@@ -42,14 +42,14 @@ struct SimulationOptions {
     /// Extra damping of the horizontal velocity of points touching the ground, in [0, 1).
     double groundFriction = 0.3;
     /// Coulomb friction coefficient of contacts (between objects and with the ground), as position-based
-    /// friction: a sliding motion smaller than this × the penetration resolved is cancelled (static friction),
-    /// a larger one is slowed by that much (kinetic friction).
+    /// friction: a sliding motion smaller than this × the penetration resolved is cancelled (static
+    /// friction), a larger one is slowed by that much (kinetic friction).
     double friction = 0.5;
     /// Gravity along −z, in scene units per second squared.
     double gravity = 9.81;
-    /// Broad-phase margin × size: pairs closer than this at the start of a step are checked in every
-    /// iteration.
-    double collisionMargin = 0.25;
+    /// Broad-phase margin × size: pairs closer than their contact distance plus this margin are checked in
+    /// every iteration; the list is found again once a point has moved 40% of the margin.
+    double collisionMargin = 0.5;
     /// Largest correction of one collision in one iteration × size: interpenetrating input is pushed apart
     /// over several steps instead of exploding.
     double maxCollisionCorrection = 0.2;
@@ -152,6 +152,8 @@ SettleReport settle(Scene& scene, const SettleOptions& options = {});
 /// Two spheres of one rope are chain neighbours, exempt from collisions with each other, when their arc
 /// distance along the rope (the shorter way round for a closed rope) is less than 2r. A relative tolerance
 /// of 1e-6 absorbs rounding in evenly spaced ropes.
-bool areChainNeighbours(double arcDistance, double radius);
+inline bool areChainNeighbours(double arcDistance, double radius) {
+    return arcDistance < 2.0 * radius * (1.0 + 1e-6);
+}
 
 } // namespace ou::physics
