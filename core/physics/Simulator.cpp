@@ -565,9 +565,12 @@ void Simulator::step() {
         dragged = s.objectBegin[drag_->object] + drag_->point;
         const Vec3 move = clampLength(drag_->target - s.x[dragged], options_.maxDragStep * s.size[dragged]);
         if (drag_->intact) {
+            // The object moves rigidly in the view; the depth of the dragged point is its own.
+            const Vec3 shift(move.x(), move.y(), 0.0);
             for (int i = s.objectBegin[drag_->object]; i < s.objectBegin[drag_->object + 1]; ++i) {
-                s.x[i] += move;
+                s.x[i] += shift;
             }
+            s.x[dragged].z() += move.z();
         } else {
             s.x[dragged] += move;
         }
@@ -625,6 +628,7 @@ void Simulator::step() {
     const double vertical = std::clamp(options_.verticalShapeWeight, 0.0, 1.0);
     const std::size_t clusters = s.clusterBegin.empty() ? 0 : s.clusterBegin.size() - 1;
     const int draggedRope = dragged >= 0 ? s.ropeOf[dragged] : -1;
+    const int under = drag_ && drag_->passUnder ? drag_->object : -1;
     auto limit = [&](int i, int j) {
         return options_.maxCollisionCorrection * std::min(s.size[i], s.size[j]);
     };
@@ -682,7 +686,12 @@ void Simulator::step() {
                 const Vec3 dp = s.prev[i] - s.prev[j];
                 normal = dp.norm() > 1e-9 * minD ? Vec3(dp.normalized()) : Vec3(0, 0, 1);
             }
-            if (len < 0.5 * minD) {
+            if (under >= 0 && (s.object[i] == under) != (s.object[j] == under) &&
+                std::abs(s.x[i].z() - s.x[j].z()) < 0.5 * minD) {
+                // A drag under: the other object goes over the dragged one.
+                normal.z() += s.object[i] == under ? -1.0 : 1.0;
+                normal.normalize();
+            } else if (len < 0.5 * minD) {
                 // Deep in each other (input that interpenetrates): separate by lifting one over the other,
                 // the higher one (or the later one) on top, rather than by sliding them apart in the plane.
                 const bool iOnTop = s.x[i].z() != s.x[j].z() ? s.x[i].z() > s.x[j].z() : i > j;
@@ -735,6 +744,13 @@ void Simulator::step() {
                 double side = (s.prev[p] - prevClosest).dot(prevNormal);
                 if (side == 0) {
                     side = diff.dot(faceNormal);
+                }
+                if (under >= 0 && (s.object[p] == under) != (s.object[F[0]] == under) &&
+                    std::abs(diff.dot(faceNormal)) < 0.5 * minD * faceNormal.norm()) {
+                    // A drag under: the dragged object's point goes below the other's face, or the other's
+                    // point above the dragged object's face; "below" is against the face's upward side.
+                    const double up = faceNormal.z() >= 0 ? 1.0 : -1.0;
+                    side = (s.object[p] == under ? -1.0 : 1.0) * up;
                 }
                 const double fn = faceNormal.norm();
                 if (!(fn > 0)) {

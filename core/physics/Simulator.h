@@ -68,12 +68,17 @@ struct DragTarget {
     /// Where the point goes: x, y in the view, z its depth (z up). Reached at most `maxDragStep` per step.
     /// Use `Simulator::position()` to keep the current depth.
     Vec3 target = Vec3::Zero();
-    /// Intact drag: the whole object moves rigidly with the point. Otherwise (boundary, deformable drag) the
+    /// Intact drag: the whole object moves rigidly with the point in the view (x, y; the depths follow the
+    /// simulation and `heldDepths`). Otherwise (boundary, deformable drag) the
     /// point alone is held and the rest of the object follows through the simulation.
     bool intact = false;
     /// Further points of the dragged object whose depth the caller sets (layer-aware intact drags adjust
     /// the advancing front): point index and z. Each is held at that depth for the step.
     std::vector<std::pair<int, double>> heldDepths;
+    /// A drag under: where the dragged object meets another at about the same depth, the other goes over it
+    /// (contacts push the other object up instead of aside). A drag over needs no hint: the caller lifts
+    /// the dragged point above what it meets.
+    bool passUnder = false;
 };
 
 /// The stateful simulator of one scene. It keeps a reference to the scene and writes the positions back

@@ -1,0 +1,518 @@
+#include "drag/LayerDrag.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace ou::drag {
+namespace {
+
+double cross2(const Vec2& a, const Vec2& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
+double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+    const Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (p - (a + t * ab)).norm();
+}
+
+bool insideTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c) {
+    const double d1 = cross2(b - a, p - a), d2 = cross2(c - b, p - b), d3 = cross2(a - c, p - c);
+    return (d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0);
+}
+
+// Projections overlap by more than a sliver: strands lying side by side, touching, do not overlap.
+bool discOverlapsDisc(const Vec2& c1, double r1, const Vec2& c2, double r2) {
+    const double reach = r1 + r2 - 0.1 * std::min(r1, r2);
+    return (c1 - c2).squaredNorm() < reach * reach;
+}
+
+bool discOverlapsTriangle(const Vec2& c, double r, const Vec2& a, const Vec2& b, const Vec2& d) {
+    if (insideTriangle(c, a, b, d)) {
+        return true;
+    }
+    const double reach = 0.9 * r;
+    return distanceToSegment(c, a, b) < reach || distanceToSegment(c, b, d) < reach ||
+           distanceToSegment(c, d, a) < reach;
+}
+
+bool trianglesOverlap(const std::array<Vec2, 3>& t, const std::array<Vec2, 3>& u) {
+    // Separating axes: the edge normals of both triangles; a sliver of overlap does not count.
+    double scale = 0;
+    for (int i = 0; i < 3; ++i) {
+        scale = std::max({scale, (t[i] - t[(i + 1) % 3]).norm(), (u[i] - u[(i + 1) % 3]).norm()});
+    }
+    const double eps = 1e-3 * scale;
+    for (const auto* tri : {&t, &u}) {
+        for (int i = 0; i < 3; ++i) {
+            const Vec2 e = (*tri)[(i + 1) % 3] - (*tri)[i];
+            const Vec2 n(-e.y(), e.x());
+            const double len = n.norm();
+            if (!(len > 0)) {
+                continue;
+            }
+            double a0 = std::numeric_limits<double>::infinity(), a1 = -a0, b0 = a0, b1 = -a0;
+            for (int k = 0; k < 3; ++k) {
+                a0 = std::min(a0, t[k].dot(n) / len);
+                a1 = std::max(a1, t[k].dot(n) / len);
+                b0 = std::min(b0, u[k].dot(n) / len);
+                b1 = std::max(b1, u[k].dot(n) / len);
+            }
+            if (a1 <= b0 + eps || b1 <= a0 + eps) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+int ropeIndexDistance(const Rope& rope, int i, int j) {
+    const int n = static_cast<int>(rope.points.size());
+    int d = std::abs(i - j);
+    if (rope.closed) {
+        d = std::min(d, n - d);
+    }
+    return d;
+}
+
+bool facesShareVertex(const Face& f, const Face& g) {
+    for (int a : f) {
+        for (int b : g) {
+            if (a == b) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+// Two fractions of one object that continue into each other: neighbouring spheres, faces sharing a vertex.
+bool connected(const Scene& scene, const FractionRef& a, const FractionRef& b) {
+    if (a.object != b.object) {
+        return false;
+    }
+    const SceneObject& o = scene.objects[a.object];
+    if (o.isRope()) {
+        return ropeIndexDistance(o.rope(), a.index, b.index) <= 2;
+    }
+    return facesShareVertex(o.cloth().faces[a.index], o.cloth().faces[b.index]);
+}
+
+} // namespace
+
+// --- ProjectedFractions
+// --------------------------------------------------------------------------------------
+
+ProjectedFractions::ProjectedFractions(const Scene& scene) {
+    Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    double extent = 0;
+    std::vector<std::pair<Vec2, Vec2>> boxes;
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        const SceneObject& o = scene.objects[k];
+        if (!o.active) {
+            continue;
+        }
+        if (o.isRope()) {
+            const Rope& rope = o.rope();
+            for (std::size_t i = 0; i < rope.points.size(); ++i) {
+                Fraction f;
+                f.ref = {static_cast<int>(k), static_cast<int>(i)};
+                f.depth = rope.points[i].z();
+                f.halfThickness = rope.radius;
+                f.sphere = true;
+                f.a = rope.points[i].head<2>();
+                f.radius = rope.radius;
+                fractions_.push_back(f);
+                boxes.emplace_back(f.a - Vec2::Constant(f.radius), f.a + Vec2::Constant(f.radius));
+            }
+        } else {
+            const Cloth& cloth = o.cloth();
+            for (std::size_t i = 0; i < cloth.faces.size(); ++i) {
+                const Face& face = cloth.faces[i];
+                Fraction f;
+                f.ref = {static_cast<int>(k), static_cast<int>(i)};
+                f.depth = (cloth.vertices[face[0]].z() + cloth.vertices[face[1]].z() +
+                           cloth.vertices[face[2]].z()) /
+                          3;
+                f.halfThickness = 0.5 * cloth.thickness;
+                f.sphere = false;
+                f.a = cloth.vertices[face[0]].head<2>();
+                f.b = cloth.vertices[face[1]].head<2>();
+                f.c = cloth.vertices[face[2]].head<2>();
+                fractions_.push_back(f);
+                boxes.emplace_back(f.a.cwiseMin(f.b).cwiseMin(f.c), f.a.cwiseMax(f.b).cwiseMax(f.c));
+            }
+        }
+    }
+    for (const auto& [bmin, bmax] : boxes) {
+        lo = lo.cwiseMin(bmin);
+        hi = hi.cwiseMax(bmax);
+        extent += (bmax - bmin).maxCoeff();
+    }
+    if (fractions_.empty() || !lo.allFinite() || !hi.allFinite()) {
+        fractions_.clear();
+        return;
+    }
+    origin_ = lo;
+    cell_ = std::max(extent / static_cast<double>(fractions_.size()), 1e-9);
+    // At most a few cells per fraction.
+    const double width = hi.x() - lo.x(), height = hi.y() - lo.y();
+    while ((width / cell_ + 1) * (height / cell_ + 1) > 4.0 * static_cast<double>(fractions_.size()) + 16) {
+        cell_ *= 2;
+    }
+    columns_ = static_cast<int>(width / cell_) + 1;
+    rows_ = static_cast<int>(height / cell_) + 1;
+    cellStart_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
+    auto cellRange = [&](const Vec2& bmin, const Vec2& bmax, int& x0, int& y0, int& x1, int& y1) {
+        x0 = std::clamp(static_cast<int>((bmin.x() - origin_.x()) / cell_), 0, columns_ - 1);
+        y0 = std::clamp(static_cast<int>((bmin.y() - origin_.y()) / cell_), 0, rows_ - 1);
+        x1 = std::clamp(static_cast<int>((bmax.x() - origin_.x()) / cell_), 0, columns_ - 1);
+        y1 = std::clamp(static_cast<int>((bmax.y() - origin_.y()) / cell_), 0, rows_ - 1);
+    };
+    for (const auto& [bmin, bmax] : boxes) {
+        int x0, y0, x1, y1;
+        cellRange(bmin, bmax, x0, y0, x1, y1);
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                ++cellStart_[static_cast<std::size_t>(y) * columns_ + x + 1];
+            }
+        }
+    }
+    for (std::size_t c = 1; c < cellStart_.size(); ++c) {
+        cellStart_[c] += cellStart_[c - 1];
+    }
+    cellItems_.resize(static_cast<std::size_t>(cellStart_.back()));
+    std::vector<int> next(cellStart_.begin(), cellStart_.end() - 1);
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        int x0, y0, x1, y1;
+        cellRange(boxes[i].first, boxes[i].second, x0, y0, x1, y1);
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                cellItems_[next[static_cast<std::size_t>(y) * columns_ + x]++] = static_cast<int>(i);
+            }
+        }
+    }
+}
+
+template <class Overlaps>
+std::vector<int> ProjectedFractions::query(const Vec2& lo, const Vec2& hi, Overlaps overlaps) const {
+    std::vector<int> out;
+    if (fractions_.empty() || !lo.allFinite() || !hi.allFinite()) {
+        return out;
+    }
+    const double fx0 = (lo.x() - origin_.x()) / cell_, fy0 = (lo.y() - origin_.y()) / cell_;
+    const double fx1 = (hi.x() - origin_.x()) / cell_, fy1 = (hi.y() - origin_.y()) / cell_;
+    if (fx1 < 0 || fy1 < 0 || fx0 >= columns_ || fy0 >= rows_) {
+        return out;
+    }
+    const int x0 = std::max(0, static_cast<int>(fx0)), y0 = std::max(0, static_cast<int>(fy0));
+    const int x1 = std::min(columns_ - 1, static_cast<int>(fx1)),
+              y1 = std::min(rows_ - 1, static_cast<int>(fy1));
+    for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+            const std::size_t c = static_cast<std::size_t>(y) * columns_ + x;
+            for (int k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
+                out.push_back(cellItems_[k]);
+            }
+        }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    std::erase_if(out, [&](int i) { return !overlaps(fractions_[i]); });
+    return out;
+}
+
+std::vector<int> ProjectedFractions::overlappingDisc(const Vec2& centre, double radius) const {
+    return query(centre - Vec2::Constant(radius), centre + Vec2::Constant(radius), [&](const Fraction& f) {
+        return f.sphere ? discOverlapsDisc(centre, radius, f.a, f.radius)
+                        : discOverlapsTriangle(centre, radius, f.a, f.b, f.c);
+    });
+}
+
+std::vector<int> ProjectedFractions::overlappingTriangle(const Vec2& a, const Vec2& b, const Vec2& c) const {
+    return query(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c), [&](const Fraction& f) {
+        return f.sphere ? discOverlapsTriangle(f.a, f.radius, a, b, c)
+                        : trianglesOverlap({a, b, c}, {f.a, f.b, f.c});
+    });
+}
+
+// --- Section 4.2
+// ---------------------------------------------------------------------------------------------
+
+DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected, int object, int point,
+                        const Vec2& from, double depth, const Vec2& target, DragMode mode) {
+    const SceneObject& dragged = scene.objects[object];
+    const bool rope = dragged.isRope();
+    const double half = rope ? dragged.rope().radius : 0.5 * dragged.cloth().thickness;
+    const auto& fr = projected.fractions();
+
+    // The dragged fraction: the sphere, or the faces around the vertex; and the fractions of the same object
+    // that belong to it (chain neighbours; faces sharing a vertex with it), which are no layers of it.
+    std::vector<int> ownFaces;
+    int neighbourhood = 0;
+    if (rope) {
+        const Rope& r = dragged.rope();
+        const double spacing =
+            r.segmentCount() > 0 ? r.length() / static_cast<double>(r.segmentCount()) : r.radius;
+        neighbourhood = static_cast<int>(std::ceil(3.0 * r.radius / std::max(spacing, 1e-12 * r.radius)));
+    } else {
+        const auto& faces = dragged.cloth().faces;
+        for (std::size_t f = 0; f < faces.size(); ++f) {
+            if (faces[f][0] == point || faces[f][1] == point || faces[f][2] == point) {
+                ownFaces.push_back(static_cast<int>(f));
+            }
+        }
+    }
+    auto partOfDragged = [&](const ProjectedFractions::Fraction& f) {
+        if (f.ref.object != object) {
+            return false;
+        }
+        if (rope) {
+            return ropeIndexDistance(dragged.rope(), f.ref.index, point) <= neighbourhood;
+        }
+        const auto& faces = dragged.cloth().faces;
+        for (int g : ownFaces) {
+            if (facesShareVertex(faces[g], faces[f.ref.index])) {
+                return true;
+            }
+        }
+        return false;
+    };
+    // The fractions whose projection overlaps the dragged fraction moved by `shift`.
+    auto layersAt = [&](const Vec2& shift) {
+        std::vector<int> found;
+        if (rope) {
+            found = projected.overlappingDisc(from + shift, half);
+        } else {
+            const Cloth& cloth = dragged.cloth();
+            for (int g : ownFaces) {
+                const Face& face = cloth.faces[g];
+                const auto part = projected.overlappingTriangle(cloth.vertices[face[0]].head<2>() + shift,
+                                                                cloth.vertices[face[1]].head<2>() + shift,
+                                                                cloth.vertices[face[2]].head<2>() + shift);
+                found.insert(found.end(), part.begin(), part.end());
+            }
+            std::sort(found.begin(), found.end());
+            found.erase(std::unique(found.begin(), found.end()), found.end());
+        }
+        std::erase_if(found, [&](int i) { return partOfDragged(fr[i]); });
+        return found;
+    };
+    const std::vector<int> here = layersAt(Vec2::Zero());
+    const std::vector<int> there = layersAt(target - from);
+
+    // L and the fractions above; L′ and its counterpart at the target.
+    std::vector<int> below, above;
+    for (int i : here) {
+        (fr[i].depth <= depth ? below : above).push_back(i);
+    }
+    auto continuesFrom = [&](int i, const std::vector<int>& set) {
+        for (int j : set) {
+            if (i == j || connected(scene, fr[i].ref, fr[j].ref)) {
+                return true;
+            }
+        }
+        return false;
+    };
+    int lower = -1, upper = -1;
+    for (int i : there) {
+        if (continuesFrom(i, below) && (lower < 0 || fr[i].depth > fr[lower].depth)) {
+            lower = i;
+        }
+        if (continuesFrom(i, above) && (upper < 0 || fr[i].depth < fr[upper].depth)) {
+            upper = i;
+        }
+    }
+    // The mode adjustment: pass over (or under) what the dragged fraction newly meets.
+    if (mode == DragMode::Over) {
+        for (int i : there) {
+            if ((upper < 0 || fr[i].depth < fr[upper].depth) &&
+                (lower < 0 || fr[i].depth > fr[lower].depth)) {
+                lower = i;
+            }
+        }
+    } else {
+        for (int i : there) {
+            if ((lower < 0 || fr[i].depth > fr[lower].depth) &&
+                (upper < 0 || fr[i].depth < fr[upper].depth)) {
+                upper = i;
+            }
+        }
+    }
+
+    DepthDecision decision;
+    double z = depth;
+    if (lower < 0) {
+        // Nothing below at the target: the dragged fraction comes down towards the ground, a quarter of its
+        // thickness per step (the paper keeps the previous depth; the simulation would bring it down later).
+        z = depth - 0.5 * half;
+    }
+    const double lo = lower >= 0 ? fr[lower].depth + half + fr[lower].halfThickness : -1e300;
+    const double hi = upper >= 0 ? fr[upper].depth - half - fr[upper].halfThickness : 1e300;
+    if (lower >= 0 && upper >= 0 && hi < lo) {
+        z = 0.5 * (fr[lower].depth + fr[upper].depth);
+        decision.squeezed = true;
+    } else {
+        z = std::clamp(z, lo, hi);
+    }
+    decision.depth = std::max(z, half);
+    if (lower >= 0) {
+        decision.lower = fr[lower].ref;
+    }
+    if (upper >= 0) {
+        decision.upper = fr[upper].ref;
+    }
+    return decision;
+}
+
+// --- LayerDrag
+// -----------------------------------------------------------------------------------------------
+
+LayerDrag::LayerDrag(Scene& scene, int object, int point, const LayerDragOptions& options)
+    : scene_(scene), object_(object), point_(point), options_(options) {
+    if (object < 0 || object >= static_cast<int>(scene.objects.size()) || point < 0 ||
+        point >= static_cast<int>(scene.objects[object].pointCount())) {
+        throw std::invalid_argument("no such object or point");
+    }
+    simulator_ = std::make_unique<physics::Simulator>(scene, options.simulation);
+    depth_ = scene.objects[object].points()[point].z();
+}
+
+LayerDrag::~LayerDrag() = default;
+
+DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
+    const SceneObject& o = scene_.objects[object_];
+    const Vec3 at = o.points()[point_];
+    if (!target.allFinite()) {
+        return {at.z(), {}, {}, false};
+    }
+    const ProjectedFractions projected(scene_);
+    const DepthDecision decision =
+        dragDepth(scene_, projected, object_, point_, at.head<2>(), at.z(), target, options_.mode);
+    physics::DragTarget drag;
+    drag.object = object_;
+    drag.point = point_;
+    drag.target = Vec3(target.x(), target.y(), decision.depth);
+    drag.intact = options_.intact;
+    drag.passUnder = options_.mode == DragMode::Under;
+    if (options_.intact) {
+        // The advancing front: points whose motion leads out of the object's own footprint.
+        const Vec2 motion = target - at.head<2>();
+        const double step = motion.norm();
+        if (step > 0) {
+            const Vec2 dir = motion / step;
+            const auto& pts = o.points();
+            if (o.isRope()) {
+                const Rope& rope = o.rope();
+                for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
+                    const Vec2 lead = pts[i].head<2>() + rope.radius * dir;
+                    bool covered = false;
+                    for (int j = std::max(0, i - 3);
+                         j <= std::min<int>(static_cast<int>(pts.size()) - 1, i + 3); ++j) {
+                        covered = covered || (j != i && (pts[j].head<2>() - lead).norm() < 0.9 * rope.radius);
+                    }
+                    if (!covered && i != point_) {
+                        const DepthDecision d =
+                            dragDepth(scene_, projected, object_, i, pts[i].head<2>(), pts[i].z(),
+                                      pts[i].head<2>() + motion, options_.mode);
+                        drag.heldDepths.emplace_back(i, d.depth);
+                    }
+                }
+            } else {
+                const Cloth& cloth = o.cloth();
+                std::vector<char> front(pts.size(), 1);
+                double edge = 0;
+                for (const Face& f : cloth.faces) {
+                    edge = std::max(edge, (pts[f[0]] - pts[f[1]]).head<2>().norm());
+                }
+                std::vector<char> boundary(pts.size(), 0);
+                std::vector<std::array<int, 2>> edges;
+                for (const Face& f : cloth.faces) {
+                    for (int e = 0; e < 3; ++e) {
+                        edges.push_back({std::min(f[e], f[(e + 1) % 3]), std::max(f[e], f[(e + 1) % 3])});
+                    }
+                }
+                std::sort(edges.begin(), edges.end());
+                for (std::size_t e = 0; e < edges.size(); ++e) {
+                    const bool shared = (e > 0 && edges[e] == edges[e - 1]) ||
+                                        (e + 1 < edges.size() && edges[e] == edges[e + 1]);
+                    if (!shared) {
+                        boundary[edges[e][0]] = boundary[edges[e][1]] = 1;
+                    }
+                }
+                for (const Face& f : cloth.faces) {
+                    for (int k = 0; k < 3; ++k) {
+                        const Vec2 lead = pts[f[k]].head<2>() + 1e-3 * edge * dir;
+                        if (insideTriangle(lead, pts[f[0]].head<2>(), pts[f[1]].head<2>(),
+                                           pts[f[2]].head<2>())) {
+                            front[f[k]] = 0;
+                        }
+                    }
+                }
+                for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
+                    if (boundary[i] && front[i] && i != point_) {
+                        const DepthDecision d =
+                            dragDepth(scene_, projected, object_, i, pts[i].head<2>(), pts[i].z(),
+                                      pts[i].head<2>() + motion, options_.mode);
+                        drag.heldDepths.emplace_back(i, d.depth);
+                    }
+                }
+            }
+        }
+    }
+    simulator_->setDrag(drag);
+    for (int k = 0; k < std::max(1, simulationSteps); ++k) {
+        simulator_->step();
+    }
+    depth_ = decision.depth;
+    return decision;
+}
+
+physics::SettleReport LayerDrag::finish(const physics::SettleOptions& options) {
+    simulator_->clearDrag();
+    physics::SettleOptions settleOptions = options;
+    settleOptions.simulation = options_.simulation;
+    return physics::settle(scene_, settleOptions);
+}
+
+int defaultDragSteps(const Scene& scene, int object, int point, const Vec2& to) {
+    const SceneObject& o = scene.objects[object];
+    const double size = o.isRope() ? o.rope().radius : o.cloth().thickness;
+    const double distance = (to - o.points()[point].head<2>()).norm();
+    if (!std::isfinite(distance)) {
+        return 1;
+    }
+    return std::clamp(static_cast<int>(std::ceil(distance / (0.25 * size))), 1, 1'000'000);
+}
+
+DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to, const LayerDragOptions& options,
+                     int steps) {
+    DragReport report;
+    if (steps <= 0) {
+        steps = defaultDragSteps(scene, object, point, to);
+    }
+    LayerDrag drag(scene, object, point, options);
+    const Vec2 from = scene.objects[object].points()[point].head<2>();
+    for (int k = 1; k <= steps; ++k) {
+        const double t = static_cast<double>(k) / steps;
+        const DepthDecision d = drag.moveTo(from + t * (to - from));
+        if (d.lower) {
+            report.lastLower = d.lower;
+        }
+        if (d.upper) {
+            report.lastUpper = d.upper;
+        }
+        ++report.dragSteps;
+    }
+    // Let the dragged point reach the end of the path before letting go.
+    for (int k = 0; k < 8; ++k) {
+        drag.moveTo(to);
+    }
+    report.settle = drag.finish();
+    return report;
+}
+
+} // namespace ou::drag
