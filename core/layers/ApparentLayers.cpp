@@ -1,0 +1,996 @@
+// Section 4.1.1: constructing the planar map, the regions, their layers and the list graph.
+
+#include "layers/ApparentLayers.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+
+namespace ou::layers {
+namespace {
+
+double cross(const Point2& a, const Point2& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
+/// Even-odd test against a set of rings (the outer ring and holes of a face).
+bool insideRings(const std::vector<std::vector<Point2>>& rings, const Point2& p) {
+    bool inside = false;
+    for (const auto& ring : rings) {
+        const std::size_t n = ring.size();
+        for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+            const Point2& a = ring[i];
+            const Point2& b = ring[j];
+            if ((a.y() > p.y()) != (b.y() > p.y())) {
+                const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+                if (p.x() < x) {
+                    inside = !inside;
+                }
+            }
+        }
+    }
+    return inside;
+}
+
+bool insidePolygon(const std::vector<Point2>& polygon, const Point2& p) {
+    bool inside = false;
+    const std::size_t n = polygon.size();
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+        const Point2& a = polygon[i];
+        const Point2& b = polygon[j];
+        if ((a.y() > p.y()) != (b.y() > p.y())) {
+            const double x = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+            if (p.x() < x) {
+                inside = !inside;
+            }
+        }
+    }
+    return inside;
+}
+
+double segmentDistance(const Point2& p, const Point2& a, const Point2& b, double* param = nullptr) {
+    const Point2 d = b - a;
+    const double len2 = d.squaredNorm();
+    double t = len2 > 0.0 ? (p - a).dot(d) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    if (param) {
+        *param = t;
+    }
+    return (a + t * d - p).norm();
+}
+
+/// Barycentric coordinates of p in triangle abc; nullopt for a degenerate triangle.
+bool barycentric(const Point2& p, const Point2& a, const Point2& b, const Point2& c, double eps,
+                 Eigen::Vector3d& w) {
+    const double area = cross(b - a, c - a);
+    if (std::abs(area) <= 0.0) {
+        return false;
+    }
+    w[0] = cross(b - p, c - p) / area;
+    w[1] = cross(c - p, a - p) / area;
+    w[2] = 1.0 - w[0] - w[1];
+    return w.minCoeff() >= -eps;
+}
+
+bool segmentsCrossProperly(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+    const double d1 = cross(b - a, c - a);
+    const double d2 = cross(b - a, d - a);
+    const double d3 = cross(d - c, a - c);
+    const double d4 = cross(d - c, b - c);
+    return ((d1 > 0) != (d2 > 0)) && d1 != 0 && d2 != 0 && ((d3 > 0) != (d4 > 0)) && d3 != 0 && d4 != 0;
+}
+
+/// A uniform grid of boxes for nearby-candidate queries.
+class Grid {
+public:
+    void reset(const Point2& lo, const Point2& hi, std::size_t items) {
+        lo_ = lo;
+        const Point2 size = (hi - lo).cwiseMax(Point2::Constant(1e-12));
+        const double cells = std::clamp(double(items), 1.0, 65536.0);
+        const double cell = std::sqrt(size.x() * size.y() / cells);
+        nx_ = std::clamp(int(size.x() / std::max(cell, 1e-300)) + 1, 1, 1024);
+        ny_ = std::clamp(int(size.y() / std::max(cell, 1e-300)) + 1, 1, 1024);
+        inv_ = Point2(nx_ / size.x(), ny_ / size.y());
+        cells_.assign(std::size_t(nx_) * std::size_t(ny_), {});
+    }
+    void insert(const Point2& lo, const Point2& hi, int id) {
+        const auto [x0, y0] = cellOf(lo);
+        const auto [x1, y1] = cellOf(hi);
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                cells_[std::size_t(y) * nx_ + x].push_back(id);
+            }
+        }
+    }
+    const std::vector<int>& at(const Point2& p) const {
+        static const std::vector<int> none;
+        if (cells_.empty()) {
+            return none;
+        }
+        const auto [x, y] = cellOf(p);
+        return cells_[std::size_t(y) * nx_ + x];
+    }
+    /// Ids in all cells meeting the box (may repeat).
+    template <class F>
+    void forBox(const Point2& lo, const Point2& hi, F&& f) const {
+        if (cells_.empty()) {
+            return;
+        }
+        const auto [x0, y0] = cellOf(lo);
+        const auto [x1, y1] = cellOf(hi);
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                for (int id : cells_[std::size_t(y) * nx_ + x]) {
+                    f(id);
+                }
+            }
+        }
+    }
+
+private:
+    std::pair<int, int> cellOf(const Point2& p) const {
+        const int x = std::clamp(int(std::floor((p.x() - lo_.x()) * inv_.x())), 0, nx_ - 1);
+        const int y = std::clamp(int(std::floor((p.y() - lo_.y()) * inv_.y())), 0, ny_ - 1);
+        return {x, y};
+    }
+    Point2 lo_ = Point2::Zero();
+    Point2 inv_ = Point2::Ones();
+    int nx_ = 0;
+    int ny_ = 0;
+    std::vector<std::vector<int>> cells_;
+};
+
+/// Who put a segment into the map.
+struct SegmentOwner {
+    int object = -1;
+    /// Rope: the segment index (sphere i to i + 1; a cap counts as its end segment). Cloth: the face.
+    int index = -1;
+    /// Cloth fold: the face on the other side of the fold; otherwise -1.
+    int other = -1;
+};
+
+struct RopeData {
+    int object = -1;
+    bool closed = false;
+    double radius = 0.0;
+    std::vector<Point2> centre;
+    std::vector<double> z;
+    int segments = 0;
+    /// Quad of segment k: left[k], left[k+1], right[k+1], right[k].
+    std::vector<Point2> left, right;
+    std::vector<Point2> capStart, capEnd;
+};
+
+struct ClothData {
+    int object = -1;
+    std::vector<Point2> xy;
+    std::vector<double> z;
+    std::vector<Face> faces;
+    /// Neighbour across edge (v[i], v[i+1]) within the same sheet, or -1.
+    std::vector<std::array<int, 3>> neighbour;
+    std::vector<int> sheet;
+    /// The other face of a fold at edge i, or -1.
+    std::vector<std::array<int, 3>> foldPartner;
+};
+
+struct Candidate {
+    int kind = 0; // 0 rope quad / cap, 1 cloth face
+    int source = -1;
+    int index = -1;
+};
+
+} // namespace
+
+struct ApparentLayers::Impl {
+    LayerOptions options;
+    PlanarMap map;
+    std::vector<Region> regions;
+    std::vector<int> regionOfFace;
+    std::vector<std::pair<int, int>> listGraph;
+    LayerTiming timing;
+    Grid regionGrid;
+    int layers = 0;
+
+    // Build-time data.
+    std::vector<RopeData> ropes;
+    std::vector<ClothData> cloths;
+    std::vector<int> ropeOfObject, clothOfObject;
+    std::vector<MapSegment> segments;
+    std::vector<SegmentOwner> owners;
+    std::vector<Candidate> candidates;
+    Grid segmentGrid, candidateGrid;
+    double tolerance = 1e-9;
+
+    void build(const Scene& scene);
+    void collectRope(int object, const Rope& rope);
+    void collectCloth(int object, const Cloth& cloth);
+    std::vector<Layer> layersAt(const Region& region) const;
+    bool faceMeetsRegion(const ClothData& cloth, int face, const Region& region) const;
+    void classifyEdges();
+};
+
+namespace {
+
+Point2 perp(const Point2& v) {
+    return {-v.y(), v.x()};
+}
+
+Point2 sampleOf(const std::vector<std::vector<Point2>>& rings) {
+    std::vector<double> ys;
+    for (const auto& ring : rings) {
+        for (const Point2& p : ring) {
+            ys.push_back(p.y());
+        }
+    }
+    std::sort(ys.begin(), ys.end());
+    ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+    Point2 best = rings.empty() || rings[0].empty() ? Point2::Zero() : rings[0][0];
+    double bestScore = -1.0;
+    std::vector<double> xs;
+    const std::size_t gaps = ys.size() > 1 ? ys.size() - 1 : 0;
+    const std::size_t stride = std::max<std::size_t>(1, gaps / 24);
+    for (std::size_t g = 0; g < gaps; g += stride) {
+        const double y = 0.5 * (ys[g] + ys[g + 1]);
+        const double gap = 0.5 * (ys[g + 1] - ys[g]);
+        xs.clear();
+        for (const auto& ring : rings) {
+            const std::size_t n = ring.size();
+            for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+                const Point2& a = ring[i];
+                const Point2& b = ring[j];
+                if ((a.y() > y) != (b.y() > y)) {
+                    xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+                }
+            }
+        }
+        std::sort(xs.begin(), xs.end());
+        for (std::size_t i = 0; i + 1 < xs.size(); i += 2) {
+            const double width = xs[i + 1] - xs[i];
+            const double score = std::min(width, 2.0 * gap);
+            if (score > bestScore) {
+                bestScore = score;
+                best = Point2(0.5 * (xs[i] + xs[i + 1]), y);
+            }
+        }
+    }
+    return best;
+}
+
+} // namespace
+
+void ApparentLayers::Impl::collectRope(int object, const Rope& rope) {
+    RopeData d;
+    d.object = object;
+    d.closed = rope.closed && rope.points.size() >= 3;
+    d.radius = rope.radius;
+    for (const Vec3& p : rope.points) {
+        d.centre.emplace_back(p.x(), p.y());
+        d.z.push_back(p.z());
+    }
+    const int n = int(d.centre.size());
+    if (n < 2) {
+        return;
+    }
+    d.segments = d.closed ? n : n - 1;
+    // Unit directions of the segments; a segment seen end-on borrows its neighbour's direction.
+    std::vector<Point2> dir(std::size_t(d.segments), Point2::Zero());
+    for (int k = 0; k < d.segments; ++k) {
+        const Point2 v = d.centre[(k + 1) % n] - d.centre[k];
+        if (v.norm() > 1e-12 * d.radius) {
+            dir[k] = v.normalized();
+        }
+    }
+    for (int pass = 0; pass < 2; ++pass) {
+        for (int k = 0; k < d.segments; ++k) {
+            if (dir[k].isZero()) {
+                const int prev = (k + d.segments - 1) % d.segments;
+                if (k > 0 || d.closed) {
+                    dir[k] = dir[prev];
+                }
+            }
+        }
+        for (int k = d.segments - 1; k >= 0; --k) {
+            if (dir[k].isZero() && (k + 1 < d.segments || d.closed)) {
+                dir[k] = dir[(k + 1) % d.segments];
+            }
+        }
+    }
+    for (Point2& v : dir) {
+        if (v.isZero()) {
+            v = Point2(1.0, 0.0);
+        }
+    }
+    d.left.resize(n);
+    d.right.resize(n);
+    for (int i = 0; i < n; ++i) {
+        Point2 t;
+        const bool hasPrev = i > 0 || d.closed;
+        const bool hasNext = i < d.segments;
+        if (hasPrev && hasNext) {
+            t = dir[(i + d.segments - 1) % d.segments] + dir[i % d.segments];
+            if (t.norm() < 1e-6) {
+                t = dir[i % d.segments];
+            }
+        } else {
+            t = hasNext ? dir[i] : dir[(i + d.segments - 1) % d.segments];
+        }
+        const Point2 normal = perp(t.normalized());
+        d.left[i] = d.centre[i] + d.radius * normal;
+        d.right[i] = d.centre[i] - d.radius * normal;
+    }
+    const auto add = [&](const Point2& a, const Point2& b, int segment) {
+        segments.push_back({a, b});
+        owners.push_back({object, segment, -1});
+    };
+    for (int k = 0; k < d.segments; ++k) {
+        const int j = (k + 1) % n;
+        add(d.left[k], d.left[j], k);
+        add(d.right[k], d.right[j], k);
+    }
+    if (!d.closed) {
+        const int m = std::max(2, options.capSegments);
+        const auto cap = [&](int i, double from, std::vector<Point2>& out) {
+            for (int s = 0; s <= m; ++s) {
+                const double a = from + M_PI * s / m;
+                out.push_back(d.centre[i] + d.radius * Point2(std::cos(a), std::sin(a)));
+            }
+        };
+        const Point2 n0 = (d.left[0] - d.centre[0]) / d.radius;
+        cap(0, std::atan2(n0.y(), n0.x()), d.capStart);
+        d.capStart.front() = d.left[0];
+        d.capStart.back() = d.right[0];
+        const Point2 n1 = (d.left[n - 1] - d.centre[n - 1]) / d.radius;
+        cap(n - 1, std::atan2(n1.y(), n1.x()) + M_PI, d.capEnd);
+        d.capEnd.front() = d.right[n - 1];
+        d.capEnd.back() = d.left[n - 1];
+        for (int s = 0; s < m; ++s) {
+            add(d.capStart[s], d.capStart[s + 1], 0);
+            add(d.capEnd[s], d.capEnd[s + 1], d.segments - 1);
+        }
+    }
+    ropeOfObject[object] = int(ropes.size());
+    ropes.push_back(std::move(d));
+}
+
+void ApparentLayers::Impl::collectCloth(int object, const Cloth& cloth) {
+    ClothData d;
+    d.object = object;
+    for (const Vec3& p : cloth.vertices) {
+        d.xy.emplace_back(p.x(), p.y());
+        d.z.push_back(p.z());
+    }
+    const int nv = int(d.xy.size());
+    for (const Face& f : cloth.faces) {
+        if (f[0] >= 0 && f[1] >= 0 && f[2] >= 0 && f[0] < nv && f[1] < nv && f[2] < nv && f[0] != f[1] &&
+            f[1] != f[2] && f[0] != f[2]) {
+            d.faces.push_back(f);
+        } else {
+            d.faces.push_back({0, 0, 0}); // keeps face indices; covers nothing
+        }
+    }
+    const int nf = int(d.faces.size());
+    std::vector<int> up(nf);
+    for (int f = 0; f < nf; ++f) {
+        const Face& t = d.faces[f];
+        up[f] = cross(d.xy[t[1]] - d.xy[t[0]], d.xy[t[2]] - d.xy[t[0]]) >= 0.0 ? 1 : 0;
+    }
+    std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> edges; // (face, side)
+    for (int f = 0; f < nf; ++f) {
+        const Face& t = d.faces[f];
+        if (t[0] == t[1]) {
+            continue;
+        }
+        for (int i = 0; i < 3; ++i) {
+            const int a = t[i], b = t[(i + 1) % 3];
+            edges[{std::min(a, b), std::max(a, b)}].push_back({f, i});
+        }
+    }
+    d.neighbour.assign(nf, {-1, -1, -1});
+    d.foldPartner.assign(nf, {-1, -1, -1});
+    std::vector<int> parent(nf);
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto root = [&parent](int v) {
+        while (parent[v] != v) {
+            v = parent[v] = parent[parent[v]];
+        }
+        return v;
+    };
+    for (const auto& [key, users] : edges) {
+        const Point2& a = d.xy[key.first];
+        const Point2& b = d.xy[key.second];
+        if (users.size() == 2 && up[users[0].first] == up[users[1].first]) {
+            d.neighbour[users[0].first][users[0].second] = users[1].first;
+            d.neighbour[users[1].first][users[1].second] = users[0].first;
+            parent[root(users[0].first)] = root(users[1].first);
+            continue;
+        }
+        // A boundary edge, a fold (silhouette edge) or a non-manifold edge: all go into the map.
+        segments.push_back({a, b});
+        const bool fold = users.size() == 2;
+        for (const auto& [f, side] : users) {
+            const int other = fold ? (users[0].first == f ? users[1].first : users[0].first) : -1;
+            owners.push_back({object, f, other});
+            if (fold) {
+                d.foldPartner[f][side] = other;
+            }
+        }
+        // Owners beyond the first share the segment: add duplicates so owner index = segment index.
+        for (std::size_t u = 1; u < users.size(); ++u) {
+            segments.push_back({a, b});
+        }
+    }
+    std::map<int, int> sheetIds;
+    d.sheet.resize(nf);
+    for (int f = 0; f < nf; ++f) {
+        const auto [it, added] = sheetIds.try_emplace(root(f), int(sheetIds.size()));
+        d.sheet[f] = it->second;
+    }
+    clothOfObject[object] = int(cloths.size());
+    cloths.push_back(std::move(d));
+}
+
+bool ApparentLayers::Impl::faceMeetsRegion(const ClothData& cloth, int face, const Region& region) const {
+    const Face& t = cloth.faces[face];
+    const Point2& a = cloth.xy[t[0]];
+    const Point2& b = cloth.xy[t[1]];
+    const Point2& c = cloth.xy[t[2]];
+    const Point2 centroid = (a + b + c) / 3.0;
+    const Point2 probes[] = {centroid,
+                             a + 0.98 * (centroid - a),
+                             b + 0.98 * (centroid - b),
+                             c + 0.98 * (centroid - c),
+                             0.5 * (a + b) + 0.02 * (centroid - 0.5 * (a + b)),
+                             0.5 * (b + c) + 0.02 * (centroid - 0.5 * (b + c)),
+                             0.5 * (c + a) + 0.02 * (centroid - 0.5 * (c + a)),
+                             a + 0.02 * (centroid - a),
+                             b + 0.02 * (centroid - b),
+                             c + 0.02 * (centroid - c)};
+    for (const Point2& p : probes) {
+        if (insideRings(region.rings, p)) {
+            return true;
+        }
+    }
+    Eigen::Vector3d w;
+    for (const auto& ring : region.rings) {
+        for (std::size_t i = 0; i < ring.size(); ++i) {
+            const Point2& p = ring[i];
+            const Point2& q = ring[(i + 1) % ring.size()];
+            if (barycentric(p, a, b, c, -1e-9, w)) {
+                return true;
+            }
+            if (segmentsCrossProperly(p, q, a, b) || segmentsCrossProperly(p, q, b, c) ||
+                segmentsCrossProperly(p, q, c, a)) {
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+std::vector<Layer> ApparentLayers::Impl::layersAt(const Region& region) const {
+    const Point2& s = region.sample;
+    // Per rope: covering segments; per cloth: covering faces.
+    std::map<int, std::vector<int>> ropeSegments;
+    std::map<int, std::vector<int>> clothFaces;
+    for (int id : candidateGrid.at(s)) {
+        const Candidate& c = candidates[id];
+        if (c.kind == 0) {
+            const RopeData& r = ropes[c.source];
+            const int n = int(r.centre.size());
+            bool covered = false;
+            if (c.index >= 0) {
+                const int j = (c.index + 1) % n;
+                const std::vector<Point2> quad = {r.left[c.index], r.left[j], r.right[j], r.right[c.index]};
+                covered = insidePolygon(quad, s);
+            } else {
+                covered = insidePolygon(c.index == -1 ? r.capStart : r.capEnd, s);
+            }
+            if (covered) {
+                ropeSegments[c.source].push_back(c.index >= 0 ? c.index
+                                                              : (c.index == -1 ? 0 : r.segments - 1));
+            }
+        } else {
+            const ClothData& cl = cloths[c.source];
+            const Face& t = cl.faces[c.index];
+            Eigen::Vector3d w;
+            if (t[0] != t[1] && barycentric(s, cl.xy[t[0]], cl.xy[t[1]], cl.xy[t[2]], 1e-9, w)) {
+                clothFaces[c.source].push_back(c.index);
+            }
+        }
+    }
+    std::vector<Layer> result;
+    for (auto& [source, segs] : ropeSegments) {
+        const RopeData& r = ropes[source];
+        std::sort(segs.begin(), segs.end());
+        segs.erase(std::unique(segs.begin(), segs.end()), segs.end());
+        // Group into runs of consecutive segments (cyclic for a closed rope).
+        std::vector<std::vector<int>> runs;
+        for (int k : segs) {
+            if (!runs.empty() && runs.back().back() + 1 == k) {
+                runs.back().push_back(k);
+            } else {
+                runs.push_back({k});
+            }
+        }
+        if (r.closed && runs.size() > 1 && runs.front().front() == 0 &&
+            runs.back().back() == r.segments - 1) {
+            runs.front().insert(runs.front().begin(), runs.back().begin(), runs.back().end());
+            runs.pop_back();
+        }
+        const int n = int(r.centre.size());
+        for (const auto& run : runs) {
+            Layer layer;
+            layer.object = r.object;
+            layer.segments = run;
+            std::sort(layer.segments.begin(), layer.segments.end());
+            std::set<int> spheres;
+            for (int k : run) {
+                spheres.insert(k);
+                spheres.insert((k + 1) % n);
+            }
+            // Spheres just beyond the run whose discs still meet the region belong to it too.
+            const auto meets = [&](int i) {
+                if (insideRings(region.rings, r.centre[i])) {
+                    return true;
+                }
+                for (const auto& ring : region.rings) {
+                    for (std::size_t e = 0; e < ring.size(); ++e) {
+                        if (segmentDistance(r.centre[i], ring[e], ring[(e + 1) % ring.size()]) < r.radius) {
+                            return true;
+                        }
+                    }
+                }
+                return false;
+            };
+            for (int dirn : {-1, 1}) {
+                int i = dirn < 0 ? run.front() : (run.back() + 1) % n;
+                for (int step = 0; step < 4; ++step) {
+                    const int next = i + dirn;
+                    if (!r.closed && (next < 0 || next >= n)) {
+                        break;
+                    }
+                    const int wrapped = (next + n) % n;
+                    if (spheres.contains(wrapped) || !meets(wrapped)) {
+                        break;
+                    }
+                    spheres.insert(wrapped);
+                    i = wrapped;
+                }
+            }
+            layer.fractions.assign(spheres.begin(), spheres.end());
+            // Depth: the centre line's height at the point of the run nearest the sample.
+            double best = std::numeric_limits<double>::infinity();
+            for (int k : run) {
+                double t = 0.0;
+                const int j = (k + 1) % n;
+                const double dist = segmentDistance(s, r.centre[k], r.centre[j], &t);
+                if (dist < best) {
+                    best = dist;
+                    layer.depth = (1 - t) * r.z[k] + t * r.z[j];
+                }
+            }
+            result.push_back(std::move(layer));
+        }
+    }
+    for (auto& [source, faces] : clothFaces) {
+        const ClothData& cl = cloths[source];
+        std::sort(faces.begin(), faces.end());
+        faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+        // Faces at the sample that share a vertex and a sheet are one lap.
+        std::vector<int> group(faces.size());
+        std::iota(group.begin(), group.end(), 0);
+        const auto root = [&group](int v) {
+            while (group[v] != v) {
+                v = group[v] = group[group[v]];
+            }
+            return v;
+        };
+        for (std::size_t i = 0; i < faces.size(); ++i) {
+            for (std::size_t j = i + 1; j < faces.size(); ++j) {
+                const Face& a = cl.faces[faces[i]];
+                const Face& b = cl.faces[faces[j]];
+                if (cl.sheet[faces[i]] != cl.sheet[faces[j]]) {
+                    continue;
+                }
+                bool shared = false;
+                for (int u : a) {
+                    shared = shared || u == b[0] || u == b[1] || u == b[2];
+                }
+                if (shared) {
+                    group[root(int(i))] = root(int(j));
+                }
+            }
+        }
+        std::map<int, std::vector<int>> seeds;
+        for (std::size_t i = 0; i < faces.size(); ++i) {
+            seeds[root(int(i))].push_back(faces[i]);
+        }
+        for (const auto& [g, seed] : seeds) {
+            Layer layer;
+            layer.object = cl.object;
+            layer.sheet = cl.sheet[seed.front()];
+            const Face& t = cl.faces[seed.front()];
+            Eigen::Vector3d w(1.0 / 3, 1.0 / 3, 1.0 / 3);
+            barycentric(s, cl.xy[t[0]], cl.xy[t[1]], cl.xy[t[2]], 1.0, w);
+            layer.depth = w[0] * cl.z[t[0]] + w[1] * cl.z[t[1]] + w[2] * cl.z[t[2]];
+            // Flood the connected part of the sheet that meets the region.
+            std::set<int> part(seed.begin(), seed.end());
+            std::vector<int> stack(seed.begin(), seed.end());
+            while (!stack.empty()) {
+                const int f = stack.back();
+                stack.pop_back();
+                for (int nb : cl.neighbour[f]) {
+                    if (nb >= 0 && !part.contains(nb) && faceMeetsRegion(cl, nb, region)) {
+                        part.insert(nb);
+                        stack.push_back(nb);
+                    }
+                }
+            }
+            layer.fractions.assign(part.begin(), part.end());
+            result.push_back(std::move(layer));
+        }
+    }
+    std::stable_sort(result.begin(), result.end(), [](const Layer& a, const Layer& b) {
+        if (a.depth != b.depth) {
+            return a.depth > b.depth;
+        }
+        return a.object < b.object;
+    });
+    return result;
+}
+
+namespace {
+
+int sharedCount(const std::vector<int>& a, const std::vector<int>& b) {
+    int count = 0;
+    std::size_t i = 0, j = 0;
+    while (i < a.size() && j < b.size()) {
+        if (a[i] < b[j]) {
+            ++i;
+        } else if (b[j] < a[i]) {
+            ++j;
+        } else {
+            ++count;
+            ++i;
+            ++j;
+        }
+    }
+    return count;
+}
+
+} // namespace
+
+void ApparentLayers::Impl::classifyEdges() {
+    for (std::size_t e = 0; e < map.edges.size(); ++e) {
+        const PlanarMap::Edge& edge = map.edges[e];
+        if (edge.faceLeft == edge.faceRight) {
+            continue;
+        }
+        const Point2 m = 0.5 * (edge.a + edge.b);
+        // The input segments this edge lies on.
+        std::vector<int> on;
+        segmentGrid.forBox(m, m, [&](int id) {
+            if (segmentDistance(m, segments[id].a, segments[id].b) <= tolerance) {
+                on.push_back(id);
+            }
+        });
+        std::sort(on.begin(), on.end());
+        on.erase(std::unique(on.begin(), on.end()), on.end());
+        for (int side = 0; side < 2; ++side) {
+            const int here = regionOfFace[side == 0 ? edge.faceLeft : edge.faceRight];
+            const int there = regionOfFace[side == 0 ? edge.faceRight : edge.faceLeft];
+            if (here < 0) {
+                continue;
+            }
+            Region& region = regions[here];
+            RegionEdge re;
+            re.mapEdge = int(e);
+            re.neighbour = there;
+            re.a = edge.a;
+            re.b = edge.b;
+            for (std::size_t li = 0; li < region.layers.size(); ++li) {
+                const Layer& layer = region.layers[li];
+                LayerBoundary boundary;
+                bool ends = false;
+                int foldsInto = -1;
+                const bool isRope = ropeOfObject[layer.object] >= 0;
+                for (int id : on) {
+                    const SegmentOwner& o = owners[id];
+                    if (o.object != layer.object) {
+                        continue;
+                    }
+                    if (isRope) {
+                        ends =
+                            ends || std::binary_search(layer.segments.begin(), layer.segments.end(), o.index);
+                    } else if (std::binary_search(layer.fractions.begin(), layer.fractions.end(), o.index)) {
+                        if (o.other < 0) {
+                            ends = true;
+                        } else {
+                            for (std::size_t lj = 0; lj < region.layers.size(); ++lj) {
+                                const Layer& other = region.layers[lj];
+                                if (lj != li && other.object == layer.object &&
+                                    std::binary_search(other.fractions.begin(), other.fractions.end(),
+                                                       o.other)) {
+                                    foldsInto = int(lj);
+                                }
+                            }
+                            if (foldsInto < 0) {
+                                ends = true;
+                            }
+                        }
+                    }
+                }
+                if (foldsInto >= 0) {
+                    boundary = {LayerCrossing::Folds, foldsInto};
+                } else if (!ends && there >= 0) {
+                    int best = -1, bestShared = 0;
+                    const auto& theirs = regions[there].layers;
+                    for (std::size_t lk = 0; lk < theirs.size(); ++lk) {
+                        const Layer& other = theirs[lk];
+                        if (other.object != layer.object || other.sheet != layer.sheet) {
+                            continue;
+                        }
+                        const int shared = isRope ? sharedCount(layer.segments, other.segments)
+                                                  : sharedCount(layer.fractions, other.fractions);
+                        if (shared > bestShared) {
+                            bestShared = shared;
+                            best = int(lk);
+                        }
+                    }
+                    if (best < 0 && !isRope) {
+                        // A mesh edge along the boundary: the parts share vertices there, not faces.
+                        const ClothData& cl = cloths[clothOfObject[layer.object]];
+                        std::set<int> vertices;
+                        for (int f : layer.fractions) {
+                            for (int v : cl.faces[f]) {
+                                if ((cl.xy[v] - m).norm() < 1e-6 * (edge.b - edge.a).norm() + tolerance ||
+                                    segmentDistance(cl.xy[v], edge.a, edge.b) <= tolerance) {
+                                    vertices.insert(v);
+                                }
+                            }
+                        }
+                        for (std::size_t lk = 0; lk < theirs.size() && best < 0; ++lk) {
+                            const Layer& other = theirs[lk];
+                            if (other.object != layer.object || other.sheet != layer.sheet) {
+                                continue;
+                            }
+                            for (int f : other.fractions) {
+                                for (int v : cl.faces[f]) {
+                                    if (vertices.contains(v)) {
+                                        best = int(lk);
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    if (best >= 0) {
+                        boundary = {LayerCrossing::Continues, best};
+                    }
+                }
+                re.layers.push_back(boundary);
+            }
+            region.edges.push_back(std::move(re));
+        }
+    }
+}
+
+void ApparentLayers::Impl::build(const Scene& scene) {
+    const auto start = std::chrono::steady_clock::now();
+    map = {};
+    regions.clear();
+    regionOfFace.clear();
+    listGraph.clear();
+    ropes.clear();
+    cloths.clear();
+    segments.clear();
+    owners.clear();
+    candidates.clear();
+    layers = 0;
+    ropeOfObject.assign(scene.objects.size(), -1);
+    clothOfObject.assign(scene.objects.size(), -1);
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+        const SceneObject& object = scene.objects[o];
+        if (!object.active) {
+            continue;
+        }
+        if (object.isRope()) {
+            collectRope(int(o), object.rope());
+        } else {
+            collectCloth(int(o), object.cloth());
+        }
+    }
+    map = buildPlanarMap(segments);
+    const auto mapped = std::chrono::steady_clock::now();
+
+    // Spatial indexes of the input segments and of the coverage candidates.
+    Point2 lo = Point2::Constant(std::numeric_limits<double>::infinity());
+    Point2 hi = -lo;
+    for (const MapSegment& s : segments) {
+        lo = lo.cwiseMin(s.a).cwiseMin(s.b);
+        hi = hi.cwiseMax(s.a).cwiseMax(s.b);
+    }
+    if (segments.empty()) {
+        lo = hi = Point2::Zero();
+    }
+    tolerance = 1e-9 * std::max(1.0, (hi - lo).norm());
+    segmentGrid.reset(lo, hi, segments.size());
+    const Point2 pad = Point2::Constant(2 * tolerance);
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        segmentGrid.insert(segments[i].a.cwiseMin(segments[i].b) - pad,
+                           segments[i].a.cwiseMax(segments[i].b) + pad, int(i));
+    }
+    std::vector<std::pair<Point2, Point2>> boxes;
+    for (std::size_t r = 0; r < ropes.size(); ++r) {
+        const RopeData& d = ropes[r];
+        const int n = int(d.centre.size());
+        for (int k = 0; k < d.segments; ++k) {
+            const int j = (k + 1) % n;
+            candidates.push_back({0, int(r), k});
+            boxes.push_back({d.left[k].cwiseMin(d.left[j]).cwiseMin(d.right[k]).cwiseMin(d.right[j]),
+                             d.left[k].cwiseMax(d.left[j]).cwiseMax(d.right[k]).cwiseMax(d.right[j])});
+        }
+        if (!d.closed && n >= 2) {
+            const Point2 rr = Point2::Constant(d.radius);
+            candidates.push_back({0, int(r), -1});
+            boxes.push_back({d.centre[0] - rr, d.centre[0] + rr});
+            candidates.push_back({0, int(r), -2});
+            boxes.push_back({d.centre[n - 1] - rr, d.centre[n - 1] + rr});
+        }
+    }
+    for (std::size_t c = 0; c < cloths.size(); ++c) {
+        const ClothData& d = cloths[c];
+        for (std::size_t f = 0; f < d.faces.size(); ++f) {
+            const Face& t = d.faces[f];
+            candidates.push_back({1, int(c), int(f)});
+            boxes.push_back({d.xy[t[0]].cwiseMin(d.xy[t[1]]).cwiseMin(d.xy[t[2]]),
+                             d.xy[t[0]].cwiseMax(d.xy[t[1]]).cwiseMax(d.xy[t[2]])});
+        }
+    }
+    candidateGrid.reset(lo, hi, candidates.size());
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        candidateGrid.insert(boxes[i].first - pad, boxes[i].second + pad, int(i));
+    }
+
+    // Regions: the covered faces of the map.
+    const double minArea = options.minRelativeArea * (hi - lo).squaredNorm();
+    regionOfFace.assign(map.faces.size(), -1);
+    for (std::size_t f = 0; f < map.faces.size(); ++f) {
+        const PlanarMap::Face& face = map.faces[f];
+        if (face.unbounded || face.area <= minArea) {
+            continue;
+        }
+        Region region;
+        region.mapFace = int(f);
+        region.area = face.area;
+        region.rings = face.rings;
+        region.sample = sampleOf(region.rings);
+        region.layers = layersAt(region);
+        if (region.layers.empty()) {
+            continue;
+        }
+        region.id = int(regions.size());
+        regionOfFace[f] = region.id;
+        layers += int(region.layers.size());
+        regions.push_back(std::move(region));
+    }
+    classifyEdges();
+
+    // The list graph.
+    std::set<std::pair<int, int>> graph;
+    for (const Region& region : regions) {
+        if (region.layers.size() < 2) {
+            continue;
+        }
+        for (const RegionEdge& e : region.edges) {
+            if (e.neighbour < 0 || regions[e.neighbour].layers.size() < 2) {
+                continue;
+            }
+            for (const LayerBoundary& b : e.layers) {
+                if (b.kind == LayerCrossing::Continues) {
+                    graph.insert({std::min(region.id, e.neighbour), std::max(region.id, e.neighbour)});
+                    break;
+                }
+            }
+        }
+    }
+    listGraph.assign(graph.begin(), graph.end());
+
+    // The point index over regions.
+    regionGrid.reset(lo, hi, regions.size() * 4);
+    for (const Region& region : regions) {
+        Point2 rlo = Point2::Constant(std::numeric_limits<double>::infinity()), rhi = -rlo;
+        for (const Point2& p : region.rings.front()) {
+            rlo = rlo.cwiseMin(p);
+            rhi = rhi.cwiseMax(p);
+        }
+        regionGrid.insert(rlo, rhi, region.id);
+    }
+    // Drop the build-time data that queries do not need.
+    ropes.clear();
+    cloths.clear();
+    candidates.clear();
+    candidateGrid = {};
+    segmentGrid = {};
+    segments.clear();
+    owners.clear();
+    const auto end = std::chrono::steady_clock::now();
+    timing.planarMapMs = std::chrono::duration<double, std::milli>(mapped - start).count();
+    timing.listGraphMs = std::chrono::duration<double, std::milli>(end - mapped).count();
+}
+
+ApparentLayers::ApparentLayers(const Scene& scene, const LayerOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+    impl_->options = options;
+    impl_->build(scene);
+}
+
+ApparentLayers::~ApparentLayers() = default;
+ApparentLayers::ApparentLayers(ApparentLayers&&) noexcept = default;
+ApparentLayers& ApparentLayers::operator=(ApparentLayers&&) noexcept = default;
+
+void ApparentLayers::rebuild(const Scene& scene) {
+    impl_->build(scene);
+}
+
+const std::vector<Region>& ApparentLayers::regions() const {
+    return impl_->regions;
+}
+const PlanarMap& ApparentLayers::planarMap() const {
+    return impl_->map;
+}
+const std::vector<std::pair<int, int>>& ApparentLayers::listGraph() const {
+    return impl_->listGraph;
+}
+int ApparentLayers::layerCount() const {
+    return impl_->layers;
+}
+LayerTiming ApparentLayers::timing() const {
+    return impl_->timing;
+}
+
+int ApparentLayers::regionAt(double x, double y) const {
+    const Point2 p(x, y);
+    for (int id : impl_->regionGrid.at(p)) {
+        if (insideRings(impl_->regions[id].rings, p)) {
+            return id;
+        }
+    }
+    return -1;
+}
+
+std::vector<int> ApparentLayers::listGraphComponent(int region) const {
+    const auto& regions = impl_->regions;
+    if (region < 0 || region >= int(regions.size()) || regions[region].layers.size() < 2) {
+        return {};
+    }
+    std::vector<std::vector<int>> adjacent(regions.size());
+    for (const auto& [a, b] : impl_->listGraph) {
+        adjacent[a].push_back(b);
+        adjacent[b].push_back(a);
+    }
+    std::vector<char> seen(regions.size(), 0);
+    std::vector<int> stack{region}, component;
+    seen[region] = 1;
+    while (!stack.empty()) {
+        const int r = stack.back();
+        stack.pop_back();
+        component.push_back(r);
+        for (int n : adjacent[r]) {
+            if (!seen[n]) {
+                seen[n] = 1;
+                stack.push_back(n);
+            }
+        }
+    }
+    std::sort(component.begin(), component.end());
+    return component;
+}
+
+ApparentLayers computeApparentLayers(const Scene& scene, const LayerOptions& options) {
+    return ApparentLayers(scene, options);
+}
+
+} // namespace ou::layers
