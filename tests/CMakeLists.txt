@@ -11,7 +11,7 @@ function(overunder_add_test name)
         OVERUNDER_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
         OVERUNDER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
         OVERUNDER_CLI="$<TARGET_FILE:overunder-cli>")
-    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin/tests)
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin/tests AUTOMOC ON)
     overunder_target_defaults(${name})
     add_test(NAME ${name} COMMAND ${name})
 endfunction()

@@ -432,42 +432,47 @@ void ApparentLayers::Impl::collectCloth(int object, const Cloth& cloth) {
     cloths.push_back(std::move(d));
 }
 
-bool ApparentLayers::Impl::faceMeetsRegion(const ClothData& cloth, int face, const Region& region) const {
-    const Face& t = cloth.faces[face];
-    const Point2& a = cloth.xy[t[0]];
-    const Point2& b = cloth.xy[t[1]];
-    const Point2& c = cloth.xy[t[2]];
-    const Point2 centroid = (a + b + c) / 3.0;
-    const Point2 probes[] = {centroid,
-                             a + 0.98 * (centroid - a),
-                             b + 0.98 * (centroid - b),
-                             c + 0.98 * (centroid - c),
-                             0.5 * (a + b) + 0.02 * (centroid - 0.5 * (a + b)),
-                             0.5 * (b + c) + 0.02 * (centroid - 0.5 * (b + c)),
-                             0.5 * (c + a) + 0.02 * (centroid - 0.5 * (c + a)),
-                             a + 0.02 * (centroid - a),
-                             b + 0.02 * (centroid - b),
-                             c + 0.02 * (centroid - c)};
-    for (const Point2& p : probes) {
-        if (insideRings(region.rings, p)) {
-            return true;
+namespace {
+
+/// Whether a small polygon (a triangle, a quad) and a region share interior points.
+bool polygonMeetsRegion(const std::vector<Point2>& poly, const Region& region) {
+    Point2 centroid = Point2::Zero();
+    for (const Point2& p : poly) {
+        centroid += p;
+    }
+    centroid /= double(poly.size());
+    if (insideRings(region.rings, centroid)) {
+        return true;
+    }
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Point2& a = poly[i];
+        const Point2& b = poly[(i + 1) % poly.size()];
+        for (const double f : {0.02, 0.5, 0.98}) {
+            if (insideRings(region.rings, a + f * (centroid - a)) ||
+                insideRings(region.rings, 0.5 * (a + b) + f * (centroid - 0.5 * (a + b)))) {
+                return true;
+            }
         }
     }
-    Eigen::Vector3d w;
     for (const auto& ring : region.rings) {
         for (std::size_t i = 0; i < ring.size(); ++i) {
             const Point2& p = ring[i];
             const Point2& q = ring[(i + 1) % ring.size()];
-            if (barycentric(p, a, b, c, -1e-9, w)) {
-                return true;
-            }
-            if (segmentsCrossProperly(p, q, a, b) || segmentsCrossProperly(p, q, b, c) ||
-                segmentsCrossProperly(p, q, c, a)) {
-                return true;
+            for (std::size_t j = 0; j < poly.size(); ++j) {
+                if (segmentsCrossProperly(p, q, poly[j], poly[(j + 1) % poly.size()])) {
+                    return true;
+                }
             }
         }
     }
     return false;
+}
+
+} // namespace
+
+bool ApparentLayers::Impl::faceMeetsRegion(const ClothData& cloth, int face, const Region& region) const {
+    const Face& t = cloth.faces[face];
+    return polygonMeetsRegion({cloth.xy[t[0]], cloth.xy[t[1]], cloth.xy[t[2]]}, region);
 }
 
 std::vector<Layer> ApparentLayers::Impl::layersAt(const Region& region) const {
@@ -521,7 +526,33 @@ std::vector<Layer> ApparentLayers::Impl::layersAt(const Region& region) const {
             runs.pop_back();
         }
         const int n = int(r.centre.size());
-        for (const auto& run : runs) {
+        for (auto run : runs) {
+            // The run covers the sample; extend it along the rope to every segment whose tube meets the
+            // region, so that neighbouring regions share the segments that cross their common edge.
+            const auto quadMeets = [&](int k) {
+                const int j = (k + 1) % n;
+                return polygonMeetsRegion({r.left[k], r.left[j], r.right[j], r.right[k]}, region);
+            };
+            for (int k = run.front() - 1; int(run.size()) < r.segments; --k) {
+                if (!r.closed && k < 0) {
+                    break;
+                }
+                const int w = (k + r.segments) % r.segments;
+                if (!quadMeets(w)) {
+                    break;
+                }
+                run.insert(run.begin(), w);
+            }
+            for (int k = run.back() + 1; int(run.size()) < r.segments; ++k) {
+                if (!r.closed && k >= r.segments) {
+                    break;
+                }
+                const int w = k % r.segments;
+                if (!quadMeets(w)) {
+                    break;
+                }
+                run.push_back(w);
+            }
             Layer layer;
             layer.object = r.object;
             layer.segments = run;
@@ -733,7 +764,10 @@ void ApparentLayers::Impl::classifyEdges() {
                         if (other.object != layer.object || other.sheet != layer.sheet) {
                             continue;
                         }
-                        const int shared = isRope ? sharedCount(layer.segments, other.segments)
+                        // A rope's runs on the two sides share the segments that straddle the edge, or
+                        // at least a sphere where the edge passes through a sphere's centre.
+                        const int shared = isRope ? 2 * sharedCount(layer.segments, other.segments) +
+                                                        sharedCount(layer.fractions, other.fractions)
                                                   : sharedCount(layer.fractions, other.fractions);
                         if (shared > bestShared) {
                             bestShared = shared;
