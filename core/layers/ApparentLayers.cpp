@@ -159,8 +159,13 @@ struct RopeData {
     std::vector<Point2> centre;
     std::vector<double> z;
     int segments = 0;
-    /// Quad of segment k: left[k], left[k+1], right[k+1], right[k].
-    std::vector<Point2> left, right;
+    /// Runs of covering segments at most this far apart are one layer.
+    int gapSegments = 1;
+    /// Quad of segment k: leftOut[k], leftIn[k+1], rightIn[k+1], rightOut[k] (In and Out differ on the outer
+    /// side of a sharp bend, joined by an arc).
+    std::vector<Point2> leftIn, leftOut, rightIn, rightOut;
+    /// The round outer corners of sharp bends: (segment, polygon of the centre and the arc).
+    std::vector<std::pair<int, std::vector<Point2>>> wedges;
     std::vector<Point2> capStart, capEnd;
 };
 
@@ -207,9 +212,13 @@ struct ApparentLayers::Impl {
     void build(const Scene& scene);
     void collectRope(int object, const Rope& rope);
     void collectCloth(int object, const Cloth& cloth);
-    std::vector<Layer> layersAt(const Region& region) const;
+    /// The laps covering p, top first. With a region: the layers of the region at its sample, each with
+    /// all its fractions meeting the region.
+    std::vector<Layer> lapsAt(const Point2& p, const Region* region) const;
     bool faceMeetsRegion(const ClothData& cloth, int face, const Region& region) const;
     void classifyEdges();
+    LayerBoundary classifyLocally(const std::vector<Layer>& here, const std::vector<Layer>& there,
+                                  std::size_t k, const std::vector<int>& on) const;
 };
 
 namespace {
@@ -275,6 +284,12 @@ void ApparentLayers::Impl::collectRope(int object, const Rope& rope) {
         return;
     }
     d.segments = d.closed ? n : n - 1;
+    double total = 0.0;
+    for (int k = 0; k < d.segments; ++k) {
+        total += (d.centre[(k + 1) % n] - d.centre[k]).norm();
+    }
+    const double spacing = std::max(total / d.segments, 1e-12);
+    d.gapSegments = std::clamp(int(std::ceil(2.5 * d.radius / spacing)), 1, std::max(1, d.segments / 4));
     // Unit directions of the segments; a segment seen end-on borrows its neighbour's direction.
     std::vector<Point2> dir(std::size_t(d.segments), Point2::Zero());
     for (int k = 0; k < d.segments; ++k) {
@@ -303,32 +318,66 @@ void ApparentLayers::Impl::collectRope(int object, const Rope& rope) {
             v = Point2(1.0, 0.0);
         }
     }
-    d.left.resize(n);
-    d.right.resize(n);
-    for (int i = 0; i < n; ++i) {
-        Point2 t;
-        const bool hasPrev = i > 0 || d.closed;
-        const bool hasNext = i < d.segments;
-        if (hasPrev && hasNext) {
-            t = dir[(i + d.segments - 1) % d.segments] + dir[i % d.segments];
-            if (t.norm() < 1e-6) {
-                t = dir[i % d.segments];
-            }
-        } else {
-            t = hasNext ? dir[i] : dir[(i + d.segments - 1) % d.segments];
-        }
-        const Point2 normal = perp(t.normalized());
-        d.left[i] = d.centre[i] + d.radius * normal;
-        d.right[i] = d.centre[i] - d.radius * normal;
-    }
+    // Offsets at distance r on both sides. At a gentle bend both sides use the bisecting normal; at a sharp
+    // one (more than 60 degrees) the outer side turns round an arc, as the tube does, and the inner side
+    // keeps one point, so that a hairpin's tip is still enclosed.
+    d.leftIn.resize(n);
+    d.leftOut.resize(n);
+    d.rightIn.resize(n);
+    d.rightOut.resize(n);
     const auto add = [&](const Point2& a, const Point2& b, int segment) {
         segments.push_back({a, b});
         owners.push_back({object, segment, -1});
     };
+    for (int i = 0; i < n; ++i) {
+        const bool hasPrev = i > 0 || d.closed;
+        const bool hasNext = i < d.segments;
+        const Point2 in = hasPrev ? dir[(i + d.segments - 1) % d.segments] : dir[i];
+        const Point2 out = hasNext ? dir[i % d.segments] : in;
+        const double turn = std::atan2(cross(in, out), in.dot(out));
+        const Point2& c = d.centre[i];
+        if (std::abs(turn) <= M_PI / 3) {
+            const Point2 normal = perp((in + out).normalized());
+            d.leftIn[i] = d.leftOut[i] = c + d.radius * normal;
+            d.rightIn[i] = d.rightOut[i] = c - d.radius * normal;
+            continue;
+        }
+        const Point2 bisector = in + out;
+        const Point2 inner =
+            bisector.norm() > 1e-6
+                ? Point2(c + d.radius * perp(bisector.normalized()) * (turn > 0 ? 1.0 : -1.0))
+                : c;
+        // The outer normal turns with the tangent.
+        const Point2 outerStart = turn > 0 ? Point2(-perp(in)) : perp(in);
+        const int steps = std::max(2, int(std::ceil(std::abs(turn) / (M_PI / 8))));
+        std::vector<Point2> arc;
+        for (int sIdx = 0; sIdx <= steps; ++sIdx) {
+            const double a = turn * sIdx / steps;
+            const Point2 v(std::cos(a) * outerStart.x() - std::sin(a) * outerStart.y(),
+                           std::sin(a) * outerStart.x() + std::cos(a) * outerStart.y());
+            arc.push_back(c + d.radius * v);
+        }
+        const int segment = hasNext ? i : i - 1;
+        for (std::size_t a = 0; a + 1 < arc.size(); ++a) {
+            add(arc[a], arc[a + 1], segment);
+        }
+        std::vector<Point2> wedge = {c};
+        wedge.insert(wedge.end(), arc.begin(), arc.end());
+        d.wedges.push_back({segment, std::move(wedge)});
+        if (turn > 0) { // left turn: the right side is outside
+            d.rightIn[i] = arc.front();
+            d.rightOut[i] = arc.back();
+            d.leftIn[i] = d.leftOut[i] = inner;
+        } else {
+            d.leftIn[i] = arc.front();
+            d.leftOut[i] = arc.back();
+            d.rightIn[i] = d.rightOut[i] = inner;
+        }
+    }
     for (int k = 0; k < d.segments; ++k) {
         const int j = (k + 1) % n;
-        add(d.left[k], d.left[j], k);
-        add(d.right[k], d.right[j], k);
+        add(d.leftOut[k], d.leftIn[j], k);
+        add(d.rightOut[k], d.rightIn[j], k);
     }
     if (!d.closed) {
         const int m = std::max(2, options.capSegments);
@@ -338,14 +387,14 @@ void ApparentLayers::Impl::collectRope(int object, const Rope& rope) {
                 out.push_back(d.centre[i] + d.radius * Point2(std::cos(a), std::sin(a)));
             }
         };
-        const Point2 n0 = (d.left[0] - d.centre[0]) / d.radius;
+        const Point2 n0 = (d.leftOut[0] - d.centre[0]) / d.radius;
         cap(0, std::atan2(n0.y(), n0.x()), d.capStart);
-        d.capStart.front() = d.left[0];
-        d.capStart.back() = d.right[0];
-        const Point2 n1 = (d.left[n - 1] - d.centre[n - 1]) / d.radius;
+        d.capStart.front() = d.leftOut[0];
+        d.capStart.back() = d.rightOut[0];
+        const Point2 n1 = (d.leftIn[n - 1] - d.centre[n - 1]) / d.radius;
         cap(n - 1, std::atan2(n1.y(), n1.x()) + M_PI, d.capEnd);
-        d.capEnd.front() = d.right[n - 1];
-        d.capEnd.back() = d.left[n - 1];
+        d.capEnd.front() = d.rightIn[n - 1];
+        d.capEnd.back() = d.leftIn[n - 1];
         for (int s = 0; s < m; ++s) {
             add(d.capStart[s], d.capStart[s + 1], 0);
             add(d.capEnd[s], d.capEnd[s + 1], d.segments - 1);
@@ -475,8 +524,7 @@ bool ApparentLayers::Impl::faceMeetsRegion(const ClothData& cloth, int face, con
     return polygonMeetsRegion({cloth.xy[t[0]], cloth.xy[t[1]], cloth.xy[t[2]]}, region);
 }
 
-std::vector<Layer> ApparentLayers::Impl::layersAt(const Region& region) const {
-    const Point2& s = region.sample;
+std::vector<Layer> ApparentLayers::Impl::lapsAt(const Point2& s, const Region* region) const {
     // Per rope: covering segments; per cloth: covering faces.
     std::map<int, std::vector<int>> ropeSegments;
     std::map<int, std::vector<int>> clothFaces;
@@ -488,8 +536,14 @@ std::vector<Layer> ApparentLayers::Impl::layersAt(const Region& region) const {
             bool covered = false;
             if (c.index >= 0) {
                 const int j = (c.index + 1) % n;
-                const std::vector<Point2> quad = {r.left[c.index], r.left[j], r.right[j], r.right[c.index]};
+                const std::vector<Point2> quad = {r.leftOut[c.index], r.leftIn[j], r.rightIn[j],
+                                                  r.rightOut[c.index]};
                 covered = insidePolygon(quad, s);
+            } else if (c.index <= -3) {
+                const auto& wedge = r.wedges[std::size_t(-3 - c.index)];
+                if (insidePolygon(wedge.second, s)) {
+                    ropeSegments[c.source].push_back(wedge.first);
+                }
             } else {
                 covered = insidePolygon(c.index == -1 ? r.capStart : r.capEnd, s);
             }
@@ -520,9 +574,29 @@ std::vector<Layer> ApparentLayers::Impl::layersAt(const Region& region) const {
                 runs.push_back({k});
             }
         }
-        if (r.closed && runs.size() > 1 && runs.front().front() == 0 &&
-            runs.back().back() == r.segments - 1) {
-            runs.front().insert(runs.front().begin(), runs.back().begin(), runs.back().end());
+        // Parts of one rope less than about a diameter apart along it cannot lie one over the other: they are
+        // one layer (the inside of a tight bend, where the tube overlaps itself).
+        const int gap = r.gapSegments;
+        for (std::size_t i = 1; i < runs.size();) {
+            if (runs[i].front() - runs[i - 1].back() <= gap) {
+                for (int k = runs[i - 1].back() + 1; k <= runs[i].back(); ++k) {
+                    runs[i - 1].push_back(k);
+                }
+                runs.erase(runs.begin() + std::ptrdiff_t(i));
+            } else {
+                ++i;
+            }
+        }
+        if (r.closed && runs.size() > 1 && runs.front().front() + r.segments - runs.back().back() <= gap) {
+            std::vector<int> joined = runs.back();
+            for (int k = runs.back().back() + 1; k < r.segments; ++k) {
+                joined.push_back(k);
+            }
+            for (int k = 0; k < runs.front().front(); ++k) {
+                joined.push_back(k);
+            }
+            joined.insert(joined.end(), runs.front().begin(), runs.front().end());
+            runs.front() = std::move(joined);
             runs.pop_back();
         }
         const int n = int(r.centre.size());
@@ -531,7 +605,8 @@ std::vector<Layer> ApparentLayers::Impl::layersAt(const Region& region) const {
             // region, so that neighbouring regions share the segments that cross their common edge.
             const auto quadMeets = [&](int k) {
                 const int j = (k + 1) % n;
-                return polygonMeetsRegion({r.left[k], r.left[j], r.right[j], r.right[k]}, region);
+                return region &&
+                       polygonMeetsRegion({r.leftOut[k], r.leftIn[j], r.rightIn[j], r.rightOut[k]}, *region);
             };
             for (int k = run.front() - 1; int(run.size()) < r.segments; --k) {
                 if (!r.closed && k < 0) {
@@ -564,10 +639,13 @@ std::vector<Layer> ApparentLayers::Impl::layersAt(const Region& region) const {
             }
             // Spheres just beyond the run whose discs still meet the region belong to it too.
             const auto meets = [&](int i) {
-                if (insideRings(region.rings, r.centre[i])) {
+                if (!region) {
+                    return false;
+                }
+                if (insideRings(region->rings, r.centre[i])) {
                     return true;
                 }
-                for (const auto& ring : region.rings) {
+                for (const auto& ring : region->rings) {
                     for (std::size_t e = 0; e < ring.size(); ++e) {
                         if (segmentDistance(r.centre[i], ring[e], ring[(e + 1) % ring.size()]) < r.radius) {
                             return true;
@@ -639,6 +717,7 @@ std::vector<Layer> ApparentLayers::Impl::layersAt(const Region& region) const {
         for (std::size_t i = 0; i < faces.size(); ++i) {
             seeds[root(int(i))].push_back(faces[i]);
         }
+        const std::size_t first = result.size();
         for (const auto& [g, seed] : seeds) {
             Layer layer;
             layer.object = cl.object;
@@ -647,21 +726,48 @@ std::vector<Layer> ApparentLayers::Impl::layersAt(const Region& region) const {
             Eigen::Vector3d w(1.0 / 3, 1.0 / 3, 1.0 / 3);
             barycentric(s, cl.xy[t[0]], cl.xy[t[1]], cl.xy[t[2]], 1.0, w);
             layer.depth = w[0] * cl.z[t[0]] + w[1] * cl.z[t[1]] + w[2] * cl.z[t[2]];
-            // Flood the connected part of the sheet that meets the region.
-            std::set<int> part(seed.begin(), seed.end());
-            std::vector<int> stack(seed.begin(), seed.end());
-            while (!stack.empty()) {
-                const int f = stack.back();
-                stack.pop_back();
-                for (int nb : cl.neighbour[f]) {
-                    if (nb >= 0 && !part.contains(nb) && faceMeetsRegion(cl, nb, region)) {
-                        part.insert(nb);
-                        stack.push_back(nb);
-                    }
-                }
-            }
-            layer.fractions.assign(part.begin(), part.end());
+            layer.fractions = seed;
             result.push_back(std::move(layer));
+        }
+        if (!region) {
+            continue;
+        }
+        // The connected part of each lap within the region: grow all laps of the object at once, breadth
+        // first, across mesh edges inside the region, so that laps of one sheet that join somewhere (a
+        // spiral) still split the region's faces between them.
+        std::map<int, std::size_t> owner;
+        std::vector<std::pair<int, std::size_t>> frontier;
+        for (std::size_t l = first; l < result.size(); ++l) {
+            for (int f : result[l].fractions) {
+                owner.emplace(f, l);
+                frontier.push_back({f, l});
+            }
+        }
+        for (std::size_t q = 0; q < frontier.size(); ++q) {
+            const auto [f, l] = frontier[q];
+            for (int side = 0; side < 3; ++side) {
+                const int nb = cl.neighbour[f][side];
+                if (nb < 0 || owner.contains(nb)) {
+                    continue;
+                }
+                const Point2& u = cl.xy[cl.faces[f][side]];
+                const Point2& v = cl.xy[cl.faces[f][(side + 1) % 3]];
+                bool edgeInside = false;
+                for (const double t : {0.5, 0.25, 0.75, 0.05, 0.95}) {
+                    edgeInside = edgeInside || insideRings(region->rings, u + t * (v - u));
+                }
+                if (!edgeInside || !faceMeetsRegion(cl, nb, *region)) {
+                    continue;
+                }
+                owner.emplace(nb, l);
+                frontier.push_back({nb, l});
+            }
+        }
+        for (std::size_t l = first; l < result.size(); ++l) {
+            result[l].fractions.clear();
+        }
+        for (const auto& [f, l] : owner) {
+            result[l].fractions.push_back(f);
         }
     }
     std::stable_sort(result.begin(), result.end(), [](const Layer& a, const Layer& b) {
@@ -694,6 +800,70 @@ int sharedCount(const std::vector<int>& a, const std::vector<int>& b) {
 
 } // namespace
 
+LayerBoundary ApparentLayers::Impl::classifyLocally(const std::vector<Layer>& here,
+                                                    const std::vector<Layer>& there, std::size_t k,
+                                                    const std::vector<int>& on) const {
+    const Layer& lap = here[k];
+    const int rope = ropeOfObject[lap.object];
+    if (rope >= 0) {
+        const int segs = ropes[rope].segments;
+        const bool closed = ropes[rope].closed;
+        for (std::size_t j = 0; j < there.size(); ++j) {
+            if (there[j].object != lap.object) {
+                continue;
+            }
+            for (int a : lap.segments) {
+                for (int b : there[j].segments) {
+                    const int d = std::abs(a - b);
+                    if (d <= 1 || (closed && d == segs - 1)) {
+                        return {LayerCrossing::Continues, int(j)};
+                    }
+                }
+            }
+        }
+        return {};
+    }
+    const ClothData& cl = cloths[clothOfObject[lap.object]];
+    const auto touches = [&](const std::vector<int>& a, const std::vector<int>& b) {
+        for (int f : a) {
+            for (int g : b) {
+                if (f == g) {
+                    return true;
+                }
+                for (int u : cl.faces[f]) {
+                    for (int v : cl.faces[g]) {
+                        if (u == v) {
+                            return true;
+                        }
+                    }
+                }
+            }
+        }
+        return false;
+    };
+    for (std::size_t j = 0; j < there.size(); ++j) {
+        if (there[j].object == lap.object && there[j].sheet == lap.sheet &&
+            touches(lap.fractions, there[j].fractions)) {
+            return {LayerCrossing::Continues, int(j)};
+        }
+    }
+    for (int id : on) {
+        const SegmentOwner& o = owners[id];
+        if (o.object != lap.object || o.other < 0 ||
+            std::find(lap.fractions.begin(), lap.fractions.end(), o.index) == lap.fractions.end()) {
+            continue;
+        }
+        for (std::size_t i = 0; i < here.size(); ++i) {
+            if (i != k && here[i].object == lap.object &&
+                std::find(here[i].fractions.begin(), here[i].fractions.end(), o.other) !=
+                    here[i].fractions.end()) {
+                return {LayerCrossing::Folds, int(i)};
+            }
+        }
+    }
+    return {};
+}
+
 void ApparentLayers::Impl::classifyEdges() {
     for (std::size_t e = 0; e < map.edges.size(); ++e) {
         const PlanarMap::Edge& edge = map.edges[e];
@@ -710,6 +880,15 @@ void ApparentLayers::Impl::classifyEdges() {
         });
         std::sort(on.begin(), on.end());
         on.erase(std::unique(on.begin(), on.end()), on.end());
+        const double length = (edge.b - edge.a).norm();
+        const bool usable = length > 10 * tolerance;
+        std::vector<Layer> lapsLeft, lapsRight;
+        if (usable) {
+            const Point2 normal = perp((edge.b - edge.a) / length);
+            const double eps = std::min(100 * tolerance, 0.1 * length);
+            lapsLeft = lapsAt(m + eps * normal, nullptr);
+            lapsRight = lapsAt(m - eps * normal, nullptr);
+        }
         for (int side = 0; side < 2; ++side) {
             const int here = regionOfFace[side == 0 ? edge.faceLeft : edge.faceRight];
             const int there = regionOfFace[side == 0 ? edge.faceRight : edge.faceLeft];
@@ -722,6 +901,20 @@ void ApparentLayers::Impl::classifyEdges() {
             re.neighbour = there;
             re.a = edge.a;
             re.b = edge.b;
+            // Decide locally, just beside the edge on either side: the laps there, ranked by depth, are the
+            // layers of the two regions (layers keep their depth order throughout a region).
+            const std::vector<Layer>& lapsHere = side == 0 ? lapsLeft : lapsRight;
+            const std::vector<Layer>& lapsThere = side == 0 ? lapsRight : lapsLeft;
+            const bool local =
+                usable && lapsHere.size() == region.layers.size() &&
+                (there < 0 ? lapsThere.empty() : lapsThere.size() == regions[there].layers.size());
+            if (local) {
+                for (std::size_t li = 0; li < lapsHere.size(); ++li) {
+                    re.layers.push_back(classifyLocally(lapsHere, lapsThere, li, on));
+                }
+                region.edges.push_back(std::move(re));
+                continue;
+            }
             for (std::size_t li = 0; li < region.layers.size(); ++li) {
                 const Layer& layer = region.layers[li];
                 LayerBoundary boundary;
@@ -863,8 +1056,18 @@ void ApparentLayers::Impl::build(const Scene& scene) {
         for (int k = 0; k < d.segments; ++k) {
             const int j = (k + 1) % n;
             candidates.push_back({0, int(r), k});
-            boxes.push_back({d.left[k].cwiseMin(d.left[j]).cwiseMin(d.right[k]).cwiseMin(d.right[j]),
-                             d.left[k].cwiseMax(d.left[j]).cwiseMax(d.right[k]).cwiseMax(d.right[j])});
+            boxes.push_back(
+                {d.leftOut[k].cwiseMin(d.leftIn[j]).cwiseMin(d.rightOut[k]).cwiseMin(d.rightIn[j]),
+                 d.leftOut[k].cwiseMax(d.leftIn[j]).cwiseMax(d.rightOut[k]).cwiseMax(d.rightIn[j])});
+        }
+        for (std::size_t w = 0; w < d.wedges.size(); ++w) {
+            Point2 wlo = Point2::Constant(INFINITY), whi = -wlo;
+            for (const Point2& q : d.wedges[w].second) {
+                wlo = wlo.cwiseMin(q);
+                whi = whi.cwiseMax(q);
+            }
+            candidates.push_back({0, int(r), -3 - int(w)});
+            boxes.push_back({wlo, whi});
         }
         if (!d.closed && n >= 2) {
             const Point2 rr = Point2::Constant(d.radius);
@@ -901,7 +1104,7 @@ void ApparentLayers::Impl::build(const Scene& scene) {
         region.area = face.area;
         region.rings = face.rings;
         region.sample = sampleOf(region.rings);
-        region.layers = layersAt(region);
+        region.layers = lapsAt(region.sample, &region);
         if (region.layers.empty()) {
             continue;
         }

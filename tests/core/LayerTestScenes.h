@@ -3,6 +3,7 @@
 // Scenes with known layer structure, shared by test_layers, test_planar_map and test_swap.
 
 #include "io/SceneFormat.h"
+#include "model/Polyline.h"
 #include "model/Scene.h"
 
 #include <QtTest/QtTest>
@@ -83,6 +84,7 @@ inline Scene loadExample(const std::string& name) {
 }
 
 /// Random ropes, each at its own height band (so the scene is valid), wandering through a unit square.
+/// With two bends or fewer a rope cannot cross itself, so the scene is physically valid.
 inline Scene randomRopes(std::mt19937& rng, int ropes, int bends, double r = 0.05) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     Scene scene;
@@ -90,17 +92,33 @@ inline Scene randomRopes(std::mt19937& rng, int ropes, int bends, double r = 0.0
         std::vector<Vec2> control;
         for (int i = 0; i <= bends; ++i) {
             control.emplace_back(u(rng), u(rng));
-        }
-        std::vector<Vec3> points;
-        for (int i = 0; i + 1 < int(control.size()); ++i) {
-            const Vec2 a = control[i], b = control[i + 1];
-            const int n = std::max(2, int(std::ceil((b - a).norm() / (0.5 * r))));
-            for (int j = 0; j < n; ++j) {
-                const Vec2 p = a + (b - a) * double(j) / n;
-                points.emplace_back(p.x(), p.y(), r + 2 * r * k);
+            // No hairpins: a rope folded back on itself at one height would lie inside itself.
+            while (i >= 2 && (control[i - 1] - control[i - 2])
+                                     .normalized()
+                                     .dot((control[i] - control[i - 1]).normalized()) < -0.2) {
+                control[i] = Vec2(u(rng), u(rng));
             }
         }
-        points.emplace_back(control.back().x(), control.back().y(), r + 2 * r * k);
+        // Round the corners (Chaikin), as a real rope would: a rope cannot bend sharper than its thickness.
+        for (int pass = 0; pass < 4; ++pass) {
+            std::vector<Vec2> smooth = {control.front()};
+            for (std::size_t i = 0; i + 1 < control.size(); ++i) {
+                smooth.push_back(0.75 * control[i] + 0.25 * control[i + 1]);
+                smooth.push_back(0.25 * control[i] + 0.75 * control[i + 1]);
+            }
+            smooth.push_back(control.back());
+            control = std::move(smooth);
+        }
+        // Evenly spaced spheres along the rounded polyline. Each rope rises a little along its length within
+        // its own band of heights, so that a rope with a higher number is above every lower one.
+        std::vector<Vec3> flat;
+        for (const Vec2& c : control) {
+            flat.emplace_back(c.x(), c.y(), 0.0);
+        }
+        std::vector<Vec3> points = resampleEvenly(flat, false, 0.5 * r);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            points[i].z() = r + 2 * r * (2 * k + double(i) / double(points.size()));
+        }
         scene.objects.push_back(makeRope("rope-" + std::to_string(k), points, r));
     }
     return scene;

@@ -35,22 +35,27 @@ int coverageAt(const Scene& scene, const Vec2& p) {
             const Rope& r = o.rope();
             const int n = int(r.points.size());
             const int segs = r.closed ? n : n - 1;
-            bool inRun = false, firstCovered = false;
-            int runs = 0;
+            // Covered segments, grouped into laps: parts less than 2.5 r apart along the rope are one lap
+            // (the inside of a bend), as DESIGN.md's layers are.
+            double length = 0.0;
+            for (int k = 0; k < segs; ++k) {
+                length += (r.points[(k + 1) % n] - r.points[k]).head<2>().norm();
+            }
+            const int gap = std::max(1, int(std::ceil(2.5 * r.radius / (length / segs))));
+            std::vector<int> covered;
             for (int k = 0; k < segs; ++k) {
                 const Vec2 a = r.points[k].head<2>(), b = r.points[(k + 1) % n].head<2>();
                 const double t =
                     std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-                const bool covered = (a + t * (b - a) - p).norm() < r.radius;
-                if (covered && !inRun) {
-                    ++runs;
+                if ((a + t * (b - a) - p).norm() < r.radius) {
+                    covered.push_back(k);
                 }
-                if (k == 0) {
-                    firstCovered = covered;
-                }
-                inRun = covered;
             }
-            if (r.closed && runs > 1 && firstCovered && inRun) {
+            int runs = covered.empty() ? 0 : 1;
+            for (std::size_t i = 1; i < covered.size(); ++i) {
+                runs += covered[i] - covered[i - 1] > gap ? 1 : 0;
+            }
+            if (r.closed && runs > 1 && covered.front() + segs - covered.back() <= gap) {
                 --runs;
             }
             count += runs;
@@ -365,7 +370,7 @@ private Q_SLOTS:
     void randomRopeScenes() {
         std::mt19937 rng(42);
         for (int trial = 0; trial < 8; ++trial) {
-            const Scene scene = randomRopes(rng, 3, 3);
+            const Scene scene = randomRopes(rng, 4, 2);
             const ApparentLayers al(scene);
             checkInvariants(scene, al, 100 + trial);
         }

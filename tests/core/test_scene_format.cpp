@@ -352,7 +352,8 @@ private Q_SLOTS:
         QVERIFY(back.warnings.empty());
         QCOMPARE(back.scene->steps.size(), std::size_t(3));
         QVERIFY(*back.scene == s);
-        QVERIFY(sameBits(back.scene->steps[1].objects[1].points()[7].z(), s.steps[1].objects[1].points()[7].z()));
+        QVERIFY(
+            sameBits(back.scene->steps[1].objects[1].points()[7].z(), s.steps[1].objects[1].points()[7].z()));
         QCOMPARE(back.scene->steps[1].caption, s.steps[1].caption);
         // A file without steps stays valid and saves without a "steps" key.
         QVERIFY(serializeScene(*loaded.scene).find("\"steps\"") == std::string::npos);

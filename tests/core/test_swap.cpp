@@ -1,0 +1,242 @@
+// Layer swap (sections 3.1, 4.1.2-4.1.3): validity, the exact search against the paper's exhaustive one,
+// alternatives, counting, and whole swaps on scenes.
+
+#include "LayerTestScenes.h"
+#include "SwapTestProblems.h"
+#include "layers/ApparentLayers.h"
+#include "swap/Search.h"
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest/QtTest>
+#include <nlohmann/json.hpp>
+#include <set>
+
+using namespace ou;
+using namespace ou::swap;
+using namespace ou::testing;
+
+namespace {
+
+/// Compare the exact search with the reference on one problem: the same optimum, the same number of valid
+/// combinations, the same sorted scores; every exact result valid and distinct, in nondecreasing score.
+void compareSolvers(const LayerProblem& problem, const char* what) {
+    SearchOptions options;
+    options.timeLimitSeconds = 20;
+    bool timedOut = false;
+    const std::vector<SearchResult> all = enumerateExhaustive(problem, options, &timedOut);
+    QVERIFY(!timedOut);
+    ExactSearch search(problem, options);
+    std::vector<SearchResult> exact;
+    for (;;) {
+        SearchResult r = search.next();
+        QVERIFY(r.status != SearchStatus::TimedOut);
+        if (r.status == SearchStatus::Exhausted) {
+            break;
+        }
+        exact.push_back(std::move(r));
+    }
+    QVERIFY2(all.size() == exact.size(),
+             qPrintable(QString("%1: %2 valid by enumeration, %3 by the exact search")
+                            .arg(what)
+                            .arg(all.size())
+                            .arg(exact.size())));
+    std::set<LayerOrders> distinct;
+    for (std::size_t k = 0; k < exact.size(); ++k) {
+        std::string why;
+        QVERIFY2(isValid(problem, exact[k].orders, true, &why), qPrintable(QString::fromStdString(why)));
+        QVERIFY(std::abs(exact[k].score - score(problem, exact[k].orders)) < 1e-9);
+        QVERIFY(std::abs(exact[k].score - all[k].score) < 1e-9);
+        if (k > 0) {
+            QVERIFY(exact[k].score >= exact[k - 1].score - 1e-9);
+        }
+        distinct.insert(exact[k].orders);
+    }
+    QCOMPARE(distinct.size(), exact.size());
+    if (!all.empty()) {
+        const SearchResult best = solveExact(problem);
+        QCOMPARE(best.status, SearchStatus::Found);
+        QVERIFY(std::abs(best.score - all.front().score) < 1e-9);
+        const SearchResult ref = solveExhaustive(problem);
+        QVERIFY(std::abs(ref.score - best.score) < 1e-9);
+    }
+}
+
+layers::ApparentLayers layersOf(const Scene& scene) {
+    return layers::ApparentLayers(scene);
+}
+
+} // namespace
+
+class TestSwap : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void validityRules() {
+        // One region, four layers; folds 0-1 and 2-3 at one line, layer ... continues: none.
+        LayerProblem p;
+        p.regions = {{-1, 1.0, 4}};
+        p.foldLines = {{0, {{0, 3}, {1, 2}}, {}}};
+        QVERIFY(isValid(p, {{0, 1, 2, 3}}, false));
+        QVERIFY(isValid(p, {{1, 0, 3, 2}}, true)); // nested the other way round
+        std::string why;
+        QVERIFY(!isValid(p, {{1, 0, 2, 3}}, true, &why)); // the folds interleave
+        QVERIFY(why.find("type II") != std::string::npos);
+        // Taco-tortilla: a layer continuing across the fold line may not lie between the fold's layers.
+        p.foldLines = {{0, {{0, 1}}, {2, 3}}};
+        QVERIFY(!isValid(p, {{0, 2, 1, 3}}, false));
+        QVERIFY(isValid(p, {{2, 0, 1, 3}}, false));
+        // The paper's figure 2g-h: swapping the two top layers joined... at a fold with a tortilla.
+        // Type I: the order of two continuing layers is the same on both sides.
+        LayerProblem q;
+        q.regions = {{-1, 1.0, 2}, {-1, 2.0, 2}};
+        q.boundaries = {{0, 1, {{0, 0}, {1, 1}}}};
+        QVERIFY(!isValid(q, {{1, 0}, {0, 1}}, true, &why));
+        QVERIFY(why.find("type I") != std::string::npos);
+        QVERIFY(isValid(q, {{1, 0}, {1, 0}}, true));
+        QCOMPARE(score(q, {{1, 0}, {1, 0}}), 3.0);
+        const SearchResult r = solveExact(q);
+        QCOMPARE(r.status, SearchStatus::Found);
+        QCOMPARE(r.score, 3.0);
+        QCOMPARE(r.orders, (LayerOrders{{1, 0}, {1, 0}}));
+    }
+
+    void propagationFigure2() {
+        // Figure 2c-f: a region of three layers A, B, C where A and B swap; two neighbours continue two pairs
+        // each; the cheapest valid result is found and the others follow in order.
+        LayerProblem p;
+        p.regions = {{-1, 1.0, 3}, {-1, 0.5, 2}, {-1, 3.0, 2}};
+        p.boundaries = {{0, 1, {{0, 0}, {2, 1}}}, {0, 2, {{1, 0}, {2, 1}}}};
+        compareSolvers(p, "figure 2");
+        const SearchResult best = solveExact(p);
+        QCOMPARE(best.orders[0], (std::vector<int>{1, 0, 2})); // the least change: A, C stay in order
+    }
+
+    void foldForcesAnExtraSwap() {
+        // Figure 2g-h: layers 1 and 2 are the two sides of a fold, layer 0 continues across the fold line.
+        // Bringing 1 above 0 must bring 2 with it: 0 may not lie between 1 and 2.
+        LayerProblem p;
+        p.regions = {{-1, 1.0, 3}};
+        p.foldLines = {{0, {{1, 2}}, {0}}};
+        const SearchResult r = solveExact(p);
+        QCOMPARE(r.status, SearchStatus::Found);
+        QCOMPARE(r.flippedPairs, 2);
+        QVERIFY(r.orders[0] == (std::vector<int>{1, 2, 0}) || r.orders[0] == (std::vector<int>{2, 1, 0}));
+        compareSolvers(p, "figure 2g");
+    }
+
+    void napkinQuarters() {
+        // The napkin folded twice: nested folds on y = 1, disjoint ones on x = 1. With the flat-folding form
+        // of type II there are four valid results (the paper's literal rule, "fold layers adjacent", would
+        // reject the nested original itself): the cheapest swaps the two pairs of the x folds (two swaps),
+        // then two results with three swaps, then the whole napkin turned over.
+        const Scene scene = loadExample("napkin.ovu");
+        const auto al = layersOf(scene);
+        const LayerProblem p = buildLayerProblem(al, al.regionAt(0.5, 0.5));
+        QCOMPARE(int(p.regions.size()), 1);
+        QCOMPARE(p.droppedConstraints, 0);
+        QCOMPARE(countValidCombinations(p), std::int64_t(4));
+        const SearchResult first = solveExact(p, 0);
+        QCOMPARE(first.orders[0], (std::vector<int>{1, 0, 3, 2}));
+        QCOMPARE(first.flippedPairs, 2);
+        QCOMPARE(solveExact(p, 1).flippedPairs, 3);
+        QCOMPARE(solveExact(p, 2).flippedPairs, 3);
+        QCOMPARE(solveExact(p, 3).orders[0], (std::vector<int>{3, 2, 1, 0}));
+        // A fifth click cycles back to the first.
+        QCOMPARE(solveExact(p, 4).orders, first.orders);
+        compareSolvers(p, "napkin");
+    }
+
+    void spiralReversesEverything() {
+        const Scene scene = loadExample("spiral.ovu");
+        const auto al = layersOf(scene);
+        int clicked = -1;
+        for (const auto& r : al.regions()) {
+            if (r.layers.size() >= 2 && clicked < 0) {
+                clicked = r.id;
+            }
+        }
+        const LayerProblem p = buildLayerProblem(al, clicked);
+        QVERIFY(p.regions.size() >= 2);
+        QCOMPARE(countValidCombinations(p), std::int64_t(1));
+        const SearchResult r = solveExact(p);
+        QCOMPARE(r.status, SearchStatus::Found);
+        for (std::size_t k = 0; k < p.regions.size(); ++k) {
+            std::vector<int> reversed(p.regions[k].layers);
+            std::iota(reversed.rbegin(), reversed.rend(), 0);
+            QCOMPARE(r.orders[k], reversed);
+        }
+        compareSolvers(p, "spiral");
+    }
+
+    void examplesExactEqualsReference_data() {
+        QTest::addColumn<QString>("file");
+        for (const char* f :
+             {"cards.ovu", "scarf.ovu", "ribbon.ovu", "tie.ovu", "trefoil.ovu", "napkin-half.ovu"}) {
+            QTest::newRow(f) << f;
+        }
+    }
+    void examplesExactEqualsReference() {
+        QFETCH(QString, file);
+        const Scene scene = loadExample(file.toStdString());
+        const auto al = layersOf(scene);
+        int tried = 0;
+        for (const auto& r : al.regions()) {
+            if (r.layers.size() < 2) {
+                continue;
+            }
+            const LayerProblem p = buildLayerProblem(al, r.id);
+            QCOMPARE(p.droppedConstraints, 0);
+            compareSolvers(p, qPrintable(file));
+            if (++tried >= 4) {
+                break;
+            }
+        }
+        QVERIFY(tried > 0);
+    }
+
+    void randomFoldedStrips() {
+        std::mt19937 rng(2024);
+        int compared = 0;
+        for (int trial = 0; compared < 300 && trial < 2000; ++trial) {
+            const int cells = std::uniform_int_distribution<int>(4, 9)(rng);
+            const int folds = std::uniform_int_distribution<int>(1, 4)(rng);
+            const auto p = stripProblem(rng, cells, folds);
+            if (!p) {
+                continue;
+            }
+            int largest = 0;
+            for (const auto& r : p->regions) {
+                largest = std::max(largest, r.layers);
+            }
+            if (largest > 6) {
+                continue; // keep the reference fast
+            }
+            QVERIFY(isValid(*p, originalOrders(*p), false));
+            compareSolvers(*p, qPrintable(QString("strip trial %1").arg(trial)));
+            ++compared;
+        }
+        QVERIFY(compared >= 300);
+    }
+
+    void randomRopeScenes() {
+        std::mt19937 rng(99);
+        int compared = 0;
+        for (int trial = 0; trial < 20; ++trial) {
+            const Scene scene = randomRopes(rng, 4, 2);
+            const auto al = layersOf(scene);
+            for (const auto& r : al.regions()) {
+                if (r.layers.size() >= 2) {
+                    const LayerProblem p = buildLayerProblem(al, r.id);
+                    QCOMPARE(p.droppedConstraints, 0);
+                    compareSolvers(p, "random ropes");
+                    ++compared;
+                    break;
+                }
+            }
+        }
+        QVERIFY(compared >= 10);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestSwap)
+#include "test_swap.moc"
