@@ -222,7 +222,12 @@ def write(name, title, strands, heights, colors):
 def make(name, title, curves, expected, rule="height", colors=("#2980b9", "#c0392b")):
     strands = [Strand(points, closed, height) for points, closed, height in curves]
     found = crossings(strands)
-    over = [over_by_height(strands, c) for c in found] if rule == "height" else over_alternating(strands, found)
+    if callable(rule):
+        over = [rule(strands, c) for c in found]
+    elif rule == "height":
+        over = [over_by_height(strands, c) for c in found]
+    else:
+        over = over_alternating(strands, found)
     heights = lay(strands, found, over)
     check(name, strands, heights, found, expected)
     write(name, title, strands, heights, colors)
@@ -236,6 +241,25 @@ def closed_curve(f, scale, n=2000):
 
 def torus_2q(q):
     return lambda t: ((2.0 + math.cos(q * t)) * math.cos(2 * t), (2.0 + math.cos(q * t)) * math.sin(2 * t))
+
+
+def crossing_point(strands, c):
+    a, sa = c[0], c[1]
+    return strands[a].p[int(sa / SPACING) % len(strands[a].p)]
+
+
+def reef(strands, c):
+    """Square (reef) knot: each rope's two parts pass on the same side of the other rope's bight. Rope B passes
+    over both sides of A's bight on the right, and over both of A's legs where its own bight turns on the left;
+    in the middle, where B's legs cross A's legs, B goes under. (The alternating assignment of this projection
+    is the granny knot instead.)"""
+    x, _ = crossing_point(strands, c)
+    b_over = REEF_PATTERN["right" if x > 8.0 else "left" if x < -8.0 else "middle"]
+    first_is_a = c[0] == 0
+    return not b_over if first_is_a else b_over
+
+
+REEF_PATTERN = {"right": True, "left": True, "middle": False}
 
 
 def main():
@@ -260,19 +284,25 @@ def main():
     scale, cut = 3.0, 0.45
     f = lambda t: (scale * (math.sin(t) + 2 * math.sin(2 * t)), scale * (math.cos(t) - 2 * math.cos(2 * t)))
     body = sample(f, math.pi + cut, 3 * math.pi - cut, 1800)
-    def tail(end, away):
-        x, y = end
-        return [(x + away * 1.2 * k / 40 * 3.0, y - 12.0 * (k / 40)) for k in range(1, 41)]
-    start_tail = tail(body[0], 1.0)[::-1]
-    end_tail = tail(body[-1], -1.0)
-    overhand_z = lambda u: -math.sin(3 * (math.pi + cut + u * (2 * math.pi - 2 * cut)))
-    # Heights follow the trefoil's parameter on the body; the tails never cross anything.
-    length_body = len(body)
+    def tail(end, before, away):
+        # A Hermite curve leaving the body along its own direction and bending away from the other tail.
+        (x, y), (px, py) = end, before
+        tx, ty = x - px, y - py
+        n = math.hypot(tx, ty)
+        t0 = (9.0 * tx / n, 9.0 * ty / n)
+        p1, t1 = (x + away * 7.0, y - 14.0), (away * 3.0, -10.0)
+        out = []
+        for k in range(1, 61):
+            u = k / 60
+            h00, h10 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u
+            h01, h11 = -2 * u**3 + 3 * u**2, u**3 - u**2
+            out.append((h00 * x + h10 * t0[0] + h01 * p1[0] + h11 * t1[0],
+                        h00 * y + h10 * t0[1] + h01 * p1[1] + h11 * t1[1]))
+        return out
+    start_tail = tail(body[0], body[1], 1.0)[::-1]
+    end_tail = tail(body[-1], body[-2], -1.0)
     points = start_tail + body + end_tail
-    def height(u):
-        k = u * (len(points) - 1) - len(start_tail)
-        return overhand_z(min(max(k / (length_body - 1), 0.0), 1.0))
-    make("overhand", "Overhand knot", [(points, False, height)], 3)
+    make("overhand", "Overhand knot", [(points, False, None)], 3, rule="alternating")
 
     # Square (reef) knot: two bights interlocked. Rope A comes in from the left along y = +-3 and turns on the
     # right; rope B comes in from the right along y = +-1.5 inside A's bight, widens to y = +-6 in the middle
@@ -300,7 +330,7 @@ def main():
     b_rope += [(-6.0 + k * 22.0 / 120, b_leg_y(-6.0 + k * 22.0 / 120, -1)) for k in range(121)]
     grow = lambda pts: [(1.6 * x, 1.6 * y) for x, y in pts]
     make("square-knot", "Square knot", [(grow(a_rope), False, None), (grow(b_rope), False, None)], 6,
-         rule="alternating")
+         rule=reef)
 
 
 if __name__ == "__main__":
