@@ -125,7 +125,10 @@ void printOverview() {
     for (const auto& [name, command] : commands()) {
         std::string left = "  " + name;
         left.resize(std::max<std::size_t>(left.size() + 2, 14), ' ');
-        std::cout << left << command.summary << "\n";
+        // The first sentence of the summary; `COMMAND --help` has the rest.
+        const std::string& summary = command.summary;
+        const auto stop = summary.find(". ");
+        std::cout << left << (stop == std::string::npos ? summary : summary.substr(0, stop + 1)) << "\n";
     }
     std::cout << "\nRun 'overunder-cli COMMAND --help' for the options of a command.\n"
                  "Exit status: 0 success, 1 the operation cannot be done, 2 bad input.\n";
