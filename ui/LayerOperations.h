@@ -28,18 +28,20 @@ bool layerSwapAvailable();
 SwapOutcome swapLayersAt(const Scene& scene, const Vec2& point, int alternative,
                          const std::atomic<bool>& cancel);
 
-/// One drag of one object, from the press to the release.
+/// One drag of one object, from the press to the release (core/drag's LayerDrag with the simulation).
 class DragSession {
 public:
     virtual ~DragSession() = default;
-    /// The scene with the grabbed point moved to the ground point `target`, passing over what it crosses,
-    /// or under it when `under`.
+    /// The scene with the grabbed point moved towards the ground point `target` (the simulation runs a
+    /// few steps), passing over what it newly meets, or under it when `under`.
     virtual Scene moveTo(const Vec2& target, bool under) = 0;
+    /// Release: settle the scene and return it. May take long: runs off the UI thread.
+    virtual Scene finish() = 0;
     /// Describes the kind of drag for the status bar.
     virtual std::string description() const = 0;
 };
 
-/// Start dragging at `grab` (what the press picked). `intact` moves the object rigidly (Ctrl, or a cloth's
+/// Start dragging at `grab` (what the press picked). `intact` moves the object whole (Ctrl, or a cloth's
 /// interior), otherwise the drag deforms it. Returns nullptr when the object cannot be dragged.
 std::unique_ptr<DragSession> beginDrag(const Scene& scene, const PickHit& grab, bool intact);
 

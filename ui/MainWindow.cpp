@@ -43,19 +43,16 @@ MainWindow::MainWindow(QWidget* parent)
     setAcceptDrops(true);
     resize(1400, 900);
 
-    auto runner = [this](const QString& label, std::function<SwapOutcome(const std::atomic<bool>&)> work,
-                         std::function<void(SwapOutcome)> done) {
-        auto result = std::make_shared<SwapOutcome>();
-        const bool started = tasks_.run(
-            label,
-            [result, work = std::move(work)](const std::atomic<bool>& cancel) { *result = work(cancel); },
-            [result, done = std::move(done)] { done(std::move(*result)); });
+    BackgroundRunner runner = [this](const QString& label, std::function<void(const std::atomic<bool>&)> work,
+                                     std::function<void()> done) {
+        const bool started = tasks_.run(label, std::move(work), std::move(done));
         if (!started) {
             statusBar()->showMessage(tr("Busy: wait for the running task or cancel it"), 4000);
         }
+        return started;
     };
     swapTool_ = new SwapTool(document_, runner, this);
-    dragTool_ = new DragTool(document_, this);
+    dragTool_ = new DragTool(document_, runner, this);
     drawRopeTool_ = new DrawRopeTool(document_, this);
     for (Tool* tool :
          {static_cast<Tool*>(swapTool_), static_cast<Tool*>(dragTool_), static_cast<Tool*>(drawRopeTool_)}) {

@@ -9,7 +9,7 @@ namespace ou::ui {
 
 // --- Swap -------------------------------------------------------------------------------------------------
 
-SwapTool::SwapTool(Document* document, Runner runner, QObject* parent)
+SwapTool::SwapTool(Document* document, BackgroundRunner runner, QObject* parent)
     : Tool(document, parent), runner_(std::move(runner)) {}
 
 QString SwapTool::hint() const {
@@ -42,21 +42,22 @@ void SwapTool::release(const ViewInput& input) {
         lastPoint_ = point;
     }
     auto scene = std::make_shared<Scene>(document_->scene().clone());
+    auto outcome = std::make_shared<SwapOutcome>();
     const int alternative = alternative_;
     runner_(
         tr("Searching layer orders"),
-        [scene, point, alternative](const std::atomic<bool>& cancel) {
-            return swapLayersAt(*scene, point, alternative, cancel);
+        [scene, outcome, point, alternative](const std::atomic<bool>& cancel) {
+            *outcome = swapLayersAt(*scene, point, alternative, cancel);
         },
-        [this, alternative](SwapOutcome outcome) {
-            if (!outcome.scene) {
-                Q_EMIT message(QString::fromStdString(outcome.message));
+        [this, outcome, alternative] {
+            if (!outcome->scene) {
+                Q_EMIT message(QString::fromStdString(outcome->message));
                 lastCommand_ = nullptr;
                 return;
             }
             auto* command = new ReplaceScene(
                 document_, alternative == 0 ? tr("Swap layers") : tr("Swap layers (%1)").arg(alternative + 1),
-                std::move(*outcome.scene));
+                std::move(*outcome->scene));
             document_->undoStack()->push(command);
             lastCommand_ = command;
         });
@@ -66,7 +67,8 @@ void SwapTool::release(const ViewInput& input) {
 
 int DragTool::nextSerial_ = 1;
 
-DragTool::DragTool(Document* document, QObject* parent) : Tool(document, parent) {}
+DragTool::DragTool(Document* document, BackgroundRunner runner, QObject* parent)
+    : Tool(document, parent), runner_(std::move(runner)) {}
 
 QString DragTool::hint() const {
     if (session_) {
@@ -161,8 +163,24 @@ void DragTool::release(const ViewInput& input) {
             apply(target);
         }
     }
-    session_.reset();
+    // Settle off the UI thread; the settled scene folds into this drag's entry if nothing happened since.
+    std::shared_ptr<DragSession> session(std::move(session_));
     Q_EMIT hintChanged();
+    if (!pushed_) {
+        return;
+    }
+    auto settled = std::make_shared<Scene>();
+    const int serial = serial_;
+    const QUndoCommand* command = command_;
+    runner_(
+        tr("Settling"), [session, settled](const std::atomic<bool>&) { *settled = session->finish(); },
+        [this, settled, serial, command] {
+            QUndoStack* stack = document_->undoStack();
+            if (stack->index() == 0 || stack->command(stack->index() - 1) != command) {
+                return; // undone or followed by another edit meanwhile: the settled result no longer applies
+            }
+            stack->push(new ReplaceScene(document_, tr("Drag"), std::move(*settled), serial));
+        });
 }
 
 bool DragTool::cancel() {

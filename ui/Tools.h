@@ -25,8 +25,10 @@ struct ViewInput {
     Qt::KeyboardModifiers modifiers;
 };
 
-/// Work handed to the background runner: a task (off the UI thread) and what to do with its result.
-using BackgroundJob = std::function<void(const std::atomic<bool>& cancel)>;
+/// Runs `work` off the UI thread (with a busy indicator and Cancel), then `done` on the UI thread unless
+/// cancelled. Returns false when it cannot start now (another task is running).
+using BackgroundRunner = std::function<bool(
+    const QString& label, std::function<void(const std::atomic<bool>&)> work, std::function<void()> done)>;
 
 class Tool : public QObject {
     Q_OBJECT
@@ -59,31 +61,29 @@ protected:
 };
 
 /// Swap: a click swaps the layers under the cursor; clicking again at the same place cycles the
-/// alternatives. The search runs through `runInBackground` (off the UI thread, cancellable).
+/// alternatives. The search runs through the background runner (off the UI thread, cancellable).
 class SwapTool : public Tool {
     Q_OBJECT
 public:
-    using Runner =
-        std::function<void(const QString& label, std::function<SwapOutcome(const std::atomic<bool>&)> work,
-                           std::function<void(SwapOutcome)> done)>;
-    SwapTool(Document* document, Runner runner, QObject* parent = nullptr);
+    SwapTool(Document* document, BackgroundRunner runner, QObject* parent = nullptr);
     QString name() const override { return tr("Swap"); }
     QString hint() const override;
     void release(const ViewInput& input) override;
 
 private:
-    Runner runner_;
+    BackgroundRunner runner_;
     std::optional<Vec2> lastPoint_;
     int alternative_ = 0;
     const QUndoCommand* lastCommand_ = nullptr;
 };
 
-/// Drag: left drag on an object; Ctrl (or a cloth's interior) moves it intact; Shift passes under. One
-/// undo entry per drag; Escape restores the scene from before the drag.
+/// Drag: left drag on an object; Ctrl (or a cloth's interior) moves it intact; Shift passes under. The
+/// simulation runs during the drag; release settles (off the UI thread). One undo entry per drag; Escape
+/// restores the scene from before the drag.
 class DragTool : public Tool {
     Q_OBJECT
 public:
-    explicit DragTool(Document* document, QObject* parent = nullptr);
+    DragTool(Document* document, BackgroundRunner runner, QObject* parent = nullptr);
     QString name() const override { return tr("Drag"); }
     QString hint() const override;
     void press(const ViewInput& input) override;
@@ -97,7 +97,9 @@ public:
 private:
     void apply(const Vec2& target);
 
+    BackgroundRunner runner_;
     std::unique_ptr<DragSession> session_;
+    const QUndoCommand* command_ = nullptr;
     Vec2 last_ = Vec2::Zero();
     bool under_ = false;
     bool pushed_ = false;

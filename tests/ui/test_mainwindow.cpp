@@ -74,10 +74,10 @@ SceneObject straightRope(const std::string& id, Vec2 from, Vec2 to, double radiu
 }
 
 /// Two parallel ropes along x, at y = 0 and y = 3.
-Scene twoRopes() {
+Scene twoRopes(double halfLength = 6.0) {
     Scene scene;
-    scene.objects.push_back(straightRope("a", {-6, 0}, {6, 0}, 0.5, "#2980b9"));
-    scene.objects.push_back(straightRope("b", {-6, 3}, {6, 3}, 0.5, "#c0392b"));
+    scene.objects.push_back(straightRope("a", {-halfLength, 0}, {halfLength, 0}, 0.5, "#2980b9"));
+    scene.objects.push_back(straightRope("b", {-halfLength, 3}, {halfLength, 3}, 0.5, "#c0392b"));
     return scene;
 }
 
@@ -315,15 +315,17 @@ private Q_SLOTS:
     }
 
     void dragOverUnderAndEscapeByMouse() {
-        showScene(twoRopes());
+        // Long ropes, so that pulling the middle of one across the other leaves its ends behind.
+        showScene(twoRopes(15.0));
         window_->setTool(window_->dragTool());
         QWidget* view = window_->viewport();
         QUndoStack* stack = window_->document()->undoStack();
         const Scene before = window_->document()->scene().clone();
-        const std::vector<QPointF> path = line(screenOf({0, 0, 0.5}), screenOf({0, 6, 0}));
+        const std::vector<QPointF> path = line(screenOf({0, 0, 0.5}), screenOf({0, 6, 0}), 40);
 
         // Pull rope a's middle across rope b: one undo entry, a passes over b.
         leftDrag(view, path);
+        window_->tasks()->wait(); // the release settles off the UI thread
         keep(window_->viewport(), "drag-over");
         QCOMPARE(stack->count(), 1);
         auto cs = crossingsBetween(window_->document()->scene(), 0, 1);
@@ -337,6 +339,7 @@ private Q_SLOTS:
 
         // With Shift held: a passes under b.
         leftDrag(view, path, Qt::ShiftModifier);
+        window_->tasks()->wait();
         keep(window_->viewport(), "drag-under");
         QCOMPARE(stack->count(), 1);
         cs = crossingsBetween(window_->document()->scene(), 0, 1);
