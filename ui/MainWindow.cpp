@@ -1,9 +1,11 @@
 #include "MainWindow.h"
 
+#include "KnotStatus.h"
 #include "LayerOperations.h"
 #include "ObjectCommands.h"
 #include "OutlinerModel.h"
 #include "PropertiesPanel.h"
+#include "StepsDock.h"
 #include "Tools.h"
 #include "Viewport.h"
 #include "io/SceneFormat.h"
@@ -201,6 +203,18 @@ void MainWindow::createDocks() {
     historyDock->setWidget(history_);
     addDockWidget(Qt::RightDockWidgetArea, historyDock);
 
+    steps_ = new StepsDock(document_);
+    auto* stepsDock = new QDockWidget(tr("Steps"), this);
+    stepsDock->setObjectName("stepsDock");
+    stepsDock->setWidget(steps_);
+    addDockWidget(Qt::RightDockWidgetArea, stepsDock);
+    connect(steps_, &StepsDock::previewRequested, this,
+            [this](const std::vector<SceneObject>& objects) { viewport_->setPreviewObjects(objects); });
+    connect(steps_, &StepsDock::previewCleared, this, [this] { viewport_->setPreviewObjects(std::nullopt); });
+
+    tabifyDockWidget(historyDock, stepsDock);
+    historyDock->raise();
+
     auto selectionChanged = [this] { properties_->setObject(selectedObjectId()); };
     connect(outliner_->selectionModel(), &QItemSelectionModel::selectionChanged, this, selectionChanged);
     connect(outlinerModel_, &QAbstractItemModel::modelReset, this, selectionChanged);
@@ -214,6 +228,9 @@ void MainWindow::createStatusBar() {
     toolLabel_ = new QLabel(this);
     modeLabel_ = new QLabel(this);
     layersLabel_ = new QLabel(tr("Layers: 0"), this);
+    knotLabel_ = new QLabel(this);
+    knotStatus_ = new KnotStatus(document_, this);
+    connect(knotStatus_, &KnotStatus::textChanged, knotLabel_, &QLabel::setText);
     busyBar_ = new QProgressBar(this);
     busyBar_->setRange(0, 0);
     busyBar_->setMaximumWidth(160);
@@ -225,6 +242,7 @@ void MainWindow::createStatusBar() {
     statusBar()->addPermanentWidget(cancelButton_);
     statusBar()->addPermanentWidget(modeLabel_);
     statusBar()->addPermanentWidget(layersLabel_);
+    statusBar()->addPermanentWidget(knotLabel_);
     connect(cancelButton_, &QPushButton::clicked, &tasks_, &BackgroundTask::cancel);
     connect(&tasks_, &BackgroundTask::busyChanged, this, [this](bool busy, const QString& label) {
         busyBar_->setVisible(busy);

@@ -23,8 +23,10 @@ namespace ou::ui {
 
 class DragTool;
 class DrawRopeTool;
+class KnotStatus;
 class OutlinerModel;
 class PropertiesPanel;
+class StepsDock;
 class SwapTool;
 class Tool;
 class Viewport;
@@ -66,6 +68,8 @@ public:
     QString statusToolText() const;
     QString statusModeText() const;
     QString statusLayersText() const;
+    /// The knot name shown in the status bar (identified off the UI thread).
+    KnotStatus* knotStatus() { return knotStatus_; }
 
 Q_SIGNALS:
     void errorShown(const QString& message);
@@ -98,6 +102,7 @@ private:
     QTreeView* outliner_ = nullptr;
     QUndoView* history_ = nullptr;
     PropertiesPanel* properties_ = nullptr;
+    StepsDock* steps_ = nullptr;
     SwapTool* swapTool_ = nullptr;
     DragTool* dragTool_ = nullptr;
     DrawRopeTool* drawRopeTool_ = nullptr;
@@ -109,6 +114,8 @@ private:
     QLabel* toolLabel_ = nullptr;
     QLabel* modeLabel_ = nullptr;
     QLabel* layersLabel_ = nullptr;
+    QLabel* knotLabel_ = nullptr;
+    KnotStatus* knotStatus_ = nullptr;
     QProgressBar* busyBar_ = nullptr;
     QPushButton* cancelButton_ = nullptr;
 

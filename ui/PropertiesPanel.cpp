@@ -20,6 +20,7 @@ PropertiesPanel::PropertiesPanel(Document* document, QWidget* parent)
     size_->setDecimals(3);
     size_->setRange(0.001, 1000.0);
     size_->setSingleStep(0.05);
+    size_->setSpecialValueText(QStringLiteral("—")); // shown at the minimum, i.e. when nothing is selected
     selected->addRow(sizeLabel_, size_);
     selected->addRow(color_);
     layout->addLayout(selected);
@@ -72,6 +73,7 @@ void PropertiesPanel::refresh() {
     if (object == nullptr) {
         title_->setText(tr("No object selected"));
         sizeLabel_->setText(tr("Size"));
+        size_->setValue(size_->minimum());
     } else if (object->isRope()) {
         title_->setText(tr("Rope %1 (%2 spheres)")
                             .arg(QString::fromStdString(object->name))

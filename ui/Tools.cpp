@@ -60,6 +60,7 @@ void SwapTool::release(const ViewInput& input) {
                 std::move(*outcome->scene));
             document_->undoStack()->push(command);
             lastCommand_ = command;
+            Q_EMIT operationFinished(command->text());
         });
 }
 
@@ -180,6 +181,7 @@ void DragTool::release(const ViewInput& input) {
                 return; // undone or followed by another edit meanwhile: the settled result no longer applies
             }
             stack->push(new ReplaceScene(document_, tr("Drag"), std::move(*settled), serial));
+            Q_EMIT operationFinished(tr("Drag"));
         });
 }
 
@@ -259,8 +261,9 @@ void DrawRopeTool::release(const ViewInput& input) {
         Q_EMIT message(tr("The stroke is too short for a rope"));
         return;
     }
-    document_->undoStack()->push(new ReplaceScene(
-        document_, result.closed ? tr("Draw closed rope") : tr("Draw rope"), std::move(result.scene)));
+    const QString label = result.closed ? tr("Draw closed rope") : tr("Draw rope");
+    document_->undoStack()->push(new ReplaceScene(document_, label, std::move(result.scene)));
+    Q_EMIT operationFinished(label);
 }
 
 bool DrawRopeTool::cancel() {

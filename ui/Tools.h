@@ -55,6 +55,8 @@ Q_SIGNALS:
     void previewChanged();
     /// A message for the user (an operation that could not be done, and why).
     void message(const QString& text);
+    /// An operation finished and is on the undo stack (the Steps dock may record a step).
+    void operationFinished(const QString& label);
 
 protected:
     Document* document_;

@@ -74,6 +74,12 @@ void Viewport::viewFit() {
     update();
 }
 
+void Viewport::setPreviewObjects(std::optional<std::vector<SceneObject>> objects) {
+    previewObjects_ = std::move(objects);
+    sceneDirty_ = true;
+    update();
+}
+
 void Viewport::sceneChanged() {
     sceneDirty_ = true;
     if (hover_.object >= int(document_->scene().objects.size())) {
@@ -105,7 +111,12 @@ void Viewport::paintGL() {
         camera_.setTopView(document_->scene().bounds());
         fitPending_ = false;
     }
-    if (sceneDirty_) {
+    if (sceneDirty_ && previewObjects_) {
+        Scene preview;
+        preview.objects = *previewObjects_;
+        renderer_.setScene(preview);
+        sceneDirty_ = false;
+    } else if (sceneDirty_) {
         renderer_.setScene(document_->scene());
         sceneDirty_ = false;
     }

@@ -25,6 +25,8 @@ public:
     Tool* tool() const { return tool_; }
 
     Camera& camera() { return camera_; }
+    /// Draw these objects instead of the scene's (a tying step being previewed); nullopt shows the scene.
+    void setPreviewObjects(std::optional<std::vector<SceneObject>> objects);
     void viewTop();
     void viewOrbit();
     void viewFit();
@@ -67,6 +69,7 @@ private:
     Qt::MouseButton navigating_ = Qt::NoButton;
     QPointF lastPosition_;
     Hover hover_;
+    std::optional<std::vector<SceneObject>> previewObjects_;
 };
 
 } // namespace ou::ui

@@ -2,6 +2,7 @@
 // shows the loader's message and keeps the scene, the view draws, and mouse drags on the view draw and drag
 // ropes over and under, with undo and Escape restoring the scene exactly.
 
+#include "KnotStatus.h"
 #include "MainWindow.h"
 #include "ObjectCommands.h"
 #include "OutlinerModel.h"
@@ -137,6 +138,18 @@ private Q_SLOTS:
         QCOMPARE(window_->document()->scene().objects.size(), std::size_t(1));
         QVERIFY(window_->windowTitle().contains("trefoil.ovu"));
         QCOMPARE(window_->outlinerModel()->rowCount(), 1);
+    }
+
+    void statusBarNamesTheKnot() {
+        openAndWait(trefoil);
+        window_->knotStatus()->wait();
+        // The knot module's own summary of the trefoil (whatever its chirality) names it.
+        QVERIFY2(window_->knotStatus()->text().contains("3_1"), qPrintable(window_->knotStatus()->text()));
+        // Hiding the rope leaves nothing to name.
+        window_->outlinerModel()->setData(window_->outlinerModel()->index(0, OutlinerModel::VisibleColumn),
+                                          Qt::Unchecked, Qt::CheckStateRole);
+        window_->knotStatus()->wait();
+        QCOMPARE(window_->knotStatus()->text(), QString());
     }
 
     void outlinerRenameGoesThroughTheUndoStack() {

@@ -1,0 +1,38 @@
+#pragma once
+
+// The knot name in the status bar: after the scene changes (and settles for a moment), the knot module
+// identifies it on a worker thread; the newest result wins, stale ones are dropped.
+
+#include "Document.h"
+
+#include <QObject>
+#include <QTimer>
+
+class QThread;
+
+namespace ou::ui {
+
+class KnotStatus : public QObject {
+    Q_OBJECT
+public:
+    explicit KnotStatus(Document* document, QObject* parent = nullptr);
+    ~KnotStatus() override;
+
+    QString text() const { return text_; }
+    /// Wait for a running identification and deliver it (tests).
+    void wait();
+
+Q_SIGNALS:
+    void textChanged(const QString& text);
+
+private:
+    void start();
+
+    Document* document_;
+    QTimer delay_;
+    QThread* worker_ = nullptr;
+    bool again_ = false;
+    QString text_;
+};
+
+} // namespace ou::ui
