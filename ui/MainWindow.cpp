@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "KnotStatus.h"
+#include "LayerMap.h"
 #include "LayerOperations.h"
 #include "ObjectCommands.h"
 #include "OutlinerModel.h"
@@ -63,6 +64,9 @@ MainWindow::MainWindow(QWidget* parent)
                 [this](const QString& text) { statusBar()->showMessage(text, 6000); });
     }
 
+    layerMap_ = new LayerMapOverlay(document_, this);
+    connect(layerMap_, &LayerMapOverlay::pictureReady, this,
+            [this](const LayerMapPicture& picture) { viewport_->setLayerMap(picture.image, picture.area); });
     createDocks();
     createActions();
     createStatusBar();
@@ -165,9 +169,9 @@ void MainWindow::createActions() {
     QAction* layers = view->addAction(tr("Show &layers"));
     layers->setCheckable(true);
     layers->setShortcut(QKeySequence("L"));
-    // The planar map comes from core/layers; until this build has it, the action says so and stays off.
-    layers->setEnabled(false);
-    layers->setToolTip(tr("Needs the layer module (core/layers), which this build does not have yet"));
+    layers->setToolTip(tr("Tint each region of the planar map by its number of layers"));
+    showLayersAction_ = layers;
+    connect(layers, &QAction::toggled, layerMap_, &LayerMapOverlay::setEnabled);
     view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>()) {
         view->addAction(dock->toggleViewAction());

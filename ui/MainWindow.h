@@ -24,6 +24,7 @@ namespace ou::ui {
 class DragTool;
 class DrawRopeTool;
 class KnotStatus;
+class LayerMapOverlay;
 class OutlinerModel;
 class PropertiesPanel;
 class StepsDock;
@@ -70,6 +71,8 @@ public:
     QString statusLayersText() const;
     /// The knot name shown in the status bar (identified off the UI thread).
     KnotStatus* knotStatus() { return knotStatus_; }
+    LayerMapOverlay* layerMap() { return layerMap_; }
+    QAction* showLayersAction() { return showLayersAction_; }
 
 Q_SIGNALS:
     void errorShown(const QString& message);
@@ -116,6 +119,8 @@ private:
     QLabel* layersLabel_ = nullptr;
     QLabel* knotLabel_ = nullptr;
     KnotStatus* knotStatus_ = nullptr;
+    LayerMapOverlay* layerMap_ = nullptr;
+    QAction* showLayersAction_ = nullptr;
     QProgressBar* busyBar_ = nullptr;
     QPushButton* cancelButton_ = nullptr;
 

@@ -55,6 +55,11 @@ QString SceneRenderer::initialize() {
     if (QString error = buildProgram(*depthProgram_, "depth.vert", "depth.frag"); !error.isEmpty()) {
         return error;
     }
+    overlayProgram_ = std::make_unique<QOpenGLShaderProgram>();
+    if (QString error = buildProgram(*overlayProgram_, "overlay.vert", "overlay.frag"); !error.isEmpty()) {
+        return error;
+    }
+    glGenTextures(1, &layerMapTexture_);
 
     glGenTextures(1, &heightTexture_);
     glBindTexture(GL_TEXTURE_2D, heightTexture_);
@@ -196,6 +201,36 @@ void SceneRenderer::setPreview(const std::optional<Rope>& rope, QColor color) {
     preview_.color = color;
     preview_.visible = true;
     preview_.isRope = true;
+}
+
+void SceneRenderer::setLayerMap(const QImage& image, const QRectF& area) {
+    if (!initialized_) {
+        return;
+    }
+    layerMapVisible_ = !image.isNull() && !area.isEmpty();
+    if (!layerMapVisible_) {
+        return;
+    }
+    const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888_Premultiplied);
+    glBindTexture(GL_TEXTURE_2D, layerMapTexture_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.width(), rgba.height(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 rgba.constBits());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    layerMapArea_ = area;
+    // The quad lies just above the scene, so that in the top view it covers everything.
+    const float z = float(std::max(bounds_.empty() ? 0.0 : bounds_.max.z(), 0.0) + 0.01);
+    TriangleMesh quad;
+    const float x0 = float(area.left()), y0 = float(area.top()), x1 = float(area.right()),
+                y1 = float(area.bottom());
+    quad.vertices = {MeshVertex{{x0, y0, z}, {0, 0, 1}, 0}, MeshVertex{{x1, y0, z}, {0, 0, 1}, 0},
+                     MeshVertex{{x1, y1, z}, {0, 0, 1}, 0}, MeshVertex{{x0, y1, z}, {0, 0, 1}, 0}};
+    quad.indices = {0, 1, 2, 0, 2, 3};
+    upload(layerMapQuad_, quad);
 }
 
 void SceneRenderer::renderHeightMap() {
@@ -361,6 +396,27 @@ void SceneRenderer::render(const Camera& camera, unsigned fbo, QSize pixelSize) 
     }
     glBindTexture(GL_TEXTURE_2D, 0);
     program.release();
+
+    if (layerMapVisible_ && layerMapQuad_.indexCount > 0) {
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // the picture is premultiplied
+        overlayProgram_->bind();
+        overlayProgram_->setUniformValue("viewProjection", camera.viewProjection());
+        overlayProgram_->setUniformValue(
+            "area", QVector4D(float(layerMapArea_.left()), float(layerMapArea_.top()),
+                              float(layerMapArea_.right()), float(layerMapArea_.bottom())));
+        overlayProgram_->setUniformValue("image", 0);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, layerMapTexture_);
+        glBindVertexArray(layerMapQuad_.vao);
+        glDrawElements(GL_TRIANGLES, layerMapQuad_.indexCount, GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(0);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        overlayProgram_->release();
+        glDisable(GL_BLEND);
+        glEnable(GL_DEPTH_TEST);
+    }
 }
 
 void SceneRenderer::release() {
@@ -373,6 +429,9 @@ void SceneRenderer::release() {
     meshes_.clear();
     destroy(preview_);
     destroy(ground_);
+    destroy(layerMapQuad_);
+    glDeleteTextures(1, &layerMapTexture_);
+    overlayProgram_.reset();
     glDeleteFramebuffers(1, &heightFbo_);
     glDeleteTextures(1, &heightTexture_);
     glDeleteTextures(1, &groundShadowTexture_);

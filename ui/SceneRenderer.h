@@ -9,7 +9,9 @@
 #include "model/Scene.h"
 
 #include <QColor>
+#include <QImage>
 #include <QOpenGLFunctions_3_3_Core>
+#include <QRectF>
 #include <QSize>
 #include <QString>
 #include <memory>
@@ -43,6 +45,8 @@ public:
     /// A rope drawn on top of the scene while it is being sketched (nullopt: none).
     void setPreview(const std::optional<Rope>& rope, QColor color);
     void setHover(const Hover& hover) { hover_ = hover; }
+    /// View > Show layers: a picture over the ground area, drawn over everything (empty image: none).
+    void setLayerMap(const QImage& image, const QRectF& area);
 
     /// Draw into the framebuffer object `fbo` (0 = the default) of `pixelSize` device pixels.
     void render(const Camera& camera, unsigned fbo, QSize pixelSize);
@@ -78,6 +82,11 @@ private:
     bool initialized_ = false;
     std::unique_ptr<QOpenGLShaderProgram> sceneProgram_;
     std::unique_ptr<QOpenGLShaderProgram> depthProgram_;
+    std::unique_ptr<QOpenGLShaderProgram> overlayProgram_;
+    GpuMesh layerMapQuad_;
+    unsigned layerMapTexture_ = 0;
+    QRectF layerMapArea_;
+    bool layerMapVisible_ = false;
     std::vector<GpuMesh> meshes_;
     std::vector<TriangleMesh> cpuMeshes_;
     GpuMesh preview_;

@@ -80,6 +80,13 @@ void Viewport::setPreviewObjects(std::optional<std::vector<SceneObject>> objects
     update();
 }
 
+void Viewport::setLayerMap(const QImage& image, const QRectF& area) {
+    layerMap_ = image;
+    layerMapArea_ = area;
+    layerMapDirty_ = true;
+    update();
+}
+
 void Viewport::sceneChanged() {
     sceneDirty_ = true;
     if (hover_.object >= int(document_->scene().objects.size())) {
@@ -96,6 +103,7 @@ void Viewport::initializeGL() {
     }
     sceneDirty_ = true;
     previewDirty_ = true;
+    layerMapDirty_ = true;
 }
 
 void Viewport::resizeGL(int w, int h) {
@@ -126,6 +134,10 @@ void Viewport::paintGL() {
             preview, QColor(QString::fromStdString(Scene::paletteColor(document_->scene().objects.size())))
                          .lighter(125));
         previewDirty_ = false;
+    }
+    if (layerMapDirty_) {
+        renderer_.setLayerMap(layerMap_, layerMapArea_);
+        layerMapDirty_ = false;
     }
     renderer_.setHover(hover_);
     const qreal dpr = devicePixelRatioF();

@@ -27,6 +27,8 @@ public:
     Camera& camera() { return camera_; }
     /// Draw these objects instead of the scene's (a tying step being previewed); nullopt shows the scene.
     void setPreviewObjects(std::optional<std::vector<SceneObject>> objects);
+    /// View > Show layers: draw this picture over the ground area (a null image hides it).
+    void setLayerMap(const QImage& image, const QRectF& area);
     void viewTop();
     void viewOrbit();
     void viewFit();
@@ -70,6 +72,9 @@ private:
     QPointF lastPosition_;
     Hover hover_;
     std::optional<std::vector<SceneObject>> previewObjects_;
+    QImage layerMap_;
+    QRectF layerMapArea_;
+    bool layerMapDirty_ = false;
 };
 
 } // namespace ou::ui

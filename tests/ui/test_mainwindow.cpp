@@ -3,6 +3,7 @@
 // ropes over and under, with undo and Escape restoring the scene exactly.
 
 #include "KnotStatus.h"
+#include "LayerMap.h"
 #include "MainWindow.h"
 #include "ObjectCommands.h"
 #include "OutlinerModel.h"
@@ -150,6 +151,30 @@ private Q_SLOTS:
                                           Qt::Unchecked, Qt::CheckStateRole);
         window_->knotStatus()->wait();
         QCOMPARE(window_->knotStatus()->text(), QString());
+    }
+
+    // View > Show layers tints the planar map's regions by their number of layers: at a crossing of the
+    // trefoil (two layers) the picture takes the two-layer tint, and turning it off restores the view.
+    void showLayersTintsRegionsByLayerCount() {
+        openAndWait(trefoil);
+        Viewport* view = window_->viewport();
+        const QImage plain = view->grabFramebuffer();
+        window_->showLayersAction()->setChecked(true);
+        window_->layerMap()->wait();
+        const QImage tinted = view->grabFramebuffer();
+        keep(view, "show-layers");
+        QVERIFY(tinted != plain);
+        const double dpr = view->devicePixelRatio();
+        for (const test::Crossing& c : test::crossings(window_->document()->scene())) {
+            const QPointF p = view->camera().project(Vec3(c.point.x(), c.point.y(), 0)) * dpr;
+            const QColor before = test::meanColor(plain, int(p.x()), int(p.y()), 2);
+            const QColor after = test::meanColor(tinted, int(p.x()), int(p.y()), 2);
+            // The two-layer tint is orange: red up, blue down compared with the bare rope.
+            QVERIFY2(after.red() > before.red() + 40 && after.blue() < before.blue(),
+                     qPrintable(QString("%1 -> %2").arg(before.name(), after.name())));
+        }
+        window_->showLayersAction()->setChecked(false);
+        QCOMPARE(view->grabFramebuffer(), plain);
     }
 
     void outlinerRenameGoesThroughTheUndoStack() {

@@ -1,0 +1,56 @@
+#pragma once
+
+// View > Show layers: the planar map of core/layers drawn as a picture, each region tinted by its number of
+// layers (as the paper's Figure 7), with the region boundaries dark. Computed off the UI thread.
+
+#include "Document.h"
+
+#include <QImage>
+#include <QObject>
+#include <QRectF>
+#include <QTimer>
+
+class QThread;
+
+namespace ou::ui {
+
+struct LayerMapPicture {
+    /// Premultiplied RGBA; transparent where no layer covers the ground. Row 0 is at area.top() (smallest y).
+    QImage image;
+    /// The ground area the picture covers, in scene units (x, y).
+    QRectF area;
+    /// Largest number of layers in a region.
+    int maxLayers = 0;
+};
+
+/// The tint for a region with `layers` layers (0: none).
+QColor layerTint(int layers);
+
+/// The layer map of the scene, `size` pixels on its longer side.
+LayerMapPicture renderLayerMap(const Scene& scene, int size = 512);
+
+/// Keeps the layer map of the document up to date while enabled.
+class LayerMapOverlay : public QObject {
+    Q_OBJECT
+public:
+    explicit LayerMapOverlay(Document* document, QObject* parent = nullptr);
+    ~LayerMapOverlay() override;
+    void setEnabled(bool enabled);
+    bool isEnabled() const { return enabled_; }
+    /// Wait for a running computation and deliver it (tests).
+    void wait();
+
+Q_SIGNALS:
+    void pictureReady(const LayerMapPicture& picture);
+
+private:
+    void start();
+
+    Document* document_;
+    QTimer delay_;
+    QThread* worker_ = nullptr;
+    bool enabled_ = false;
+    bool again_ = false;
+};
+
+} // namespace ou::ui
