@@ -12,7 +12,9 @@ bool layerSwapAvailable() {
 }
 
 SwapOutcome swapLayersAt(const Scene&, const Vec2&, int, const std::atomic<bool>&) {
-    return {std::nullopt, "the layer swap (core/swap) is not part of this build yet"};
+    // core/swap (ExactSearch) finds layer orders; the step to a scene (depth least squares, section 4.1.3) is
+    // not in core yet. When it is, this is the one call to make: scene, point, alternative, cancel -> scene.
+    return {std::nullopt, "the layer swap is not available yet: core/swap has no scene-level swap to call"};
 }
 
 namespace {

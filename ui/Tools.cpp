@@ -14,7 +14,9 @@ SwapTool::SwapTool(Document* document, BackgroundRunner runner, QObject* parent)
 
 QString SwapTool::hint() const {
     if (!layerSwapAvailable()) {
-        return tr("Swap needs the layer module (core/swap), which this build does not have yet");
+        return tr(
+            "Swap is not available yet: core/swap finds the new layer orders but has no scene-level swap "
+            "(orders to depths, section 4.1.3) to call");
     }
     return tr("Click where layers overlap to swap the top two; click again to cycle the alternatives");
 }
