@@ -84,9 +84,9 @@ int runSteps(const Args& args) {
 
 const Registrar stepsCommand{
     {"steps",
-     "Export the scene's tying steps: a PDF step sheet (one page per step, or a grid), or one PNG or SVG "
-     "knot "
-     "diagram per step (OUT-01.png, OUT-02.png, ...), with arrows where the moving strand goes next.",
+     "Export the scene's tying steps as a step sheet. A PDF has one page per step (or a grid of steps per "
+     "page); PNG and SVG give one knot diagram per step (OUT-01.png, OUT-02.png, ...). Arrows show where the "
+     "moving strand goes next.",
      "SCENE --format pdf|png|svg -o OUT [--grid COLUMNSxROWS] [--no-arrows]",
      {{"format", true, "pdf, png or svg", "FORMAT"},
       {"output", true, "the output file (same as -o); for png and svg the base name of the numbered files",
