@@ -4,9 +4,11 @@
 #include "ObjectCommands.h"
 #include "OutlinerModel.h"
 #include "PropertiesPanel.h"
+#include "StepsDock.h"
 #include "Tools.h"
 #include "Viewport.h"
 #include "io/SceneFormat.h"
+#include "steps/StepSheet.h"
 
 #include <QActionGroup>
 #include <QApplication>
@@ -113,6 +115,16 @@ void MainWindow::createActions() {
     });
     saveAsAction->setShortcut(QKeySequence::SaveAs);
     file->addSeparator();
+    QAction* exportStepsAction = file->addAction(tr("Export S&teps…"), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export tying steps"), {},
+            tr("PDF step sheet (*.pdf);;PNG image per step (*.png);;SVG diagram per step (*.svg)"));
+        if (!path.isEmpty()) {
+            exportSteps(path);
+        }
+    });
+    exportStepsAction->setToolTip(tr("The tying steps as a PDF step sheet, or one PNG or SVG per step"));
+    file->addSeparator();
     QAction* quitAction = file->addAction(tr("&Quit"), this, &QWidget::close);
     quitAction->setShortcut(QKeySequence::Quit);
 
@@ -203,6 +215,25 @@ void MainWindow::createDocks() {
     historyDock->setObjectName("historyDock");
     historyDock->setWidget(history_);
     addDockWidget(Qt::RightDockWidgetArea, historyDock);
+
+    steps_ = new StepsDock(document_);
+    auto* stepsDock = new QDockWidget(tr("Steps"), this);
+    stepsDock->setObjectName("stepsDock");
+    stepsDock->setWidget(steps_);
+    addDockWidget(Qt::RightDockWidgetArea, stepsDock);
+    tabifyDockWidget(historyDock, stepsDock);
+    historyDock->raise();
+    connect(steps_, &StepsDock::previewRequested, viewport_,
+            [this](const std::vector<SceneObject>& objects) { viewport_->setStepPreview(objects); });
+    connect(steps_, &StepsDock::previewCleared, viewport_,
+            [this] { viewport_->setStepPreview(std::nullopt); });
+    // Any edit of the scene shows the scene again.
+    connect(document_, &Document::structureChanged, steps_, &StepsDock::clearPreview);
+    connect(document_, &Document::objectChanged, steps_, &StepsDock::clearPreview);
+    for (Tool* tool :
+         {static_cast<Tool*>(swapTool_), static_cast<Tool*>(dragTool_), static_cast<Tool*>(drawRopeTool_)}) {
+        connect(tool, &Tool::operationFinished, steps_, &StepsDock::operationFinished);
+    }
 
     auto selectionChanged = [this] { properties_->setObject(selectedObjectId()); };
     connect(outliner_->selectionModel(), &QItemSelectionModel::selectionChanged, this, selectionChanged);
@@ -462,6 +493,25 @@ void MainWindow::chooseColor(const std::string& id) {
         outlinerModel_->setData(outlinerModel_->index(int(*index), OutlinerModel::NameColumn), color,
                                 OutlinerModel::ColorRole);
     }
+}
+
+QString MainWindow::exportSteps(const QString& path) {
+    const std::filesystem::path file = path.toStdString();
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    std::string message;
+    if (suffix == "pdf") {
+        message = steps::writeStepSheetPdf(document_->scene(), file);
+    } else if (suffix == "png" || suffix == "svg") {
+        message = steps::writeStepImages(document_->scene(), file, suffix.toStdString());
+    } else {
+        message = path.toStdString() + ": choose a .pdf, .png or .svg file name";
+    }
+    if (!message.empty()) {
+        showError(QString::fromStdString(message));
+        return QString::fromStdString(message);
+    }
+    statusBar()->showMessage(tr("Exported %n step(s)", nullptr, int(document_->scene().steps.size())), 4000);
+    return {};
 }
 
 } // namespace ou::ui

@@ -25,6 +25,7 @@ class DragTool;
 class DrawRopeTool;
 class OutlinerModel;
 class PropertiesPanel;
+class StepsDock;
 class SwapTool;
 class Tool;
 class Viewport;
@@ -51,6 +52,10 @@ public:
     SwapTool* swapTool() { return swapTool_; }
     DragTool* dragTool() { return dragTool_; }
     DrawRopeTool* drawRopeTool() { return drawRopeTool_; }
+    StepsDock* stepsDock() { return steps_; }
+    /// File > Export Steps: the step sheet (PDF) or one PNG or SVG per step. Returns an empty string or the
+    /// message (also shown to the user).
+    QString exportSteps(const QString& path);
     void setTool(Tool* tool);
 
     /// The last error shown to the user (empty: none since the last successful open).
@@ -98,6 +103,7 @@ private:
     QTreeView* outliner_ = nullptr;
     QUndoView* history_ = nullptr;
     PropertiesPanel* properties_ = nullptr;
+    StepsDock* steps_ = nullptr;
     SwapTool* swapTool_ = nullptr;
     DragTool* dragTool_ = nullptr;
     DrawRopeTool* drawRopeTool_ = nullptr;

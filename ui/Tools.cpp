@@ -59,6 +59,7 @@ void SwapTool::release(const ViewInput& input) {
                 std::move(*outcome.scene));
             document_->undoStack()->push(command);
             lastCommand_ = command;
+            Q_EMIT operationFinished(command->text());
         });
 }
 
@@ -163,6 +164,9 @@ void DragTool::release(const ViewInput& input) {
     }
     session_.reset();
     Q_EMIT hintChanged();
+    if (pushed_) {
+        Q_EMIT operationFinished(tr("Drag"));
+    }
 }
 
 bool DragTool::cancel() {
@@ -241,8 +245,9 @@ void DrawRopeTool::release(const ViewInput& input) {
         Q_EMIT message(tr("The stroke is too short for a rope"));
         return;
     }
-    document_->undoStack()->push(new ReplaceScene(
-        document_, result.closed ? tr("Draw closed rope") : tr("Draw rope"), std::move(result.scene)));
+    const QString label = result.closed ? tr("Draw closed rope") : tr("Draw rope");
+    document_->undoStack()->push(new ReplaceScene(document_, label, std::move(result.scene)));
+    Q_EMIT operationFinished(label);
 }
 
 bool DrawRopeTool::cancel() {

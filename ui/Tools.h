@@ -53,6 +53,8 @@ Q_SIGNALS:
     void previewChanged();
     /// A message for the user (an operation that could not be done, and why).
     void message(const QString& text);
+    /// An operation (a swap, a whole drag, a drawn rope) is complete and on the undo stack.
+    void operationFinished(const QString& label);
 
 protected:
     Document* document_;

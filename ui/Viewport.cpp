@@ -58,6 +58,20 @@ void Viewport::setTool(Tool* tool) {
     update();
 }
 
+void Viewport::setStepPreview(const std::optional<std::vector<SceneObject>>& objects) {
+    if (objects) {
+        Scene preview;
+        preview.objects = *objects;
+        stepPreview_ = std::move(preview);
+    } else if (!stepPreview_) {
+        return;
+    } else {
+        stepPreview_.reset();
+    }
+    sceneDirty_ = true;
+    update();
+}
+
 void Viewport::viewTop() {
     camera_.setTopView(document_->scene().bounds());
     fitPending_ = document_->scene().objects.empty();
@@ -106,7 +120,7 @@ void Viewport::paintGL() {
         fitPending_ = false;
     }
     if (sceneDirty_) {
-        renderer_.setScene(document_->scene());
+        renderer_.setScene(stepPreview_ ? *stepPreview_ : document_->scene());
         sceneDirty_ = false;
     }
     if (previewDirty_) {

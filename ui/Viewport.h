@@ -29,6 +29,11 @@ public:
     void viewOrbit();
     void viewFit();
 
+    /// Show these objects instead of the scene's (a tying step, or a frame of its replay); nullopt shows the
+    /// scene again. Picking and tools still work on the scene.
+    void setStepPreview(const std::optional<std::vector<SceneObject>>& objects);
+    bool isPreviewingStep() const { return stepPreview_.has_value(); }
+
     /// Empty when OpenGL started, otherwise why it did not.
     QString glError() const { return glError_; }
 
@@ -60,6 +65,7 @@ private:
     Tool* tool_ = nullptr;
     Camera camera_;
     SceneRenderer renderer_;
+    std::optional<Scene> stepPreview_;
     bool sceneDirty_ = true;
     bool previewDirty_ = true;
     bool fitPending_ = true;

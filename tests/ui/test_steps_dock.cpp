@@ -1,10 +1,15 @@
 // The Steps dock: every step edit through the undo stack, auto-recording, selection preview and replay.
 
 #include "Document.h"
+#include "MainWindow.h"
 #include "StepsDock.h"
+#include "Tools.h"
+#include "Viewport.h"
 #include "io/SceneFormat.h"
 
 #include <QCheckBox>
+#include <QFileInfo>
+#include <QImage>
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -180,6 +185,59 @@ private Q_SLOTS:
         QVERIFY(back.ok());
         QVERIFY(*back.scene == document.scene());
         QCOMPARE(back.scene->steps[0].caption, std::string("Two rings"));
+    }
+
+    void windowRecordsPreviewsAndExports() {
+        MainWindow window;
+        window.setErrorDialogsEnabled(false);
+        window.document()->reset(example("hopf-link.ovu"), {});
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.stepsDock()->setAutoRecord(true);
+
+        // Draw a rope with the tool, as the mouse would: the completed operation records a step.
+        DrawRopeTool* tool = window.drawRopeTool();
+        auto at = [](double x, double y) {
+            ViewInput input;
+            input.ground = Vec3(x, y, 0.0);
+            return input;
+        };
+        tool->press(at(-20, -15));
+        for (int k = 1; k <= 20; ++k) {
+            tool->move(at(-20 + k, -15));
+        }
+        tool->release(at(0, -15));
+        QCOMPARE(window.document()->scene().objects.size(), std::size_t(3));
+        QCOMPARE(window.document()->scene().steps.size(), std::size_t(1));
+        QCOMPARE(window.document()->scene().steps[0].caption, std::string("Draw rope"));
+        QVERIFY(window.document()->scene().steps[0].objects == window.document()->scene().objects);
+
+        // Selecting the step previews it in the view; an edit of the scene shows the scene again.
+        window.document()->undoStack()->undo(); // the recorded step
+        window.document()->undoStack()->redo();
+        auto* list = window.stepsDock()->findChild<QListWidget*>();
+        list->setCurrentRow(0);
+        QVERIFY(window.viewport()->isPreviewingStep());
+        window.document()->undoStack()->undo(); // removes the step: nothing left to preview
+        QVERIFY(!window.viewport()->isPreviewingStep());
+        window.document()->undoStack()->redo();
+        list->setCurrentRow(0);
+        QVERIFY(window.viewport()->isPreviewingStep());
+        window.document()->undoStack()->undo();
+        window.document()->undoStack()->undo(); // the rope: a scene edit
+        QVERIFY(!window.viewport()->isPreviewingStep());
+        window.document()->undoStack()->redo();
+        window.document()->undoStack()->redo();
+
+        // File > Export Steps.
+        QTemporaryDir dir;
+        QCOMPARE(window.exportSteps(dir.filePath("sheet.pdf")), QString());
+        QVERIFY(QFileInfo(dir.filePath("sheet.pdf")).size() > 1000);
+        QCOMPARE(window.exportSteps(dir.filePath("step.png")), QString());
+        QVERIFY(QImage(dir.filePath("step-01.png")).width() > 100);
+        const QString refused = window.exportSteps(dir.filePath("steps.doc"));
+        QVERIFY(refused.contains(".pdf, .png or .svg"));
+        QVERIFY(window.lastError().contains(".pdf, .png or .svg"));
     }
 };
 
