@@ -13,7 +13,8 @@ namespace {
 std::string formatList() {
     std::string s;
     for (const std::string& n : io::exporterNames()) {
-        s += (s.empty() ? "" : "|") + n;
+        s += s.empty() ? "" : "|";
+        s += n;
     }
     return s;
 }

@@ -68,7 +68,8 @@ std::string pdText(const PdCode& code) {
     for (std::size_t i = 0; i < code.size(); ++i) {
         s += (i ? ", X[" : "X[");
         for (int k = 0; k < 4; ++k) {
-            s += (k ? ", " : "") + std::to_string(code[i][k]);
+            s += k ? ", " : "";
+            s += std::to_string(code[i][k]);
         }
         s += "]";
     }
@@ -91,7 +92,8 @@ std::string gaussText(const Diagram& d) {
     std::string s;
     for (const auto& g : gaussCode(d)) {
         for (std::size_t i = 0; i < g.size(); ++i) {
-            s += (i ? " " : "") + std::to_string(g[i]);
+            s += i ? " " : "";
+            s += std::to_string(g[i]);
         }
         s += "\n";
     }

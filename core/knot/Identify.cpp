@@ -436,7 +436,8 @@ std::string mirrorOfComposite(const std::string& name) {
     });
     std::string out;
     for (const auto& p : parts) {
-        out += (out.empty() ? "" : "#") + p;
+        out += out.empty() ? "" : "#";
+        out += p;
     }
     return out;
 }
@@ -457,7 +458,8 @@ void nameComposite(KnotIdentification& r) {
 std::string joinNames(const std::vector<std::string>& names) {
     std::string s;
     for (std::size_t i = 0; i < names.size(); ++i) {
-        s += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+        s += i == 0 ? "" : i + 1 == names.size() ? " or " : ", ";
+        s += names[i];
     }
     return s;
 }

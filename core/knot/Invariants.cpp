@@ -64,9 +64,13 @@ std::string laurentText(const regina::Laurent<regina::Integer>& p, const std::st
             term = (a == 1 ? std::string() : a.stringValue()) + power(var, num, d);
         }
         if (s.empty()) {
-            s = (negative ? "-" : "") + term;
+            if (negative) {
+                s.push_back('-');
+            }
+            s += term;
         } else {
-            s += (negative ? " - " : " + ") + term;
+            s += negative ? " - " : " + ";
+            s += term;
         }
     }
     return s;

@@ -117,7 +117,8 @@ std::string tikzText(const Scene& scene, const ExportOptions& options) {
         s += "\\draw[" + name(strand.color) + ", line width=" + fixed(p.lineWidth * pt_per_cm, 2) + "pt] " +
              pt(strand.points.front());
         for (std::size_t i = 1; i < strand.points.size(); ++i) {
-            s += (i % 6 == 0 ? "\n    -- " : " -- ") + pt(strand.points[i]);
+            s += i % 6 == 0 ? "\n    -- " : " -- ";
+            s += pt(strand.points[i]);
         }
         s += ";\n";
     }
