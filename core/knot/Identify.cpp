@@ -294,7 +294,7 @@ struct Candidate {
 };
 
 std::vector<Candidate> censusCandidates(const std::filesystem::path& file, int maxCrossings,
-                                        const Poly& jones, const Poly2& homfly, std::string& note) {
+                                        const Poly& jones, const Poly2* homfly, std::string& note) {
     Census& c = census();
     std::lock_guard lock(c.mutex);
     if (!c.loaded) {
@@ -336,8 +336,12 @@ std::vector<Candidate> censusCandidates(const std::filesystem::path& file, int m
             if (!same && !mirror) {
                 continue;
             }
-            const Poly2& h = k.link->homfly();
-            const bool hs = same && h == homfly, hm = mirror && mirrored(h) == homfly;
+            bool hs = same, hm = mirror;
+            if (homfly) {
+                const Poly2& h = k.link->homfly();
+                hs = same && h == *homfly;
+                hm = mirror && mirrored(h) == *homfly;
+            }
             if (hs && hm) {
                 out.push_back({k.name, false, size, false});
             } else if (hs || hm) {
@@ -354,14 +358,16 @@ std::string star(const std::string& name, bool mirror) {
     return mirror ? name + "*" : name;
 }
 
-/// Prime knots of the Rolfsen table that fit.
-std::vector<Candidate> primeCandidates(const Poly2& homfly, int maxCrossings) {
+/// Prime knots of the Rolfsen table that fit: on the HOMFLY-PT polynomial, or on the Jones polynomial when
+/// the diagram was too large for HOMFLY-PT (`homfly` null).
+std::vector<Candidate> primeCandidates(const Poly& jones, const Poly2* homfly, int maxCrossings) {
     std::vector<Candidate> out;
     for (const TableEntry& e : tables().knots) {
         if (e.crossingNumber > maxCrossings) {
             continue;
         }
-        const bool same = e.homfly == homfly, mirror = e.homflyMirror == homfly;
+        const bool same = homfly ? e.homfly == *homfly : e.jones == jones;
+        const bool mirror = homfly ? e.homflyMirror == *homfly : mirrored(e.jones) == jones;
         if (same && mirror) {
             out.push_back({e.name, false, e.crossingNumber, e.amphichiral});
         } else if (same || mirror) {
@@ -373,7 +379,7 @@ std::vector<Candidate> primeCandidates(const Poly2& homfly, int maxCrossings) {
 }
 
 /// Connected sums of two nontrivial table knots that fit (crossing numbers adding up to at most the bound).
-std::vector<Candidate> compositeCandidates(const Poly& jones, const Poly2& homfly, int maxCrossings) {
+std::vector<Candidate> compositeCandidates(const Poly& jones, const Poly2* homfly, int maxCrossings) {
     const Tables& t = tables();
     const std::uint64_t h = jonesHash(jones);
     std::set<std::string> seen;
@@ -399,8 +405,13 @@ std::vector<Candidate> compositeCandidates(const Poly& jones, const Poly2& homfl
                 if (a.crossingNumber + b.crossingNumber > maxCrossings) {
                     continue;
                 }
-                const Poly2 product = (am ? a.homflyMirror : a.homfly) * (bm ? b.homflyMirror : b.homfly);
-                if (!(product == homfly)) {
+                if (homfly) {
+                    const Poly2 product = (am ? a.homflyMirror : a.homfly) * (bm ? b.homflyMirror : b.homfly);
+                    if (!(product == *homfly)) {
+                        continue;
+                    }
+                } else if (!((am ? mirrored(a.jones) : a.jones) * (bm ? mirrored(b.jones) : b.jones) ==
+                             jones)) {
                     continue;
                 }
                 std::string fa = star(a.name, am && !a.amphichiral), fb = star(b.name, bm && !b.amphichiral);
@@ -572,12 +583,16 @@ bool decideByComplement(std::vector<Candidate>& found, const regina::Link& link)
 
 void identifyKnot(KnotIdentification& r, regina::Link& link, const IdentifyOptions& options) {
     const Poly& jones = link.jones();
-    const Poly2 homfly = link.homfly();
+    std::optional<Poly2> homflyValue;
+    if (int(link.size()) <= options.maxHomflyCrossings) {
+        homflyValue = link.homfly();
+    }
+    const Poly2* homfly = homflyValue ? &*homflyValue : nullptr;
     int n = int(link.size());
     std::vector<Candidate> found;
     std::string censusNote;
     const auto search = [&] {
-        found = primeCandidates(homfly, n);
+        found = primeCandidates(jones, homfly, n);
         const auto composite = compositeCandidates(jones, homfly, n);
         found.insert(found.end(), composite.begin(), composite.end());
         if (found.empty() && n >= 11 && options.useCensus) {
@@ -739,15 +754,30 @@ KnotIdentification identify(const Diagram& diagram, const IdentifyOptions& optio
     regina::Link link = detail::toRegina(diagram);
     // The bracket belongs to the diagram as drawn; the Jones and HOMFLY-PT polynomials are invariants, so
     // they are computed on the simplified diagram, which is much cheaper for a tangled scene.
-    r.bracket = detail::bracketText(link.bracket());
+    if (r.crossings <= options.maxBracketCrossings) {
+        r.bracket = detail::bracketText(link.bracket());
+    }
     link.intelligentSimplify();
     r.simplifiedCrossings = int(link.size());
+    if (r.simplifiedCrossings > options.maxJonesCrossings) {
+        r.note = "the diagram still has " + std::to_string(r.simplifiedCrossings) +
+                 " crossings after simplification: too many to compute its polynomials";
+        return r;
+    }
     r.jones = detail::jonesText(link.jones());
-    r.homfly = detail::homflyText(link.homfly());
+    const bool homfly = r.simplifiedCrossings <= options.maxHomflyCrossings;
+    if (homfly) {
+        r.homfly = detail::homflyText(link.homfly());
+    }
     if (r.components == 1) {
         identifyKnot(r, link, options);
     } else {
         identifyLink(r, link);
+    }
+    if (!homfly && r.components == 1) {
+        r.note += std::string(r.note.empty() ? "" : "; ") + "HOMFLY-PT skipped (" +
+                  std::to_string(r.simplifiedCrossings) +
+                  " crossings), matched on the Jones polynomial alone";
     }
     return r;
 }

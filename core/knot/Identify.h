@@ -38,6 +38,14 @@ struct IdentifyOptions {
     /// Try Regina's exhaustive simplification (slower) when the greedy moves leave at most this many
     /// crossings and no unique name was found.
     int exhaustiveSimplifyUpTo = 14;
+    /// The HOMFLY-PT polynomial costs time exponential in the crossings in the worst case (about 0.4 s for a
+    /// tangle that simplifies to 34 crossings): above this many crossings after simplification it is skipped
+    /// and knots are matched on the Jones polynomial.
+    int maxHomflyCrossings = 30;
+    /// Above this many crossings after simplification no polynomial is computed and nothing is named.
+    int maxJonesCrossings = 200;
+    /// The Kauffman bracket of the diagram as drawn is computed up to this many crossings.
+    int maxBracketCrossings = 200;
 };
 
 struct LinkingNumber {
@@ -53,7 +61,8 @@ struct KnotIdentification {
     int simplifiedCrossings = 0;
     int writhe = 0;
     std::vector<LinkingNumber> linkingNumbers;
-    /// Polynomials as text (see Invariants.h); empty for an empty scene.
+    /// Polynomials as text (see Invariants.h); the Jones and HOMFLY-PT polynomials of the simplified diagram
+    /// (they are invariants), the bracket of the diagram as drawn. Empty when not computed.
     std::string jones, homfly, bracket;
     /// Table name: "0_1", "3_1*", "3_1#3_1*", "L2a1", "11a_247", "unlink"; empty when not identified.
     std::string knot;

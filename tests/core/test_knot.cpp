@@ -303,6 +303,20 @@ private Q_SLOTS:
         QVERIFY(id.knot.empty());
     }
 
+    void largeDiagramsFallBackToTheJonesPolynomial() {
+        knot::IdentifyOptions options;
+        options.maxHomflyCrossings = 0; // as if every diagram were too large for HOMFLY-PT
+        const knot::KnotIdentification square = knot::identify(squareKnotScene(false), options);
+        QVERIFY(square.homfly.empty());
+        QCOMPARE(QString::fromStdString(square.knot), QStringLiteral("3_1#3_1*"));
+        QVERIFY(QString::fromStdString(square.note).contains("Jones polynomial alone"));
+        options.maxJonesCrossings = 2;
+        const knot::KnotIdentification none = knot::identify(torusKnotScene(5, false, 400), options);
+        QVERIFY(none.knot.empty());
+        QVERIFY(none.jones.empty());
+        QVERIFY(QString::fromStdString(none.note).contains("too many"));
+    }
+
     void hopfLink() {
         const knot::KnotIdentification id = knot::identify(hopfScene());
         QCOMPARE(id.components, 2);
