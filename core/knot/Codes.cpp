@@ -45,7 +45,10 @@ PdCode pdCode(const Diagram& d) {
     }
     PdCode code;
     for (std::size_t c = 0; c < d.passages.size(); ++c) {
-        for (std::size_t j = 0; j < d.passages[c].size(); ++j) {
+        // In the order of the incoming edges 1, 2, ...: edge 1 leaves passage 0, so passage 0 comes last.
+        const std::size_t k = d.passages[c].size();
+        for (std::size_t step = 1; step <= k; ++step) {
+            const std::size_t j = step % k;
             const Passage& p = d.passages[c][j];
             if (p.over) {
                 continue;

@@ -14,7 +14,8 @@ namespace ou::knot {
 /// Planar diagram code: one X[a, b, c, d] per crossing. Edges are numbered from 1 along each component in
 /// turn (edge 1 leaves the first crossing of component 0, the numbers of a component are consecutive), and
 /// each crossing lists its four edges counterclockwise starting from the incoming under-strand. Crossings are
-/// listed in the order they are entered along the under-strand. Components without crossings do not appear.
+/// listed by their incoming under-edge (1, 2, ...), as Regina and the Knot Atlas list them. Components
+/// without crossings do not appear.
 using PdCode = std::vector<std::array<int, 4>>;
 
 PdCode pdCode(const Diagram& diagram);

@@ -113,6 +113,10 @@ bool polynomialsFromPd(const PdCode& code, Polynomials& out, std::string& error)
     }
 }
 
+std::string reginaPdText(const Diagram& diagram) {
+    return detail::toRegina(diagram).pd();
+}
+
 int simplifiedCrossings(const Diagram& diagram) {
     regina::Link link = detail::toRegina(diagram);
     link.intelligentSimplify();

@@ -27,6 +27,9 @@ Polynomials polynomials(const Diagram& diagram);
 /// and sets `error` when Regina refuses the code.
 bool polynomialsFromPd(const PdCode& code, Polynomials& out, std::string& error);
 
+/// The PD code Regina writes for the same diagram (regina::Link::pd()), to check pdCode() against.
+std::string reginaPdText(const Diagram& diagram);
+
 /// The number of crossings after Regina's simplification moves (a crossing count of some diagram of the
 /// same link; the crossing number is at most this).
 int simplifiedCrossings(const Diagram& diagram);

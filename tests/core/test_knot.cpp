@@ -367,6 +367,9 @@ private Q_SLOTS:
         std::string error;
         QVERIFY2(knot::polynomialsFromPd(knot::pdCode(d), fromPd, error), error.c_str());
         const knot::Polynomials direct = knot::polynomials(d);
+        // The PD code is the one Regina writes for the same diagram (Knot Atlas conventions).
+        QCOMPARE(QString::fromStdString(knot::pdText(knot::pdCode(d))),
+                 QString::fromStdString(knot::reginaPdText(d)));
         QCOMPARE(QString::fromStdString(fromPd.jones), QString::fromStdString(direct.jones));
         QCOMPARE(QString::fromStdString(fromPd.homfly), QString::fromStdString(direct.homfly));
     }
