@@ -46,6 +46,17 @@ struct IdentifyOptions {
     int maxJonesCrossings = 200;
     /// The Kauffman bracket of the diagram as drawn is computed up to this many crossings.
     int maxBracketCrossings = 200;
+
+    /// For a live knot name after every edit (the app's status bar): no census, lighter bounds; a scene of a
+    /// few hundred spheres takes well under a millisecond.
+    static IdentifyOptions live() {
+        IdentifyOptions o;
+        o.useCensus = false;
+        o.exhaustiveSimplifyUpTo = 10;
+        o.maxHomflyCrossings = 24;
+        o.maxBracketCrossings = 60;
+        return o;
+    }
 };
 
 struct LinkingNumber {
