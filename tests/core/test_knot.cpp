@@ -465,18 +465,6 @@ private Q_SLOTS:
         if (!knot.contains('#')) {
             got.remove('*'); // the examples' handedness is the example's choice; a sum's chirality is not
         }
-        // Known bugs in examples/make_examples.py (reported): the overhand's heights are looked up by point
-        // index, not arc length, which leaves a descending diagram (Gauss code -1 -2 -3 1 2 3: an unknot);
-        // the square knot's crossings alternate, which makes the granny bend (writhe 6), whereas a reef has
-        // the two legs of each bight on the same side of the other bight.
-        if (file == "overhand.ovu" && got == "0_1") {
-            QEXPECT_FAIL("overhand", "examples/overhand.ovu is a descending diagram (make_examples.py)",
-                         Continue);
-        }
-        if (file == "square-knot.ovu" && got == "3_1*#3_1*") {
-            QEXPECT_FAIL("square-knot", "examples/square-knot.ovu is a granny bend (make_examples.py)",
-                         Continue);
-        }
         QCOMPARE(got, knot);
     }
 
