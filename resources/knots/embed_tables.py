@@ -6,6 +6,8 @@ table (python3 resources/knots/embed_tables.py); test_knot checks that the compi
 """
 
 import os
+import shutil
+import subprocess
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = os.path.join(HERE, "..", "..", "core", "knot", "KnotTableData.cpp")
@@ -27,6 +29,9 @@ def main():
     lines.append("} // namespace ou::knot::data")
     with open(OUT, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
+    # Formatted like the rest of the code (the raw strings are left as they are).
+    if shutil.which("clang-format"):
+        subprocess.run(["clang-format", "-i", OUT], check=True)
 
 
 if __name__ == "__main__":
