@@ -303,6 +303,20 @@ private Q_SLOTS:
         QVERIFY(id.knot.empty());
     }
 
+    void largeDiagramsFallBackToTheJonesPolynomial() {
+        knot::IdentifyOptions options;
+        options.maxHomflyCrossings = 0; // as if every diagram were too large for HOMFLY-PT
+        const knot::KnotIdentification square = knot::identify(squareKnotScene(false), options);
+        QVERIFY(square.homfly.empty());
+        QCOMPARE(QString::fromStdString(square.knot), QStringLiteral("3_1#3_1*"));
+        QVERIFY(QString::fromStdString(square.note).contains("Jones polynomial alone"));
+        options.maxJonesCrossings = 2;
+        const knot::KnotIdentification none = knot::identify(torusKnotScene(5, false, 400), options);
+        QVERIFY(none.knot.empty());
+        QVERIFY(none.jones.empty());
+        QVERIFY(QString::fromStdString(none.note).contains("too many"));
+    }
+
     void hopfLink() {
         const knot::KnotIdentification id = knot::identify(hopfScene());
         QCOMPARE(id.components, 2);
@@ -353,6 +367,9 @@ private Q_SLOTS:
         std::string error;
         QVERIFY2(knot::polynomialsFromPd(knot::pdCode(d), fromPd, error), error.c_str());
         const knot::Polynomials direct = knot::polynomials(d);
+        // The PD code is the one Regina writes for the same diagram (Knot Atlas conventions).
+        QCOMPARE(QString::fromStdString(knot::pdText(knot::pdCode(d))),
+                 QString::fromStdString(knot::reginaPdText(d)));
         QCOMPARE(QString::fromStdString(fromPd.jones), QString::fromStdString(direct.jones));
         QCOMPARE(QString::fromStdString(fromPd.homfly), QString::fromStdString(direct.homfly));
     }
@@ -447,18 +464,6 @@ private Q_SLOTS:
         QString got = QString::fromStdString(id.knot);
         if (!knot.contains('#')) {
             got.remove('*'); // the examples' handedness is the example's choice; a sum's chirality is not
-        }
-        // Known bugs in examples/make_examples.py (reported): the overhand's heights are looked up by point
-        // index, not arc length, which leaves a descending diagram (Gauss code -1 -2 -3 1 2 3: an unknot);
-        // the square knot's crossings alternate, which makes the granny bend (writhe 6), whereas a reef has
-        // the two legs of each bight on the same side of the other bight.
-        if (file == "overhand.ovu" && got == "0_1") {
-            QEXPECT_FAIL("overhand", "examples/overhand.ovu is a descending diagram (make_examples.py)",
-                         Continue);
-        }
-        if (file == "square-knot.ovu" && got == "3_1*#3_1*") {
-            QEXPECT_FAIL("square-knot", "examples/square-knot.ovu is a granny bend (make_examples.py)",
-                         Continue);
         }
         QCOMPARE(got, knot);
     }
