@@ -1,0 +1,127 @@
+// overunder-cli drag: a layer-aware drag of one fraction along a straight path, then settling.
+
+#include "Cli.h"
+#include "drag/LayerDrag.h"
+#include "io/Text.h"
+
+#include <cmath>
+#include <iostream>
+
+namespace ou::cli {
+namespace {
+
+std::optional<long long> parseWhole(const std::string& text) {
+    try {
+        std::size_t used = 0;
+        const long long v = std::stoll(text, &used);
+        if (used != text.size()) {
+            return std::nullopt;
+        }
+        return v;
+    } catch (...) {
+        return std::nullopt;
+    }
+}
+
+nlohmann::json fractionJson(const Scene& scene, const std::optional<FractionRef>& f) {
+    if (!f) {
+        return nullptr;
+    }
+    return {{"object", scene.objects[f->object].id}, {"fraction", f->index}};
+}
+
+int runDrag(const Args& args) {
+    if (args.positional.size() != 1) {
+        error("drag", "expected one scene file (see --help)");
+        return BadInput;
+    }
+    const auto output = args.option("output");
+    const auto id = args.option("object");
+    const auto fraction = args.option("fraction");
+    const auto to = args.option("to");
+    if (!output || !id || !fraction || !to) {
+        error("drag", "--object, --fraction, --to and -o are required (see --help)");
+        return BadInput;
+    }
+    const auto target = parsePoint2(*to);
+    if (!target) {
+        error("drag", "--to needs X,Y (two finite numbers), not '" + *to + "'");
+        return BadInput;
+    }
+    const auto index = parseWhole(*fraction);
+    if (!index) {
+        error("drag", "--fraction needs a whole number, not '" + *fraction + "'");
+        return BadInput;
+    }
+    int steps = 0;
+    if (const auto s = args.option("steps")) {
+        const auto v = parseWhole(*s);
+        if (!v || *v < 1 || *v > 1'000'000) {
+            error("drag", "--steps needs a whole number from 1 to 1000000, not '" + *s + "'");
+            return BadInput;
+        }
+        steps = static_cast<int>(*v);
+    }
+    auto scene = loadOrReport("drag", args.positional[0]);
+    if (!scene) {
+        return BadInput;
+    }
+    const auto object = scene->indexOf(*id);
+    if (!object) {
+        error("drag", "no object with id '" + *id + "' in " + args.positional[0]);
+        return BadInput;
+    }
+    const std::size_t points = scene->objects[*object].pointCount();
+    if (*index < 0 || static_cast<std::size_t>(*index) >= points) {
+        error("drag", "object '" + *id + "' has " + std::to_string(points) + " " +
+                          (scene->objects[*object].isRope() ? "spheres" : "vertices") + "; --fraction " +
+                          std::to_string(*index) + " is out of range");
+        return BadInput;
+    }
+    drag::LayerDragOptions options;
+    options.mode = args.flag("under") ? drag::DragMode::Under : drag::DragMode::Over;
+    options.intact = args.flag("intact");
+    const drag::DragReport report =
+        drag::dragAlong(*scene, static_cast<int>(*object), static_cast<int>(*index), *target, options, steps);
+    if (const int code = saveOrReport("drag", *scene, *output); code != Success) {
+        return code;
+    }
+    if (args.flag("json")) {
+        printJson({{"file", args.positional[0]},
+                   {"output", *output},
+                   {"mode", options.mode == drag::DragMode::Under ? "under" : "over"},
+                   {"intact", options.intact},
+                   {"dragSteps", report.dragSteps},
+                   {"lastLower", fractionJson(*scene, report.lastLower)},
+                   {"lastUpper", fractionJson(*scene, report.lastUpper)},
+                   {"settle",
+                    {{"converged", report.settle.converged},
+                     {"steps", report.settle.steps},
+                     {"finalMotion", report.settle.finalMotion},
+                     {"milliseconds", report.settle.milliseconds}}}});
+    } else {
+        std::cout << "dragged " << *id << " fraction " << *index << " in " << report.dragSteps << " steps ("
+                  << (options.mode == drag::DragMode::Under ? "under" : "over") << "), then "
+                  << (report.settle.converged ? "settled" : "reached the step limit") << " after "
+                  << report.settle.steps << " steps; wrote " << *output << "\n";
+    }
+    return Success;
+}
+
+const Registrar dragCommand{
+    {"drag",
+     "Drag a fraction (sphere or vertex) along a straight path, passing over (or under) what it meets, then "
+     "settle.",
+     "SCENE --object ID --fraction K --to X,Y [--under] [--intact] [--steps N] -o OUT [--json]",
+     {{"object", true, "id of the dragged object", "ID"},
+      {"fraction", true, "sphere (rope) or vertex (cloth) index", "K"},
+      {"to", true, "where the fraction goes, in the top view", "X,Y"},
+      {"under", false, "pass under what it meets (default: over)"},
+      {"intact", false, "move the whole object rigidly (default: the rest follows the fraction)"},
+      {"steps", true, "drag steps (default: no step longer than a quarter radius or thickness)", "N"},
+      {"output", true, "the result (also -o)", "OUT"},
+      {"json", false, "print the drag and settle report as JSON"}},
+     runDrag}};
+
+} // namespace
+} // namespace ou::cli

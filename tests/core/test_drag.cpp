@@ -1,0 +1,323 @@
+// Tests of layer-aware dragging (core/drag, paper section 4.2): a rope end dragged over or under a rope, the
+// order kept with what the dragged strand already crosses (Figure 5), a card dragged under another, the depth
+// bounds themselves, and `overunder-cli drag`.
+
+#include "RopeChecks.h"
+#include "drag/LayerDrag.h"
+#include "io/SceneFormat.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+
+using namespace ou;
+using namespace ou::testing;
+
+namespace {
+
+const double r = 0.5;
+
+// A rope along y at x = x0, resting on the ground; optionally raised to 3r where it crosses y = 0.
+SceneObject crossRope(const std::string& id, double x0, bool raisedAtZero = false) {
+    std::vector<Vec3> points = straight({x0, -8 * r, r}, {x0, 8 * r, r}, 0.9 * r);
+    if (raisedAtZero) {
+        for (Vec3& p : points) {
+            const double d = std::abs(p.y());
+            if (d < 4 * r) {
+                p.z() = r + 2 * r * 0.5 * (1 + std::cos(M_PI * d / (4 * r)));
+            }
+        }
+    }
+    return ropeObject(id, std::move(points), r);
+}
+
+// The crossings of rope `a` with rope `b`: for each, whether a is on top.
+std::vector<bool> crossingStates(const Scene& scene, int a, int b) {
+    std::vector<bool> out;
+    for (const Crossing& c : crossings(scene)) {
+        if (c.ropeA == a && c.ropeB == b) {
+            out.push_back(c.aOver);
+        } else if (c.ropeA == b && c.ropeB == a) {
+            out.push_back(!c.aOver);
+        }
+    }
+    return out;
+}
+
+int lastSphere(const Scene& scene, int object) {
+    return static_cast<int>(scene.objects[object].pointCount()) - 1;
+}
+
+Cloth card(const Vec2& corner, int n, double h, double t) {
+    Cloth cloth;
+    cloth.thickness = t;
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            cloth.vertices.emplace_back(corner.x() + i * h, corner.y() + j * h, 0.5 * t);
+        }
+    }
+    for (int j = 0; j + 1 < n; ++j) {
+        for (int i = 0; i + 1 < n; ++i) {
+            const int a = j * n + i;
+            cloth.faces.push_back({a, a + 1, a + n + 1});
+            cloth.faces.push_back({a, a + n + 1, a + n});
+        }
+    }
+    return cloth;
+}
+
+SceneObject cardObject(const std::string& id, Cloth cloth) {
+    SceneObject o;
+    o.id = id;
+    o.name = id;
+    o.color = "#3366cc";
+    o.shape = std::move(cloth);
+    return o;
+}
+
+// The mean depth of the cloth's vertices inside the xy box.
+double meanDepthIn(const Cloth& cloth, const Vec2& lo, const Vec2& hi) {
+    double sum = 0;
+    int count = 0;
+    for (const Vec3& p : cloth.vertices) {
+        if (p.x() > lo.x() && p.x() < hi.x() && p.y() > lo.y() && p.y() < hi.y()) {
+            sum += p.z();
+            ++count;
+        }
+    }
+    return count > 0 ? sum / count : std::nan("");
+}
+
+} // namespace
+
+class TestDrag : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void depthBoundsOfSection42();
+    void ropeEndOverOrUnder_data();
+    void ropeEndOverOrUnder();
+    void figure5KeepsTheOrderWithWhatItAlreadyCrosses();
+    void cardDraggedUnderAnotherEndsBelow();
+    void cliDrag();
+    void cliDragRejectsBadInput();
+};
+
+void TestDrag::depthBoundsOfSection42() {
+    // A rope end at z = r just left of a rope lying on the ground, another rope lying over that one.
+    Scene scene;
+    scene.objects.push_back(crossRope("low", 0));
+    scene.objects.push_back(ropeObject("dragged", straight({-8 * r, 0, r}, {-2.5 * r, 0, r}, 0.9 * r), r));
+    const int end = lastSphere(scene, 1);
+    const drag::ProjectedFractions projected(scene);
+    const Vec2 from = scene.objects[1].rope().points[end].head<2>();
+    const Vec2 onto(0, 0);
+    // Over: the rope newly met is the lower bound, the end goes a thickness above it.
+    drag::DepthDecision over = drag::dragDepth(scene, projected, 1, end, from, r, onto, drag::DragMode::Over);
+    QVERIFY(over.lower && !over.upper);
+    QCOMPARE(over.lower->object, 0);
+    QCOMPARE(over.depth, 3 * r);
+    // Under: it is the upper bound; the end stays on the ground below it, the bounds being too close.
+    drag::DepthDecision under =
+        drag::dragDepth(scene, projected, 1, end, from, r, onto, drag::DragMode::Under);
+    QVERIFY(under.upper && !under.lower);
+    QCOMPARE(under.upper->object, 0);
+    QCOMPARE(under.depth, r);
+    // Nothing met: the end keeps (or comes down towards) its depth.
+    drag::DepthDecision free =
+        drag::dragDepth(scene, projected, 1, end, from, 2 * r, from + Vec2(0, -4 * r), drag::DragMode::Over);
+    QVERIFY(!free.lower && !free.upper);
+    QVERIFY(free.depth < 2 * r && free.depth >= r);
+    // Already over a rope (it is in L), moving along it: the lower bound continues and the order is kept, in
+    // either mode.
+    const Vec2 above(0, 0);
+    for (const drag::DragMode mode : {drag::DragMode::Over, drag::DragMode::Under}) {
+        drag::DepthDecision keep =
+            drag::dragDepth(scene, projected, 1, end, above, 3 * r, above + Vec2(0, 0.2 * r), mode);
+        QVERIFY(keep.lower);
+        QCOMPARE(keep.lower->object, 0);
+        QCOMPARE(keep.depth, 3 * r);
+    }
+}
+
+void TestDrag::ropeEndOverOrUnder_data() {
+    QTest::addColumn<bool>("under");
+    QTest::newRow("over") << false;
+    QTest::newRow("under (--under)") << true;
+}
+
+void TestDrag::ropeEndOverOrUnder() {
+    QFETCH(bool, under);
+    Scene scene;
+    scene.objects.push_back(crossRope("lying", 0));
+    scene.objects.push_back(
+        ropeObject("dragged", straight({-24 * r, 0.5 * r, r}, {-3 * r, 0.5 * r, r}, 0.9 * r), r));
+    QVERIFY(crossings(scene).empty());
+    drag::LayerDragOptions options;
+    options.mode = under ? drag::DragMode::Under : drag::DragMode::Over;
+    drag::dragAlong(scene, 1, lastSphere(scene, 1), Vec2(5 * r, 0), options);
+    const std::vector<bool> states = crossingStates(scene, 1, 0);
+    QCOMPARE(states.size(), std::size_t(1));
+    QCOMPARE(states[0], !under);
+    QString where;
+    const double closest = closestNonNeighbours(scene, &where);
+    QVERIFY2(closest >= 0.95, qPrintable(QStringLiteral("%1 at %2 of 2r").arg(where).arg(closest)));
+}
+
+void TestDrag::figure5KeepsTheOrderWithWhatItAlreadyCrosses() {
+    // A already lies over D and under E; drag its end over B, then under C.
+    Scene scene;
+    scene.objects.push_back(ropeObject("A", straight({-50 * r, 0, r}, {-2.5 * r, 0, r}, 0.9 * r), r));
+    for (Vec3& p : scene.objects[0].rope().points) {
+        const double d = std::abs(p.x() + 24 * r);
+        if (d < 4 * r) {
+            p.z() = r + 2 * r * 0.5 * (1 + std::cos(M_PI * d / (4 * r))); // over D at x = −24r
+        }
+    }
+    scene.objects.push_back(crossRope("B", 0));
+    scene.objects.push_back(crossRope("C", 6 * r));
+    scene.objects.push_back(crossRope("D", -24 * r));
+    scene.objects.push_back(crossRope("E", -18 * r, true)); // over A at x = −18r
+    physics::settle(scene);
+    QCOMPARE(crossingStates(scene, 0, 3), std::vector<bool>{true});
+    QCOMPARE(crossingStates(scene, 0, 4), std::vector<bool>{false});
+    const int end = lastSphere(scene, 0);
+    drag::LayerDragOptions over;
+    drag::dragAlong(scene, 0, end, Vec2(3 * r, 0), over);
+    QCOMPARE(crossingStates(scene, 0, 1), std::vector<bool>{true});
+    drag::LayerDragOptions under;
+    under.mode = drag::DragMode::Under;
+    drag::dragAlong(scene, 0, end, Vec2(9 * r, 0), under);
+    QCOMPARE(crossingStates(scene, 0, 1), std::vector<bool>{true});
+    QCOMPARE(crossingStates(scene, 0, 2), std::vector<bool>{false});
+    QCOMPARE(crossingStates(scene, 0, 3), std::vector<bool>{true});
+    QCOMPARE(crossingStates(scene, 0, 4), std::vector<bool>{false});
+    QString where;
+    const double closest = closestNonNeighbours(scene, &where);
+    QVERIFY2(closest >= 0.95, qPrintable(QStringLiteral("%1 at %2 of 2r").arg(where).arg(closest)));
+}
+
+void TestDrag::cardDraggedUnderAnotherEndsBelow() {
+    const double h = 0.1, t = 0.04;
+    const int n = 9;
+    Scene scene;
+    scene.objects.push_back(cardObject("still", card({0, 0}, n, h, t)));
+    scene.objects.push_back(cardObject("moving", card({-1.0, 0.2}, n, h, t)));
+    // Drag the moving card by its middle vertex, intact, until it lies half under the still one.
+    drag::LayerDragOptions options;
+    options.mode = drag::DragMode::Under;
+    options.intact = true;
+    const int middle = (n / 2) * n + n / 2;
+    const Vec3 start = scene.objects[1].cloth().vertices[middle];
+    drag::dragAlong(scene, 1, middle, start.head<2>() + Vec2(0.6, 0), options, 60);
+    const Cloth& still = scene.objects[0].cloth();
+    const Cloth& moving = scene.objects[1].cloth();
+    for (const SceneObject& o : scene.objects) {
+        for (const Vec3& p : o.points()) {
+            QVERIFY(p.allFinite());
+        }
+    }
+    // Where they overlap, the moving card is below the still one, a thickness apart.
+    const Vec2 lo(0.05, 0.25), hi(0.35, 0.75);
+    const double movingDepth = meanDepthIn(moving, lo, hi), stillDepth = meanDepthIn(still, lo, hi);
+    QVERIFY2(movingDepth < stillDepth - 0.8 * t,
+             qPrintable(QStringLiteral("moving at %1, still at %2").arg(movingDepth).arg(stillDepth)));
+    // No vertex of one card inside the other (closer than 0.8 t to the other's faces, within them).
+    for (int k = 0; k < 2; ++k) {
+        const Cloth& a = scene.objects[k].cloth();
+        const Cloth& b = scene.objects[1 - k].cloth();
+        for (const Vec3& p : a.vertices) {
+            for (const Face& f : b.faces) {
+                const Vec3 n3 =
+                    (b.vertices[f[1]] - b.vertices[f[0]]).cross(b.vertices[f[2]] - b.vertices[f[0]]);
+                const double d = (p - b.vertices[f[0]]).dot(n3.normalized());
+                const Vec2 q = p.head<2>();
+                auto side = [&](int i, int j) {
+                    const Vec2 e = (b.vertices[f[j]] - b.vertices[f[i]]).head<2>();
+                    const Vec2 w = q - b.vertices[f[i]].head<2>();
+                    return e.x() * w.y() - e.y() * w.x();
+                };
+                const bool inside = side(0, 1) > 0 && side(1, 2) > 0 && side(2, 0) > 0;
+                QVERIFY2(!inside || std::abs(d) > 0.8 * t,
+                         qPrintable(QStringLiteral("a vertex %1 from a face").arg(d)));
+            }
+        }
+    }
+}
+
+namespace {
+struct Run {
+    int code;
+    QByteArray out, err;
+};
+Run runCli(const QStringList& arguments) {
+    QProcess process;
+    process.start(QStringLiteral(OVERUNDER_CLI), arguments);
+    process.waitForFinished(60000);
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
+            process.readAllStandardOutput(), process.readAllStandardError()};
+}
+Scene twoRopes() {
+    Scene scene;
+    scene.objects.push_back(crossRope("lying", 0));
+    scene.objects.push_back(
+        ropeObject("dragged", straight({-24 * r, 0.5 * r, r}, {-3 * r, 0.5 * r, r}, 0.9 * r), r));
+    return scene;
+}
+} // namespace
+
+void TestDrag::cliDrag() {
+    QTemporaryDir dir;
+    const QString in = dir.filePath(QStringLiteral("in.ovu"));
+    QCOMPARE(QString::fromStdString(saveScene(twoRopes(), in.toStdString())), QString());
+    const QString end = QString::number(lastSphere(twoRopes(), 1));
+    for (const bool under : {false, true}) {
+        const QString out = dir.filePath(under ? QStringLiteral("under.ovu") : QStringLiteral("over.ovu"));
+        QStringList args{
+            QStringLiteral("drag"),       in,  QStringLiteral("--object"), QStringLiteral("dragged"),
+            QStringLiteral("--fraction"), end, QStringLiteral("--to"),     QStringLiteral("2.5,0"),
+            QStringLiteral("-o"),         out, QStringLiteral("--json")};
+        if (under) {
+            args << QStringLiteral("--under");
+        }
+        const Run run = runCli(args);
+        QVERIFY2(run.code == 0, run.err.constData());
+        const QJsonObject json = QJsonDocument::fromJson(run.out).object();
+        QCOMPARE(json.value(QStringLiteral("mode")).toString(),
+                 under ? QStringLiteral("under") : QStringLiteral("over"));
+        QVERIFY(json.value(QStringLiteral("dragSteps")).toInt() >= 32); // 8r, no step longer than r/4
+        SceneLoadResult loaded = loadScene(out.toStdString());
+        QVERIFY2(loaded.ok(), loaded.error.c_str());
+        QCOMPARE(crossingStates(*loaded.scene, 1, 0), std::vector<bool>{!under});
+    }
+}
+
+void TestDrag::cliDragRejectsBadInput() {
+    QTemporaryDir dir;
+    const QString in = dir.filePath(QStringLiteral("in.ovu"));
+    const QString out = dir.filePath(QStringLiteral("out.ovu"));
+    QCOMPARE(QString::fromStdString(saveScene(twoRopes(), in.toStdString())), QString());
+    auto args = [&](const QString& object, const QString& fraction, const QString& to) {
+        return QStringList{QStringLiteral("drag"),       in,       QStringLiteral("--object"), object,
+                           QStringLiteral("--fraction"), fraction, QStringLiteral("--to"),     to,
+                           QStringLiteral("-o"),         out};
+    };
+    Run run = runCli(args(QStringLiteral("nope"), QStringLiteral("0"), QStringLiteral("1,1")));
+    QCOMPARE(run.code, 2);
+    QVERIFY(run.err.contains("nope"));
+    run = runCli(args(QStringLiteral("dragged"), QStringLiteral("9999"), QStringLiteral("1,1")));
+    QCOMPARE(run.code, 2);
+    QVERIFY(run.err.contains("out of range"));
+    run = runCli(args(QStringLiteral("dragged"), QStringLiteral("0"), QStringLiteral("1;1")));
+    QCOMPARE(run.code, 2);
+    QVERIFY(run.err.contains("--to"));
+    run = runCli(args(QStringLiteral("dragged"), QStringLiteral("0"), QStringLiteral("inf,1")));
+    QCOMPARE(run.code, 2);
+    QVERIFY(!QFile::exists(out));
+}
+
+QTEST_GUILESS_MAIN(TestDrag)
+#include "test_drag.moc"
