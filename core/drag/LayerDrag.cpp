@@ -106,10 +106,15 @@ bool connected(const Scene& scene, const FractionRef& a, const FractionRef& b) {
 // --- ProjectedFractions
 // --------------------------------------------------------------------------------------
 
-ProjectedFractions::ProjectedFractions(const Scene& scene) {
+void ProjectedFractions::update(const Scene& scene) {
     Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     double extent = 0;
-    std::vector<std::pair<Vec2, Vec2>> boxes;
+    fractions_.clear();
+    cellStart_.clear();
+    cellItems_.clear();
+    columns_ = rows_ = 0;
+    std::vector<std::pair<Vec2, Vec2>>& boxes = boxes_;
+    boxes.clear();
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
         const SceneObject& o = scene.objects[k];
         if (!o.active) {
@@ -185,7 +190,8 @@ ProjectedFractions::ProjectedFractions(const Scene& scene) {
         cellStart_[c] += cellStart_[c - 1];
     }
     cellItems_.resize(static_cast<std::size_t>(cellStart_.back()));
-    std::vector<int> next(cellStart_.begin(), cellStart_.end() - 1);
+    std::vector<int>& next = next_;
+    next.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (std::size_t i = 0; i < boxes.size(); ++i) {
         int x0, y0, x1, y1;
         cellRange(boxes[i].first, boxes[i].second, x0, y0, x1, y1);
@@ -389,7 +395,8 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
     if (!target.allFinite()) {
         return {at.z(), {}, {}, false};
     }
-    const ProjectedFractions projected(scene_);
+    projected_.update(scene_);
+    const ProjectedFractions& projected = projected_;
     const DepthDecision decision =
         dragDepth(scene_, projected, object_, point_, at.head<2>(), at.z(), target, options_.mode);
     physics::DragTarget drag;

@@ -35,7 +35,11 @@ public:
         double radius = 0;
     };
 
-    explicit ProjectedFractions(const Scene& scene);
+    ProjectedFractions() = default;
+    explicit ProjectedFractions(const Scene& scene) { update(scene); }
+
+    /// Project the scene again (after a step), reusing the memory of the last projection.
+    void update(const Scene& scene);
 
     const std::vector<Fraction>& fractions() const { return fractions_; }
     /// Indices into fractions() of those whose projection overlaps the disc, in increasing order.
@@ -51,7 +55,8 @@ private:
     Vec2 origin_ = Vec2::Zero();
     double cell_ = 1;
     int columns_ = 0, rows_ = 0;
-    std::vector<int> cellStart_, cellItems_;
+    std::vector<int> cellStart_, cellItems_, next_;
+    std::vector<std::pair<Vec2, Vec2>> boxes_;
 };
 
 /// The outcome of section 4.2 for one dragged fraction and one step.
@@ -110,6 +115,7 @@ private:
     int object_, point_;
     LayerDragOptions options_;
     std::unique_ptr<physics::Simulator> simulator_;
+    ProjectedFractions projected_;
     double depth_ = 0; // the dragged point's target depth in the last step
 };
 

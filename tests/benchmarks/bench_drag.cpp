@@ -1,0 +1,63 @@
+// BM_DragStep/rope/N: the layer-aware depth of one drag step (section 4.2) in a scene of a rope of N spheres
+// lying in a serpentine, the dragged end passing over a strand: projecting the fractions into the 2D grid,
+// the layer lists at the current and the target position, the bounds and the depth. The simulation step is
+// BM_SimStep.
+
+#include "drag/LayerDrag.h"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace ou;
+
+Scene serpentineWithEnd(int spheres) {
+    const double r = 0.5, spacing = 0.9 * r, rowGap = 2.5 * r;
+    const int perRow = 100;
+    Rope rope;
+    rope.radius = r;
+    for (int k = 0; k < spheres; ++k) {
+        const int row = k / perRow, along = k % perRow;
+        const double x = (row % 2 == 0 ? along : perRow - 1 - along) * spacing;
+        rope.points.emplace_back(x, row * rowGap + (along == perRow - 1 ? 0.5 * rowGap : 0.0), r);
+    }
+    SceneObject o;
+    o.id = "rope";
+    o.name = "rope";
+    o.color = "#cc3333";
+    o.shape = std::move(rope);
+    Scene scene;
+    scene.objects.push_back(std::move(o));
+    // A short rope whose end lies just beside the first row, about to be dragged over it.
+    Rope end;
+    end.radius = r;
+    for (int k = 0; k < 20; ++k) {
+        end.points.emplace_back(20 * r, -2.2 * r - (19 - k) * spacing, r);
+    }
+    SceneObject e;
+    e.id = "end";
+    e.name = "end";
+    e.color = "#3333cc";
+    e.shape = std::move(end);
+    scene.objects.push_back(std::move(e));
+    return scene;
+}
+
+void dragStepRope(benchmark::State& state) {
+    const Scene scene = serpentineWithEnd(static_cast<int>(state.range(0)));
+    const Vec3 end = scene.objects[1].rope().points.back();
+    const Vec2 target = end.head<2>() + Vec2(0, 0.125);
+    drag::ProjectedFractions projected;
+    for (auto _ : state) {
+        projected.update(scene);
+        const drag::DepthDecision d =
+            drag::dragDepth(scene, projected, 1, 19, end.head<2>(), end.z(), target, drag::DragMode::Over);
+        benchmark::DoNotOptimize(d.depth);
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+const auto* registered = benchmark::RegisterBenchmark("BM_DragStep/rope", dragStepRope) -> Arg(1000)
+                             -> Arg(5000) -> Unit(benchmark::kMillisecond);
+
+} // namespace
