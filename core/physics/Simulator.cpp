@@ -176,7 +176,8 @@ void Simulator::State::build(const Scene& scene) {
         const int begin = objectBegin[k], count = objectBegin[k + 1] - begin;
         for (int i = begin; i < begin + count; ++i) {
             object[i] = static_cast<int>(k);
-            x[i] = o.points()[i - begin];
+            // A point that is not finite (the loader refuses them, a caller may not) starts at the origin.
+            x[i] = finite(o.points()[i - begin]) ? o.points()[i - begin] : Vec3::Zero();
         }
         if (o.isRope()) {
             const Rope& rope = o.rope();

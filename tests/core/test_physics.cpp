@@ -423,6 +423,11 @@ void TestPhysics::extremeDragsStayFiniteAndKeepTheLength() {
             QFAIL(qPrintable(QStringLiteral("non-finite coordinate after step %1").arg(step)));
         }
         QVERIFY(std::isfinite(sim.lastMotion()));
+        if (step == 5000) {
+            // A caller writes garbage into the scene between steps: it is ignored.
+            scene.objects[1].rope().points[2] = Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+            scene.objects[1].rope().points[3] = Vec3::Constant(std::numeric_limits<double>::infinity());
+        }
     }
     const double after = scene.objects[0].rope().length();
     QVERIFY2(std::abs(after - length) / length < 0.05,
