@@ -1,0 +1,245 @@
+// The Steps dock: every step edit through the undo stack, auto-recording, selection preview and replay.
+
+#include "Document.h"
+#include "MainWindow.h"
+#include "StepsDock.h"
+#include "Tools.h"
+#include "Viewport.h"
+#include "io/SceneFormat.h"
+
+#include <QCheckBox>
+#include <QFileInfo>
+#include <QImage>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolButton>
+
+using namespace ou;
+using namespace ou::ui;
+
+namespace {
+
+Scene example(const char* name) {
+    auto result = loadScene(std::filesystem::path(OVERUNDER_EXAMPLES_DIR) / name);
+    if (!result.ok()) {
+        qFatal("%s", result.error.c_str());
+    }
+    return std::move(*result.scene);
+}
+
+/// Move every point of the first object by (dx, 0, 0) through an undoable scene edit, as a drag would.
+class Shift : public QUndoCommand {
+public:
+    Shift(Document* d, double dx) : QUndoCommand("shift"), d_(d), dx_(dx) {}
+    void redo() override { apply(dx_); }
+    void undo() override { apply(-dx_); }
+
+private:
+    void apply(double dx) {
+        for (Vec3& p : d_->objectForCommand(0).points()) {
+            p.x() += dx;
+        }
+        d_->objectChangedByCommand(0, true);
+    }
+    Document* d_;
+    double dx_;
+};
+
+} // namespace
+
+class TestStepsDock : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void addRenameMoveDeleteUndoRedo() {
+        Document document;
+        document.reset(example("trefoil.ovu"), {});
+        StepsDock dock(&document);
+        auto* list = dock.findChild<QListWidget*>();
+        QVERIFY(list);
+
+        dock.addStep();
+        QCOMPARE(document.scene().steps.size(), std::size_t(1));
+        QVERIFY(document.scene().steps[0].objects == document.scene().objects);
+        QCOMPARE(list->count(), 1);
+
+        document.undoStack()->push(new Shift(&document, 2.0));
+        dock.addStep();
+        QCOMPARE(document.scene().steps.size(), std::size_t(2));
+        QCOMPARE(document.scene().steps[1].objects[0].rope().points[0].x(),
+                 document.scene().objects[0].rope().points[0].x());
+
+        // Rename by editing the item, as a double-click and typing would.
+        list->item(0)->setText("Make a loop");
+        QCOMPARE(document.scene().steps[0].caption, std::string("Make a loop"));
+        QCOMPARE(document.undoStack()->undoText(), QString("Caption step 1"));
+
+        // Move the second step up.
+        list->setCurrentRow(1);
+        dock.moveSelected(-1);
+        QCOMPARE(document.scene().steps[1].caption, std::string("Make a loop"));
+        document.undoStack()->undo();
+        QCOMPARE(document.scene().steps[0].caption, std::string("Make a loop"));
+        document.undoStack()->redo();
+
+        // Replace step 2 (the first-captured one, now second) by the current scene.
+        const Scene before = document.scene().clone();
+        list->setCurrentRow(1);
+        dock.replaceSelected();
+        QVERIFY(document.scene().steps[1].objects == document.scene().objects);
+        QCOMPARE(document.scene().steps[1].caption, std::string("Make a loop"));
+        document.undoStack()->undo();
+        QVERIFY(document.scene() == before);
+
+        // Delete and undo restores exactly.
+        list->setCurrentRow(0);
+        dock.deleteSelected();
+        QCOMPARE(document.scene().steps.size(), std::size_t(1));
+        const Scene deleted = document.scene().clone();
+        document.undoStack()->undo();
+        QVERIFY(document.scene() == before);
+
+        // Undo everything back to the loaded scene: no steps.
+        while (document.undoStack()->canUndo()) {
+            document.undoStack()->undo();
+        }
+        QVERIFY(document.scene().steps.empty());
+        QCOMPARE(list->count(), 0);
+        document.undoStack()->redo();
+        while (document.undoStack()->canRedo()) {
+            document.undoStack()->redo();
+        }
+        QVERIFY(document.scene() == deleted);
+    }
+
+    void autoRecordAfterOperations() {
+        Document document;
+        document.reset(example("hopf-link.ovu"), {});
+        StepsDock dock(&document);
+        dock.operationFinished("Swap");
+        QVERIFY(document.scene().steps.empty()); // off by default
+        dock.setAutoRecord(true);
+        dock.operationFinished("Swap");
+        dock.operationFinished("Drag");
+        QCOMPARE(document.scene().steps.size(), std::size_t(2));
+        QCOMPARE(document.scene().steps[1].caption, std::string("Drag"));
+        QVERIFY(document.undoStack()->canUndo());
+    }
+
+    void selectingAStepPreviewsIt() {
+        Document document;
+        document.reset(example("trefoil.ovu"), {});
+        StepsDock dock(&document);
+        dock.addStep();
+        document.undoStack()->push(new Shift(&document, 5.0));
+        QSignalSpy preview(&dock, &StepsDock::previewRequested);
+        QSignalSpy cleared(&dock, &StepsDock::previewCleared);
+        auto* list = dock.findChild<QListWidget*>();
+        list->clearSelection();
+        list->setCurrentRow(0);
+        QVERIFY(!preview.isEmpty());
+        const auto objects = preview.last().at(0).value<std::vector<SceneObject>>();
+        QVERIFY(objects == document.scene().steps[0].objects);
+        // The scene itself is not changed by looking at a step.
+        QVERIFY(!(document.scene().objects == document.scene().steps[0].objects));
+        const int clearedBefore = cleared.count();
+        list->clearSelection();
+        QCOMPARE(cleared.count(), clearedBefore + 1);
+    }
+
+    void replayInterpolatesToTheLastStep() {
+        Document document;
+        document.reset(example("trefoil.ovu"), {});
+        StepsDock dock(&document);
+        dock.addStep();
+        document.undoStack()->push(new Shift(&document, 6.0));
+        dock.addStep();
+        QSignalSpy preview(&dock, &StepsDock::previewRequested);
+        const double x0 = document.scene().steps[0].objects[0].rope().points[0].x();
+        dock.setPosition(0.5);
+        const auto half = preview.last().at(0).value<std::vector<SceneObject>>();
+        QVERIFY(std::abs(half[0].rope().points[0].x() - (x0 + 3.0)) < 1e-9);
+        dock.setPosition(0.0);
+        dock.play();
+        QVERIFY(dock.isPlaying());
+        QTRY_VERIFY_WITH_TIMEOUT(!dock.isPlaying(), 10000);
+        QCOMPARE(dock.position(), 1.0);
+        const auto last = preview.last().at(0).value<std::vector<SceneObject>>();
+        QVERIFY(last == document.scene().steps[1].objects);
+        // Many frames were shown on the way, each between the two steps.
+        QVERIFY(preview.count() > 10);
+    }
+
+    void stepsAreSavedWithTheScene() {
+        Document document;
+        document.reset(example("hopf-link.ovu"), {});
+        StepsDock dock(&document);
+        dock.addStep();
+        dock.findChild<QListWidget*>()->item(0)->setText("Two rings");
+        QTemporaryDir dir;
+        const QString file = dir.filePath("rings.ovu");
+        QCOMPARE(document.saveAs(file), QString());
+        const auto back = loadScene(file.toStdString());
+        QVERIFY(back.ok());
+        QVERIFY(*back.scene == document.scene());
+        QCOMPARE(back.scene->steps[0].caption, std::string("Two rings"));
+    }
+
+    void windowRecordsPreviewsAndExports() {
+        MainWindow window;
+        window.setErrorDialogsEnabled(false);
+        window.document()->reset(example("hopf-link.ovu"), {});
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.stepsDock()->setAutoRecord(true);
+
+        // Draw a rope with the tool, as the mouse would: the completed operation records a step.
+        DrawRopeTool* tool = window.drawRopeTool();
+        auto at = [](double x, double y) {
+            ViewInput input;
+            input.ground = Vec3(x, y, 0.0);
+            return input;
+        };
+        tool->press(at(-20, -15));
+        for (int k = 1; k <= 20; ++k) {
+            tool->move(at(-20 + k, -15));
+        }
+        tool->release(at(0, -15));
+        QCOMPARE(window.document()->scene().objects.size(), std::size_t(3));
+        QCOMPARE(window.document()->scene().steps.size(), std::size_t(1));
+        QCOMPARE(window.document()->scene().steps[0].caption, std::string("Draw rope"));
+        QVERIFY(window.document()->scene().steps[0].objects == window.document()->scene().objects);
+
+        // Selecting the step previews it in the view; an edit of the scene shows the scene again.
+        window.document()->undoStack()->undo(); // the recorded step
+        window.document()->undoStack()->redo();
+        auto* list = window.stepsDock()->findChild<QListWidget*>();
+        list->setCurrentRow(0);
+        QVERIFY(window.viewport()->isPreviewingStep());
+        window.document()->undoStack()->undo(); // removes the step: nothing left to preview
+        QVERIFY(!window.viewport()->isPreviewingStep());
+        window.document()->undoStack()->redo();
+        list->setCurrentRow(0);
+        QVERIFY(window.viewport()->isPreviewingStep());
+        window.document()->undoStack()->undo();
+        window.document()->undoStack()->undo(); // the rope: a scene edit
+        QVERIFY(!window.viewport()->isPreviewingStep());
+        window.document()->undoStack()->redo();
+        window.document()->undoStack()->redo();
+
+        // File > Export Steps.
+        QTemporaryDir dir;
+        QCOMPARE(window.exportSteps(dir.filePath("sheet.pdf")), QString());
+        QVERIFY(QFileInfo(dir.filePath("sheet.pdf")).size() > 1000);
+        QCOMPARE(window.exportSteps(dir.filePath("step.png")), QString());
+        QVERIFY(QImage(dir.filePath("step-01.png")).width() > 100);
+        const QString refused = window.exportSteps(dir.filePath("steps.doc"));
+        QVERIFY(refused.contains(".pdf, .png or .svg"));
+        QVERIFY(window.lastError().contains(".pdf, .png or .svg"));
+    }
+};
+
+QTEST_MAIN(TestStepsDock)
+#include "test_steps_dock.moc"
