@@ -2,6 +2,7 @@
 
 #include "Cli.h"
 #include "steps/StepSheet.h"
+#include "steps/TyingSteps.h"
 
 #include <QtGui/QGuiApplication>
 #include <iostream>
@@ -28,10 +29,36 @@ std::optional<std::pair<int, int>> parseGrid(const std::string& text) {
     }
 }
 
+/// `--add CAPTION`: append the scene's current objects as a new step, and write the scene.
+int addStep(const Args& args, const std::string& caption) {
+    const auto output = args.option("output");
+    if (!output) {
+        error("steps", "--add needs -o OUT (the scene with the new step)");
+        return BadInput;
+    }
+    auto scene = loadOrReport("steps", args.positional[0]);
+    if (!scene) {
+        return BadInput;
+    }
+    scene->steps.push_back(steps::capture(*scene, caption));
+    const int code = saveOrReport("steps", *scene, *output);
+    if (code == Success) {
+        std::cout << "step " << scene->steps.size() << ": " << caption << "\n";
+    }
+    return code;
+}
+
 int runSteps(const Args& args) {
     if (args.positional.size() != 1) {
         error("steps", "expected one scene file (see --help)");
         return BadInput;
+    }
+    if (const auto caption = args.option("add")) {
+        if (args.option("format")) {
+            error("steps", "--add and --format do not go together");
+            return BadInput;
+        }
+        return addStep(args, *caption);
     }
     const auto format = args.option("format");
     const auto output = args.option("output");
@@ -87,12 +114,16 @@ const Registrar stepsCommand{
      "Export the scene's tying steps as a step sheet. A PDF has one page per step (or a grid of steps per "
      "page); PNG and SVG give one knot diagram per step (OUT-01.png, OUT-02.png, ...). Arrows show where the "
      "moving strand goes next.",
-     "SCENE --format pdf|png|svg -o OUT [--grid COLUMNSxROWS] [--no-arrows]",
+     "SCENE --format pdf|png|svg -o OUT [--grid COLUMNSxROWS] [--no-arrows]\n"
+     "       overunder-cli steps SCENE --add CAPTION -o OUT",
      {{"format", true, "pdf, png or svg", "FORMAT"},
       {"output", true, "the output file (same as -o); for png and svg the base name of the numbered files",
        "OUT"},
       {"grid", true, "PDF: a grid of steps per page, such as 2x3", "CxR"},
-      {"no-arrows", false, "leave out the arrows showing where the moving strand goes"}},
+      {"no-arrows", false, "leave out the arrows showing where the moving strand goes"},
+      {"add", true,
+       "append the scene as it is now as a new step with this caption, and write the scene to OUT",
+       "CAPTION"}},
      runSteps}};
 
 } // namespace

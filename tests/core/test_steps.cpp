@@ -258,6 +258,17 @@ private Q_SLOTS:
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 1);
         QVERIFY(QString::fromUtf8(p.readAllStandardError()).contains("no tying steps"));
+        // --add appends the scene as a step, for scripts that record a tying sequence.
+        const QString added = dir.filePath("added.ovu");
+        p.start(OVERUNDER_CLI,
+                {"steps", QString(OVERUNDER_EXAMPLES_DIR) + "/trefoil.ovu", "--add", "Tied", "-o", added});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 0);
+        const auto back = loadScene(added.toStdString());
+        QVERIFY(back.ok());
+        QCOMPARE(back.scene->steps.size(), std::size_t(1));
+        QCOMPARE(back.scene->steps[0].caption, std::string("Tied"));
+        QVERIFY(back.scene->steps[0].objects == back.scene->objects);
     }
 };
 
