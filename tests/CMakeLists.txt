@@ -5,6 +5,7 @@ function(overunder_add_test name)
     cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${T_SOURCES})
     target_link_libraries(${name} PRIVATE overunder::core Qt6::Test ${T_LIBS})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     # Test data paths are fixed at build time, never relative to the working directory.
     target_compile_definitions(${name} PRIVATE
         OVERUNDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

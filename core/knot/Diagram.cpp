@@ -321,12 +321,15 @@ void DiagramBuilder::orderPassages() {
 Diagram buildDiagram(const Scene& scene, const DiagramOptions& options) {
     DiagramBuilder builder;
     std::vector<OpenRope> open;
+    const auto leftOut = [&](const SceneObject& o) {
+        return !o.isRope() || (!o.active && !options.includeInactive) ||
+               (!o.visible && !options.includeHidden);
+    };
     Bounds box;
     double maxRadius = 0.0;
     for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
         const SceneObject& o = scene.objects[oi];
-        if (!o.isRope() || (!o.active && !options.includeInactive) ||
-            (!o.visible && !options.includeHidden)) {
+        if (leftOut(o)) {
             continue;
         }
         const Rope& rope = o.rope();
@@ -339,8 +342,7 @@ Diagram buildDiagram(const Scene& scene, const DiagramOptions& options) {
 
     for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
         const SceneObject& o = scene.objects[oi];
-        if (!o.isRope() || (!o.active && !options.includeInactive) ||
-            (!o.visible && !options.includeHidden)) {
+        if (leftOut(o)) {
             continue;
         }
         const Rope& rope = o.rope();

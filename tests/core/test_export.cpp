@@ -1,6 +1,7 @@
 // Exporters: SVG, TikZ, PDF, PNG pictures of the knot diagram, the codes as text, OBJ tubes and cloth.
 
 #include "KnotScenes.h"
+#include "TestSupport.h"
 #include "io/SceneFormat.h"
 #include "io/export/Exporter.h"
 #include "knot/Diagram.h"
@@ -18,28 +19,8 @@ using namespace ou::test;
 
 namespace {
 
-QString readFile(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        return {};
-    }
-    return QString::fromUtf8(f.readAll());
-}
-
-QString golden(const QString& name) {
-    return QStringLiteral(OVERUNDER_TEST_DATA_DIR "/knot/") + name;
-}
-
 void compareGolden(const std::string& actual, const QString& name) {
-    if (qEnvironmentVariableIsSet("OVERUNDER_UPDATE_GOLDEN")) {
-        QFile f(golden(name));
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(actual.data(), qint64(actual.size()));
-        return;
-    }
-    const QString expected = readFile(golden(name));
-    QVERIFY2(!expected.isEmpty(), qPrintable("missing golden file " + golden(name)));
-    QCOMPARE(QString::fromStdString(actual), expected);
+    ou::test::compareGolden(actual, "knot", name);
 }
 
 struct SvgStrands {
@@ -147,7 +128,7 @@ private Q_SLOTS:
             const auto e = io::createExporter(format);
             const QString file = dir.filePath(format);
             QVERIFY2(e->write(scene, file.toStdString(), {}), e->errorString().c_str());
-            all += "# " + std::string(format) + "\n" + readFile(file).toStdString();
+            all += "# " + std::string(format) + "\n" + readTextFile(file).toStdString();
         }
         compareGolden(all, "trefoil-right.txt");
     }
@@ -163,7 +144,7 @@ private Q_SLOTS:
         const auto e = io::createExporter("dt");
         QVERIFY(!e->write(hopfScene(), file.toStdString(), {}));
         QVERIFY(QString::fromStdString(e->errorString()).contains("2 components"));
-        QCOMPARE(readFile(file), QStringLiteral("old"));
+        QCOMPARE(readTextFile(file), QStringLiteral("old"));
     }
 
     void unwritablePlaceIsAnError() {

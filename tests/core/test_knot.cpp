@@ -1,6 +1,7 @@
 // Knot diagrams, codes, invariants (through Regina) and identification.
 
 #include "KnotScenes.h"
+#include "TestSupport.h"
 #include "io/SceneFormat.h"
 #include "knot/Codes.h"
 #include "knot/Diagram.h"
@@ -21,30 +22,8 @@ using namespace ou::test;
 
 namespace {
 
-QString readFile(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        return {};
-    }
-    return QString::fromUtf8(f.readAll());
-}
-
-QString golden(const QString& name) {
-    return QStringLiteral(OVERUNDER_TEST_DATA_DIR "/knot/") + name;
-}
-
-/// Compare with a golden file; OVERUNDER_UPDATE_GOLDEN=1 rewrites it instead.
 void compareGolden(const std::string& actual, const QString& name) {
-    if (qEnvironmentVariableIsSet("OVERUNDER_UPDATE_GOLDEN")) {
-        QDir().mkpath(QStringLiteral(OVERUNDER_TEST_DATA_DIR "/knot"));
-        QFile f(golden(name));
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(actual.data(), qint64(actual.size()));
-        return;
-    }
-    const QString expected = readFile(golden(name));
-    QVERIFY2(!expected.isEmpty(), qPrintable("missing golden file " + golden(name)));
-    QCOMPARE(QString::fromStdString(actual), expected);
+    ou::test::compareGolden(actual, "knot", name);
 }
 
 /// Swap the crossing of the torus knot whose strands pass at t = π/6 and 7π/6, by flipping z near them.
@@ -427,7 +406,7 @@ private Q_SLOTS:
     void compiledTablesEqualTheResourceFiles() {
         QFETCH(QString, file);
         QFETCH(QString, compiled);
-        QCOMPARE(compiled, readFile(QStringLiteral(OVERUNDER_SOURCE_DIR "/resources/knots/") + file));
+        QCOMPARE(compiled, readTextFile(QStringLiteral(OVERUNDER_SOURCE_DIR "/resources/knots/") + file));
     }
 
     // Data-driven over the example scenes once they are on main.

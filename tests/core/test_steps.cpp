@@ -1,5 +1,6 @@
 // Tying steps: capture, interpolation for replay, and the arrows of a step sheet.
 
+#include "TestSupport.h"
 #include "io/SceneFormat.h"
 #include "steps/StepSheet.h"
 #include "steps/TyingSteps.h"
@@ -17,11 +18,7 @@ using namespace ou;
 namespace {
 
 Scene example(const char* name) {
-    auto result = loadScene(std::filesystem::path(OVERUNDER_EXAMPLES_DIR) / name);
-    if (!result.ok()) {
-        qFatal("%s", result.error.c_str());
-    }
-    return std::move(*result.scene);
+    return test::loadExample(name);
 }
 
 /// The overhand knot tied in three steps from a straight rope (positions interpolated for the middle step).

@@ -3,6 +3,7 @@
 #include "Document.h"
 #include "MainWindow.h"
 #include "StepsDock.h"
+#include "TestSupport.h"
 #include "Tools.h"
 #include "Viewport.h"
 #include "io/SceneFormat.h"
@@ -22,11 +23,7 @@ using namespace ou::ui;
 namespace {
 
 Scene example(const char* name) {
-    auto result = loadScene(std::filesystem::path(OVERUNDER_EXAMPLES_DIR) / name);
-    if (!result.ok()) {
-        qFatal("%s", result.error.c_str());
-    }
-    return std::move(*result.scene);
+    return test::loadExample(name);
 }
 
 /// Move every point of the first object by (dx, 0, 0) through an undoable scene edit, as a drag would.

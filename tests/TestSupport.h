@@ -1,0 +1,54 @@
+#pragma once
+
+// Helpers shared by the test executables: the examples and golden files, by paths fixed at build time.
+
+#include "io/SceneFormat.h"
+
+#include <QtCore/QDir>
+#include <QtCore/QFile>
+#include <QtCore/QString>
+#include <QtTest/QtTest>
+#include <filesystem>
+
+namespace ou::test {
+
+/// An example scene from examples/ (name with or without ".ovu"); a test that needs it cannot go on without
+/// it.
+inline Scene loadExample(const std::string& name) {
+    const std::string file = name.size() > 4 && name.substr(name.size() - 4) == ".ovu" ? name : name + ".ovu";
+    SceneLoadResult result = loadScene(std::filesystem::path(OVERUNDER_EXAMPLES_DIR) / file);
+    if (!result.ok()) {
+        qFatal("%s", result.error.c_str());
+    }
+    return std::move(*result.scene);
+}
+
+inline QString readTextFile(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        return {};
+    }
+    return QString::fromUtf8(f.readAll());
+}
+
+/// The golden file `name` under tests/data/`folder`.
+inline QString goldenPath(const QString& folder, const QString& name) {
+    return QStringLiteral(OVERUNDER_TEST_DATA_DIR "/") + folder + "/" + name;
+}
+
+/// Compare with a golden file; OVERUNDER_UPDATE_GOLDEN=1 rewrites it instead.
+inline void compareGolden(const std::string& actual, const QString& folder, const QString& name) {
+    const QString path = goldenPath(folder, name);
+    if (qEnvironmentVariableIsSet("OVERUNDER_UPDATE_GOLDEN")) {
+        QDir().mkpath(QFileInfo(path).path());
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(actual.data(), qint64(actual.size()));
+        return;
+    }
+    const QString expected = readTextFile(path);
+    QVERIFY2(!expected.isEmpty(), qPrintable("missing golden file " + path));
+    QCOMPARE(QString::fromStdString(actual), expected);
+}
+
+} // namespace ou::test
