@@ -54,6 +54,10 @@ public:
     SwapTool* swapTool() { return swapTool_; }
     DragTool* dragTool() { return dragTool_; }
     DrawRopeTool* drawRopeTool() { return drawRopeTool_; }
+    StepsDock* stepsDock() { return steps_; }
+    /// File > Export Steps: the step sheet (PDF) or one PNG or SVG per step. Returns an empty string or the
+    /// message (also shown to the user).
+    QString exportSteps(const QString& path);
     void setTool(Tool* tool);
 
     /// The last error shown to the user (empty: none since the last successful open).

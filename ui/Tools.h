@@ -55,7 +55,7 @@ Q_SIGNALS:
     void previewChanged();
     /// A message for the user (an operation that could not be done, and why).
     void message(const QString& text);
-    /// An operation finished and is on the undo stack (the Steps dock may record a step).
+    /// An operation (a swap, a whole drag, a drawn rope) is complete and on the undo stack.
     void operationFinished(const QString& label);
 
 protected:

@@ -58,6 +58,20 @@ void Viewport::setTool(Tool* tool) {
     update();
 }
 
+void Viewport::setStepPreview(const std::optional<std::vector<SceneObject>>& objects) {
+    if (objects) {
+        Scene preview;
+        preview.objects = *objects;
+        stepPreview_ = std::move(preview);
+    } else if (!stepPreview_) {
+        return;
+    } else {
+        stepPreview_.reset();
+    }
+    sceneDirty_ = true;
+    update();
+}
+
 void Viewport::viewTop() {
     camera_.setTopView(document_->scene().bounds());
     fitPending_ = document_->scene().objects.empty();
@@ -71,12 +85,6 @@ void Viewport::viewOrbit() {
 
 void Viewport::viewFit() {
     camera_.fit(document_->scene().bounds());
-    update();
-}
-
-void Viewport::setPreviewObjects(std::optional<std::vector<SceneObject>> objects) {
-    previewObjects_ = std::move(objects);
-    sceneDirty_ = true;
     update();
 }
 
@@ -119,13 +127,8 @@ void Viewport::paintGL() {
         camera_.setTopView(document_->scene().bounds());
         fitPending_ = false;
     }
-    if (sceneDirty_ && previewObjects_) {
-        Scene preview;
-        preview.objects = *previewObjects_;
-        renderer_.setScene(preview);
-        sceneDirty_ = false;
-    } else if (sceneDirty_) {
-        renderer_.setScene(document_->scene());
+    if (sceneDirty_) {
+        renderer_.setScene(stepPreview_ ? *stepPreview_ : document_->scene());
         sceneDirty_ = false;
     }
     if (previewDirty_) {

@@ -25,13 +25,16 @@ public:
     Tool* tool() const { return tool_; }
 
     Camera& camera() { return camera_; }
-    /// Draw these objects instead of the scene's (a tying step being previewed); nullopt shows the scene.
-    void setPreviewObjects(std::optional<std::vector<SceneObject>> objects);
     /// View > Show layers: draw this picture over the ground area (a null image hides it).
     void setLayerMap(const QImage& image, const QRectF& area);
     void viewTop();
     void viewOrbit();
     void viewFit();
+
+    /// Show these objects instead of the scene's (a tying step, or a frame of its replay); nullopt shows the
+    /// scene again. Picking and tools still work on the scene.
+    void setStepPreview(const std::optional<std::vector<SceneObject>>& objects);
+    bool isPreviewingStep() const { return stepPreview_.has_value(); }
 
     /// Empty when OpenGL started, otherwise why it did not.
     QString glError() const { return glError_; }
@@ -64,6 +67,7 @@ private:
     Tool* tool_ = nullptr;
     Camera camera_;
     SceneRenderer renderer_;
+    std::optional<Scene> stepPreview_;
     bool sceneDirty_ = true;
     bool previewDirty_ = true;
     bool fitPending_ = true;
@@ -71,7 +75,6 @@ private:
     Qt::MouseButton navigating_ = Qt::NoButton;
     QPointF lastPosition_;
     Hover hover_;
-    std::optional<std::vector<SceneObject>> previewObjects_;
     QImage layerMap_;
     QRectF layerMapArea_;
     bool layerMapDirty_ = false;

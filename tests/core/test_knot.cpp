@@ -1,6 +1,7 @@
 // Knot diagrams, codes, invariants (through Regina) and identification.
 
 #include "KnotScenes.h"
+#include "TestSupport.h"
 #include "io/SceneFormat.h"
 #include "knot/Codes.h"
 #include "knot/Diagram.h"
@@ -21,30 +22,8 @@ using namespace ou::test;
 
 namespace {
 
-QString readFile(const QString& path) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        return {};
-    }
-    return QString::fromUtf8(f.readAll());
-}
-
-QString golden(const QString& name) {
-    return QStringLiteral(OVERUNDER_TEST_DATA_DIR "/knot/") + name;
-}
-
-/// Compare with a golden file; OVERUNDER_UPDATE_GOLDEN=1 rewrites it instead.
 void compareGolden(const std::string& actual, const QString& name) {
-    if (qEnvironmentVariableIsSet("OVERUNDER_UPDATE_GOLDEN")) {
-        QDir().mkpath(QStringLiteral(OVERUNDER_TEST_DATA_DIR "/knot"));
-        QFile f(golden(name));
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(actual.data(), qint64(actual.size()));
-        return;
-    }
-    const QString expected = readFile(golden(name));
-    QVERIFY2(!expected.isEmpty(), qPrintable("missing golden file " + golden(name)));
-    QCOMPARE(QString::fromStdString(actual), expected);
+    ou::test::compareGolden(actual, "knot", name);
 }
 
 /// Swap the crossing of the torus knot whose strands pass at t = π/6 and 7π/6, by flipping z near them.
@@ -303,6 +282,20 @@ private Q_SLOTS:
         QVERIFY(id.knot.empty());
     }
 
+    void largeDiagramsFallBackToTheJonesPolynomial() {
+        knot::IdentifyOptions options;
+        options.maxHomflyCrossings = 0; // as if every diagram were too large for HOMFLY-PT
+        const knot::KnotIdentification square = knot::identify(squareKnotScene(false), options);
+        QVERIFY(square.homfly.empty());
+        QCOMPARE(QString::fromStdString(square.knot), QStringLiteral("3_1#3_1*"));
+        QVERIFY(QString::fromStdString(square.note).contains("Jones polynomial alone"));
+        options.maxJonesCrossings = 2;
+        const knot::KnotIdentification none = knot::identify(torusKnotScene(5, false, 400), options);
+        QVERIFY(none.knot.empty());
+        QVERIFY(none.jones.empty());
+        QVERIFY(QString::fromStdString(none.note).contains("too many"));
+    }
+
     void hopfLink() {
         const knot::KnotIdentification id = knot::identify(hopfScene());
         QCOMPARE(id.components, 2);
@@ -353,6 +346,9 @@ private Q_SLOTS:
         std::string error;
         QVERIFY2(knot::polynomialsFromPd(knot::pdCode(d), fromPd, error), error.c_str());
         const knot::Polynomials direct = knot::polynomials(d);
+        // The PD code is the one Regina writes for the same diagram (Knot Atlas conventions).
+        QCOMPARE(QString::fromStdString(knot::pdText(knot::pdCode(d))),
+                 QString::fromStdString(knot::reginaPdText(d)));
         QCOMPARE(QString::fromStdString(fromPd.jones), QString::fromStdString(direct.jones));
         QCOMPARE(QString::fromStdString(fromPd.homfly), QString::fromStdString(direct.homfly));
     }
@@ -410,7 +406,7 @@ private Q_SLOTS:
     void compiledTablesEqualTheResourceFiles() {
         QFETCH(QString, file);
         QFETCH(QString, compiled);
-        QCOMPARE(compiled, readFile(QStringLiteral(OVERUNDER_SOURCE_DIR "/resources/knots/") + file));
+        QCOMPARE(compiled, readTextFile(QStringLiteral(OVERUNDER_SOURCE_DIR "/resources/knots/") + file));
     }
 
     // Data-driven over the example scenes once they are on main.
@@ -447,18 +443,6 @@ private Q_SLOTS:
         QString got = QString::fromStdString(id.knot);
         if (!knot.contains('#')) {
             got.remove('*'); // the examples' handedness is the example's choice; a sum's chirality is not
-        }
-        // Known bugs in examples/make_examples.py (reported): the overhand's heights are looked up by point
-        // index, not arc length, which leaves a descending diagram (Gauss code -1 -2 -3 1 2 3: an unknot);
-        // the square knot's crossings alternate, which makes the granny bend (writhe 6), whereas a reef has
-        // the two legs of each bight on the same side of the other bight.
-        if (file == "overhand.ovu" && got == "0_1") {
-            QEXPECT_FAIL("overhand", "examples/overhand.ovu is a descending diagram (make_examples.py)",
-                         Continue);
-        }
-        if (file == "square-knot.ovu" && got == "3_1*#3_1*") {
-            QEXPECT_FAIL("square-knot", "examples/square-knot.ovu is a granny bend (make_examples.py)",
-                         Continue);
         }
         QCOMPARE(got, knot);
     }

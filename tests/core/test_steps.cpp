@@ -1,5 +1,6 @@
 // Tying steps: capture, interpolation for replay, and the arrows of a step sheet.
 
+#include "TestSupport.h"
 #include "io/SceneFormat.h"
 #include "steps/StepSheet.h"
 #include "steps/TyingSteps.h"
@@ -17,11 +18,7 @@ using namespace ou;
 namespace {
 
 Scene example(const char* name) {
-    auto result = loadScene(std::filesystem::path(OVERUNDER_EXAMPLES_DIR) / name);
-    if (!result.ok()) {
-        qFatal("%s", result.error.c_str());
-    }
-    return std::move(*result.scene);
+    return test::loadExample(name);
 }
 
 /// The overhand knot tied in three steps from a straight rope (positions interpolated for the middle step).
@@ -258,6 +255,17 @@ private Q_SLOTS:
         QVERIFY(p.waitForFinished(60000));
         QCOMPARE(p.exitCode(), 1);
         QVERIFY(QString::fromUtf8(p.readAllStandardError()).contains("no tying steps"));
+        // --add appends the scene as a step, for scripts that record a tying sequence.
+        const QString added = dir.filePath("added.ovu");
+        p.start(OVERUNDER_CLI,
+                {"steps", QString(OVERUNDER_EXAMPLES_DIR) + "/trefoil.ovu", "--add", "Tied", "-o", added});
+        QVERIFY(p.waitForFinished(60000));
+        QCOMPARE(p.exitCode(), 0);
+        const auto back = loadScene(added.toStdString());
+        QVERIFY(back.ok());
+        QCOMPARE(back.scene->steps.size(), std::size_t(1));
+        QCOMPARE(back.scene->steps[0].caption, std::string("Tied"));
+        QVERIFY(back.scene->steps[0].objects == back.scene->objects);
     }
 };
 
