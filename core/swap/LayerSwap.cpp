@@ -1,0 +1,437 @@
+// Sections 3.1 and 4.1: the layer swap from the click to the settled scene.
+
+#include "swap/LayerSwap.h"
+
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+
+#if __has_include("physics/Simulator.h")
+#include "physics/Simulator.h"
+#define OVERUNDER_HAS_PHYSICS 1
+#endif
+
+namespace ou::swap {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+double thicknessOf(const Scene& scene, int object) {
+    const SceneObject& o = scene.objects[object];
+    return o.isRope() ? 2.0 * o.rope().radius : o.cloth().thickness;
+}
+
+/// The one place where the simulation is called after a swap.
+bool settleScene(Scene& scene) {
+#ifdef OVERUNDER_HAS_PHYSICS
+    physics::settle(scene);
+    return true;
+#else
+    (void)scene;
+    return false;
+#endif
+}
+
+/// The layer of `region` that is the same piece of object as `layer` (same object, shared fractions).
+int matchLayer(const layers::Region& region, const layers::Layer& layer) {
+    int best = -1, bestShared = 0;
+    for (std::size_t k = 0; k < region.layers.size(); ++k) {
+        const auto& other = region.layers[k];
+        if (other.object != layer.object) {
+            continue;
+        }
+        int shared = 0;
+        for (int f : other.fractions) {
+            shared += std::binary_search(layer.fractions.begin(), layer.fractions.end(), f) ? 1 : 0;
+        }
+        if (shared > bestShared) {
+            bestShared = shared;
+            best = int(k);
+        }
+    }
+    return best;
+}
+
+/// Check a changed scene: the request holds at the point and no layers interpenetrate or violate validity.
+std::string checkResult(const Scene& scene, const Vec2& at, const layers::Layer& top,
+                        const layers::Layer& second, const layers::LayerOptions& options,
+                        const layers::ApparentLayers& before, const std::set<int>& searched) {
+    const layers::ApparentLayers after(scene, options);
+    const int region = after.regionAt(at.x(), at.y());
+    if (region < 0) {
+        return "after the swap nothing lies at the point";
+    }
+    const auto& r = after.regions()[region];
+    const int a = matchLayer(r, top), b = matchLayer(r, second);
+    if (a < 0 || b < 0) {
+        return "after the swap the two layers are no longer both at the point";
+    }
+    if (b > a) {
+        return "the depths could not bring the second layer above the top one";
+    }
+    // Only where the swap changed orders (elsewhere the scene is as it was).
+    const auto changedHere = [&](const layers::Region& reg) {
+        return searched.contains(before.regionAt(reg.sample.x(), reg.sample.y()));
+    };
+    for (const auto& reg : after.regions()) {
+        if (!changedHere(reg)) {
+            continue;
+        }
+        for (std::size_t k = 0; k + 1 < reg.layers.size(); ++k) {
+            bool foldPair = false;
+            for (const auto& e : reg.edges) {
+                foldPair = foldPair || (e.layers[k].kind == layers::LayerCrossing::Folds &&
+                                        e.layers[k].layer == int(k + 1));
+            }
+            if (foldPair) {
+                continue; // the two sides of a fold meet at the fold line
+            }
+            const double need = 0.05 * (thicknessOf(scene, reg.layers[k].object) +
+                                        thicknessOf(scene, reg.layers[k + 1].object));
+            // A pair that was as close before the swap (near a fold or a bend) is not the swap's doing.
+            const int was = before.regionAt(reg.sample.x(), reg.sample.y());
+            const auto& old = before.regions()[was].layers;
+            if (old.size() == reg.layers.size() && old[k].depth - old[k + 1].depth < need) {
+                continue;
+            }
+            if (reg.layers[k].depth - reg.layers[k + 1].depth < need) {
+                return "layers " + std::to_string(k) + " and " + std::to_string(k + 1) + " (" +
+                       std::to_string(reg.layers[k].depth) + ", " + std::to_string(reg.layers[k + 1].depth) +
+                       ") would interpenetrate near (" + std::to_string(reg.sample.x()) + ", " +
+                       std::to_string(reg.sample.y()) + ")";
+            }
+        }
+    }
+    std::set<int> seen;
+    for (const auto& reg : after.regions()) {
+        if (reg.layers.size() < 2 || seen.contains(reg.id) || !changedHere(reg)) {
+            continue;
+        }
+        const LayerProblem p = buildLayerProblem(after, reg.id);
+        for (const auto& pr : p.regions) {
+            seen.insert(pr.source);
+        }
+        if (p.droppedConstraints > 0) {
+            return "the result would violate " + std::to_string(p.droppedConstraints) +
+                   " layer constraint(s) near (" + std::to_string(reg.sample.x()) + ", " +
+                   std::to_string(reg.sample.y()) + ")";
+        }
+    }
+    return {};
+}
+
+} // namespace
+
+std::vector<std::vector<double>> solveLayerDepths(const Scene& scene, const layers::ApparentLayers& apparent,
+                                                  const LayerProblem& problem, const LayerOrders& orders) {
+    const auto& regions = apparent.regions();
+    std::vector<int> base(problem.regions.size());
+    int n = 0;
+    std::map<int, int> index; // region id -> problem index
+    for (std::size_t k = 0; k < problem.regions.size(); ++k) {
+        base[k] = n;
+        n += problem.regions[k].layers;
+        index[problem.regions[k].source] = int(k);
+    }
+    std::vector<Eigen::Triplet<double>> triplets;
+    std::vector<double> rhs;
+    const auto row = [&](std::initializer_list<std::pair<int, double>> terms, double value, double weight) {
+        const int r = int(rhs.size());
+        for (const auto& [v, c] : terms) {
+            triplets.emplace_back(r, v, weight * c);
+        }
+        rhs.push_back(weight * value);
+    };
+    std::vector<double> halfThickness(n, 0.0);
+    for (std::size_t k = 0; k < problem.regions.size(); ++k) {
+        const auto& region = regions[problem.regions[k].source];
+        // Consecutive layers of the new order differ by their mean thickness.
+        const auto& order = orders[k];
+        for (std::size_t m = 0; m + 1 < order.size(); ++m) {
+            const double gap = 0.5 * (thicknessOf(scene, region.layers[order[m]].object) +
+                                      thicknessOf(scene, region.layers[order[m + 1]].object));
+            row({{base[k] + order[m], 1.0}, {base[k] + order[m + 1], -1.0}}, gap, 1.0);
+        }
+        for (int i = 0; i < problem.regions[k].layers; ++i) {
+            halfThickness[base[k] + i] = 0.5 * thicknessOf(scene, region.layers[i].object);
+            // The centre stays: each layer is held weakly at its old depth.
+            row({{base[k] + i, 1.0}}, region.layers[i].depth, 0.1);
+        }
+        // Connected layers across region boundaries are at one depth.
+        std::set<std::pair<int, int>> done;
+        for (const auto& edge : region.edges) {
+            for (std::size_t i = 0; i < edge.layers.size(); ++i) {
+                const auto& lb = edge.layers[i];
+                if (lb.kind != layers::LayerCrossing::Continues || edge.neighbour < 0) {
+                    continue;
+                }
+                const auto it = index.find(edge.neighbour);
+                if (it != index.end()) {
+                    if (edge.neighbour > region.id &&
+                        done.insert({int(i), base[it->second] + lb.layer}).second) {
+                        row({{base[k] + int(i), 1.0}, {base[it->second] + lb.layer, -1.0}}, 0.0, 1.0);
+                    }
+                } else if (done.insert({int(i), -1 - edge.neighbour * 64 - lb.layer}).second) {
+                    // Outside the searched regions nothing moves: hold the layer near its neighbour there.
+                    row({{base[k] + int(i), 1.0}}, regions[edge.neighbour].layers[lb.layer].depth, 0.3);
+                }
+            }
+        }
+    }
+    Eigen::SparseMatrix<double> A(Eigen::Index(rhs.size()), n);
+    A.setFromTriplets(triplets.begin(), triplets.end());
+    const Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(rhs.data(), Eigen::Index(rhs.size()));
+    const Eigen::SparseMatrix<double> normal = A.transpose() * A;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(normal);
+    Eigen::VectorXd d = solver.solve(A.transpose() * b);
+    if (solver.info() != Eigen::Success || !d.allFinite()) {
+        d = Eigen::VectorXd::Zero(n);
+        for (std::size_t k = 0; k < problem.regions.size(); ++k) {
+            for (int i = 0; i < problem.regions[k].layers; ++i) {
+                d[base[k] + i] = regions[problem.regions[k].source].layers[i].depth;
+            }
+        }
+    }
+    // Nothing below the ground: lift everything by the deepest shortfall.
+    double lift = 0.0;
+    for (int v = 0; v < n; ++v) {
+        lift = std::max(lift, halfThickness[v] - d[v]);
+    }
+    std::vector<std::vector<double>> out(problem.regions.size());
+    for (std::size_t k = 0; k < problem.regions.size(); ++k) {
+        for (int i = 0; i < problem.regions[k].layers; ++i) {
+            out[k].push_back(d[base[k] + i] + lift);
+        }
+    }
+    return out;
+}
+
+void applyLayerDepths(Scene& scene, const layers::ApparentLayers& apparent, const LayerProblem& problem,
+                      const std::vector<std::vector<double>>& depths) {
+    // Vertex and sphere depths by a second least-squares problem per object: inside each searched region the
+    // fractions of a layer sit at the layer's depth; elsewhere the shape is kept (differences along mesh
+    // edges and along the rope), and points of no searched layer stay where they are.
+    struct Target {
+        std::vector<int> points;
+        double depth;
+    };
+    std::map<int, std::vector<Target>> targets;
+    for (std::size_t k = 0; k < problem.regions.size(); ++k) {
+        const auto& region = apparent.regions()[problem.regions[k].source];
+        for (std::size_t i = 0; i < region.layers.size(); ++i) {
+            const auto& layer = region.layers[i];
+            const SceneObject& o = scene.objects[layer.object];
+            auto& list = targets[layer.object];
+            const auto inside = [&](const Vec2& p) {
+                bool in = false;
+                for (const auto& ring : region.rings) {
+                    for (std::size_t a = 0, b = ring.size() - 1; a < ring.size(); b = a++) {
+                        if ((ring[a].y() > p.y()) != (ring[b].y() > p.y()) &&
+                            p.x() < ring[a].x() + (p.y() - ring[a].y()) * (ring[b].x() - ring[a].x()) /
+                                                      (ring[b].y() - ring[a].y())) {
+                            in = !in;
+                        }
+                    }
+                }
+                return in;
+            };
+            std::vector<Target> mine;
+            double nearest = INFINITY;
+            Target fallback{{}, depths[k][i]};
+            for (int f : layer.fractions) {
+                std::vector<int> pts;
+                Vec2 centre;
+                if (o.isRope()) {
+                    pts = {f};
+                    centre = o.rope().points[f].head<2>();
+                } else {
+                    const Face& t = o.cloth().faces[f];
+                    pts = {t[0], t[1], t[2]};
+                    centre = (o.cloth().vertices[t[0]] + o.cloth().vertices[t[1]] + o.cloth().vertices[t[2]])
+                                 .head<2>() /
+                             3.0;
+                }
+                if (inside(centre)) {
+                    mine.push_back({pts, depths[k][i]});
+                }
+                const double dist = (centre - region.sample).norm();
+                if (dist < nearest) {
+                    nearest = dist;
+                    fallback.points = pts;
+                }
+            }
+            if (mine.empty() && !fallback.points.empty()) {
+                mine.push_back(fallback);
+            }
+            list.insert(list.end(), mine.begin(), mine.end());
+        }
+    }
+    for (auto& [object, list] : targets) {
+        SceneObject& o = scene.objects[object];
+        std::vector<Vec3>& points = o.points();
+        const int n = int(points.size());
+        std::vector<char> involved(n, 0);
+        std::vector<Eigen::Triplet<double>> triplets;
+        std::vector<double> rhs;
+        for (const Target& t : list) {
+            const int r = int(rhs.size());
+            for (int p : t.points) {
+                triplets.emplace_back(r, p, 1.0 / double(t.points.size()));
+                involved[p] = 1;
+            }
+            rhs.push_back(t.depth);
+        }
+        if (o.isRope()) {
+            // Spheres within a few radii along the rope of a moved one may move too: the rope rises and
+            // falls over that length.
+            const bool closed = o.rope().closed;
+            const int reach = 6;
+            std::vector<char> near = involved;
+            for (int p = 0; p < n; ++p) {
+                if (!involved[p]) {
+                    continue;
+                }
+                for (int d = -reach; d <= reach; ++d) {
+                    const int q = p + d;
+                    if (closed || (q >= 0 && q < n)) {
+                        near[std::size_t((q % n + n) % n)] = 1;
+                    }
+                }
+            }
+            involved = std::move(near);
+        }
+        const auto keepDifference = [&](int a, int b, double w) {
+            const int r = int(rhs.size());
+            triplets.emplace_back(r, a, w);
+            triplets.emplace_back(r, b, -w);
+            rhs.push_back(w * (points[a].z() - points[b].z()));
+        };
+        if (o.isRope()) {
+            const int segs = o.rope().closed ? n : n - 1;
+            for (int k = 0; k < segs; ++k) {
+                keepDifference(k, (k + 1) % n, 0.05);
+            }
+        } else {
+            std::set<std::pair<int, int>> edges;
+            for (const Face& f : o.cloth().faces) {
+                for (int e = 0; e < 3; ++e) {
+                    edges.insert({std::min(f[e], f[(e + 1) % 3]), std::max(f[e], f[(e + 1) % 3])});
+                }
+            }
+            for (const auto& [a, b] : edges) {
+                keepDifference(a, b, 0.05);
+            }
+        }
+        for (int p = 0; p < n; ++p) {
+            const double w = involved[p] ? 0.02 : 1.0;
+            triplets.emplace_back(int(rhs.size()), p, w);
+            rhs.push_back(w * points[p].z());
+        }
+        Eigen::SparseMatrix<double> A(Eigen::Index(rhs.size()), n);
+        A.setFromTriplets(triplets.begin(), triplets.end());
+        const Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(rhs.data(), Eigen::Index(rhs.size()));
+        Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A.transpose() * A);
+        const Eigen::VectorXd z = solver.solve(A.transpose() * b);
+        if (solver.info() != Eigen::Success || !z.allFinite()) {
+            continue;
+        }
+        const double ground = o.isRope() ? o.rope().radius : 0.5 * o.cloth().thickness;
+        for (int p = 0; p < n; ++p) {
+            points[p].z() = std::max(z[p], ground);
+        }
+    }
+}
+
+SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
+    SwapResult result;
+    if (!std::isfinite(at.x()) || !std::isfinite(at.y())) {
+        result.message = "the point is not finite";
+        return result;
+    }
+    auto start = Clock::now();
+    const layers::ApparentLayers apparent(scene, options.layerOptions);
+    result.timing.planarMapMs = msSince(start);
+    const int region = apparent.regionAt(at.x(), at.y());
+    if (region < 0 || apparent.regions()[region].layers.size() < 2) {
+        result.message = region < 0 ? "nothing to swap here: no layer lies at the point"
+                                    : "nothing to swap here: only one layer lies at the point";
+        return result;
+    }
+    const LayerProblem problem = buildLayerProblem(apparent, region);
+    result.regions = int(problem.regions.size());
+    for (const auto& r : problem.regions) {
+        result.layers += r.layers;
+    }
+
+    start = Clock::now();
+    SearchOptions searchOptions;
+    searchOptions.timeLimitSeconds = options.timeLimitSeconds;
+    SearchResult found;
+    if (options.solver == Solver::Exact) {
+        found = solveExact(problem, options.alternative, searchOptions);
+    } else {
+        bool timedOut = false;
+        const std::vector<SearchResult> all = enumerateExhaustive(problem, searchOptions, &timedOut);
+        if (timedOut) {
+            found.status = SearchStatus::TimedOut;
+        } else if (!all.empty()) {
+            found = all[std::size_t(std::max(0, options.alternative)) % all.size()];
+        }
+        if (options.countCombinations && !timedOut) {
+            result.validCombinations = std::int64_t(all.size());
+        }
+    }
+    if (options.countCombinations && options.solver == Solver::Exact) {
+        result.validCombinations = countValidCombinations(problem, searchOptions);
+    }
+    result.timing.searchMs = msSince(start);
+    if (found.status == SearchStatus::TimedOut) {
+        result.message = "the search took longer than " + std::to_string(options.timeLimitSeconds) +
+                         " s and was stopped; nothing changed (deactivate objects to make it smaller)";
+        return result;
+    }
+    if (found.status != SearchStatus::Found) {
+        result.message = "no valid layer order brings the second layer above the top one here";
+        return result;
+    }
+    result.score = found.score;
+    result.flippedPairs = found.flippedPairs;
+    result.orders = found.orders;
+
+    start = Clock::now();
+    Scene changed = scene.clone();
+    const auto depths = solveLayerDepths(scene, apparent, problem, found.orders);
+    applyLayerDepths(changed, apparent, problem, depths);
+    result.timing.depthMs = msSince(start);
+
+    if (options.settle) {
+        start = Clock::now();
+        result.settled = settleScene(changed);
+        result.timing.settleMs = msSince(start);
+    }
+    const auto& clicked = apparent.regions()[region];
+    std::set<int> searched;
+    for (const auto& r : problem.regions) {
+        searched.insert(r.source);
+    }
+    const std::string problemFound = checkResult(changed, at, clicked.layers[0], clicked.layers[1],
+                                                 options.layerOptions, apparent, searched);
+    if (!problemFound.empty()) {
+        result.message = "the swap failed and nothing changed: " + problemFound;
+        return result;
+    }
+    scene = std::move(changed);
+    result.ok = true;
+    if (options.settle && !result.settled) {
+        result.message = "the physics module is not built in: depths were set but not settled";
+    }
+    return result;
+}
+
+} // namespace ou::swap
