@@ -4,6 +4,7 @@
 #include "LayerTestScenes.h"
 #include "SwapTestProblems.h"
 #include "layers/ApparentLayers.h"
+#include "swap/LayerSwap.h"
 #include "swap/Search.h"
 
 #include <QProcess>
@@ -64,6 +65,39 @@ void compareSolvers(const LayerProblem& problem, const char* what) {
 
 layers::ApparentLayers layersOf(const Scene& scene) {
     return layers::ApparentLayers(scene);
+}
+
+/// For each two-layer region of the original: whether the strand that was on top is still on top.
+std::vector<bool> sameCrossings(const Scene& before, const Scene& after) {
+    const layers::ApparentLayers a(before), b(after);
+    std::vector<bool> same;
+    for (const auto& r : a.regions()) {
+        if (r.layers.size() != 2) {
+            continue;
+        }
+        const int at = b.regionAt(r.sample.x(), r.sample.y());
+        if (at < 0 || b.regions()[at].layers.size() != 2) {
+            same.push_back(false);
+            continue;
+        }
+        const auto& top = b.regions()[at].layers[0].fractions;
+        int shared = 0;
+        for (int f : r.layers[0].fractions) {
+            shared += std::binary_search(top.begin(), top.end(), f) ? 1 : 0;
+        }
+        same.push_back(shared > 0);
+    }
+    return same;
+}
+
+/// After a swap: the layers of the result are valid everywhere (nothing the original satisfied is broken).
+void checkValidEverywhere(const Scene& scene) {
+    const layers::ApparentLayers al(scene);
+    for (const auto& r : al.regions()) {
+        if (r.layers.size() >= 2) {
+            QCOMPARE(buildLayerProblem(al, r.id).droppedConstraints, 0);
+        }
+    }
 }
 
 } // namespace
@@ -216,6 +250,212 @@ private Q_SLOTS:
             ++compared;
         }
         QVERIFY(compared >= 300);
+    }
+
+    void knotCrossings_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("crossings");
+        // Changing one crossing of the trefoil's diagram leaves a diagram of the unknot; one crossing of the
+        // cinquefoil's leaves the trefoil's.
+        QTest::newRow("trefoil") << "trefoil.ovu" << 3;
+        QTest::newRow("cinquefoil") << "cinquefoil.ovu" << 5;
+        QTest::newRow("figure-eight") << "figure-eight.ovu" << 4;
+    }
+    void knotCrossings() {
+        QFETCH(QString, file);
+        QFETCH(int, crossings);
+        const Scene original = loadExample(file.toStdString());
+        const layers::ApparentLayers al(original);
+        std::vector<Vec2> points;
+        for (const auto& r : al.regions()) {
+            if (r.layers.size() == 2) {
+                points.push_back(r.sample);
+            }
+        }
+        QCOMPARE(int(points.size()), crossings);
+        for (int c = 0; c < crossings; ++c) {
+            Scene scene = original.clone();
+            const SwapResult r = layerSwap(scene, points[c]);
+            QVERIFY2(r.ok, r.message.c_str());
+            QCOMPARE(r.flippedPairs, 1);
+            const std::vector<bool> same = sameCrossings(original, scene);
+            QCOMPARE(int(same.size()), crossings);
+            for (int k = 0; k < crossings; ++k) {
+                QCOMPARE(bool(same[k]), k != c); // that crossing alone flips
+            }
+            checkValidEverywhere(scene);
+            // Swapping again at the same crossing restores the original crossing states.
+            const SwapResult back = layerSwap(scene, points[c]);
+            QVERIFY2(back.ok, back.message.c_str());
+            for (bool b : sameCrossings(original, scene)) {
+                QVERIFY(b);
+            }
+        }
+    }
+
+    void clothSwaps_data() {
+        QTest::addColumn<QString>("file");
+        for (const char* f :
+             {"napkin.ovu", "napkin-half.ovu", "spiral.ovu", "cards.ovu", "scarf.ovu", "ribbon.ovu"}) {
+            QTest::newRow(f) << f;
+        }
+    }
+    void clothSwaps() {
+        // Every two-layer-or-more region of the example: the swap succeeds (the request holds in the result,
+        // nothing interpenetrates, checked inside layerSwap) and the result is valid everywhere.
+        QFETCH(QString, file);
+        const Scene original = loadExample(file.toStdString());
+        const layers::ApparentLayers al(original);
+        int done = 0;
+        for (const auto& r : al.regions()) {
+            if (r.layers.size() < 2) {
+                continue;
+            }
+            Scene scene = original.clone();
+            const SwapResult result = layerSwap(scene, r.sample);
+            QVERIFY2(result.ok, qPrintable(QString("at (%1, %2): %3")
+                                               .arg(r.sample.x())
+                                               .arg(r.sample.y())
+                                               .arg(QString::fromStdString(result.message))));
+            QVERIFY(!(scene == original));
+            const layers::ApparentLayers after(scene);
+            const auto& now = after.regions()[after.regionAt(r.sample.x(), r.sample.y())];
+            QCOMPARE(now.layers.size(), r.layers.size());
+            checkValidEverywhere(scene);
+            ++done;
+        }
+        QVERIFY(done > 0);
+    }
+
+    void spiralSwapReversesTheLaps() {
+        Scene scene = loadExample("spiral.ovu");
+        const layers::ApparentLayers al(scene);
+        const layers::Region* three = nullptr;
+        for (const auto& r : al.regions()) {
+            if (r.layers.size() == 3) {
+                three = &r;
+            }
+        }
+        QVERIFY(three);
+        const Vec2 at = three->sample;
+        const auto before = three->layers;
+        const SwapResult result = layerSwap(scene, at);
+        QVERIFY2(result.ok, result.message.c_str());
+        const layers::ApparentLayers after(scene);
+        const auto& now = after.regions()[after.regionAt(at.x(), at.y())].layers;
+        // The laps come out in the reverse order: the one that was at the bottom is on top.
+        for (std::size_t k = 0; k < 3; ++k) {
+            int shared = 0;
+            for (int f : now[k].fractions) {
+                shared +=
+                    std::binary_search(before[2 - k].fractions.begin(), before[2 - k].fractions.end(), f);
+            }
+            QVERIFY(shared > 0);
+        }
+    }
+
+    void refusals() {
+        // Fewer than two layers: refused with a message, nothing changed.
+        Scene scene = crossingRopes();
+        const Scene original = scene.clone();
+        SwapResult r = layerSwap(scene, Vec2(0.5, 0.0));
+        QVERIFY(!r.ok);
+        QVERIFY(r.message.find("only one layer") != std::string::npos);
+        r = layerSwap(scene, Vec2(5.0, 5.0));
+        QVERIFY(!r.ok && r.message.find("no layer") != std::string::npos);
+        r = layerSwap(scene, Vec2(NAN, 0.0));
+        QVERIFY(!r.ok);
+        QVERIFY(scene == original);
+        // A search beyond its time limit stops and changes nothing.
+        Scene tie = loadExample("tie.ovu");
+        const Scene tieBefore = tie.clone();
+        const layers::ApparentLayers al(tie);
+        const layers::Region* big = nullptr;
+        for (const auto& reg : al.regions()) {
+            if (reg.layers.size() >= 2 &&
+                (!big || al.listGraphComponent(reg.id).size() > al.listGraphComponent(big->id).size())) {
+                big = &reg;
+            }
+        }
+        SwapOptions options;
+        options.solver = Solver::Exhaustive;
+        options.timeLimitSeconds = 1e-6;
+        r = layerSwap(tie, big->sample, options);
+        QVERIFY(!r.ok);
+        QVERIFY(r.message.find("longer than") != std::string::npos);
+        QVERIFY(tie == tieBefore);
+    }
+
+    void deterministic() {
+        Scene a = loadExample("napkin.ovu"), b = loadExample("napkin.ovu");
+        QVERIFY(layerSwap(a, Vec2(0.5, 0.5)).ok);
+        QVERIFY(layerSwap(b, Vec2(0.5, 0.5)).ok);
+        QVERIFY(a == b);
+    }
+
+    void alternativesCycleOnScenes() {
+        // Repeated clicks with --alternative: distinct results in nondecreasing score, back to the first.
+        const Scene original = loadExample("napkin.ovu");
+        std::vector<double> scores;
+        std::vector<LayerOrders> orders;
+        for (int k = 0; k < 5; ++k) {
+            Scene scene = original.clone();
+            SwapOptions options;
+            options.alternative = k;
+            const SwapResult r = layerSwap(scene, Vec2(0.5, 0.5), options);
+            QVERIFY2(r.ok, r.message.c_str());
+            scores.push_back(r.score);
+            orders.push_back(r.orders);
+        }
+        for (int k = 1; k < 4; ++k) {
+            QVERIFY(scores[k] >= scores[k - 1]);
+            QVERIFY(orders[k] != orders[k - 1]);
+        }
+        QCOMPARE(orders[4], orders[0]);
+    }
+
+    void cli() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("out.ovu");
+        QProcess p;
+        p.start(OVERUNDER_CLI, {"swap", QString(OVERUNDER_EXAMPLES_DIR) + "/napkin.ovu", "--at", "0.5,0.5",
+                                "-o", out, "--count", "--json"});
+        QVERIFY(p.waitForFinished(30000));
+        QCOMPARE(p.exitCode(), 0);
+        const auto j = nlohmann::json::parse(p.readAllStandardOutput().toStdString());
+        QCOMPARE(j["valid_combinations"].get<int>(), 4);
+        QCOMPARE(j["flipped_pairs"].get<int>(), 2);
+        QCOMPARE(j["regions"].get<int>(), 1);
+        QCOMPARE(j["layers"].get<int>(), 4);
+        for (const char* key : {"planar_map", "search", "depth", "settle"}) {
+            QVERIFY(j["timing_ms"].contains(key));
+        }
+        const auto saved = loadScene(out.toStdString());
+        QVERIFY(saved.ok());
+        // Exhaustive gives the same score.
+        QProcess q;
+        q.start(OVERUNDER_CLI, {"swap", QString(OVERUNDER_EXAMPLES_DIR) + "/napkin.ovu", "--at", "0.5,0.5",
+                                "-o", out, "--solver", "exhaustive", "--json"});
+        QVERIFY(q.waitForFinished(30000));
+        QCOMPARE(q.exitCode(), 0);
+        QCOMPARE(nlohmann::json::parse(q.readAllStandardOutput().toStdString())["score"].get<double>(),
+                 j["score"].get<double>());
+        // Bad input and refusals.
+        for (const QStringList& args :
+             {QStringList{"swap", QString(OVERUNDER_EXAMPLES_DIR) + "/napkin.ovu", "--at", "x,1", "-o", out},
+              QStringList{"swap", QString(OVERUNDER_EXAMPLES_DIR) + "/napkin.ovu", "--at", "0.5,0.5", "-o",
+                          out, "--solver", "beam"}}) {
+            QProcess bad;
+            bad.start(OVERUNDER_CLI, args);
+            QVERIFY(bad.waitForFinished(30000));
+            QCOMPARE(bad.exitCode(), 2);
+        }
+        QProcess none;
+        none.start(OVERUNDER_CLI,
+                   {"swap", QString(OVERUNDER_EXAMPLES_DIR) + "/napkin.ovu", "--at", "9,9", "-o", out});
+        QVERIFY(none.waitForFinished(30000));
+        QCOMPARE(none.exitCode(), 1);
+        QVERIFY(none.readAllStandardError().contains("nothing to swap"));
     }
 
     void randomRopeScenes() {
