@@ -42,21 +42,26 @@ void search(benchmark::State& state, const std::string& name, bool exact) {
     const ou::swap::LayerProblem problem = ou::swap::buildLayerProblem(al, region);
     ou::swap::SearchOptions options;
     options.timeLimitSeconds = 60;
-    double score = 0.0;
     for (auto _ : state) {
         const auto r =
             exact ? ou::swap::solveExact(problem, 0, options) : ou::swap::solveExhaustive(problem, options);
-        score = r.score;
-        benchmark::DoNotOptimize(score);
+        if (r.status != ou::swap::SearchStatus::Found) {
+            state.SkipWithError(r.status == ou::swap::SearchStatus::TimedOut ? "timed out" : "no result");
+            break;
+        }
+        benchmark::DoNotOptimize(r.score);
     }
     int layers = 0;
     for (const auto& r : problem.regions) {
         layers += r.layers;
     }
-    state.counters["best_score"] = benchmark::Counter(score);
-    state.counters["regions"] = double(problem.regions.size());
-    state.counters["layers"] = layers;
-    state.counters["valid"] = double(ou::swap::countValidCombinations(problem, options));
+    const auto valid = ou::swap::countValidCombinations(problem, options);
+    // The score of the result, from one more run outside the timed loop.
+    const auto once =
+        exact ? ou::swap::solveExact(problem, 0, options) : ou::swap::solveExhaustive(problem, options);
+    state.SetLabel("regions " + std::to_string(problem.regions.size()) + ", layers " +
+                   std::to_string(layers) + ", score " + std::to_string(once.score) +
+                   ", valid combinations " + std::to_string(valid));
 }
 
 void scaled(benchmark::State& state) {
