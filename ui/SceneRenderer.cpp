@@ -1,0 +1,384 @@
+#include "SceneRenderer.h"
+
+#include <QFile>
+#include <QOpenGLShaderProgram>
+#include <QVector4D>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+// Shaders live in resources/resources.qrc, compiled into this static library; register them once.
+static void initOverunderResources() {
+    Q_INIT_RESOURCE(resources);
+}
+
+namespace ou::ui {
+
+namespace {
+
+QString loadShader(const QString& name) {
+    QFile file(":/overunder/shaders/" + name);
+    if (!file.open(QIODevice::ReadOnly)) {
+        return {};
+    }
+    return QString::fromUtf8(file.readAll());
+}
+
+QString buildProgram(QOpenGLShaderProgram& program, const QString& vertex, const QString& fragment) {
+    if (!program.addShaderFromSourceCode(QOpenGLShader::Vertex, loadShader(vertex)) ||
+        !program.addShaderFromSourceCode(QOpenGLShader::Fragment, loadShader(fragment)) || !program.link()) {
+        return QStringLiteral("shader %1/%2: %3").arg(vertex, fragment, program.log());
+    }
+    return {};
+}
+
+void setColor(QOpenGLShaderProgram& program, const char* name, QColor c) {
+    program.setUniformValue(name, QVector3D(float(c.redF()), float(c.greenF()), float(c.blueF())));
+}
+
+} // namespace
+
+SceneRenderer::SceneRenderer() = default;
+
+SceneRenderer::~SceneRenderer() = default;
+
+QString SceneRenderer::initialize() {
+    initOverunderResources();
+    if (!initializeOpenGLFunctions()) {
+        return QStringLiteral("OpenGL 3.3 core profile is not available");
+    }
+    sceneProgram_ = std::make_unique<QOpenGLShaderProgram>();
+    depthProgram_ = std::make_unique<QOpenGLShaderProgram>();
+    if (QString error = buildProgram(*sceneProgram_, "scene.vert", "scene.frag"); !error.isEmpty()) {
+        return error;
+    }
+    if (QString error = buildProgram(*depthProgram_, "depth.vert", "depth.frag"); !error.isEmpty()) {
+        return error;
+    }
+
+    glGenTextures(1, &heightTexture_);
+    glBindTexture(GL_TEXTURE_2D, heightTexture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, heightMapSize_, heightMapSize_, 0,
+                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float nothingAbove[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, nothingAbove);
+    glGenTextures(1, &groundShadowTexture_);
+    glBindTexture(GL_TEXTURE_2D, groundShadowTexture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, groundShadowSize_, groundShadowSize_, 0, GL_RED, GL_FLOAT,
+                 nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glGenFramebuffers(1, &heightFbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, heightFbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, heightTexture_, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        return QStringLiteral("the height-map framebuffer is incomplete (0x%1)").arg(status, 0, 16);
+    }
+    initialized_ = true;
+    return {};
+}
+
+void SceneRenderer::upload(GpuMesh& gpu, const TriangleMesh& mesh) {
+    if (gpu.vao == 0) {
+        glGenVertexArrays(1, &gpu.vao);
+        glGenBuffers(1, &gpu.vbo);
+        glGenBuffers(1, &gpu.ibo);
+        glGenBuffers(1, &gpu.occlusionVbo);
+    }
+    glBindVertexArray(gpu.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(MeshVertex)), mesh.vertices.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                          reinterpret_cast<const void*>(offsetof(MeshVertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                          reinterpret_cast<const void*>(offsetof(MeshVertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                          reinterpret_cast<const void*>(offsetof(MeshVertex, param)));
+    // No shadow until it is baked.
+    const std::vector<float> unshaded(mesh.vertices.size(), 0.0f);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.occlusionVbo);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(unshaded.size() * sizeof(float)), unshaded.data(),
+                 GL_DYNAMIC_DRAW);
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+    glBindVertexArray(0);
+    gpu.indexCount = int(mesh.indices.size());
+}
+
+void SceneRenderer::destroy(GpuMesh& gpu) {
+    if (gpu.vao != 0) {
+        glDeleteVertexArrays(1, &gpu.vao);
+        glDeleteBuffers(1, &gpu.vbo);
+        glDeleteBuffers(1, &gpu.ibo);
+        glDeleteBuffers(1, &gpu.occlusionVbo);
+    }
+    gpu = GpuMesh{};
+}
+
+void SceneRenderer::setScene(const Scene& scene) {
+    if (!initialized_) {
+        return;
+    }
+    while (meshes_.size() > scene.objects.size()) {
+        destroy(meshes_.back());
+        meshes_.pop_back();
+    }
+    meshes_.resize(scene.objects.size());
+    cpuMeshes_.resize(scene.objects.size());
+    double radiusSum = 0.0;
+    int ropes = 0;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& object = scene.objects[i];
+        GpuMesh& gpu = meshes_[i];
+        cpuMeshes_[i] = buildObjectMesh(object);
+        upload(gpu, cpuMeshes_[i]);
+        gpu.color = QColor(QString::fromStdString(object.color));
+        if (!gpu.color.isValid()) {
+            gpu.color = QColor(QString::fromStdString(Scene::paletteColor(i)));
+        }
+        gpu.visible = object.visible;
+        gpu.isRope = object.isRope();
+        gpu.period = object.isRope() && object.rope().closed ? int(object.rope().points.size()) : 0;
+        if (object.isRope()) {
+            radiusSum += object.rope().radius;
+            ++ropes;
+        }
+    }
+    bounds_ = scene.bounds();
+    if (bounds_.empty()) {
+        bounds_.add(Vec3(-5, -5, 0));
+        bounds_.add(Vec3(5, 5, 0));
+    }
+    const Vec3 extent = bounds_.max - bounds_.min;
+    shadowSoftness_ = ropes > 0 ? radiusSum / ropes : 0.02 * std::max(extent.x(), extent.y());
+
+    // The ground: a square well beyond the scene.
+    const Vec3 centre = 0.5 * (bounds_.min + bounds_.max);
+    const double half = 3.0 * std::max({extent.x(), extent.y(), 1.0});
+    TriangleMesh ground;
+    for (int k = 0; k < 4; ++k) {
+        const double x = centre.x() + ((k == 1 || k == 2) ? half : -half);
+        const double y = centre.y() + (k >= 2 ? half : -half);
+        ground.vertices.push_back(MeshVertex{{float(x), float(y), 0.0f}, {0, 0, 1}, -1.0f});
+    }
+    ground.indices = {0, 1, 2, 0, 2, 3};
+    upload(ground_, ground);
+    heightMapDirty_ = true;
+}
+
+void SceneRenderer::setPreview(const std::optional<Rope>& rope, QColor color) {
+    if (!initialized_) {
+        return;
+    }
+    if (!rope || rope->points.empty()) {
+        preview_.visible = false;
+        return;
+    }
+    upload(preview_, buildRopeMesh(*rope));
+    preview_.color = color;
+    preview_.visible = true;
+    preview_.isRope = true;
+}
+
+void SceneRenderer::renderHeightMap() {
+    const double pad = 4.0 * shadowSoftness_;
+    const Vec3 lo = bounds_.min - Vec3(pad, pad, 0), hi = bounds_.max + Vec3(pad, pad, 0);
+    const Vec3 centre = 0.5 * (lo + hi);
+    shadowTop_ = float(std::max(hi.z(), 0.0) + pad);
+    const float bottom = float(std::min(lo.z(), 0.0) - pad);
+    shadowRange_ = shadowTop_ - bottom;
+    QMatrix4x4 view, projection;
+    view.lookAt(QVector3D(float(centre.x()), float(centre.y()), shadowTop_),
+                QVector3D(float(centre.x()), float(centre.y()), shadowTop_ - 1.0f), QVector3D(0, 1, 0));
+    projection.ortho(float(lo.x() - centre.x()), float(hi.x() - centre.x()), float(lo.y() - centre.y()),
+                     float(hi.y() - centre.y()), 0.0f, shadowRange_);
+    heightMapMatrix_ = projection * view;
+
+    glBindFramebuffer(GL_FRAMEBUFFER, heightFbo_);
+    glViewport(0, 0, heightMapSize_, heightMapSize_);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    depthProgram_->bind();
+    depthProgram_->setUniformValue("viewProjection", heightMapMatrix_);
+    drawMeshes(*depthProgram_, false);
+    depthProgram_->release();
+    heightMapDirty_ = false;
+}
+
+float SceneRenderer::heightAbove(double u, double v) const {
+    // Outside the map nothing is above; inside, bilinear between texels (depth 0 = shadowTop).
+    const int n = heightMapSize_;
+    const double x = u * n - 0.5, y = v * n - 0.5;
+    if (x < 0.0 || y < 0.0 || x > n - 1 || y > n - 1) {
+        return shadowTop_ - shadowRange_;
+    }
+    const int x0 = int(x), y0 = int(y);
+    const int x1 = std::min(x0 + 1, n - 1), y1 = std::min(y0 + 1, n - 1);
+    const float fx = float(x - x0), fy = float(y - y0);
+    auto at = [&](int i, int j) { return heights_[std::size_t(j) * std::size_t(n) + std::size_t(i)]; };
+    const float depth =
+        (at(x0, y0) * (1 - fx) + at(x1, y0) * fx) * (1 - fy) + (at(x0, y1) * (1 - fx) + at(x1, y1) * fx) * fy;
+    return shadowTop_ - depth * shadowRange_;
+}
+
+float SceneRenderer::occlusionAt(const Vec3& p) const {
+    // A disc of taps around the point (a Vogel spiral): each occluder above darkens, less the higher it is.
+    const QVector4D h = heightMapMatrix_ * QVector4D(float(p.x()), float(p.y()), float(p.z()), 1.0f);
+    const double u = 0.5 * h.x() + 0.5, v = 0.5 * h.y() + 0.5;
+    const double uPerWorld = 0.5 * heightMapMatrix_(0, 0), vPerWorld = 0.5 * heightMapMatrix_(1, 1);
+    const double softness = 1.5 * shadowSoftness_, falloff = 3.0 * shadowSoftness_,
+                 bias = 0.08 * shadowSoftness_;
+    constexpr int taps = 24;
+    double occlusion = 0.0;
+    for (int i = 0; i < taps; ++i) {
+        const double r = std::sqrt((i + 0.5) / taps) * softness, a = i * 2.39996323;
+        const double dh =
+            heightAbove(u + std::cos(a) * r * uPerWorld, v + std::sin(a) * r * vPerWorld) - p.z() - bias;
+        if (dh > 0.0) {
+            const double s = std::min(1.0, dh / (2.0 * bias));
+            occlusion += s * s * (3.0 - 2.0 * s) * std::exp(-dh / falloff);
+        }
+    }
+    return float(occlusion / taps);
+}
+
+void SceneRenderer::bakeShadows() {
+    heights_.assign(std::size_t(heightMapSize_) * std::size_t(heightMapSize_), 1.0f);
+    glBindFramebuffer(GL_FRAMEBUFFER, heightFbo_);
+    glReadPixels(0, 0, heightMapSize_, heightMapSize_, GL_DEPTH_COMPONENT, GL_FLOAT, heights_.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    for (std::size_t i = 0; i < meshes_.size(); ++i) {
+        std::vector<float> occlusion;
+        occlusion.reserve(cpuMeshes_[i].vertices.size());
+        for (const MeshVertex& vertex : cpuMeshes_[i].vertices) {
+            const Vec3 p = Vec3(vertex.position[0], vertex.position[1], vertex.position[2]);
+            occlusion.push_back(occlusionAt(p));
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, meshes_[i].occlusionVbo);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(occlusion.size() * sizeof(float)), occlusion.data());
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    // The ground texture covers the same area as the height map.
+    const int n = groundShadowSize_;
+    std::vector<float> ground(std::size_t(n) * std::size_t(n));
+    const QMatrix4x4 inverse = heightMapMatrix_.inverted();
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            const QVector4D w =
+                inverse * QVector4D(float(2.0 * (i + 0.5) / n - 1.0), float(2.0 * (j + 0.5) / n - 1.0), 0, 1);
+            ground[std::size_t(j) * std::size_t(n) + std::size_t(i)] = occlusionAt(Vec3(w.x(), w.y(), 0.0));
+        }
+    }
+    glBindTexture(GL_TEXTURE_2D, groundShadowTexture_);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, n, n, GL_RED, GL_FLOAT, ground.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void SceneRenderer::drawMeshes(QOpenGLShaderProgram& program, bool withColor) {
+    for (std::size_t i = 0; i < meshes_.size(); ++i) {
+        const GpuMesh& gpu = meshes_[i];
+        if (!gpu.visible || gpu.indexCount == 0) {
+            continue;
+        }
+        if (withColor) {
+            setColor(program, "baseColor", gpu.color);
+            const bool hovered = hover_.object == int(i);
+            program.setUniformValue("hoverMode", !hovered ? 0 : (gpu.isRope && hover_.param >= 0.0 ? 1 : 2));
+            program.setUniformValue("hoverParam", float(hover_.param));
+            program.setUniformValue("hoverPeriod", float(gpu.period));
+        }
+        glBindVertexArray(gpu.vao);
+        glDrawElements(GL_TRIANGLES, gpu.indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+    glBindVertexArray(0);
+}
+
+void SceneRenderer::render(const Camera& camera, unsigned fbo, QSize pixelSize) {
+    if (!initialized_) {
+        return;
+    }
+    if (heightMapDirty_) {
+        renderHeightMap();
+        bakeShadows();
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, pixelSize.width(), pixelSize.height());
+    const QColor bg = backgroundColor();
+    glClearColor(float(bg.redF()), float(bg.greenF()), float(bg.blueF()), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+
+    QOpenGLShaderProgram& program = *sceneProgram_;
+    program.bind();
+    program.setUniformValue("viewProjection", camera.viewProjection());
+    program.setUniformValue("eye", camera.eyePosition());
+    program.setUniformValue("groundMatrix", heightMapMatrix_);
+    program.setUniformValue("hoverWidth", 5.0f);
+    program.setUniformValue("groundShadow", 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, groundShadowTexture_);
+
+    // Objects first, so that the depth test skips the ground hidden under them (llvmpipe is fill bound).
+    program.setUniformValue("isGround", false);
+    drawMeshes(program, true);
+    // The ground, pushed back a little so that what touches it wins the depth test.
+    program.setUniformValue("isGround", true);
+    program.setUniformValue("hoverMode", 0);
+    setColor(program, "baseColor", groundColor());
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 1.0f);
+    glBindVertexArray(ground_.vao);
+    glDrawElements(GL_TRIANGLES, ground_.indexCount, GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+
+    if (preview_.visible && preview_.indexCount > 0) {
+        setColor(program, "baseColor", preview_.color);
+        program.setUniformValue("hoverMode", 0);
+        glBindVertexArray(preview_.vao);
+        glDrawElements(GL_TRIANGLES, preview_.indexCount, GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(0);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    program.release();
+}
+
+void SceneRenderer::release() {
+    if (!initialized_) {
+        return;
+    }
+    for (GpuMesh& gpu : meshes_) {
+        destroy(gpu);
+    }
+    meshes_.clear();
+    destroy(preview_);
+    destroy(ground_);
+    glDeleteFramebuffers(1, &heightFbo_);
+    glDeleteTextures(1, &heightTexture_);
+    glDeleteTextures(1, &groundShadowTexture_);
+    sceneProgram_.reset();
+    depthProgram_.reset();
+    initialized_ = false;
+}
+
+} // namespace ou::ui
