@@ -2,17 +2,14 @@
 
 #include "swap/LayerSwap.h"
 
+#include "physics/Simulator.h"
+
 #include <Eigen/Sparse>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <set>
-
-#if __has_include("physics/Simulator.h")
-#include "physics/Simulator.h"
-#define OVERUNDER_HAS_PHYSICS 1
-#endif
 
 namespace ou::swap {
 namespace {
@@ -29,13 +26,8 @@ double thicknessOf(const Scene& scene, int object) {
 
 /// The one place where the simulation is called after a swap.
 bool settleScene(Scene& scene) {
-#ifdef OVERUNDER_HAS_PHYSICS
     physics::settle(scene);
     return true;
-#else
-    (void)scene;
-    return false;
-#endif
 }
 
 /// The layer of `region` that is the same piece of object as `layer` (same object, shared fractions).
@@ -63,14 +55,28 @@ std::string checkResult(const Scene& scene, const Vec2& at, const layers::Layer&
                         const layers::Layer& second, const layers::LayerOptions& options,
                         const layers::ApparentLayers& before, const std::set<int>& searched) {
     const layers::ApparentLayers after(scene, options);
-    const int region = after.regionAt(at.x(), at.y());
-    if (region < 0) {
-        return "after the swap nothing lies at the point";
+    // The simulation may move the crossing a little: look for the two layers at the point or, failing that,
+    // in the nearest region within a few thicknesses that holds them both.
+    const double near = 4.0 * std::max(thicknessOf(scene, top.object), thicknessOf(scene, second.object));
+    int a = -1, b = -1;
+    double bestDistance = INFINITY;
+    for (const auto& reg : after.regions()) {
+        if (reg.layers.size() < 2) {
+            continue;
+        }
+        const int ta = matchLayer(reg, top), tb = matchLayer(reg, second);
+        if (ta < 0 || tb < 0 || ta == tb) {
+            continue;
+        }
+        const double distance = after.regionAt(at.x(), at.y()) == reg.id ? 0.0 : (reg.sample - at).norm();
+        if (distance < bestDistance) {
+            bestDistance = distance;
+            a = ta;
+            b = tb;
+        }
     }
-    const auto& r = after.regions()[region];
-    const int a = matchLayer(r, top), b = matchLayer(r, second);
-    if (a < 0 || b < 0) {
-        return "after the swap the two layers are no longer both at the point";
+    if (a < 0 || bestDistance > near + 1e-12) {
+        return "after the swap the two layers no longer overlap at the point";
     }
     if (b > a) {
         return "the depths could not bring the second layer above the top one";
@@ -428,9 +434,6 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
     }
     scene = std::move(changed);
     result.ok = true;
-    if (options.settle && !result.settled) {
-        result.message = "the physics module is not built in: depths were set but not settled";
-    }
     return result;
 }
 

@@ -273,9 +273,13 @@ private Q_SLOTS:
             }
         }
         QCOMPARE(int(points.size()), crossings);
+        // The crossing states are read at the original crossing points, so the simulation is left out here
+        // (it moves the crossings a little); settledSwap below runs it.
+        SwapOptions options;
+        options.settle = false;
         for (int c = 0; c < crossings; ++c) {
             Scene scene = original.clone();
-            const SwapResult r = layerSwap(scene, points[c]);
+            const SwapResult r = layerSwap(scene, points[c], options);
             QVERIFY2(r.ok, r.message.c_str());
             QCOMPARE(r.flippedPairs, 1);
             const std::vector<bool> same = sameCrossings(original, scene);
@@ -285,7 +289,7 @@ private Q_SLOTS:
             }
             checkValidEverywhere(scene);
             // Swapping again at the same crossing restores the original crossing states.
-            const SwapResult back = layerSwap(scene, points[c]);
+            const SwapResult back = layerSwap(scene, points[c], options);
             QVERIFY2(back.ok, back.message.c_str());
             for (bool b : sameCrossings(original, scene)) {
                 QVERIFY(b);
@@ -312,7 +316,9 @@ private Q_SLOTS:
                 continue;
             }
             Scene scene = original.clone();
-            const SwapResult result = layerSwap(scene, r.sample);
+            SwapOptions options;
+            options.settle = false; // compared region by region at the same points below
+            const SwapResult result = layerSwap(scene, r.sample, options);
             QVERIFY2(result.ok, qPrintable(QString("at (%1, %2): %3")
                                                .arg(r.sample.x())
                                                .arg(r.sample.y())
@@ -327,6 +333,41 @@ private Q_SLOTS:
         QVERIFY(done > 0);
     }
 
+    void settledSwap_data() {
+        QTest::addColumn<QString>("file");
+        for (const char* f : {"trefoil.ovu", "cinquefoil.ovu", "napkin.ovu", "cards.ovu", "spiral.ovu"}) {
+            QTest::newRow(f) << f;
+        }
+    }
+    void settledSwap() {
+        // With the simulation: the swap succeeds, a knot keeps its number of crossings, and the
+        // settled result is valid everywhere (layerSwap itself checks the request and interpenetration).
+        QFETCH(QString, file);
+        Scene scene = loadExample(file.toStdString());
+        const layers::ApparentLayers before(scene);
+        const layers::Region* clicked = nullptr;
+        int multi = 0;
+        for (const auto& r : before.regions()) {
+            if (r.layers.size() >= 2) {
+                clicked = clicked ? clicked : &r;
+                ++multi;
+            }
+        }
+        QVERIFY(clicked);
+        const SwapResult result = layerSwap(scene, clicked->sample);
+        QVERIFY2(result.ok, result.message.c_str());
+        QVERIFY(result.settled);
+        const layers::ApparentLayers after(scene);
+        int multiAfter = 0;
+        for (const auto& r : after.regions()) {
+            multiAfter += r.layers.size() >= 2 ? 1 : 0;
+        }
+        if (scene.objects.front().isRope()) {
+            QCOMPARE(multiAfter, multi); // a knot keeps its crossings; settled cloth may slide at its folds
+        }
+        checkValidEverywhere(scene);
+    }
+
     void spiralSwapReversesTheLaps() {
         Scene scene = loadExample("spiral.ovu");
         const layers::ApparentLayers al(scene);
@@ -339,7 +380,9 @@ private Q_SLOTS:
         QVERIFY(three);
         const Vec2 at = three->sample;
         const auto before = three->layers;
-        const SwapResult result = layerSwap(scene, at);
+        SwapOptions options;
+        options.settle = false;
+        const SwapResult result = layerSwap(scene, at, options);
         QVERIFY2(result.ok, result.message.c_str());
         const layers::ApparentLayers after(scene);
         const auto& now = after.regions()[after.regionAt(at.x(), at.y())].layers;
