@@ -1,20 +1,24 @@
 #include "LayerOperations.h"
 
 #include "drag/LayerDrag.h"
+#include "swap/LayerSwap.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace ou::ui {
 
-bool layerSwapAvailable() {
-    return false;
-}
-
-SwapOutcome swapLayersAt(const Scene&, const Vec2&, int, const std::atomic<bool>&) {
-    // core/swap (ExactSearch) finds layer orders; the step to a scene (depth least squares, section 4.1.3) is
-    // not in core yet. When it is, this is the one call to make: scene, point, alternative, cancel -> scene.
-    return {std::nullopt, "the layer swap is not available yet: core/swap has no scene-level swap to call"};
+SwapOutcome swapLayersAt(const Scene& scene, const Vec2& point, int alternative,
+                         const std::atomic<bool>& cancel) {
+    Scene changed = scene.clone();
+    swap::SwapOptions options;
+    options.alternative = alternative;
+    options.cancel = &cancel;
+    const swap::SwapResult result = swap::layerSwap(changed, point, options);
+    if (!result.ok || cancel.load()) {
+        return {std::nullopt, result.ok ? "the swap was cancelled; nothing changed" : result.message};
+    }
+    return {std::move(changed), result.message};
 }
 
 namespace {

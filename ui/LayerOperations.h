@@ -19,9 +19,6 @@ struct SwapOutcome {
     std::string message;
 };
 
-/// True when this build has the layer swap (core/swap).
-bool layerSwapAvailable();
-
 /// Section 4.1: swap the two top layers at the ground point `point`; `alternative` = 0 for the best
 /// result, 1, 2, ... for the next ones (a repeated click cycles them). May take long: runs off the UI
 /// thread and stops early when `cancel` becomes true.

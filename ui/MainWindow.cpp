@@ -77,7 +77,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(viewport_, &Viewport::hoverChanged, this,
             [this](int layers, int) { layersLabel_->setText(tr("Layers: %1").arg(layers)); });
     qApp->installEventFilter(this);
-    setTool(layerSwapAvailable() ? static_cast<Tool*>(swapTool_) : static_cast<Tool*>(drawRopeTool_));
+    setTool(swapTool_);
     updateTitle();
 }
 

@@ -13,20 +13,11 @@ SwapTool::SwapTool(Document* document, BackgroundRunner runner, QObject* parent)
     : Tool(document, parent), runner_(std::move(runner)) {}
 
 QString SwapTool::hint() const {
-    if (!layerSwapAvailable()) {
-        return tr(
-            "Swap is not available yet: core/swap finds the new layer orders but has no scene-level swap "
-            "(orders to depths, section 4.1.3) to call");
-    }
     return tr("Click where layers overlap to swap the top two; click again to cycle the alternatives");
 }
 
 void SwapTool::release(const ViewInput& input) {
     if (!input.ground) {
-        return;
-    }
-    if (!layerSwapAvailable()) {
-        Q_EMIT message(hint());
         return;
     }
     const Vec2 point(input.ground->x(), input.ground->y());

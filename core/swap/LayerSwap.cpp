@@ -378,6 +378,7 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
     start = Clock::now();
     SearchOptions searchOptions;
     searchOptions.timeLimitSeconds = options.timeLimitSeconds;
+    searchOptions.cancel = options.cancel;
     SearchResult found;
     if (options.solver == Solver::Exact) {
         found = solveExact(problem, options.alternative, searchOptions);
@@ -397,6 +398,10 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
         result.validCombinations = countValidCombinations(problem, searchOptions);
     }
     result.timing.searchMs = msSince(start);
+    if (found.status == SearchStatus::TimedOut && options.cancel != nullptr && options.cancel->load()) {
+        result.message = "the swap was cancelled; nothing changed";
+        return result;
+    }
     if (found.status == SearchStatus::TimedOut) {
         result.message = "the search took longer than " + std::to_string(options.timeLimitSeconds) +
                          " s and was stopped; nothing changed (deactivate objects to make it smaller)";

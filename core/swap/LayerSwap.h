@@ -9,6 +9,7 @@
 #include "swap/LayerProblem.h"
 #include "swap/Search.h"
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 
@@ -28,6 +29,8 @@ struct SwapOptions {
     bool countCombinations = false;
     /// Limit for the search, in seconds; beyond it the swap stops and changes nothing.
     double timeLimitSeconds = 2.0;
+    /// When set and it becomes true, the search stops and nothing changes (the app's Cancel button).
+    const std::atomic<bool>* cancel = nullptr;
     /// Let the simulation settle the result (when the physics module is built in).
     bool settle = true;
     layers::LayerOptions layerOptions;

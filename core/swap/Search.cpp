@@ -20,10 +20,14 @@ int pairIndex(int n, int i, int j) {
 
 struct Deadline {
     Clock::time_point end;
-    explicit Deadline(double seconds)
-        : end(Clock::now() +
-              std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds))) {}
-    bool passed() const { return Clock::now() >= end; }
+    const std::atomic<bool>* cancel;
+    explicit Deadline(const SearchOptions& options)
+        : end(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(options.timeLimitSeconds))),
+          cancel(options.cancel) {}
+    bool passed() const {
+        return (cancel != nullptr && cancel->load(std::memory_order_relaxed)) || Clock::now() >= end;
+    }
 };
 
 } // namespace
@@ -75,10 +79,7 @@ struct ExactSearch::Impl {
     std::vector<int> constraintStamp;
     int constraintRound = 0;
 
-    Impl(const LayerProblem& p, const SearchOptions& o)
-        : problem(p), options(o), deadline(o.timeLimitSeconds) {
-        setUp();
-    }
+    Impl(const LayerProblem& p, const SearchOptions& o) : problem(p), options(o), deadline(o) { setUp(); }
 
     std::pair<int, char> find(int v) {
         char p = 0;
@@ -551,7 +552,7 @@ std::int64_t countValidCombinations(const LayerProblem& problem, const SearchOpt
 
 std::vector<SearchResult> enumerateExhaustive(const LayerProblem& problem, const SearchOptions& options,
                                               bool* timedOut) {
-    const Deadline deadline(options.timeLimitSeconds);
+    const Deadline deadline(options);
     if (timedOut) {
         *timedOut = false;
     }

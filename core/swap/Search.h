@@ -14,6 +14,7 @@
 
 #include "swap/LayerProblem.h"
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 
@@ -22,6 +23,8 @@ namespace ou::swap {
 struct SearchOptions {
     /// Wall-clock limit, in seconds; a search that reaches it stops and reports TimedOut.
     double timeLimitSeconds = 2.0;
+    /// When set and it becomes true (the user pressed Cancel), the search stops as if at its time limit.
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 enum class SearchStatus {

@@ -11,10 +11,12 @@
 #include "Tools.h"
 #include "Viewport.h"
 #include "io/SceneFormat.h"
+#include "knot/Identify.h"
 
 #include <QDir>
 #include <QMouseEvent>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTreeView>
 #include <QtTest>
@@ -116,6 +118,49 @@ private:
     QPointF screenOf(const Vec3& world) { return window_->viewport()->camera().project(world); }
 
 private Q_SLOTS:
+    void clickAtATrefoilCrossingSwapsItAndUndoRestores() {
+        openAndWait(trefoil);
+        window_->viewport()->viewTop();
+        QCoreApplication::processEvents();
+        QVERIFY(window_->viewport()->tool() == static_cast<Tool*>(window_->swapTool())); // the default tool
+        const Scene original = window_->document()->scene().clone();
+        const auto before = test::crossings(original);
+        QCOMPARE(int(before.size()), 3);
+        QCOMPARE(knot::identify(original).knot.substr(0, 3), std::string("3_1"));
+
+        // A left click on the first crossing, as the user would.
+        const QPointF at = screenOf(Vec3(before[0].point.x(), before[0].point.y(), 0.0));
+        sendMouse(window_->viewport(), QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+        sendMouse(window_->viewport(), QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+        window_->tasks()->wait();
+        QCoreApplication::processEvents();
+
+        const Scene swapped = window_->document()->scene().clone();
+        QVERIFY2(!(swapped == original), qPrintable(window_->statusBar()->currentMessage()));
+        const auto after = test::crossings(swapped);
+        QCOMPARE(int(after.size()), 3);
+        // The clicked crossing changed hands, the other two did not: the trefoil became an unknot.
+        int flipped = 0;
+        for (const auto& c : before) {
+            const auto it = std::min_element(after.begin(), after.end(), [&](const auto& a, const auto& b) {
+                return (a.point - c.point).norm() < (b.point - c.point).norm();
+            });
+            const bool same = std::abs(it->over.param - c.over.param) < 4.0;
+            flipped += same ? 0 : 1;
+            if ((c.point - before[0].point).norm() < 1e-9) {
+                QVERIFY(!same);
+            }
+        }
+        QCOMPARE(flipped, 1);
+        QCOMPARE(knot::identify(swapped).knot, std::string("0_1"));
+
+        // Undo restores the scene exactly; redo swaps again.
+        window_->document()->undoStack()->undo();
+        QVERIFY(window_->document()->scene() == original);
+        window_->document()->undoStack()->redo();
+        QVERIFY(window_->document()->scene() == swapped);
+    }
+
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
         QSurfaceFormat::setDefaultFormat(Viewport::requestedFormat());
