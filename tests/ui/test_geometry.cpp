@@ -4,6 +4,7 @@
 #include "Picking.h"
 #include "SceneMesh.h"
 #include "SceneProbe.h"
+#include "TestSupport.h"
 #include "io/SceneFormat.h"
 
 #include <QtTest>
@@ -15,11 +16,7 @@ using namespace ou::ui;
 namespace {
 
 Scene loadExample(const QString& name) {
-    SceneLoadResult result = loadScene(QString(OVERUNDER_EXAMPLES_DIR "/%1.ovu").arg(name).toStdString());
-    if (!result.ok()) {
-        qFatal("cannot load %s: %s", qPrintable(name), result.error.c_str());
-    }
-    return std::move(*result.scene);
+    return test::loadExample(name.toStdString());
 }
 
 /// How many edges are not shared by exactly two triangles (0 for a closed surface).

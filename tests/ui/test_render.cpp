@@ -3,6 +3,7 @@
 
 #include "OffscreenRenderer.h"
 #include "SceneProbe.h"
+#include "TestSupport.h"
 #include "io/SceneFormat.h"
 
 #include <QDir>
@@ -14,11 +15,7 @@ using namespace ou::ui;
 namespace {
 
 Scene loadExample(const QString& name) {
-    SceneLoadResult result = loadScene(QString(OVERUNDER_EXAMPLES_DIR "/%1.ovu").arg(name).toStdString());
-    if (!result.ok()) {
-        qFatal("cannot load example %s: %s", qPrintable(name), result.error.c_str());
-    }
-    return std::move(*result.scene);
+    return test::loadExample(name.toStdString());
 }
 
 /// Save the image when OVERUNDER_TEST_IMAGES names a folder (to look at what the test saw).
