@@ -433,9 +433,7 @@ private Q_SLOTS:
         QFETCH(QString, knot);
         QFETCH(int, components);
         const QString path = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/") + file;
-        if (!QFile::exists(path)) {
-            QSKIP("the example is not on this branch yet");
-        }
+        QVERIFY2(QFile::exists(path), qPrintable("missing example " + path));
         const SceneLoadResult loaded = loadScene(path.toStdString());
         QVERIFY2(loaded.ok(), loaded.error.c_str());
         const knot::KnotIdentification id = knot::identify(*loaded.scene);

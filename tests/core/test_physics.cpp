@@ -252,7 +252,11 @@ void TestPhysics::knotsStayTied_data() {
     QTest::newRow("generated trefoil") << QString();
     const QDir examples(QStringLiteral(OVERUNDER_EXAMPLES_DIR));
     for (const QString& name : examples.entryList({QStringLiteral("*.ovu")}, QDir::Files, QDir::Name)) {
-        QTest::newRow(qPrintable(name)) << examples.filePath(name);
+        // The rope examples: those whose first object is a rope (the cloth examples have none).
+        const SceneLoadResult loaded = loadScene(examples.filePath(name).toStdString());
+        if (loaded.ok() && !loaded.scene->objects.empty() && loaded.scene->objects[0].isRope()) {
+            QTest::newRow(qPrintable(name)) << examples.filePath(name);
+        }
     }
 }
 
@@ -272,9 +276,7 @@ void TestPhysics::knotsStayTied() {
             radius = std::max(radius, o.rope().radius);
         }
     }
-    if (radius == 0) {
-        QSKIP("no rope in this example");
-    }
+    QVERIFY2(radius > 0, "the scene has no rope");
     const std::vector<Crossing> before = crossings(scene);
     const auto rest = segmentLengths(scene);
     QVERIFY(!before.empty() || file.contains(QStringLiteral("unknot")));
