@@ -639,6 +639,13 @@ void Simulator::step() {
             std::fill(s.delta.begin(), s.delta.end(), Vec3::Zero());
             for (std::size_t c = 0; c < clusters; ++c) {
                 const int b = s.clusterBegin[c], e = s.clusterBegin[c + 1];
+                if (draggedRope >= 0 && s.ropeOf[s.members[b]] == draggedRope &&
+                    std::find(s.members.begin() + b, s.members.begin() + e, dragged) !=
+                        s.members.begin() + e) {
+                    // A cluster holding the dragged sphere: the drag bends the rope there, and the
+                    // cluster's pull towards its straight rest shape would drag the whole rope along.
+                    continue;
+                }
                 Vec3 centre = Vec3::Zero();
                 double weight = 0.0;
                 for (int m = b; m < e; ++m) {
@@ -687,10 +694,23 @@ void Simulator::step() {
                 const Vec3 dp = s.prev[i] - s.prev[j];
                 normal = dp.norm() > 1e-9 * minD ? Vec3(dp.normalized()) : Vec3(0, 0, 1);
             }
-            if (under >= 0 && (s.object[i] == under) != (s.object[j] == under) &&
-                std::abs(s.x[i].z() - s.x[j].z()) < 0.5 * minD) {
-                // A drag under: the other object goes over the dragged one.
-                normal.z() += s.object[i] == under ? -1.0 : 1.0;
+            int lower = -1; // in a drag under, the sphere of the pair that goes under
+            if (under >= 0 && std::abs(s.x[i].z() - s.x[j].z()) < 0.5 * minD) {
+                if ((s.object[i] == under) != (s.object[j] == under)) {
+                    lower = s.object[i] == under ? i : j;
+                } else if (s.object[i] == under && s.ropeOf[i] >= 0 && dragged >= 0) {
+                    // The dragged rope meets itself: the part nearer the dragged sphere along the rope
+                    // goes under the other.
+                    const double ai = std::abs(s.arc[i] - s.arc[dragged]);
+                    const double aj = std::abs(s.arc[j] - s.arc[dragged]);
+                    if (ai != aj) {
+                        lower = ai < aj ? i : j;
+                    }
+                }
+            }
+            if (lower >= 0) {
+                // A drag under: the other object (or the other part of the dragged rope) goes over.
+                normal.z() += lower == i ? -1.0 : 1.0;
                 normal.normalize();
             } else if (len < 0.5 * minD) {
                 // Deep in each other (input that interpenetrates): separate by lifting one over the other,
@@ -911,7 +931,14 @@ void Simulator::step() {
     }
 
     // Friction with the ground, for the depth the ground pushed each point up by in this step.
+    // Not for the dragged rope: its chain was just made exact from the dragged sphere outwards, and taking
+    // back part of each sphere's slide would leave every segment a little stretched, which the next step's
+    // sweep would pull in from the whole rope at once (the rope would slide wholesale towards the drag and
+    // coil up there).
     for (std::size_t i = 0; i < n; ++i) {
+        if (draggedRope >= 0 && s.ropeOf[i] == draggedRope) {
+            continue;
+        }
         if (s.groundDepth[i] > 0 && s.invMass[i] > 0) {
             Vec3 slide = s.x[i] - s.prev[i];
             slide.z() = 0;
