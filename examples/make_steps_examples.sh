@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Generates the tying-step examples from a straight rope, with the app's own operations only
+# (overunder-cli drag, settle, steps --add):
+#   examples/overhand-steps.ovu   a straight rope tied into an overhand knot (identifies as the trefoil)
+#
+# Run from the repository root after a build:
+#   bash examples/make_steps_examples.sh [path/to/overunder-cli]
+# (default: build/bin/overunder-cli). The result is deterministic: the same build gives the same files.
+#
+# STATUS: work in progress. With the physics of this commit the drag sequence below does not yet tie the
+# knot (the drag of the end over the standing part still pulls the whole rope along), so the script checks
+# the final step with `identify` and refuses to write examples/overhand-steps.ovu unless it is a trefoil.
+set -euo pipefail
+
+cd "$(dirname "$0")/.."
+CLI=${1:-build/bin/overunder-cli}
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+
+# A straight rope of N spheres of radius 0.5 along the x axis from x = X0 to X1, resting on the ground.
+straight_rope() { # id name color N X0 X1 Y
+    local id=$1 name=$2 color=$3 n=$4 x0=$5 x1=$6 y=$7
+    printf '    {\n      "kind": "rope", "id": "%s", "name": "%s", "color": "%s",\n' "$id" "$name" "$color"
+    printf '      "visible": true, "active": true, "radius": 0.5, "closed": false,\n      "points": [\n'
+    awk -v n="$n" -v x0="$x0" -v x1="$x1" -v y="$y" 'BEGIN {
+        for (i = 0; i < n; ++i) {
+            printf "        [%.6f, %.6f, 0.5]%s\n", x0 + (x1 - x0) * i / (n - 1), y, (i + 1 < n ? "," : "")
+        }
+    }'
+    printf '      ]\n    }'
+}
+
+# drag SCENE OBJECT SPHERE X,Y [--under]: one drag of the CLI, in place.
+drag() {
+    local scene=$1 object=$2 sphere=$3 to=$4
+    shift 4
+    "$CLI" drag "$scene" --object "$object" --fraction "$sphere" --to "$to" "$@" -o "$WORK/next.ovu" >/dev/null
+    mv "$WORK/next.ovu" "$scene"
+}
+
+# step SCENE CAPTION: record the scene as the next tying step, in place.
+step() {
+    "$CLI" steps "$1" --add "$2" -o "$WORK/next.ovu" >/dev/null
+    mv "$WORK/next.ovu" "$1"
+}
+
+# --- Overhand knot ---------------------------------------------------------------------------------------
+# The working end is sphere 0 at x = -20; the standing part runs to x = 20. The end goes up and back over
+# the standing part (a loop), round below it, up under the loop's bottom and over its top.
+overhand() {
+    local scene=$WORK/overhand.ovu
+    {
+        printf '{\n  "format": "overunder-scene",\n  "version": 1,\n  "objects": [\n'
+        straight_rope rope-1 "Rope" "#2980b9" 160 -20 20 0
+        printf '\n  ]\n}\n'
+    } >"$scene"
+    step "$scene" "Start with a straight rope; the working end is on the left"
+    drag "$scene" rope-1 0 -10,8
+    step "$scene" "Lift the working end up and to the right"
+    drag "$scene" rope-1 0 -6,-5
+    step "$scene" "Make a loop: lay the end over the standing part"
+    drag "$scene" rope-1 0 -10,-4
+    step "$scene" "Bring the end round behind the loop"
+    drag "$scene" rope-1 0 -10,4 --under
+    step "$scene" "Pass the end up under the standing part, into the loop"
+    drag "$scene" rope-1 0 -10,13
+    step "$scene" "Out over the top of the loop: this is the overhand knot"
+    local knot
+    knot=$("$CLI" identify "$scene" --json | sed -n 's/.*"knot": "\([^"]*\)".*/\1/p')
+    if [[ $knot != 3_1 && $knot != "3_1*" ]]; then
+        echo "make_steps_examples.sh: the overhand sequence gives $knot, not the trefoil; nothing written" >&2
+        return 1
+    fi
+    cp "$scene" examples/overhand-steps.ovu
+}
+
+overhand
