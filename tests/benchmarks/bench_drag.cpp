@@ -3,6 +3,7 @@
 // the layer lists at the current and the target position, the bounds and the depth. The simulation step is
 // BM_SimStep.
 
+#include "BenchScenes.h"
 #include "drag/LayerDrag.h"
 
 #include <benchmark/benchmark.h>
@@ -12,22 +13,8 @@ namespace {
 using namespace ou;
 
 Scene serpentineWithEnd(int spheres) {
-    const double r = 0.5, spacing = 0.9 * r, rowGap = 2.5 * r;
-    const int perRow = 100;
-    Rope rope;
-    rope.radius = r;
-    for (int k = 0; k < spheres; ++k) {
-        const int row = k / perRow, along = k % perRow;
-        const double x = (row % 2 == 0 ? along : perRow - 1 - along) * spacing;
-        rope.points.emplace_back(x, row * rowGap + (along == perRow - 1 ? 0.5 * rowGap : 0.0), r);
-    }
-    SceneObject o;
-    o.id = "rope";
-    o.name = "rope";
-    o.color = "#cc3333";
-    o.shape = std::move(rope);
-    Scene scene;
-    scene.objects.push_back(std::move(o));
+    const double r = 0.5, spacing = 0.9 * r;
+    Scene scene = bench::serpentineRope(spheres);
     // A short rope whose end lies just beside the first row, about to be dragged over it.
     Rope end;
     end.radius = r;

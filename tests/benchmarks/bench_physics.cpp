@@ -1,6 +1,7 @@
 // BM_SimStep/rope/N and BM_SimStep/cloth/N: one simulation step of a rope of N spheres lying in a serpentine
 // on the ground, and of a cloth of about N vertices lying on the ground with a fold across it.
 
+#include "BenchScenes.h"
 #include "physics/Simulator.h"
 
 #include <benchmark/benchmark.h>
@@ -9,27 +10,7 @@
 namespace {
 
 using namespace ou;
-
-Scene serpentineRope(int spheres) {
-    const double r = 0.5, spacing = 0.9 * r, rowGap = 2.5 * r;
-    const int perRow = 100;
-    Rope rope;
-    rope.radius = r;
-    for (int k = 0; k < spheres; ++k) {
-        const int row = k / perRow, along = k % perRow;
-        const double x = (row % 2 == 0 ? along : perRow - 1 - along) * spacing;
-        // The turn at the end of each row is a half circle between this row and the next.
-        rope.points.emplace_back(x, row * rowGap + (along == perRow - 1 ? 0.5 * rowGap : 0.0), r);
-    }
-    SceneObject o;
-    o.id = "rope";
-    o.name = "rope";
-    o.color = "#cc3333";
-    o.shape = std::move(rope);
-    Scene scene;
-    scene.objects.push_back(std::move(o));
-    return scene;
-}
+using bench::serpentineRope;
 
 Scene foldedCloth(int vertices) {
     const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(vertices))));

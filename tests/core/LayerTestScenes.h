@@ -2,6 +2,7 @@
 
 // Scenes with known layer structure, shared by test_layers, test_planar_map and test_swap.
 
+#include "RopeChecks.h"
 #include "io/SceneFormat.h"
 #include "model/Polyline.h"
 #include "model/Scene.h"
@@ -13,18 +14,10 @@
 
 namespace ou::testing {
 
+/// A rope object (see ropeObject in RopeChecks.h), with the small radius the layer tests use by default.
 inline SceneObject makeRope(const std::string& id, std::vector<Vec3> points, double radius = 0.1,
                             bool closed = false) {
-    SceneObject o;
-    o.id = id;
-    o.name = id;
-    o.color = "#336699";
-    Rope rope;
-    rope.radius = radius;
-    rope.closed = closed;
-    rope.points = std::move(points);
-    o.shape = std::move(rope);
-    return o;
+    return ropeObject(id, std::move(points), radius, closed);
 }
 
 /// A straight rope from a to b with spheres at most radius/2 apart; `lift(s)` adds height along it (s in
