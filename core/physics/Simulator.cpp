@@ -865,6 +865,17 @@ void Simulator::step() {
         }
 
         // Distance constraints: rope chains and cloth edges.
+        const auto projectDistance = [&s](const Constraint& c) {
+            const Vec3 d = s.x[c.b] - s.x[c.a];
+            const double len = d.norm();
+            const double w = s.invMass[c.a] + s.invMass[c.b];
+            if (!(len > 1e-12) || w == 0) {
+                return;
+            }
+            const Vec3 corr = d * ((len - c.rest) / (len * w));
+            s.x[c.a] += corr * s.invMass[c.a];
+            s.x[c.b] -= corr * s.invMass[c.b];
+        };
         for (std::size_t r = 0; r < s.ropes.size(); ++r) {
             const int cb = s.chainBegin[r], ce = s.chainBegin[r + 1];
             if (static_cast<int>(r) == draggedRope) {
@@ -890,28 +901,11 @@ void Simulator::step() {
             }
             const bool forward = (it % 2) == 0;
             for (int k = 0; k < ce - cb; ++k) {
-                const Constraint& c = s.chain[forward ? cb + k : ce - 1 - k];
-                const Vec3 d = s.x[c.b] - s.x[c.a];
-                const double len = d.norm();
-                const double w = s.invMass[c.a] + s.invMass[c.b];
-                if (!(len > 1e-12) || w == 0) {
-                    continue;
-                }
-                const Vec3 corr = d * ((len - c.rest) / (len * w));
-                s.x[c.a] += corr * s.invMass[c.a];
-                s.x[c.b] -= corr * s.invMass[c.b];
+                projectDistance(s.chain[forward ? cb + k : ce - 1 - k]);
             }
         }
         for (const Constraint& c : s.edges) {
-            const Vec3 d = s.x[c.b] - s.x[c.a];
-            const double len = d.norm();
-            const double w = s.invMass[c.a] + s.invMass[c.b];
-            if (!(len > 1e-12) || w == 0) {
-                continue;
-            }
-            const Vec3 corr = d * ((len - c.rest) / (len * w));
-            s.x[c.a] += corr * s.invMass[c.a];
-            s.x[c.b] -= corr * s.invMass[c.b];
+            projectDistance(c);
         }
 
         // The ground, the held depths and the dragged point.
