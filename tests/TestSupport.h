@@ -6,6 +6,7 @@
 
 #include <QtCore/QDir>
 #include <QtCore/QFile>
+#include <QtCore/QProcess>
 #include <QtCore/QString>
 #include <QtTest/QtTest>
 #include <filesystem>
@@ -49,6 +50,25 @@ inline void compareGolden(const std::string& actual, const QString& folder, cons
     const QString expected = readTextFile(path);
     QVERIFY2(!expected.isEmpty(), qPrintable("missing golden file " + path));
     QCOMPARE(QString::fromStdString(actual), expected);
+}
+
+/// What overunder-cli printed and returned (code -1: it did not finish in time, -2: it crashed).
+struct CliRun {
+    int code = -1;
+    QByteArray out, err;
+};
+
+/// Run overunder-cli with these arguments and wait for it.
+inline CliRun runCli(const QStringList& arguments, int timeoutMs = 60000) {
+    QProcess process;
+    process.start(QStringLiteral(OVERUNDER_CLI), arguments);
+    if (!process.waitForFinished(timeoutMs)) {
+        process.kill();
+        process.waitForFinished();
+        return {-1, {}, "timed out"};
+    }
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
+            process.readAllStandardOutput(), process.readAllStandardError()};
 }
 
 } // namespace ou::test

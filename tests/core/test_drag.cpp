@@ -3,6 +3,7 @@
 // bounds themselves, and `overunder-cli drag`.
 
 #include "RopeChecks.h"
+#include "TestSupport.h"
 #include "drag/LayerDrag.h"
 #include "io/SceneFormat.h"
 
@@ -249,17 +250,8 @@ void TestDrag::cardDraggedUnderAnotherEndsBelow() {
 }
 
 namespace {
-struct Run {
-    int code;
-    QByteArray out, err;
-};
-Run runCli(const QStringList& arguments) {
-    QProcess process;
-    process.start(QStringLiteral(OVERUNDER_CLI), arguments);
-    process.waitForFinished(60000);
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-            process.readAllStandardOutput(), process.readAllStandardError()};
-}
+using Run = test::CliRun;
+using test::runCli;
 Scene twoRopes() {
     Scene scene;
     scene.objects.push_back(crossRope("lying", 0));

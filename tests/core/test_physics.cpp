@@ -2,6 +2,7 @@
 // extreme drags, interpenetrating input, determinism, and `overunder-cli settle`.
 
 #include "RopeChecks.h"
+#include "TestSupport.h"
 #include "io/SceneFormat.h"
 #include "model/Polyline.h"
 #include "physics/Simulator.h"
@@ -568,17 +569,8 @@ void TestPhysics::settleReportsTheStepLimit() {
 }
 
 namespace {
-struct Run {
-    int code;
-    QByteArray out, err;
-};
-Run runCli(const QStringList& arguments) {
-    QProcess process;
-    process.start(QStringLiteral(OVERUNDER_CLI), arguments);
-    process.waitForFinished(60000);
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-            process.readAllStandardOutput(), process.readAllStandardError()};
-}
+using Run = test::CliRun;
+using test::runCli;
 } // namespace
 
 void TestPhysics::cliSettle() {

@@ -1,6 +1,7 @@
 // The scene format v1: round trip, every kind of bad input, the examples, resampling, and the CLI's front
 // door.
 
+#include "TestSupport.h"
 #include "io/SceneFormat.h"
 #include "model/Polyline.h"
 
@@ -71,15 +72,8 @@ struct CliResult {
 };
 
 CliResult runCli(const QStringList& args) {
-    QProcess process;
-    process.start(OVERUNDER_CLI, args);
-    if (!process.waitForFinished(60000)) {
-        process.kill();
-        return {-1, {}, "timed out"};
-    }
-    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2,
-            QString::fromUtf8(process.readAllStandardOutput()),
-            QString::fromUtf8(process.readAllStandardError())};
+    const test::CliRun run = test::runCli(args);
+    return {run.code, QString::fromUtf8(run.out), QString::fromUtf8(run.err)};
 }
 
 } // namespace
