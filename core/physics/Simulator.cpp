@@ -178,6 +178,9 @@ struct Simulator::State {
     }
 
     void build(const Scene& scene);
+    /// Positions from the scene (edits made between steps are picked up); points that are not finite keep
+    /// theirs.
+    void load(const Scene& scene);
     void capture(const Scene& scene, const SimulationOptions& options);
 };
 
@@ -261,6 +264,17 @@ void Simulator::State::build(const Scene& scene) {
     prev = x;
     start = x;
     delta.assign(N, Vec3::Zero());
+}
+
+void Simulator::State::load(const Scene& scene) {
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        const auto& pts = scene.objects[k].points();
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            if (finite(pts[i])) {
+                x[objectBegin[k] + i] = pts[i];
+            }
+        }
+    }
 }
 
 void Simulator::State::capture(const Scene& scene, const SimulationOptions& options) {
@@ -526,14 +540,7 @@ void Simulator::captureRestShape() {
     if (s.signature != State::signatureOf(scene_) || s.x.empty()) {
         s.build(scene_);
     }
-    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
-        const auto& pts = scene_.objects[k].points();
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-            if (finite(pts[i])) {
-                s.x[s.objectBegin[k] + i] = pts[i];
-            }
-        }
-    }
+    s.load(scene_);
     s.capture(scene_, options_);
     s.contactsStale = true;
 }
@@ -572,118 +579,559 @@ void Simulator::clearDrag() {
     drag_.reset();
 }
 
-void Simulator::step() {
-    State& s = *state_;
-    if (s.signature != State::signatureOf(scene_)) {
-        captureRestShape();
-        drag_.reset();
+namespace {
+
+/// The fraction of a sliding motion of length `slide` that Coulomb friction (coefficient `mu`) removes
+/// after resolving a penetration `depth`: all of it when it is short enough (static friction), else that
+/// much of it (kinetic friction).
+double frictionFraction(double mu, double slide, double depth) {
+    if (!(slide > 0)) {
+        return 0.0;
     }
-    const std::size_t n = s.x.size();
-    // Pick up edits made to the scene between steps.
-    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
-        const auto& pts = scene_.objects[k].points();
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-            if (finite(pts[i])) {
-                s.x[s.objectBegin[k] + i] = pts[i];
-            }
-        }
-    }
-    s.start = s.x;
+    return slide <= mu * depth ? 1.0 : mu * depth / slide;
+}
+
+/// What the drag means for one step.
+struct DragStep {
+    const DragTarget* target = nullptr; ///< the drag, or none
+    int dragged = -1;                   ///< the dragged point (global index), or -1
+    Vec3 at = Vec3::Zero();             ///< where the dragged point is held during the step
+    int rope = -1;                      ///< the dragged rope (index into the ropes), or -1
+    std::array<RopeArm, 2> arms;        ///< of the dragged rope, one each way from the dragged sphere
+    std::vector<char> armCovered;       ///< per chain segment of the dragged rope: solved along an arm
+    bool followLeader = false;          ///< the dragged rope's arms are solved by following the leader
+    int under = -1;                     ///< in a drag under, the dragged object
+};
+
+/// Every point moves freely but the pinned ones.
+void holdPins(Simulator::State& s, const Scene& scene) {
     std::fill(s.invMass.begin(), s.invMass.end(), 1.0);
-    // Pinned points do not move.
-    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
-        for (const int p : scene_.objects[k].pinned) {
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        for (const int p : scene.objects[k].pinned) {
             if (p >= 0 && p < s.objectBegin[k + 1] - s.objectBegin[k]) {
                 s.invMass[s.objectBegin[k] + p] = 0.0;
             }
         }
     }
+}
 
-    // The drag: move the dragged point (or the whole object) towards the target, a bounded distance.
-    std::array<RopeArm, 2> arms;
-    std::vector<char> armCovered;
-    int dragged = -1;
-    Vec3 draggedAt = Vec3::Zero();
-    if (drag_) {
-        dragged = s.objectBegin[drag_->object] + drag_->point;
-        const Vec3 move = clampLength(drag_->target - s.x[dragged], options_.maxDragStep * s.size[dragged]);
-        if (drag_->intact) {
-            // The object moves rigidly in the view; the depth of the dragged point is its own.
-            const Vec3 shift(move.x(), move.y(), 0.0);
-            for (int i = s.objectBegin[drag_->object]; i < s.objectBegin[drag_->object + 1]; ++i) {
-                s.x[i] += shift;
-            }
-            s.x[dragged].z() += move.z();
-        } else {
-            s.x[dragged] += move;
-        }
-        if (s.ropeOf[dragged] >= 0) {
-            // The arms of the rope from the dragged sphere, each to an end or to the nearest held sphere
-            // (round the loop for a closed rope); the chain segments they span are solved by following the
-            // leader.
-            const int r = s.ropeOf[dragged];
-            const RopeInfo& rope = s.ropes[r];
-            const int local = dragged - rope.begin;
-            const int cb = s.chainBegin[r];
-            armCovered.assign(std::size_t(s.chainBegin[r + 1] - cb), 0);
-            for (int a = 0; a < 2; ++a) {
-                RopeArm& arm = arms[std::size_t(a)];
-                arm = RopeArm{{local}, -1, 0.0};
-                walkAlongRope(rope, local, a == 0 ? 1 : -1, [&](int i, int crossed) {
-                    armCovered[std::size_t(crossed)] = 1;
-                    arm.reach += s.chain[cb + crossed].rest;
-                    if (s.invMass[rope.begin + i] == 0.0) {
-                        arm.held = i;
-                        return false;
-                    }
-                    arm.path.push_back(i);
-                    return true;
-                });
-                if (arm.held >= 0 && !drag_->intact) {
-                    // The dragged sphere stays within reach of the held one, the rope between them being as
-                    // long as it is; a little short of the full length, as a rope pulled dead straight
-                    // cannot be solved for at both ends.
-                    const Vec3 held = s.x[rope.begin + arm.held];
-                    s.x[dragged] = held + clampLength(s.x[dragged] - held, 0.98 * arm.reach);
-                }
-            }
-        }
-        draggedAt = s.x[dragged];
-        s.invMass[dragged] = 0.0;
+/// The drag target stage: the dragged point (or the whole object) moves towards the target, a bounded
+/// distance, and is held there for the step; a dragged rope's arms are found.
+DragStep moveDragged(Simulator::State& s, const SimulationOptions& options, const DragTarget* drag) {
+    DragStep d;
+    if (!drag) {
+        return d;
     }
-
-    // Prediction: gravity, damping, a velocity clamp.
-    const double dt = options_.timeStep;
-    const double keep = 1.0 - std::clamp(options_.damping, 0.0, 1.0);
-    s.prev = s.x;
-    s.groundDepth.assign(n, 0.0);
-    const double mu = std::max(0.0, options_.friction);
-    // The fraction of a sliding motion of this length that friction removes, after resolving `depth`.
-    auto frictionFraction = [mu](double slide, double depth) {
-        if (!(slide > 0)) {
-            return 0.0;
+    d.target = drag;
+    d.under = drag->passUnder ? drag->object : -1;
+    const int dragged = s.objectBegin[drag->object] + drag->point;
+    d.dragged = dragged;
+    const Vec3 move = clampLength(drag->target - s.x[dragged], options.maxDragStep * s.size[dragged]);
+    if (drag->intact) {
+        // The object moves rigidly in the view; the depth of the dragged point is its own.
+        const Vec3 shift(move.x(), move.y(), 0.0);
+        for (int i = s.objectBegin[drag->object]; i < s.objectBegin[drag->object + 1]; ++i) {
+            s.x[i] += shift;
         }
-        return slide <= mu * depth ? 1.0 : mu * depth / slide;
-    };
-    for (std::size_t i = 0; i < n; ++i) {
+        s.x[dragged].z() += move.z();
+    } else {
+        s.x[dragged] += move;
+    }
+    if (s.ropeOf[dragged] >= 0) {
+        // The arms of the rope from the dragged sphere, each to an end or to the nearest held sphere (round
+        // the loop for a closed rope); the chain segments they span are solved by following the leader.
+        d.rope = s.ropeOf[dragged];
+        const RopeInfo& rope = s.ropes[d.rope];
+        const int local = dragged - rope.begin;
+        const int cb = s.chainBegin[d.rope];
+        d.armCovered.assign(std::size_t(s.chainBegin[d.rope + 1] - cb), 0);
+        for (int a = 0; a < 2; ++a) {
+            RopeArm& arm = d.arms[std::size_t(a)];
+            arm = RopeArm{{local}, -1, 0.0};
+            walkAlongRope(rope, local, a == 0 ? 1 : -1, [&](int i, int crossed) {
+                d.armCovered[std::size_t(crossed)] = 1;
+                arm.reach += s.chain[cb + crossed].rest;
+                if (s.invMass[rope.begin + i] == 0.0) {
+                    arm.held = i;
+                    return false;
+                }
+                arm.path.push_back(i);
+                return true;
+            });
+            if (arm.held >= 0 && !drag->intact) {
+                // The dragged sphere stays within reach of the held one, the rope between them being as long
+                // as it is; a little short of the full length, as a rope pulled dead straight cannot be
+                // solved for at both ends.
+                const Vec3 held = s.x[rope.begin + arm.held];
+                s.x[dragged] = held + clampLength(s.x[dragged] - held, 0.98 * arm.reach);
+            }
+        }
+        // A closed rope dragged without a held sphere is solved as any other.
+        d.followLeader = !rope.closed || d.arms[0].held >= 0;
+    }
+    d.at = s.x[dragged];
+    s.invMass[dragged] = 0.0;
+    return d;
+}
+
+/// Prediction: gravity, damping and a velocity clamp move every free point ahead.
+void predict(Simulator::State& s, const SimulationOptions& options) {
+    const double dt = options.timeStep;
+    const double keep = 1.0 - std::clamp(options.damping, 0.0, 1.0);
+    s.prev = s.x;
+    s.groundDepth.assign(s.x.size(), 0.0);
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
         if (s.invMass[i] == 0.0) {
             s.v[i].setZero();
             continue;
         }
         Vec3 v = s.v[i];
-        v.z() -= options_.gravity * dt;
+        v.z() -= options.gravity * dt;
         v *= keep;
-        v = clampLength(v, options_.maxStepMotion * s.size[i] / dt);
+        v = clampLength(v, options.maxStepMotion * s.size[i] / dt);
         if (!finite(v)) {
             v.setZero();
         }
         s.v[i] = v;
         s.x[i] += v * dt;
     }
+}
+
+/// Shape matching (Müller et al. 2005), the corrections of overlapping clusters averaged.
+void matchShapes(Simulator::State& s, const SimulationOptions& options, const DragStep& drag) {
+    const double stiffness = std::clamp(options.shapeStiffness, 0.0, 1.0);
+    const double clothStiffness = std::clamp(options.clothShapeStiffness, 0.0, 1.0);
+    const double vertical = std::clamp(options.verticalShapeWeight, 0.0, 1.0);
+    const std::size_t clusters = s.clusterBegin.empty() ? 0 : s.clusterBegin.size() - 1;
+    if (!(stiffness > 0 || clothStiffness > 0) || clusters == 0) {
+        return;
+    }
+    std::fill(s.delta.begin(), s.delta.end(), Vec3::Zero());
+    for (std::size_t c = 0; c < clusters; ++c) {
+        const int b = s.clusterBegin[c], e = s.clusterBegin[c + 1];
+        if (drag.rope >= 0 && s.ropeOf[s.members[b]] == drag.rope &&
+            (!s.ropes[drag.rope].closed || std::find(s.members.begin() + b, s.members.begin() + e,
+                                                     drag.dragged) != s.members.begin() + e)) {
+            // An open rope in the hand: its chain follows the dragged sphere with exact lengths, and it
+            // slides along its own path as it goes. Its clusters' rest shapes were taken where their spheres
+            // lay when the drag began; pulled through bends they fought the path's curvature and left the
+            // rope wavy. It is shaped again when it settles. (Of a closed rope, only the cluster holding the
+            // dragged sphere: the drag bends the rope there, and its pull towards the rest shape would drag
+            // the whole rope along.)
+            continue;
+        }
+        Vec3 centre = Vec3::Zero();
+        double weight = 0.0;
+        for (int m = b; m < e; ++m) {
+            const double w = s.clusterWeight[s.members[m]];
+            centre += w * s.x[s.members[m]];
+            weight += w;
+        }
+        centre /= weight;
+        Mat3 a = Mat3::Zero();
+        for (int m = b; m < e; ++m) {
+            a.noalias() +=
+                (s.clusterWeight[s.members[m]] * (s.x[s.members[m]] - centre)) * s.restOffset[m].transpose();
+        }
+        extractRotation(a, s.rotation[c], 1);
+        const Mat3 r = s.rotation[c].toRotationMatrix();
+        for (int m = b; m < e; ++m) {
+            s.delta[s.members[m]] += r * s.restOffset[m] + centre - s.x[s.members[m]];
+        }
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (s.invMass[i] > 0) {
+            Vec3 d = s.delta[i] * ((s.ropeOf[i] >= 0 ? stiffness : clothStiffness) * s.clusterWeight[i]);
+            d.z() *= vertical;
+            s.x[i] += d;
+        }
+    }
+}
+
+/// The largest correction of one collision in one iteration, for points i and j.
+double collisionLimit(const Simulator::State& s, const SimulationOptions& options, int i, int j) {
+    return options.maxCollisionCorrection * std::min(s.size[i], s.size[j]);
+}
+
+/// Contacts between rope spheres, with friction.
+void solveSphereContacts(Simulator::State& s, const SimulationOptions& options, const DragStep& drag) {
+    const double mu = std::max(0.0, options.friction);
+    for (const auto& [i, j] : s.sphereSphere) {
+        const double minD = s.contact[i] + s.contact[j];
+        const Vec3 d = s.x[i] - s.x[j];
+        const double len = d.norm();
+        if (len >= minD) {
+            continue;
+        }
+        const double w = s.invMass[i] + s.invMass[j];
+        if (w == 0) {
+            continue;
+        }
+        Vec3 normal;
+        if (len > 1e-9 * minD) {
+            normal = d / len;
+        } else {
+            const Vec3 dp = s.prev[i] - s.prev[j];
+            normal = dp.norm() > 1e-9 * minD ? Vec3(dp.normalized()) : Vec3(0, 0, 1);
+        }
+        int lower = -1; // in a drag under, the sphere of the pair that goes under
+        if (drag.under >= 0 && std::abs(s.x[i].z() - s.x[j].z()) < 0.5 * minD) {
+            if ((s.object[i] == drag.under) != (s.object[j] == drag.under)) {
+                lower = s.object[i] == drag.under ? i : j;
+            } else if (s.object[i] == drag.under && s.ropeOf[i] >= 0 && drag.dragged >= 0) {
+                // The dragged rope meets itself: the part nearer the dragged sphere along the rope goes under
+                // the other.
+                const double ai = std::abs(s.arc[i] - s.arc[drag.dragged]);
+                const double aj = std::abs(s.arc[j] - s.arc[drag.dragged]);
+                if (ai != aj) {
+                    lower = ai < aj ? i : j;
+                }
+            }
+        }
+        if (lower >= 0) {
+            // A drag under: the other object (or the other part of the dragged rope) goes over.
+            normal.z() += lower == i ? -1.0 : 1.0;
+            normal.normalize();
+        } else if (len < 0.5 * minD) {
+            // Deep in each other (input that interpenetrates): separate by lifting one over the other, the
+            // higher one (or the later one) on top, rather than by sliding them apart in the plane.
+            const bool iOnTop = s.x[i].z() != s.x[j].z() ? s.x[i].z() > s.x[j].z() : i > j;
+            normal.z() += iOnTop ? 1.0 : -1.0;
+            normal.normalize();
+        }
+        const double depth = std::min(minD - len, collisionLimit(s, options, i, j));
+        s.x[i] += normal * (depth / w * s.invMass[i]);
+        s.x[j] -= normal * (depth / w * s.invMass[j]);
+        // Friction: cancel (or slow) the sliding of the two over the step.
+        const Vec3 slide = (s.x[i] - s.prev[i]) - (s.x[j] - s.prev[j]);
+        const Vec3 tangent = slide - slide.dot(normal) * normal;
+        const Vec3 stop = tangent * (frictionFraction(mu, tangent.norm(), depth) / w);
+        s.x[i] -= stop * s.invMass[i];
+        s.x[j] += stop * s.invMass[j];
+    }
+}
+
+/// Rope spheres (`interiorOnly` false) or cloth vertices (true) against cloth faces, with friction.
+void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, const DragStep& drag,
+                       const std::vector<std::pair<int, int>>& contacts, bool interiorOnly) {
+    const double mu = std::max(0.0, options.friction);
+    for (const auto& [p, f] : contacts) {
+        const auto& F = s.faces[f];
+        const double minD = s.contact[p] + s.contact[F[0]];
+        bool interior = false;
+        const Vec3 bary = closestOnTriangle(s.x[p], s.x[F[0]], s.x[F[1]], s.x[F[2]], interior);
+        const Vec3 closest = bary[0] * s.x[F[0]] + bary[1] * s.x[F[1]] + bary[2] * s.x[F[2]];
+        const Vec3 diff = s.x[p] - closest;
+        const double len = diff.norm();
+        if (len >= minD) {
+            continue;
+        }
+        Vec3 normal;
+        double distance;
+        const Vec3 faceNormal = (s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]);
+        if (interiorOnly && !interior) {
+            // A cloth vertex counts only over the face (or just beside its border): vertices of one flat
+            // sheet are close to the neighbouring faces within the sheet's plane, which is no contact.
+            const double fn = faceNormal.norm();
+            if (!(fn > 0)) {
+                continue;
+            }
+            const double across = std::abs(diff.dot(faceNormal)) / fn;
+            const double lateral = std::sqrt(std::max(0.0, len * len - across * across));
+            if (lateral > 0.1 * minD || lateral > across) {
+                continue;
+            }
+            interior = true;
+        }
+        if (interior || len <= 1e-9 * minD) {
+            // The side the point was on at the start of the step.
+            const Vec3 prevNormal = (s.prev[F[1]] - s.prev[F[0]]).cross(s.prev[F[2]] - s.prev[F[0]]);
+            const Vec3 prevClosest = bary[0] * s.prev[F[0]] + bary[1] * s.prev[F[1]] + bary[2] * s.prev[F[2]];
+            double side = (s.prev[p] - prevClosest).dot(prevNormal);
+            if (side == 0) {
+                side = diff.dot(faceNormal);
+            }
+            if (drag.under >= 0 && (s.object[p] == drag.under) != (s.object[F[0]] == drag.under) &&
+                std::abs(diff.dot(faceNormal)) < 0.5 * minD * faceNormal.norm()) {
+                // A drag under: the dragged object's point goes below the other's face, or the other's point
+                // above the dragged object's face; "below" is against the face's upward side.
+                const double up = faceNormal.z() >= 0 ? 1.0 : -1.0;
+                side = (s.object[p] == drag.under ? -1.0 : 1.0) * up;
+            }
+            const double fn = faceNormal.norm();
+            if (!(fn > 0)) {
+                continue;
+            }
+            normal = faceNormal / fn * (side < 0 ? -1.0 : 1.0);
+            distance = diff.dot(normal);
+        } else {
+            normal = diff / len;
+            distance = len;
+        }
+        if (distance >= minD) {
+            continue;
+        }
+        const double w = s.invMass[p] + bary[0] * bary[0] * s.invMass[F[0]] +
+                         bary[1] * bary[1] * s.invMass[F[1]] + bary[2] * bary[2] * s.invMass[F[2]];
+        if (!(w > 0)) {
+            continue;
+        }
+        const double depth = std::min(minD - distance, collisionLimit(s, options, p, F[0]));
+        const double lambda = depth / w;
+        s.x[p] += normal * (lambda * s.invMass[p]);
+        for (int k = 0; k < 3; ++k) {
+            s.x[F[k]] -= normal * (lambda * bary[k] * s.invMass[F[k]]);
+        }
+        Vec3 slide = s.x[p] - s.prev[p];
+        for (int k = 0; k < 3; ++k) {
+            slide -= bary[k] * (s.x[F[k]] - s.prev[F[k]]);
+        }
+        const Vec3 tangent = slide - slide.dot(normal) * normal;
+        const Vec3 stop = tangent * (frictionFraction(mu, tangent.norm(), depth) / w);
+        s.x[p] -= stop * s.invMass[p];
+        for (int k = 0; k < 3; ++k) {
+            s.x[F[k]] += stop * (bary[k] * s.invMass[F[k]]);
+        }
+    }
+}
+
+/// Cloth edges against cloth edges, where they cross between their ends (the vertex-face contacts handle
+/// the ends).
+void solveEdgeContacts(Simulator::State& s, const SimulationOptions& options) {
+    for (const auto& [e1, e2] : s.edgeEdge) {
+        const Constraint& A = s.edges[e1];
+        const Constraint& B = s.edges[e2];
+        double u = 0, t = 0;
+        closestOnSegments(s.x[A.a], s.x[A.b], s.x[B.a], s.x[B.b], u, t);
+        if (u <= 0 || u >= 1 || t <= 0 || t >= 1) {
+            continue;
+        }
+        const double minD = s.contact[A.a] + s.contact[B.a];
+        const Vec3 pa = s.x[A.a] + u * (s.x[A.b] - s.x[A.a]);
+        const Vec3 pb = s.x[B.a] + t * (s.x[B.b] - s.x[B.a]);
+        const Vec3 diff = pa - pb;
+        if (diff.squaredNorm() >= minD * minD) {
+            continue;
+        }
+        const Vec3 prevDiff =
+            (s.prev[A.a] + u * (s.prev[A.b] - s.prev[A.a])) - (s.prev[B.a] + t * (s.prev[B.b] - s.prev[B.a]));
+        Vec3 normal;
+        if (prevDiff.norm() > 1e-9 * minD) {
+            normal = prevDiff.normalized();
+        } else if (diff.norm() > 1e-9 * minD) {
+            normal = diff.normalized();
+        } else {
+            continue;
+        }
+        // Neighbouring edges of one flat sheet are close within the sheet's plane: not a contact.
+        auto faceNormalOf = [&](int e) {
+            const auto& F = s.faces[s.edgeFace[e]];
+            return Vec3((s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]).normalized());
+        };
+        if (std::abs(normal.dot(faceNormalOf(e1))) < 0.5 && std::abs(normal.dot(faceNormalOf(e2))) < 0.5) {
+            continue;
+        }
+        const double distance = diff.dot(normal);
+        if (distance >= minD) {
+            continue;
+        }
+        const double wa = (1 - u) * (1 - u) * s.invMass[A.a] + u * u * s.invMass[A.b];
+        const double wb = (1 - t) * (1 - t) * s.invMass[B.a] + t * t * s.invMass[B.b];
+        if (!(wa + wb > 0)) {
+            continue;
+        }
+        const double lambda = std::min(minD - distance, collisionLimit(s, options, A.a, B.a)) / (wa + wb);
+        s.x[A.a] += normal * (lambda * (1 - u) * s.invMass[A.a]);
+        s.x[A.b] += normal * (lambda * u * s.invMass[A.b]);
+        s.x[B.a] -= normal * (lambda * (1 - t) * s.invMass[B.a]);
+        s.x[B.b] -= normal * (lambda * t * s.invMass[B.b]);
+    }
+}
+
+/// One distance constraint, projected by the points' inverse masses.
+void projectDistance(Simulator::State& s, const Constraint& c) {
+    const Vec3 d = s.x[c.b] - s.x[c.a];
+    const double len = d.norm();
+    const double w = s.invMass[c.a] + s.invMass[c.b];
+    if (!(len > 1e-12) || w == 0) {
+        return;
+    }
+    const Vec3 corr = d * ((len - c.rest) / (len * w));
+    s.x[c.a] += corr * s.invMass[c.a];
+    s.x[c.b] -= corr * s.invMass[c.b];
+}
+
+/// The dragged rope's chain: follow the leader outwards from the dragged sphere, exact lengths in one sweep
+/// along each arm; where a held sphere bounds an arm, back from it to the dragged one and out again (FABRIK)
+/// until the rope between them keeps its length at both ends. Beyond a held sphere the rope is not pulled.
+/// The segments no arm spans are projected as any other.
+void followTheLeader(Simulator::State& s, DragStep& drag) {
+    const RopeInfo& rope = s.ropes[drag.rope];
+    const int cb = s.chainBegin[drag.rope], ce = s.chainBegin[drag.rope + 1];
+    const int local = drag.dragged - rope.begin;
+    auto follow = [&](int from, int to, double rest) {
+        const Vec3 d = s.x[rope.begin + to] - s.x[rope.begin + from];
+        const double len = d.norm();
+        if (len > 1e-12) {
+            s.x[rope.begin + to] = s.x[rope.begin + from] + d * (rest / len);
+        }
+    };
+    // Segment k joins spheres k and k + 1 (round the loop for a closed rope).
+    const auto segment = [&](int a, int b) { return b == (a + 1) % rope.count ? a : b; };
+    const auto rest = [&](int a, int b) { return s.chain[cb + segment(a, b)].rest; };
+    const double tolerance = 1e-3 * s.size[drag.dragged];
+    bool converged = false;
+    for (int pass = 0; pass < 32 && !converged; ++pass) {
+        for (const RopeArm& arm : drag.arms) {
+            for (std::size_t j = 1; j < arm.path.size(); ++j) {
+                follow(arm.path[j - 1], arm.path[j], rest(arm.path[j - 1], arm.path[j]));
+            }
+        }
+        converged = true;
+        for (const RopeArm& arm : drag.arms) {
+            if (arm.held >= 0 && arm.path.size() >= 2) {
+                const int last = arm.path.back();
+                const double gap = (s.x[rope.begin + arm.held] - s.x[rope.begin + last]).norm();
+                converged = converged && std::abs(gap - rest(last, arm.held)) < tolerance;
+            }
+        }
+        if (converged) {
+            break;
+        }
+        for (const RopeArm& arm : drag.arms) {
+            if (arm.held < 0 || arm.path.size() < 2) {
+                continue;
+            }
+            follow(arm.held, arm.path.back(), rest(arm.path.back(), arm.held));
+            for (std::size_t j = arm.path.size() - 1; j >= 2; --j) {
+                follow(arm.path[j], arm.path[j - 1], rest(arm.path[j - 1], arm.path[j]));
+            }
+        }
+    }
+    const bool held0 = drag.arms[0].held >= 0 && drag.arms[0].path.size() >= 2;
+    const bool held1 = drag.arms[1].held >= 0 && drag.arms[1].path.size() >= 2;
+    if (!converged && held0 != held1) {
+        // Pulled (nearly) straight from one held sphere: the rope wins, the hand slips. The last pass runs
+        // from the held sphere through the dragged one.
+        const RopeArm& arm = held0 ? drag.arms[0] : drag.arms[1];
+        follow(arm.path[1], local, rest(local, arm.path[1]));
+        drag.at = s.x[drag.dragged];
+    }
+    for (int k = 0; k < ce - cb; ++k) {
+        if (!drag.armCovered[std::size_t(k)]) {
+            projectDistance(s, s.chain[cb + k]);
+        }
+    }
+}
+
+/// Distance constraints: rope chains (alternating direction by iteration) and cloth edges.
+void solveDistances(Simulator::State& s, DragStep& drag, int iteration) {
+    for (std::size_t r = 0; r < s.ropes.size(); ++r) {
+        if (drag.followLeader && static_cast<int>(r) == drag.rope) {
+            followTheLeader(s, drag);
+            continue;
+        }
+        const int cb = s.chainBegin[r], ce = s.chainBegin[r + 1];
+        const bool forward = (iteration % 2) == 0;
+        for (int k = 0; k < ce - cb; ++k) {
+            projectDistance(s, s.chain[forward ? cb + k : ce - 1 - k]);
+        }
+    }
+    for (const Constraint& c : s.edges) {
+        projectDistance(s, c);
+    }
+}
+
+/// The ground, the held depths and the dragged point.
+void solveGroundAndHeld(Simulator::State& s, const DragStep& drag) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (s.x[i].z() < s.contact[i]) {
+            s.groundDepth[i] += s.contact[i] - s.x[i].z();
+            s.x[i].z() = s.contact[i];
+        }
+    }
+    if (drag.target) {
+        const int begin = s.objectBegin[drag.target->object];
+        for (const auto& [p, z] : drag.target->heldDepths) {
+            s.x[begin + p].z() = std::max(z, s.contact[begin + p]);
+        }
+        s.x[drag.dragged] = drag.at;
+    }
+}
+
+/// Friction with the ground, for the depth the ground pushed each point up by in this step. Not for the
+/// dragged rope: its chain was just made exact from the dragged sphere outwards, and taking back part of each
+/// sphere's slide would leave every segment a little stretched, which the next step's sweep would pull in
+/// from the whole rope at once (the rope would slide wholesale towards the drag and coil up there).
+void applyGroundFriction(Simulator::State& s, const SimulationOptions& options, const DragStep& drag) {
+    const double mu = std::max(0.0, options.friction);
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (drag.rope >= 0 && s.ropeOf[i] == drag.rope) {
+            continue;
+        }
+        if (s.groundDepth[i] > 0 && s.invMass[i] > 0) {
+            Vec3 slide = s.x[i] - s.prev[i];
+            slide.z() = 0;
+            s.x[i] -= slide * frictionFraction(mu, slide.norm(), s.groundDepth[i]);
+        }
+    }
+}
+
+/// Velocities from the motion of the step, damped for points on the ground. Returns the largest motion of a
+/// point in the step, or undoes the step (and stops all motion) when a position is not finite.
+double updateVelocities(Simulator::State& s, const SimulationOptions& options, const DragStep& drag) {
+    const double dt = options.timeStep;
+    double motion = 0.0;
+    bool bad = false;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (!finite(s.x[i])) {
+            bad = true;
+            break;
+        }
+        Vec3 v = (s.x[i] - s.prev[i]) / dt;
+        if (s.x[i].z() <= s.contact[i] * (1.0 + 1e-9)) {
+            v.x() *= 1.0 - options.groundFriction;
+            v.y() *= 1.0 - options.groundFriction;
+        }
+        if (drag.rope >= 0 && s.ropeOf[i] == drag.rope) {
+            // The rope in the hand moves quasi-statically: what its spheres did in this step is the hand's
+            // motion passed along the chain, not momentum of their own. Kept, it made the rope behind the end
+            // whip past it where the end changed direction (up over a strand, round a corner) and fold back
+            // over it. Only falling is kept, so that a strand let down still drops under gravity.
+            v.x() = 0;
+            v.y() = 0;
+            v.z() = std::min(v.z(), 0.0);
+        }
+        s.v[i] = s.invMass[i] == 0.0 ? Vec3::Zero() : v;
+        motion = std::max(motion, (s.x[i] - s.start[i]).norm());
+    }
+    if (bad || !std::isfinite(motion)) {
+        // Never let a non-finite value reach the scene.
+        s.x = s.start;
+        std::fill(s.v.begin(), s.v.end(), Vec3::Zero());
+        motion = 0.0;
+    }
+    return motion;
+}
+
+} // namespace
+
+void Simulator::step() {
+    State& s = *state_;
+    if (s.signature != State::signatureOf(scene_)) {
+        captureRestShape();
+        drag_.reset();
+    }
+    s.load(scene_);
+    s.start = s.x;
+    holdPins(s, scene_);
+    DragStep drag = moveDragged(s, options_, drag_ ? &*drag_ : nullptr);
+    predict(s, options_);
 
     // Broad phase: the pairs closer than their contact distance plus a margin, kept over several steps (a
     // Verlet list) until some point has moved more than 40% of the margin since they were found, so that no
     // pair outside the list can have come into contact.
+    const std::size_t n = s.x.size();
     bool rebuild = s.contactsStale || s.built.size() != n;
     for (std::size_t i = 0; i < n && !rebuild; ++i) {
         const double allowed = 0.4 * options_.collisionMargin * s.size[i];
@@ -695,408 +1143,22 @@ void Simulator::step() {
         s.contactsStale = false;
     }
 
-    // Constraint projection.
-    const int iterations = options_.solverIterations;
-    const double stiffness = std::clamp(options_.shapeStiffness, 0.0, 1.0);
-    const double clothStiffness = std::clamp(options_.clothShapeStiffness, 0.0, 1.0);
-    const double vertical = std::clamp(options_.verticalShapeWeight, 0.0, 1.0);
-    const std::size_t clusters = s.clusterBegin.empty() ? 0 : s.clusterBegin.size() - 1;
-    const int draggedRope = dragged >= 0 ? s.ropeOf[dragged] : -1;
-    // A closed rope dragged without a held sphere is solved as any other.
-    const bool followDragged = draggedRope >= 0 && (!s.ropes[draggedRope].closed || arms[0].held >= 0);
-    const int under = drag_ && drag_->passUnder ? drag_->object : -1;
-    auto limit = [&](int i, int j) {
-        return options_.maxCollisionCorrection * std::min(s.size[i], s.size[j]);
-    };
-    for (int it = 0; it < iterations; ++it) {
-        // Shape matching (Müller et al. 2005), the corrections of overlapping clusters averaged.
-        if ((stiffness > 0 || clothStiffness > 0) && clusters > 0) {
-            std::fill(s.delta.begin(), s.delta.end(), Vec3::Zero());
-            for (std::size_t c = 0; c < clusters; ++c) {
-                const int b = s.clusterBegin[c], e = s.clusterBegin[c + 1];
-                if (draggedRope >= 0 && s.ropeOf[s.members[b]] == draggedRope &&
-                    (!s.ropes[draggedRope].closed || std::find(s.members.begin() + b, s.members.begin() + e,
-                                                               dragged) != s.members.begin() + e)) {
-                    // An open rope in the hand: its chain follows the dragged sphere with exact lengths, and
-                    // it slides along its own path as it goes. Its clusters' rest shapes were taken where
-                    // their spheres lay when the drag began; pulled through bends they fought the path's
-                    // curvature and left the rope wavy. It is shaped again when it settles. (Of a closed
-                    // rope, only the cluster holding the dragged sphere: the drag bends the rope there, and
-                    // its pull towards the rest shape would drag the whole rope along.)
-                    continue;
-                }
-                Vec3 centre = Vec3::Zero();
-                double weight = 0.0;
-                for (int m = b; m < e; ++m) {
-                    const double w = s.clusterWeight[s.members[m]];
-                    centre += w * s.x[s.members[m]];
-                    weight += w;
-                }
-                centre /= weight;
-                Mat3 a = Mat3::Zero();
-                for (int m = b; m < e; ++m) {
-                    a.noalias() += (s.clusterWeight[s.members[m]] * (s.x[s.members[m]] - centre)) *
-                                   s.restOffset[m].transpose();
-                }
-                extractRotation(a, s.rotation[c], 1);
-                const Mat3 r = s.rotation[c].toRotationMatrix();
-                for (int m = b; m < e; ++m) {
-                    s.delta[s.members[m]] += r * s.restOffset[m] + centre - s.x[s.members[m]];
-                }
-            }
-            for (std::size_t i = 0; i < n; ++i) {
-                if (s.invMass[i] > 0) {
-                    Vec3 d =
-                        s.delta[i] * ((s.ropeOf[i] >= 0 ? stiffness : clothStiffness) * s.clusterWeight[i]);
-                    d.z() *= vertical;
-                    s.x[i] += d;
-                }
-            }
-        }
-
-        // Collisions.
-        for (const auto& [i, j] : s.sphereSphere) {
-            const double minD = s.contact[i] + s.contact[j];
-            const Vec3 d = s.x[i] - s.x[j];
-            const double len = d.norm();
-            if (len >= minD) {
-                continue;
-            }
-            const double w = s.invMass[i] + s.invMass[j];
-            if (w == 0) {
-                continue;
-            }
-            Vec3 normal;
-            if (len > 1e-9 * minD) {
-                normal = d / len;
-            } else {
-                const Vec3 dp = s.prev[i] - s.prev[j];
-                normal = dp.norm() > 1e-9 * minD ? Vec3(dp.normalized()) : Vec3(0, 0, 1);
-            }
-            int lower = -1; // in a drag under, the sphere of the pair that goes under
-            if (under >= 0 && std::abs(s.x[i].z() - s.x[j].z()) < 0.5 * minD) {
-                if ((s.object[i] == under) != (s.object[j] == under)) {
-                    lower = s.object[i] == under ? i : j;
-                } else if (s.object[i] == under && s.ropeOf[i] >= 0 && dragged >= 0) {
-                    // The dragged rope meets itself: the part nearer the dragged sphere along the rope
-                    // goes under the other.
-                    const double ai = std::abs(s.arc[i] - s.arc[dragged]);
-                    const double aj = std::abs(s.arc[j] - s.arc[dragged]);
-                    if (ai != aj) {
-                        lower = ai < aj ? i : j;
-                    }
-                }
-            }
-            if (lower >= 0) {
-                // A drag under: the other object (or the other part of the dragged rope) goes over.
-                normal.z() += lower == i ? -1.0 : 1.0;
-                normal.normalize();
-            } else if (len < 0.5 * minD) {
-                // Deep in each other (input that interpenetrates): separate by lifting one over the other,
-                // the higher one (or the later one) on top, rather than by sliding them apart in the plane.
-                const bool iOnTop = s.x[i].z() != s.x[j].z() ? s.x[i].z() > s.x[j].z() : i > j;
-                normal.z() += iOnTop ? 1.0 : -1.0;
-                normal.normalize();
-            }
-            const double depth = std::min(minD - len, limit(i, j));
-            s.x[i] += normal * (depth / w * s.invMass[i]);
-            s.x[j] -= normal * (depth / w * s.invMass[j]);
-            // Friction: cancel (or slow) the sliding of the two over the step.
-            const Vec3 slide = (s.x[i] - s.prev[i]) - (s.x[j] - s.prev[j]);
-            const Vec3 tangent = slide - slide.dot(normal) * normal;
-            const Vec3 stop = tangent * (frictionFraction(tangent.norm(), depth) / w);
-            s.x[i] -= stop * s.invMass[i];
-            s.x[j] += stop * s.invMass[j];
-        }
-        auto pushFromFace = [&](int p, int f, bool interiorOnly) {
-            const auto& F = s.faces[f];
-            const double minD = s.contact[p] + s.contact[F[0]];
-            bool interior = false;
-            const Vec3 bary = closestOnTriangle(s.x[p], s.x[F[0]], s.x[F[1]], s.x[F[2]], interior);
-            const Vec3 closest = bary[0] * s.x[F[0]] + bary[1] * s.x[F[1]] + bary[2] * s.x[F[2]];
-            const Vec3 diff = s.x[p] - closest;
-            const double len = diff.norm();
-            if (len >= minD) {
-                return;
-            }
-            Vec3 normal;
-            double distance;
-            const Vec3 faceNormal = (s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]);
-            if (interiorOnly && !interior) {
-                // A cloth vertex counts only over the face (or just beside its border): vertices of one flat
-                // sheet are close to the neighbouring faces within the sheet's plane, which is no contact.
-                const double fn = faceNormal.norm();
-                if (!(fn > 0)) {
-                    return;
-                }
-                const double across = std::abs(diff.dot(faceNormal)) / fn;
-                const double lateral = std::sqrt(std::max(0.0, len * len - across * across));
-                if (lateral > 0.1 * minD || lateral > across) {
-                    return;
-                }
-                interior = true;
-            }
-            if (interior || len <= 1e-9 * minD) {
-                // The side the point was on at the start of the step.
-                const Vec3 prevNormal = (s.prev[F[1]] - s.prev[F[0]]).cross(s.prev[F[2]] - s.prev[F[0]]);
-                const Vec3 prevClosest =
-                    bary[0] * s.prev[F[0]] + bary[1] * s.prev[F[1]] + bary[2] * s.prev[F[2]];
-                double side = (s.prev[p] - prevClosest).dot(prevNormal);
-                if (side == 0) {
-                    side = diff.dot(faceNormal);
-                }
-                if (under >= 0 && (s.object[p] == under) != (s.object[F[0]] == under) &&
-                    std::abs(diff.dot(faceNormal)) < 0.5 * minD * faceNormal.norm()) {
-                    // A drag under: the dragged object's point goes below the other's face, or the other's
-                    // point above the dragged object's face; "below" is against the face's upward side.
-                    const double up = faceNormal.z() >= 0 ? 1.0 : -1.0;
-                    side = (s.object[p] == under ? -1.0 : 1.0) * up;
-                }
-                const double fn = faceNormal.norm();
-                if (!(fn > 0)) {
-                    return;
-                }
-                normal = faceNormal / fn * (side < 0 ? -1.0 : 1.0);
-                distance = diff.dot(normal);
-            } else {
-                normal = diff / len;
-                distance = len;
-            }
-            if (distance >= minD) {
-                return;
-            }
-            const double w = s.invMass[p] + bary[0] * bary[0] * s.invMass[F[0]] +
-                             bary[1] * bary[1] * s.invMass[F[1]] + bary[2] * bary[2] * s.invMass[F[2]];
-            if (!(w > 0)) {
-                return;
-            }
-            const double depth = std::min(minD - distance, limit(p, F[0]));
-            const double lambda = depth / w;
-            s.x[p] += normal * (lambda * s.invMass[p]);
-            for (int k = 0; k < 3; ++k) {
-                s.x[F[k]] -= normal * (lambda * bary[k] * s.invMass[F[k]]);
-            }
-            Vec3 slide = s.x[p] - s.prev[p];
-            for (int k = 0; k < 3; ++k) {
-                slide -= bary[k] * (s.x[F[k]] - s.prev[F[k]]);
-            }
-            const Vec3 tangent = slide - slide.dot(normal) * normal;
-            const Vec3 stop = tangent * (frictionFraction(tangent.norm(), depth) / w);
-            s.x[p] -= stop * s.invMass[p];
-            for (int k = 0; k < 3; ++k) {
-                s.x[F[k]] += stop * (bary[k] * s.invMass[F[k]]);
-            }
-        };
-        for (const auto& [p, f] : s.sphereFace) {
-            pushFromFace(p, f, false);
-        }
-        for (const auto& [p, f] : s.vertexFace) {
-            pushFromFace(p, f, true);
-        }
-        for (const auto& [e1, e2] : s.edgeEdge) {
-            const Constraint& A = s.edges[e1];
-            const Constraint& B = s.edges[e2];
-            double u = 0, t = 0;
-            closestOnSegments(s.x[A.a], s.x[A.b], s.x[B.a], s.x[B.b], u, t);
-            if (u <= 0 || u >= 1 || t <= 0 || t >= 1) {
-                continue; // the vertex-face contacts handle the ends
-            }
-            const double minD = s.contact[A.a] + s.contact[B.a];
-            const Vec3 pa = s.x[A.a] + u * (s.x[A.b] - s.x[A.a]);
-            const Vec3 pb = s.x[B.a] + t * (s.x[B.b] - s.x[B.a]);
-            const Vec3 diff = pa - pb;
-            if (diff.squaredNorm() >= minD * minD) {
-                continue;
-            }
-            const Vec3 prevDiff = (s.prev[A.a] + u * (s.prev[A.b] - s.prev[A.a])) -
-                                  (s.prev[B.a] + t * (s.prev[B.b] - s.prev[B.a]));
-            Vec3 normal;
-            if (prevDiff.norm() > 1e-9 * minD) {
-                normal = prevDiff.normalized();
-            } else if (diff.norm() > 1e-9 * minD) {
-                normal = diff.normalized();
-            } else {
-                continue;
-            }
-            // Neighbouring edges of one flat sheet are close within the sheet's plane: not a contact.
-            auto faceNormalOf = [&](int e) {
-                const auto& F = s.faces[s.edgeFace[e]];
-                return Vec3((s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]).normalized());
-            };
-            if (std::abs(normal.dot(faceNormalOf(e1))) < 0.5 &&
-                std::abs(normal.dot(faceNormalOf(e2))) < 0.5) {
-                continue;
-            }
-            const double distance = diff.dot(normal);
-            if (distance >= minD) {
-                continue;
-            }
-            const double wa = (1 - u) * (1 - u) * s.invMass[A.a] + u * u * s.invMass[A.b];
-            const double wb = (1 - t) * (1 - t) * s.invMass[B.a] + t * t * s.invMass[B.b];
-            if (!(wa + wb > 0)) {
-                continue;
-            }
-            const double lambda = std::min(minD - distance, limit(A.a, B.a)) / (wa + wb);
-            s.x[A.a] += normal * (lambda * (1 - u) * s.invMass[A.a]);
-            s.x[A.b] += normal * (lambda * u * s.invMass[A.b]);
-            s.x[B.a] -= normal * (lambda * (1 - t) * s.invMass[B.a]);
-            s.x[B.b] -= normal * (lambda * t * s.invMass[B.b]);
-        }
-
-        // Distance constraints: rope chains and cloth edges.
-        const auto projectDistance = [&s](const Constraint& c) {
-            const Vec3 d = s.x[c.b] - s.x[c.a];
-            const double len = d.norm();
-            const double w = s.invMass[c.a] + s.invMass[c.b];
-            if (!(len > 1e-12) || w == 0) {
-                return;
-            }
-            const Vec3 corr = d * ((len - c.rest) / (len * w));
-            s.x[c.a] += corr * s.invMass[c.a];
-            s.x[c.b] -= corr * s.invMass[c.b];
-        };
-        for (std::size_t r = 0; r < s.ropes.size(); ++r) {
-            const int cb = s.chainBegin[r], ce = s.chainBegin[r + 1];
-            if (followDragged && static_cast<int>(r) == draggedRope) {
-                // Follow the leader outwards from the dragged sphere: exact lengths in one sweep along each
-                // arm (the rope from the dragged sphere to its end, or to the nearest held sphere).
-                const RopeInfo& rope = s.ropes[r];
-                const int local = dragged - rope.begin;
-                auto follow = [&](int from, int to, double rest) {
-                    const Vec3 d = s.x[rope.begin + to] - s.x[rope.begin + from];
-                    const double len = d.norm();
-                    if (len > 1e-12) {
-                        s.x[rope.begin + to] = s.x[rope.begin + from] + d * (rest / len);
-                    }
-                };
-                // Segment k joins spheres k and k + 1 (round the loop for a closed rope).
-                const auto segment = [&](int a, int b) { return b == (a + 1) % rope.count ? a : b; };
-                const auto rest = [&](int a, int b) { return s.chain[cb + segment(a, b)].rest; };
-                // Outwards from the dragged sphere; where a held sphere bounds an arm, back from it to the
-                // dragged one and out again (FABRIK) until the rope between them keeps its length at both
-                // ends. Beyond a held sphere the rope is not pulled at all.
-                const double tolerance = 1e-3 * s.size[dragged];
-                bool converged = false;
-                for (int pass = 0; pass < 32 && !converged; ++pass) {
-                    for (const RopeArm& arm : arms) {
-                        for (std::size_t j = 1; j < arm.path.size(); ++j) {
-                            follow(arm.path[j - 1], arm.path[j], rest(arm.path[j - 1], arm.path[j]));
-                        }
-                    }
-                    converged = true;
-                    for (const RopeArm& arm : arms) {
-                        if (arm.held >= 0 && arm.path.size() >= 2) {
-                            const int last = arm.path.back();
-                            const double gap = (s.x[rope.begin + arm.held] - s.x[rope.begin + last]).norm();
-                            converged = converged && std::abs(gap - rest(last, arm.held)) < tolerance;
-                        }
-                    }
-                    if (converged) {
-                        break;
-                    }
-                    for (const RopeArm& arm : arms) {
-                        if (arm.held < 0 || arm.path.size() < 2) {
-                            continue;
-                        }
-                        follow(arm.held, arm.path.back(), rest(arm.path.back(), arm.held));
-                        for (std::size_t j = arm.path.size() - 1; j >= 2; --j) {
-                            follow(arm.path[j], arm.path[j - 1], rest(arm.path[j - 1], arm.path[j]));
-                        }
-                    }
-                }
-                const bool held0 = arms[0].held >= 0 && arms[0].path.size() >= 2;
-                const bool held1 = arms[1].held >= 0 && arms[1].path.size() >= 2;
-                if (!converged && held0 != held1) {
-                    // Pulled (nearly) straight from one held sphere: the rope wins, the hand slips. The last
-                    // pass runs from the held sphere through the dragged one.
-                    const RopeArm& arm = held0 ? arms[0] : arms[1];
-                    follow(arm.path[1], local, rest(local, arm.path[1]));
-                    draggedAt = s.x[dragged];
-                }
-                for (int k = 0; k < ce - cb; ++k) {
-                    if (!armCovered[std::size_t(k)]) {
-                        projectDistance(s.chain[cb + k]);
-                    }
-                }
-                continue;
-            }
-            const bool forward = (it % 2) == 0;
-            for (int k = 0; k < ce - cb; ++k) {
-                projectDistance(s.chain[forward ? cb + k : ce - 1 - k]);
-            }
-        }
-        for (const Constraint& c : s.edges) {
-            projectDistance(c);
-        }
-
-        // The ground, the held depths and the dragged point.
-        for (std::size_t i = 0; i < n; ++i) {
-            if (s.x[i].z() < s.contact[i]) {
-                s.groundDepth[i] += s.contact[i] - s.x[i].z();
-                s.x[i].z() = s.contact[i];
-            }
-        }
-        if (drag_) {
-            const int begin = s.objectBegin[drag_->object];
-            for (const auto& [p, z] : drag_->heldDepths) {
-                s.x[begin + p].z() = std::max(z, s.contact[begin + p]);
-            }
-            s.x[dragged] = draggedAt;
-        }
+    // Constraint projection, Gauss-Seidel, stage by stage.
+    for (int it = 0; it < options_.solverIterations; ++it) {
+        matchShapes(s, options_, drag);
+        solveSphereContacts(s, options_, drag);
+        solveFaceContacts(s, options_, drag, s.sphereFace, false);
+        solveFaceContacts(s, options_, drag, s.vertexFace, true);
+        solveEdgeContacts(s, options_);
+        solveDistances(s, drag, it);
+        solveGroundAndHeld(s, drag);
     }
-
-    // Friction with the ground, for the depth the ground pushed each point up by in this step.
-    // Not for the dragged rope: its chain was just made exact from the dragged sphere outwards, and taking
-    // back part of each sphere's slide would leave every segment a little stretched, which the next step's
-    // sweep would pull in from the whole rope at once (the rope would slide wholesale towards the drag and
-    // coil up there).
-    for (std::size_t i = 0; i < n; ++i) {
-        if (draggedRope >= 0 && s.ropeOf[i] == draggedRope) {
-            continue;
-        }
-        if (s.groundDepth[i] > 0 && s.invMass[i] > 0) {
-            Vec3 slide = s.x[i] - s.prev[i];
-            slide.z() = 0;
-            s.x[i] -= slide * frictionFraction(slide.norm(), s.groundDepth[i]);
-        }
-    }
-
-    // Velocities from the motion; damping for points on the ground.
-    double motion = 0.0;
-    bool bad = false;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!finite(s.x[i])) {
-            bad = true;
-            break;
-        }
-        Vec3 v = (s.x[i] - s.prev[i]) / dt;
-        if (s.x[i].z() <= s.contact[i] * (1.0 + 1e-9)) {
-            v.x() *= 1.0 - options_.groundFriction;
-            v.y() *= 1.0 - options_.groundFriction;
-        }
-        if (draggedRope >= 0 && s.ropeOf[i] == draggedRope) {
-            // The rope in the hand moves quasi-statically: what its spheres did in this step is the hand's
-            // motion passed along the chain, not momentum of their own. Kept, it made the rope behind the
-            // end whip past it where the end changed direction (up over a strand, round a corner) and fold
-            // back over it. Only falling is kept, so that a strand let down still drops under gravity.
-            v.x() = 0;
-            v.y() = 0;
-            v.z() = std::min(v.z(), 0.0);
-        }
-        s.v[i] = s.invMass[i] == 0.0 ? Vec3::Zero() : v;
-        motion = std::max(motion, (s.x[i] - s.start[i]).norm());
-    }
-    if (bad || !std::isfinite(motion)) {
-        // Never let a non-finite value reach the scene: undo the step and stop all motion.
-        s.x = s.start;
-        std::fill(s.v.begin(), s.v.end(), Vec3::Zero());
-        motion = 0.0;
-    }
+    applyGroundFriction(s, options_, drag);
+    lastMotion_ = updateVelocities(s, options_, drag);
     for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
         auto& pts = scene_.objects[k].points();
         std::copy(s.x.begin() + s.objectBegin[k], s.x.begin() + s.objectBegin[k + 1], pts.begin());
     }
-    lastMotion_ = motion;
     ++steps_;
 }
 
