@@ -63,6 +63,9 @@ std::optional<Scene> loadOrReport(const std::string& command, const std::string&
 /// Parse "X,Y" into two finite numbers.
 std::optional<Vec2> parsePoint2(const std::string& text);
 
+/// A finite number written out in full ("0.6", "1e-3"; not "0.6x" or "inf").
+std::optional<double> parseNumber(const std::string& text);
+
 /// A whole number written out in full ("12", "-3"; not "12x" or "1.5").
 std::optional<long long> parseWhole(const std::string& text);
 

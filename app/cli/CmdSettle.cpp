@@ -10,19 +10,6 @@
 namespace ou::cli {
 namespace {
 
-std::optional<double> parseNumber(const std::string& text) {
-    try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used != text.size() || !std::isfinite(v)) {
-            return std::nullopt;
-        }
-        return v;
-    } catch (...) {
-        return std::nullopt;
-    }
-}
-
 int runSettle(const Args& args) {
     if (args.positional.size() != 1) {
         error("settle", "expected one scene file (see --help)");

@@ -90,6 +90,19 @@ std::optional<Vec2> parsePoint2(const std::string& text) {
     }
 }
 
+std::optional<double> parseNumber(const std::string& text) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used != text.size() || !std::isfinite(v)) {
+            return std::nullopt;
+        }
+        return v;
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
 std::optional<long long> parseWhole(const std::string& text) {
     try {
         std::size_t used = 0;

@@ -92,4 +92,45 @@ void SpatialHash::build(const std::vector<Box>& boxes, double cellSize) {
     }
 }
 
+void BoxTree::build(const std::vector<Box>& boxes) {
+    boxes_ = boxes;
+    order_.resize(boxes_.size());
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+        order_[i] = static_cast<int>(i);
+    }
+    nodes_.clear();
+    if (!boxes_.empty()) {
+        nodes_.reserve(2 * boxes_.size() / 4 + 1);
+        buildNode(0, static_cast<int>(boxes_.size()));
+    }
+}
+
+int BoxTree::buildNode(int begin, int end) {
+    const int index = static_cast<int>(nodes_.size());
+    nodes_.emplace_back();
+    Box box{boxes_[order_[begin]].min, boxes_[order_[begin]].max};
+    for (int i = begin + 1; i < end; ++i) {
+        box.min = box.min.cwiseMin(boxes_[order_[i]].min);
+        box.max = box.max.cwiseMax(boxes_[order_[i]].max);
+    }
+    nodes_[index].box = box;
+    constexpr int leafSize = 4;
+    if (end - begin <= leafSize) {
+        nodes_[index].begin = begin;
+        nodes_[index].end = end;
+        return index;
+    }
+    int axis = 0;
+    (box.max - box.min).maxCoeff(&axis);
+    const int middle = begin + (end - begin) / 2;
+    const auto centre = [&](int i) { return boxes_[i].min[axis] + boxes_[i].max[axis]; };
+    std::nth_element(order_.begin() + begin, order_.begin() + middle, order_.begin() + end,
+                     [&](int a, int b) { return centre(a) != centre(b) ? centre(a) < centre(b) : a < b; });
+    const int left = buildNode(begin, middle);
+    const int right = buildNode(middle, end);
+    nodes_[index].left = left;
+    nodes_[index].right = right;
+    return index;
+}
+
 } // namespace ou::physics

@@ -112,4 +112,118 @@ void SpatialHash::query(const Box& box, F f) const {
     }
 }
 
+/// A bounding-volume hierarchy over boxes (split at the median along the longest axis, a few boxes a leaf),
+/// for pair queries where boxes differ widely in size (the faces of a fine and a coarse cloth). Pairs come
+/// out in an order that depends only on the boxes.
+class BoxTree {
+public:
+    void build(const std::vector<Box>& boxes);
+
+    /// Calls `f(a, b)` once for every pair a < b of overlapping boxes.
+    template <class F>
+    void selfPairs(F f) const;
+
+    /// Calls `f(item)` once for every box that overlaps `box`.
+    template <class F>
+    void query(const Box& box, F f) const;
+
+private:
+    struct Node {
+        Box box;
+        int left = -1, right = -1; ///< children, or -1 for a leaf
+        int begin = 0, end = 0;    ///< a leaf's items in order_
+    };
+    int buildNode(int begin, int end);
+    template <class F>
+    void pairsWithin(int node, F& f) const;
+    template <class F>
+    void pairsBetween(int a, int b, F& f) const;
+    template <class F>
+    void report(int a, int b, F& f) const;
+
+    std::vector<Box> boxes_;
+    std::vector<int> order_;
+    std::vector<Node> nodes_;
+};
+
+template <class F>
+void BoxTree::report(int a, int b, F& f) const {
+    if (boxes_[a].overlaps(boxes_[b])) {
+        f(std::min(a, b), std::max(a, b));
+    }
+}
+
+template <class F>
+void BoxTree::pairsWithin(int node, F& f) const {
+    const Node& n = nodes_[node];
+    if (n.left < 0) {
+        for (int i = n.begin; i < n.end; ++i) {
+            for (int j = i + 1; j < n.end; ++j) {
+                report(order_[i], order_[j], f);
+            }
+        }
+        return;
+    }
+    pairsWithin(n.left, f);
+    pairsWithin(n.right, f);
+    pairsBetween(n.left, n.right, f);
+}
+
+template <class F>
+void BoxTree::pairsBetween(int a, int b, F& f) const {
+    const Node& na = nodes_[a];
+    const Node& nb = nodes_[b];
+    if (!na.box.overlaps(nb.box)) {
+        return;
+    }
+    if (na.left < 0 && nb.left < 0) {
+        for (int i = na.begin; i < na.end; ++i) {
+            for (int j = nb.begin; j < nb.end; ++j) {
+                report(order_[i], order_[j], f);
+            }
+        }
+        return;
+    }
+    // Descend the node with more items (or the only inner one).
+    if (nb.left < 0 || (na.left >= 0 && na.end - na.begin >= nb.end - nb.begin)) {
+        pairsBetween(na.left, b, f);
+        pairsBetween(na.right, b, f);
+    } else {
+        pairsBetween(a, nb.left, f);
+        pairsBetween(a, nb.right, f);
+    }
+}
+
+template <class F>
+void BoxTree::selfPairs(F f) const {
+    if (!nodes_.empty()) {
+        pairsWithin(0, f);
+    }
+}
+
+template <class F>
+void BoxTree::query(const Box& box, F f) const {
+    if (nodes_.empty()) {
+        return;
+    }
+    std::vector<int> stack{0};
+    while (!stack.empty()) {
+        const Node& n = nodes_[stack.back()];
+        stack.pop_back();
+        if (!n.box.overlaps(box)) {
+            continue;
+        }
+        if (n.left < 0) {
+            for (int i = n.begin; i < n.end; ++i) {
+                if (boxes_[order_[i]].overlaps(box)) {
+                    f(order_[i]);
+                }
+            }
+        } else {
+            stack.push_back(n.right);
+            stack.push_back(n.left);
+        }
+    }
+}
+
 } // namespace ou::physics
