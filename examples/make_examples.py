@@ -197,9 +197,31 @@ def check(name, strands, heights, found, expected_crossings):
                 sys.exit(f"{name}: strands {s}:{i} and {t}:{j} overlap away from any crossing")
 
 
+def even_in_space(points, closed):
+    """The rope's sphere centres at an even spacing along the 3D curve: a rope is as long lifted over a
+    crossing as lying flat, so every segment is SPACING long (the points are laid evenly in the plane first,
+    which stretches the ramps)."""
+    pts = list(points) + ([points[0]] if closed else [])
+    s = [0.0]
+    for a, b in zip(pts, pts[1:]):
+        s.append(s[-1] + math.dist(a, b))
+    segments = max(1, round(s[-1] / SPACING))
+    step = s[-1] / segments
+    out, seg = [], 0
+    for k in range(segments if closed else segments + 1):
+        target = min(step * k, s[-1])
+        while seg + 2 < len(s) and s[seg + 1] < target:
+            seg += 1
+        t = 0.0 if s[seg + 1] == s[seg] else min(1.0, max(0.0, (target - s[seg]) / (s[seg + 1] - s[seg])))
+        a, b = pts[seg], pts[seg + 1]
+        out.append(tuple(a[i] + t * (b[i] - a[i]) for i in range(3)))
+    return out
+
+
 def write(name, title, strands, heights, colors):
     objects = []
     for k, (strand, zs) in enumerate(zip(strands, heights)):
+        points = even_in_space([(p[0], p[1], z) for p, z in zip(strand.p, zs)], strand.closed)
         objects.append({
             "kind": "rope",
             "id": f"rope-{k + 1}",
@@ -209,7 +231,7 @@ def write(name, title, strands, heights, colors):
             "active": True,
             "radius": RADIUS,
             "closed": strand.closed,
-            "points": [[round(p[0], 6), round(p[1], 6), round(z, 6)] for p, z in zip(strand.p, zs)],
+            "points": [[round(c, 6) for c in p] for p in points],
         })
     scene = {"format": "overunder-scene", "version": 1, "objects": objects}
     text = json.dumps(scene, indent=2)

@@ -91,7 +91,9 @@ int runSwap(const Args& args) {
                              {{"planar_map", result.timing.planarMapMs},
                               {"search", result.timing.searchMs},
                               {"depth", result.timing.depthMs},
-                              {"settle", result.timing.settleMs}}}};
+                              {"settle", result.timing.settleMs}}},
+                            {"settle_steps", result.settle.steps},
+                            {"settle_converged", result.settle.converged}};
         if (options.countCombinations) {
             j["valid_combinations"] = result.validCombinations;
         }

@@ -406,7 +406,7 @@ CheckReport checkScene(const Scene& scene, const CheckOptions& options, const Sc
                 r.stretch = worst;
             }
             report.ropes.push_back(r);
-        } else {
+        } else if (options.cloth) {
             ClothReport c;
             c.object = int(k);
             if (rest) {
@@ -431,7 +431,9 @@ CheckReport checkScene(const Scene& scene, const CheckOptions& options, const Sc
         }
     }
     checkSpheres(scene, options, report);
-    checkFaces(scene, options, report);
+    if (options.cloth) {
+        checkFaces(scene, options, report);
+    }
     std::sort(report.spherePairs.begin(), report.spherePairs.end(),
               [](const SpherePair& a, const SpherePair& b) { return a.depth > b.depth; });
     std::sort(report.sphereFaces.begin(), report.sphereFaces.end(),

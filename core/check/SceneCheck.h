@@ -25,6 +25,8 @@ struct CheckOptions {
     double penetrationTolerance = 0.02;
     /// Largest stretch allowed against the rest scene: edge or segment length / rest length − 1.
     double maxStretch = 0.04;
+    /// Check cloth too: crossing faces, rope spheres in cloth, cloth stretch. Off, ropes alone are checked.
+    bool cloth = true;
 };
 
 /// Two spheres that are not chain neighbours (see physics::areChainNeighbours), closer than their radii.

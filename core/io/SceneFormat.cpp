@@ -122,7 +122,8 @@ struct ElementBudget {
 
 /// Section "Scene format v1": rope points closer than 1e-9 are merged; farther apart than the radius, the
 /// rope is resampled to an even spacing.
-void normalizeRope(Rope& rope, const std::string& path, std::vector<std::string>& warnings) {
+void normalizeRope(Rope& rope, const std::string& path, ElementBudget& budget,
+                   std::vector<std::string>& warnings) {
     constexpr double mergeDistance = 1e-9;
     std::vector<Vec3> merged;
     merged.reserve(rope.points.size());
@@ -154,6 +155,13 @@ void normalizeRope(Rope& rope, const std::string& path, std::vector<std::string>
         return;
     }
     const std::size_t before = rope.points.size();
+    // The points the resampling makes count against the scene's limit before they are made (a rope strewn
+    // over a vast range would otherwise ask for more memory than there is).
+    const double spheres = std::ceil(rope.length() / rope.radius) + 1.0;
+    if (spheres > double(before)) {
+        budget.take(spheres < 1e18 ? std::size_t(spheres) - before : budget.limit + 1,
+                    member(path, "points"));
+    }
     rope.points = resampleEvenly(rope.points, rope.closed, rope.radius);
     warnings.push_back(path + ": points farther apart than the radius (" + formatNumber(longest) + " > " +
                        formatNumber(rope.radius) + "); resampled " + std::to_string(before) + " points to " +
@@ -365,7 +373,7 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
             rope.points.push_back(point(points[i], index(ppath, i)));
         }
         const std::vector<Vec3> read = rope.points;
-        normalizeRope(rope, path, warnings);
+        normalizeRope(rope, path, budget, warnings);
         result.pinned = readPinned(object, path, read.size(), rope.points != read, warnings);
         result.shape = std::move(rope);
     } else {

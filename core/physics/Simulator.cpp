@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 namespace ou::physics {
 namespace {
@@ -51,7 +52,8 @@ struct RopeInfo {
     int begin, count;
     bool closed;
     double radius;
-    double length; // rest length along the chain, including the closing segment
+    double length;  // rest length along the chain, including the closing segment
+    double spacing; // rest length of each segment
 };
 
 /// Walk along a rope from its sphere `from` (index within the rope) one way (`side` = 1 or -1), to its end or
@@ -82,12 +84,74 @@ struct RopeArm {
     double reach = 0.0;    ///< rest length from the dragged sphere to the held one
 };
 
+/// Calls `f(a, b, c)` for each sphere b of the rope that has a neighbour a before it and c after it (global
+/// point indices): every sphere of a closed rope, all but the ends of an open one.
+/// `reverse` walks the rope from its far end.
+template <class F>
+inline void forEachBend(const RopeInfo& rope, F&& f, bool reverse = false) {
+    const int n = rope.count, first = rope.begin, last = rope.begin + n - 1;
+    if (n < 3) {
+        return;
+    }
+    // The neighbours round the loop without a division per sphere.
+    const auto bend = [&](int b) { f(b == first ? last : b - 1, b, b == last ? first : b + 1); };
+    const int from = rope.closed ? first : first + 1, to = rope.closed ? last : last - 1;
+    if (reverse) {
+        for (int b = to; b >= from; --b) {
+            bend(b);
+        }
+    } else {
+        for (int b = from; b <= to; ++b) {
+            bend(b);
+        }
+    }
+}
+
+/// The hard limit on a rope's bend at b: the turn from segment a-b to segment b-c no sharper than `cap`
+/// radians (whose cosine is `cosCap`), projected by the weights. Returns how much sharper it was.
+double limitBend(Vec3& xa, Vec3& xb, Vec3& xc, double wa, double wb, double wc, double cap, double cosCap) {
+    const Vec3 u = xb - xa, v = xc - xb;
+    const double dot = u.dot(v), uu = u.squaredNorm(), vv = v.squaredNorm();
+    // Within the limit (the cosine of the turn above the cosine of the cap): no roots.
+    if (dot > 0 && dot * dot >= cosCap * cosCap * uu * vv) {
+        return 0.0;
+    }
+    const double lu = std::sqrt(uu), lv = std::sqrt(vv);
+    const double cross = u.cross(v).norm();
+    const double angle = std::atan2(cross, dot);
+    const double sine = cross / (lu * lv);
+    if (!(angle > cap) || !(sine > 1e-9)) {
+        return 0.0;
+    }
+    // The gradient of the angle between u and v: d/du = (cos û − v̂) / (|u| sin), and so on.
+    const Vec3 uh = u / lu, vh = v / lv;
+    const double cosine = uh.dot(vh);
+    const Vec3 du = (cosine * uh - vh) / (lu * sine);
+    const Vec3 dv = (cosine * vh - uh) / (lv * sine);
+    const Vec3 ga = -du, gb = du - dv, gc = dv;
+    const double w = wa * ga.squaredNorm() + wb * gb.squaredNorm() + wc * gc.squaredNorm();
+    if (w > 0) {
+        // The angle is far from linear in the positions when the turn is large (a fold): at most a quarter
+        // radian a projection, or one fold's step lengthens the segments round the next and the sweep runs
+        // away along the rope.
+        const double step = -std::min(angle - cap, 0.25) / w;
+        xa += ga * (step * wa);
+        xb += gb * (step * wb);
+        xc += gc * (step * wc);
+    }
+    return angle - cap;
+}
+
 } // namespace
 
 struct Simulator::State {
     // Per point (all objects, in scene order).
     std::vector<Vec3> x, prev, start, v, delta;
     std::vector<double> invMass, contact, size, arc, clusterWeight, groundDepth;
+    // Bending, per rope sphere (0 at the ends of an open rope): the rest turning angle in the ground plane
+    // (signed, counterclockwise seen from above), and the XPBD multipliers of this step's in-plane and
+    // out-of-plane bending.
+    std::vector<double> restTurn, bendLambdaPlane, bendLambdaLift;
     std::vector<int> object, ropeOf; // ropeOf: index into ropes, or -1 for cloth
     std::vector<int> objectBegin;    // per object, first point; plus the end
     std::vector<RopeInfo> ropes;
@@ -123,7 +187,8 @@ struct Simulator::State {
     /// Positions from the scene (edits made between steps are picked up); points that are not finite keep
     /// theirs.
     void load(const Scene& scene);
-    void capture(const Scene& scene, const SimulationOptions& options);
+    /// Take `rest` (positions of every point) as the rest shape: chain and edge lengths, bends, clusters.
+    void capture(const Scene& scene, const SimulationOptions& options, std::vector<Vec3> rest);
 };
 
 void Simulator::State::build(const Scene& scene) {
@@ -156,7 +221,8 @@ void Simulator::State::build(const Scene& scene) {
         if (o.isRope()) {
             const Rope& rope = o.rope();
             const int r = static_cast<int>(ropes.size());
-            ropes.push_back({static_cast<int>(k), begin, count, rope.closed && count > 2, rope.radius, 0.0});
+            ropes.push_back(
+                {static_cast<int>(k), begin, count, rope.closed && count > 2, rope.radius, 0.0, 0.0});
             for (int i = begin; i < begin + count; ++i) {
                 contact[i] = rope.radius;
                 size[i] = rope.radius;
@@ -219,25 +285,80 @@ void Simulator::State::load(const Scene& scene) {
     }
 }
 
-void Simulator::State::capture(const Scene& scene, const SimulationOptions& options) {
-    for (Constraint& c : chain) {
-        c.rest = (x[c.b] - x[c.a]).norm();
+void Simulator::State::capture(const Scene& scene, const SimulationOptions& options, std::vector<Vec3> rest) {
+    // A rope's segments all rest at one length, the median of its segments: what the rope is made of. Taken
+    // segment by segment, a strand stretched over a crossing or by a swap's new depths would keep its
+    // stretch as its rest, and every operation would leave the rope a little longer.
+    for (RopeInfo& rope : ropes) {
+        const int cb = chainBegin[std::size_t(&rope - ropes.data())];
+        const int ce = chainBegin[std::size_t(&rope - ropes.data()) + 1];
+        std::vector<double> lengths;
+        for (int k = cb; k < ce; ++k) {
+            lengths.push_back((rest[chain[k].b] - rest[chain[k].a]).norm());
+        }
+        rope.spacing = 0.0;
+        if (!lengths.empty()) {
+            std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+            rope.spacing = lengths[lengths.size() / 2];
+        }
+        for (int k = cb; k < ce; ++k) {
+            chain[k].rest = rope.spacing;
+        }
+        for (int i = 0; i < rope.count; ++i) {
+            arc[rope.begin + i] = rope.spacing * i;
+        }
+        rope.length = rope.spacing * (ce - cb);
     }
     for (Constraint& c : edges) {
-        c.rest = (x[c.b] - x[c.a]).norm();
+        c.rest = (rest[c.b] - rest[c.a]).norm();
     }
-    for (RopeInfo& rope : ropes) {
-        double s = 0.0;
-        for (int i = 0; i < rope.count; ++i) {
-            arc[rope.begin + i] = s;
-            if (i + 1 < rope.count) {
-                s += (x[rope.begin + i + 1] - x[rope.begin + i]).norm();
+    // A rope rests with no bend sharper than the limit: its rest shape (what shape matching and the in-plane
+    // bends hold it to) is the shape it was given with such bends rounded (a drag can leave a spike at the
+    // hand, which held as the rest shape would never come out).
+    if (options.maxBend > 0) {
+        for (const RopeInfo& rope : ropes) {
+            const double h = rope.spacing;
+            if (!(h > 0)) {
+                continue;
+            }
+            const double cap = options.maxBend * h / rope.radius;
+            const double cosCap = cap < 0.5 * std::numbers::pi ? std::cos(cap) : 0.0;
+            const int cb = chainBegin[std::size_t(&rope - ropes.data())];
+            const int ce = chainBegin[std::size_t(&rope - ropes.data()) + 1];
+            for (int pass = 0; pass < 200; ++pass) {
+                double worst = 0.0;
+                forEachBend(rope, [&](int a, int b, int c) {
+                    worst = std::max(worst, limitBend(rest[a], rest[b], rest[c], 1.0, 1.0, 1.0, cap, cosCap));
+                });
+                for (int k = cb; k < ce; ++k) {
+                    const Vec3 d = rest[chain[k].b] - rest[chain[k].a];
+                    const double len = d.norm();
+                    if (len > 1e-12) {
+                        const Vec3 corr = d * (0.5 * (len - h) / len);
+                        rest[chain[k].a] += corr;
+                        rest[chain[k].b] -= corr;
+                    }
+                }
+                if (worst < 1e-3 * cap) {
+                    break;
+                }
             }
         }
-        if (rope.closed) {
-            s += (x[rope.begin] - x[rope.begin + rope.count - 1]).norm();
+    }
+    // Bending: the rest turn in the plane is the top view's (as solveBending measures it: the cross product
+    // of the two segments over the square of the rope's spacing), no sharper than the tightest bend allowed.
+    restTurn.assign(x.size(), 0.0);
+    for (const RopeInfo& rope : ropes) {
+        const double h = rope.spacing;
+        if (!(h > 0)) {
+            continue;
         }
-        rope.length = s;
+        const double cap = std::sin(std::min(options.maxBend * h / rope.radius, 0.5 * std::numbers::pi));
+        forEachBend(rope, [&](int a, int b, int c) {
+            const Vec3 u = rest[b] - rest[a], v = rest[c] - rest[b];
+            const double cross = (u.x() * v.y() - u.y() * v.x()) / (h * h);
+            restTurn[b] = options.maxBend > 0 ? std::clamp(cross, -cap, cap) : cross;
+        });
     }
     // Clusters.
     clusterBegin.clear();
@@ -344,12 +465,12 @@ void Simulator::State::capture(const Scene& scene, const SimulationOptions& opti
         Vec3 centre = Vec3::Zero();
         double weight = 0.0;
         for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
-            centre += clusterWeight[members[m]] * x[members[m]];
+            centre += clusterWeight[members[m]] * rest[members[m]];
             weight += clusterWeight[members[m]];
         }
         centre /= weight;
         for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
-            restOffset[m] = x[members[m]] - centre;
+            restOffset[m] = rest[members[m]] - centre;
         }
     }
 }
@@ -465,25 +586,36 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
     std::sort(s.edgeEdge.begin(), s.edgeEdge.end());
 }
 
-Simulator::Simulator(Scene& scene, const SimulationOptions& options)
+Simulator::Simulator(Scene& scene, const SimulationOptions& options, const Scene* rest)
     : scene_(scene), options_(options), state_(new State) {
     options_.solverIterations = std::clamp(options_.solverIterations, 1, 1000);
     options_.timeStep =
         std::isfinite(options_.timeStep) ? std::clamp(options_.timeStep, 1e-6, 1.0) : 1.0 / 60;
-    captureRestShape();
+    captureRestShape(rest);
 }
 
 Simulator::~Simulator() {
     delete state_;
 }
 
-void Simulator::captureRestShape() {
+void Simulator::captureRestShape(const Scene* rest) {
     State& s = *state_;
     if (s.signature != State::signatureOf(scene_) || s.x.empty()) {
         s.build(scene_);
     }
     s.load(scene_);
-    s.capture(scene_, options_);
+    std::vector<Vec3> restPositions = s.x;
+    if (rest && State::signatureOf(*rest) == s.signature) {
+        for (std::size_t k = 0; k < rest->objects.size(); ++k) {
+            const auto& pts = rest->objects[k].points();
+            for (std::size_t i = 0; i < pts.size(); ++i) {
+                if (finite(pts[i])) {
+                    restPositions[s.objectBegin[k] + i] = pts[i];
+                }
+            }
+        }
+    }
+    s.capture(scene_, options_, restPositions);
     s.contactsStale = true;
 }
 
@@ -610,6 +742,19 @@ DragStep moveDragged(Simulator::State& s, const SimulationOptions& options, cons
         }
         // A closed rope dragged without a held sphere is solved as any other.
         d.followLeader = !rope.closed || d.arms[0].held >= 0;
+        // Beyond a held sphere the hand holding it keeps the rope where it lies while the rest is drawn in:
+        // what the arms' bends and loops press against there does not move.
+        std::vector<char> beyond(std::size_t(rope.count), 1);
+        for (const RopeArm& arm : d.arms) {
+            for (const int i : arm.path) {
+                beyond[std::size_t(i)] = 0;
+            }
+        }
+        for (int i = 0; i < rope.count; ++i) {
+            if (beyond[std::size_t(i)]) {
+                s.invMass[rope.begin + i] = 0.0;
+            }
+        }
     }
     d.at = s.x[dragged];
     s.invMass[dragged] = 0.0;
@@ -705,8 +850,7 @@ void solveSphereContacts(Simulator::State& s, const SimulationOptions& options, 
         if (len >= minD) {
             continue;
         }
-        const double w = s.invMass[i] + s.invMass[j];
-        if (w == 0) {
+        if (s.invMass[i] + s.invMass[j] == 0) {
             continue;
         }
         Vec3 normal;
@@ -741,15 +885,25 @@ void solveSphereContacts(Simulator::State& s, const SimulationOptions& options, 
             normal.z() += iOnTop ? 1.0 : -1.0;
             normal.normalize();
         }
+        // A sphere resting on the ground cannot be pushed down into it: the one on top takes the whole
+        // correction (pushed half way, the lower one came back up off the ground and left the pair a hair
+        // inside each other at every step).
+        const auto onGround = [&](int k) { return s.x[k].z() <= s.contact[k] * 1.02; };
+        const double wi = onGround(i) && normal.z() < -0.5 ? 0.0 : s.invMass[i];
+        const double wj = onGround(j) && normal.z() > 0.5 ? 0.0 : s.invMass[j];
+        const double w = wi + wj;
+        if (w == 0) {
+            continue;
+        }
         const double depth = std::min(minD - len, collisionLimit(s, options, i, j));
-        s.x[i] += normal * (depth / w * s.invMass[i]);
-        s.x[j] -= normal * (depth / w * s.invMass[j]);
+        s.x[i] += normal * (depth / w * wi);
+        s.x[j] -= normal * (depth / w * wj);
         // Friction: cancel (or slow) the sliding of the two over the step.
         const Vec3 slide = (s.x[i] - s.prev[i]) - (s.x[j] - s.prev[j]);
         const Vec3 tangent = slide - slide.dot(normal) * normal;
         const Vec3 stop = tangent * (frictionFraction(mu, tangent.norm(), depth) / w);
-        s.x[i] -= stop * s.invMass[i];
-        s.x[j] += stop * s.invMass[j];
+        s.x[i] -= stop * wi;
+        s.x[j] += stop * wj;
     }
 }
 
@@ -890,8 +1044,84 @@ void solveEdgeContacts(Simulator::State& s, const SimulationOptions& options) {
     }
 }
 
+/// Rope bending, an elastic rod without twist (an isotropic rope rests untwisted; Bergou et al. 2008), in the
+/// two bends a rope on the ground makes. Out of the plane (over a crossing, down to the ground) it rests
+/// straight; in the plane it rests in its top view's bends, which shape matching keeps at the scale of its
+/// clusters. Both are XPBD constraints (Macklin et al. 2016) on the turn at each sphere, with the compliance
+/// of the rope's bending stiffness, in their small-angle form at the rest spacing h: out of the plane the
+/// change of slope (z_a − 2 z_b + z_c) / h, in the plane the cross product of the two segments over h², so a
+/// bend costs no square root. Then the hard limit: no turn sharper than `maxBend`. The rope in the hand
+/// slides along its own path, so its in-plane rest is not where its spheres are: it keeps only the limit (its
+/// path is rounded, never straightened). `limitOnly`: the hard limit alone.
+void solveBending(Simulator::State& s, const SimulationOptions& options, const DragStep& drag, int iteration,
+                  bool limitOnly = false) {
+    const double dt = options.timeStep;
+    const bool elastic = !limitOnly && options.bendingLength > 0 && options.gravity > 0;
+    if (!elastic && !(options.maxBend > 0)) {
+        return;
+    }
+    Vec3* x = s.x.data();
+    const double* invMass = s.invMass.data();
+    const double* restTurn = s.restTurn.data();
+    double* lambdaLift = s.bendLambdaLift.data();
+    double* lambdaPlane = s.bendLambdaPlane.data();
+    for (std::size_t r = 0; r < s.ropes.size(); ++r) {
+        const RopeInfo& rope = s.ropes[r];
+        const bool plane = elastic && !(drag.followLeader && int(r) == drag.rope);
+        const double h = rope.spacing;
+        if (!(h > 0)) {
+            continue;
+        }
+        // Bending energy EI/2 ∫ k² ds per sphere is EI θ² / (2h): compliance h / EI, with EI =
+        // (bendingLength · r)³ × weight per length (a sphere of unit mass every h).
+        const double length = options.bendingLength * rope.radius;
+        const double alpha = elastic ? h * h / (length * length * length * options.gravity) / (dt * dt) : 0.0;
+        const double cap = options.maxBend > 0 ? options.maxBend * h / rope.radius : INFINITY;
+        const double cosCap = cap < 0.5 * std::numbers::pi ? std::cos(cap) : 0.0;
+        const double invH = 1.0 / h, invH2 = invH * invH;
+        const auto bend = [&](int a, int b, int c) {
+            const double wa = invMass[a], wb = invMass[b], wc = invMass[c];
+            // Both elastic constraints take the weight of a straight rope, (w_a + 4 w_b + w_c) / h², the
+            // largest the in-plane one can have: the same rest, a step no longer than the exact one, and no
+            // division on the path from one sphere to the next.
+            const double w = (wa + 4.0 * wb + wc) * invH2;
+            if (elastic && w + alpha > 0) {
+                const double gain = 1.0 / (w + alpha);
+                // Out of the plane: C = (z_a − 2 z_b + z_c) / h, its gradient (1, −2, 1) / h along z.
+                const double lift = (x[a].z() - 2.0 * x[b].z() + x[c].z()) * invH;
+                const double stepLift = (-lift - alpha * lambdaLift[b]) * gain;
+                lambdaLift[b] += stepLift;
+                x[a].z() += stepLift * wa * invH;
+                x[b].z() -= 2.0 * stepLift * wb * invH;
+                x[c].z() += stepLift * wc * invH;
+                if (plane) {
+                    // In the plane: C = (u × v)_z / h² − rest, u = b − a, v = c − b; gradients d/da =
+                    // (−v_y, v_x) / h², d/dc = (−u_y, u_x) / h², d/db = −(d/da + d/dc).
+                    const double ux = x[b].x() - x[a].x(), uy = x[b].y() - x[a].y();
+                    const double vx = x[c].x() - x[b].x(), vy = x[c].y() - x[b].y();
+                    const double turn = (ux * vy - uy * vx) * invH2 - restTurn[b];
+                    const double step = (-turn - alpha * lambdaPlane[b]) * gain;
+                    lambdaPlane[b] += step;
+                    const double k = step * invH2;
+                    const double ax = -vy, ay = vx, cx = -uy, cy = ux;
+                    x[a].x() += ax * k * wa;
+                    x[a].y() += ay * k * wa;
+                    x[b].x() -= (ax + cx) * k * wb;
+                    x[b].y() -= (ay + cy) * k * wb;
+                    x[c].x() += cx * k * wc;
+                    x[c].y() += cy * k * wc;
+                }
+            }
+            if (cap < INFINITY) {
+                limitBend(x[a], x[b], x[c], wa, wb, wc, cap, cosCap);
+            }
+        };
+        forEachBend(rope, bend, iteration % 2 == 1);
+    }
+}
+
 /// One distance constraint, projected by the points' inverse masses.
-void projectDistance(Simulator::State& s, const Constraint& c) {
+inline void projectDistance(Simulator::State& s, const Constraint& c) {
     const Vec3 d = s.x[c.b] - s.x[c.a];
     const double len = d.norm();
     const double w = s.invMass[c.a] + s.invMass[c.b];
@@ -966,8 +1196,9 @@ void followTheLeader(Simulator::State& s, DragStep& drag) {
     }
 }
 
-/// Distance constraints: rope chains (alternating direction by iteration) and cloth edges.
-void solveDistances(Simulator::State& s, DragStep& drag, int iteration) {
+/// Distance constraints: rope chains (alternating direction by iteration) and cloth edges (unless not
+/// `withEdges`).
+void solveDistances(Simulator::State& s, DragStep& drag, int iteration, bool withEdges = true) {
     for (std::size_t r = 0; r < s.ropes.size(); ++r) {
         if (drag.followLeader && static_cast<int>(r) == drag.rope) {
             followTheLeader(s, drag);
@@ -980,6 +1211,9 @@ void solveDistances(Simulator::State& s, DragStep& drag, int iteration) {
         }
     }
     for (const Constraint& c : s.edges) {
+        if (!withEdges) {
+            break;
+        }
         projectDistance(s, c);
     }
 }
@@ -1020,7 +1254,8 @@ void applyGroundFriction(Simulator::State& s, const SimulationOptions& options, 
 }
 
 /// Velocities from the motion of the step, damped for points on the ground. Returns the largest motion of a
-/// point in the step, or undoes the step (and stops all motion) when a position is not finite.
+/// point in the step, or undoes the step (and stops all motion) when a position is not finite or a point
+/// moved more than ten times its size.
 double updateVelocities(Simulator::State& s, const SimulationOptions& options, const DragStep& drag) {
     const double dt = options.timeStep;
     double motion = 0.0;
@@ -1045,10 +1280,13 @@ double updateVelocities(Simulator::State& s, const SimulationOptions& options, c
             v.z() = std::min(v.z(), 0.0);
         }
         s.v[i] = s.invMass[i] == 0.0 ? Vec3::Zero() : v;
-        motion = std::max(motion, (s.x[i] - s.start[i]).norm());
+        const double moved = (s.x[i] - s.start[i]).norm();
+        motion = std::max(motion, moved);
+        // No operation moves a point ten times its size in one step: the projection ran away.
+        bad = bad || moved > 10.0 * s.size[i];
     }
     if (bad || !std::isfinite(motion)) {
-        // Never let a non-finite value reach the scene.
+        // Never let a non-finite or runaway value reach the scene.
         s.x = s.start;
         std::fill(s.v.begin(), s.v.end(), Vec3::Zero());
         motion = 0.0;
@@ -1069,6 +1307,8 @@ void Simulator::step() {
     holdPins(s, scene_);
     DragStep drag = moveDragged(s, options_, drag_ ? &*drag_ : nullptr);
     predict(s, options_);
+    s.bendLambdaPlane.assign(s.x.size(), 0.0);
+    s.bendLambdaLift.assign(s.x.size(), 0.0);
 
     // Broad phase: the pairs closer than their contact distance plus a margin, kept over several steps (a
     // Verlet list) until some point has moved more than 40% of the margin since they were found, so that no
@@ -1092,10 +1332,22 @@ void Simulator::step() {
         solveFaceContacts(s, options_, drag, s.sphereFace, false);
         solveFaceContacts(s, options_, drag, s.vertexFace, true);
         solveEdgeContacts(s, options_);
+        solveBending(s, options_, drag, it);
         solveDistances(s, drag, it);
         solveGroundAndHeld(s, drag);
     }
     applyGroundFriction(s, options_, drag);
+    // The rope chains once more after friction: it takes back part of each grounded sphere's slide, and
+    // where one strand pressed on another it held rope segments up to 5% short that the lengths had just
+    // put right.
+    solveDistances(s, drag, options_.solverIterations, false);
+    // The bend limit too: friction held the spheres of a kink pressed to the ground where they were, and the
+    // kink stayed.
+    solveBending(s, options_, drag, options_.solverIterations, true);
+    // And the sphere contacts last, so that a step ends with strands resting on each other rather than a
+    // hair inside (the bends and lengths after them pressed an over-strand 1-2% into the one below).
+    solveSphereContacts(s, options_, drag);
+    solveGroundAndHeld(s, drag);
     lastMotion_ = updateVelocities(s, options_, drag);
     for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
         auto& pts = scene_.objects[k].points();
@@ -1104,7 +1356,7 @@ void Simulator::step() {
     ++steps_;
 }
 
-SettleReport settle(Scene& scene, const SettleOptions& options) {
+SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* rest) {
     const auto started = std::chrono::steady_clock::now();
     SettleReport report;
     double smallest = std::numeric_limits<double>::infinity();
@@ -1118,7 +1370,7 @@ SettleReport settle(Scene& scene, const SettleOptions& options) {
         return report;
     }
     const double tolerance = options.tolerance * smallest;
-    Simulator sim(scene, options.simulation);
+    Simulator sim(scene, options.simulation, rest);
     const int maxSteps = std::max(0, options.maxSteps);
     const int minSteps = std::clamp(options.minSteps, 0, maxSteps);
     while (report.steps < maxSteps) {

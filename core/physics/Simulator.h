@@ -41,10 +41,11 @@ struct SimulationOptions {
     double damping = 0.06;
     /// Extra damping of the horizontal velocity of points touching the ground, in [0, 1).
     double groundFriction = 0.3;
-    /// Coulomb friction coefficient of contacts (between objects and with the ground), as position-based
+    /// Coulomb friction coefficient of contacts (between objects and with the ground; rope on rope and on a
+    /// table is 0.5-1), as position-based
     /// friction: a sliding motion smaller than this × the penetration resolved is cancelled (static
     /// friction), a larger one is slowed by that much (kinetic friction).
-    double friction = 0.5;
+    double friction = 0.8;
     /// Gravity along −z, in scene units per second squared.
     double gravity = 9.81;
     /// Broad-phase margin × size: pairs closer than their contact distance plus this margin are checked in
@@ -57,6 +58,15 @@ struct SimulationOptions {
     double maxStepMotion = 0.5;
     /// Largest motion of a dragged point towards its target in one step × size.
     double maxDragStep = 0.5;
+    /// Rope bending stiffness, as a length × radius: the length over which a rope's own weight bends it,
+    /// (EI / weight per length)^(1/3), the elastica's natural length. A strand lifted over another comes down
+    /// in an arc about this long. Out of the ground plane a rope rests straight; in the plane it keeps the
+    /// bends of its top view (the knot), no sharper than `maxBend`. 0 turns elastic bending off.
+    double bendingLength = 4.0;
+    /// The tightest bend of a rope, as k·r (the turning angle between neighbouring segments over their mean
+    /// length, times the radius): its centreline never turns on a radius under radius / maxBend. 0.5 is the
+    /// bend of a rope round another of its own size. 0 turns the limit off.
+    double maxBend = 0.5;
 };
 
 /// One drag: a point of an object follows a target.
@@ -85,14 +95,17 @@ struct DragTarget {
 /// after every step; the scene must outlive it. Edits of point positions between steps are picked up.
 class Simulator {
 public:
-    explicit Simulator(Scene& scene, const SimulationOptions& options = {});
+    /// `rest`, when given, is the scene whose shape is the rest shape (see captureRestShape).
+    explicit Simulator(Scene& scene, const SimulationOptions& options = {}, const Scene* rest = nullptr);
     ~Simulator();
     Simulator(const Simulator&) = delete;
     Simulator& operator=(const Simulator&) = delete;
 
-    /// Take the current shape of every object as its rest shape (cluster shapes, chain and edge lengths).
-    /// Called by the constructor; call again at the start of each interaction.
-    void captureRestShape();
+    /// Take the current shape of every object as its rest shape (cluster shapes, chain and edge lengths,
+    /// bends). Called by the constructor; call again at the start of each interaction. With `rest`, a scene
+    /// of the same objects and points, its shape instead: the scene before an operation changed it (a swap
+    /// sets new depths, which stretch the rope and cloth where they rise; those lengths are not the rest).
+    void captureRestShape(const Scene* rest = nullptr);
 
     /// One time step. Velocities persist between steps.
     void step();
@@ -151,8 +164,9 @@ struct SettleReport {
     double milliseconds = 0.0;
 };
 
-/// Settle the scene: capture its rest shape and step until motion stops or the step limit is reached.
-SettleReport settle(Scene& scene, const SettleOptions& options = {});
+/// Settle the scene: capture its rest shape (of `rest` when given, as in captureRestShape) and step until
+/// motion stops or the step limit is reached.
+SettleReport settle(Scene& scene, const SettleOptions& options = {}, const Scene* rest = nullptr);
 
 /// Two spheres of one rope are chain neighbours, exempt from collisions with each other, when their arc
 /// distance along the rope (the shorter way round for a closed rope) is less than 2.1 r. Spheres just over

@@ -2,6 +2,7 @@
 
 #include "swap/LayerSwap.h"
 
+#include "check/SceneCheck.h"
 #include "physics/Simulator.h"
 
 #include <Eigen/Sparse>
@@ -24,10 +25,9 @@ double thicknessOf(const Scene& scene, int object) {
     return o.isRope() ? 2.0 * o.rope().radius : o.cloth().thickness;
 }
 
-/// The one place where the simulation is called after a swap.
-bool settleScene(Scene& scene) {
-    physics::settle(scene);
-    return true;
+/// The one place where the simulation is called after a swap: the scene as it was before is the rest shape.
+physics::SettleReport settleScene(Scene& scene, const Scene& before) {
+    return physics::settle(scene, {}, &before);
 }
 
 /// The layer of `region` that is the same piece of object as `layer` (same object, shared fractions).
@@ -444,7 +444,8 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
 
     if (options.settle) {
         start = Clock::now();
-        result.settled = settleScene(changed);
+        result.settle = settleScene(changed, scene);
+        result.settled = true;
         result.timing.settleMs = msSince(start);
     }
     const auto& clicked = apparent.regions()[region];
@@ -457,6 +458,22 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
     if (!problemFound.empty()) {
         result.message = "the swap failed and nothing changed: " + problemFound;
         return result;
+    }
+    if (options.settle) {
+        // The whole scene as a person sees it: a result whose ropes are not physically whole (a kink, strands
+        // passing through each other, a stretched rope) is refused, unless they were not whole before either.
+        // Cloth is not checked here yet: its settle still lets folds pass through each other (issue 14), and
+        // refusing those results would refuse most clicks on the folded examples.
+        check::CheckOptions ropes;
+        ropes.cloth = false;
+        const check::CheckReport after = check::checkScene(changed, ropes, &scene);
+        if (!after.whole() && check::checkScene(scene, ropes).whole()) {
+            const auto problems = after.problems(changed);
+            result.message =
+                "the swap failed and nothing changed: the result would not be physically whole (" +
+                (problems.empty() ? std::string("stretched") : problems.front()) + ")";
+            return result;
+        }
     }
     scene = std::move(changed);
     result.ok = true;

@@ -6,6 +6,7 @@
 
 #include "layers/ApparentLayers.h"
 #include "model/Scene.h"
+#include "physics/Simulator.h"
 #include "swap/LayerProblem.h"
 #include "swap/Search.h"
 
@@ -58,6 +59,8 @@ struct SwapResult {
     /// The orders found, per region of the problem (original layer numbers, top first).
     LayerOrders orders;
     bool settled = false;
+    /// The settle that followed (steps, whether it came to rest).
+    physics::SettleReport settle;
     SwapTiming timing;
 };
 

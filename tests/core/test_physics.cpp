@@ -146,6 +146,8 @@ Scene trefoilScene(double r) {
             }
         }
     }
+    // A rope is as long lifted as lying: its spheres evenly spaced along the lifted curve.
+    rope.points = resampleEvenly(rope.points, true, 0.9 * r);
     return scene;
 }
 

@@ -109,9 +109,9 @@ private Q_SLOTS:
         std::mt19937_64 rng(7);
         std::uniform_real_distribution<double> u(-1.0, 1.0);
         const double x0 = -0.0;
-        shape.points = {{x0, 1.0 / 3.0, 5e-324}, {1e300, -2.2250738585072014e-308, 0.1}};
+        shape.points = {{x0, 1.0 / 3.0, 5e-324}, {1e3, -2.2250738585072014e-308, 0.1}};
         for (int i = 0; i < 200; ++i) {
-            shape.points.push_back(Vec3(u(rng), u(rng) * 1e-7, u(rng) * 1e5));
+            shape.points.push_back(Vec3(u(rng), u(rng) * 1e-7, u(rng) * 1e2));
         }
         r.shape = shape;
         s.objects.push_back(r);
@@ -415,6 +415,15 @@ private Q_SLOTS:
             result.error.c_str());
         // The default limit is ten million.
         QCOMPARE(SceneLoadOptions{}.maxElements, std::size_t(10'000'000));
+        // The spheres a rope is resampled into count too, before they are made: two points 1e15 apart (as a
+        // simulation that ran away once wrote) would ask for 2e15 spheres.
+        const auto far = parseScene(
+            scene(R"({"kind": "rope", "id": "r", "radius": 0.5, "points": [[0,0,0.5],[1e15,0,0.5]]})"),
+            "far.ovu");
+        QVERIFY(!far.ok());
+        QVERIFY2(
+            QString::fromStdString(far.error).contains("objects[0].points: the scene has more than 10000000"),
+            far.error.c_str());
     }
 
     void missingFileAndFolder() {
