@@ -76,6 +76,7 @@ overhand() {
     drag "$scene" rope-1 0 -15.8,2.8 --under
     step "$scene" "Up under the standing part, into the loop"
     drag "$scene" rope-1 0 -15.8,9.8
+    "$CLI" settle "$scene" -o "$scene" >/dev/null # let go, and the knot comes to rest
     step "$scene" "Out over the top of the loop: the overhand knot"
     check "$scene" overhand-steps "3_1 3_1*"
 }

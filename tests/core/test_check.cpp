@@ -1,0 +1,327 @@
+// The whole-scene check (check/SceneCheck) and what it says of the scenes operations leave: the geometry a
+// person sees, read as an independent reader of the file would (sphere pairs, bends, faces), not depths
+// sampled at region points.
+
+#include "RopeChecks.h"
+#include "TestSupport.h"
+#include "check/SceneCheck.h"
+#include "drag/LayerDrag.h"
+#include "io/SceneFormat.h"
+#include "layers/ApparentLayers.h"
+#include "physics/Simulator.h"
+#include "swap/LayerSwap.h"
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <nlohmann/json.hpp>
+#include <random>
+
+using namespace ou;
+using namespace ou::testing;
+using ou::test::loadExample;
+
+namespace {
+
+SceneObject clothObject(const std::string& id, std::vector<Vec3> vertices, std::vector<Face> faces,
+                        double t) {
+    SceneObject o;
+    o.id = id;
+    o.name = id;
+    o.color = "#3366cc";
+    Cloth cloth;
+    cloth.thickness = t;
+    cloth.vertices = std::move(vertices);
+    cloth.faces = std::move(faces);
+    o.shape = std::move(cloth);
+    return o;
+}
+
+const char* const knotExamples[] = {"trefoil.ovu",        "figure-eight.ovu",      "cinquefoil.ovu",
+                                    "overhand.ovu",       "square-knot.ovu",       "hopf-link.ovu",
+                                    "overhand-steps.ovu", "square-knot-steps.ovu", "bowline-steps.ovu"};
+
+QString problemsOf(const Scene& scene, const check::CheckReport& report) {
+    QStringList out;
+    for (const std::string& p : report.problems(scene)) {
+        out << QString::fromStdString(p);
+    }
+    return out.join("; ");
+}
+
+} // namespace
+
+class TestCheck : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void findsInterpenetratingSpheres() {
+        const double r = 0.5;
+        Scene scene;
+        scene.objects.push_back(ropeObject("a", straight({-5, 0, r}, {5, 0, r}, 0.5 * r), r));
+        // Strand b crosses a 1.8r above it: 10% inside it (it rests 2r above).
+        scene.objects.push_back(ropeObject("b", straight({0, -5, 2.8 * r}, {0, 5, 2.8 * r}, 0.5 * r), r));
+        check::CheckReport report = check::checkScene(scene);
+        QVERIFY(!report.whole());
+        QVERIFY(!report.spherePairs.empty());
+        QCOMPARE(report.spherePairs.front().objectA, 0);
+        QCOMPARE(report.spherePairs.front().objectB, 1);
+        QVERIFY(std::abs(report.spherePairs.front().depth - 0.1) < 0.02);
+        // Lifted to rest on it: whole. Chain neighbours of one rope touch by construction and never count.
+        for (Vec3& p : scene.objects[1].rope().points) {
+            p.z() = 3 * r;
+        }
+        report = check::checkScene(scene);
+        QVERIFY2(report.whole(), qPrintable(problemsOf(scene, report)));
+        QVERIFY(report.spherePairs.empty());
+    }
+
+    void findsSharpBends() {
+        // A right-angle corner: k·r = (π/2) / spacing · r (π at a spacing of r/2).
+        const double r = 0.5;
+        std::vector<Vec3> points = straight({-5, 0, r}, {0, 0, r}, 0.5 * r);
+        const std::vector<Vec3> up = straight({0, 0, r}, {0, 5, r}, 0.5 * r);
+        points.insert(points.end(), up.begin() + 1, up.end());
+        Scene scene;
+        scene.objects.push_back(ropeObject("corner", points, r));
+        const check::CheckReport report = check::checkScene(scene);
+        QVERIFY(!report.whole());
+        const double spacing = (points[1] - points[0]).norm();
+        const int corner = int(points.size() - up.size());
+        QVERIFY(std::abs(report.ropes[0].largestCurvature - 0.5 * std::numbers::pi / spacing * r) < 1e-6);
+        QCOMPARE(report.ropes[0].at, corner);
+        QVERIFY(problemsOf(scene, report).contains("bends too sharply"));
+        // The same corner round a circle of radius 2r has k·r 0.5: whole.
+        std::vector<Vec3> round;
+        for (int i = 0; i <= 40; ++i) {
+            const double a = 0.5 * std::numbers::pi * i / 40;
+            round.emplace_back(2 * r * std::cos(a), 2 * r * std::sin(a), r);
+        }
+        Scene smooth;
+        smooth.objects.push_back(ropeObject("round", round, r));
+        const check::CheckReport fine = check::checkScene(smooth);
+        QVERIFY2(fine.whole(), qPrintable(problemsOf(smooth, fine)));
+        QVERIFY(std::abs(fine.ropes[0].largestCurvature - 0.5) < 0.01);
+    }
+
+    void findsFacesPassingThroughEachOther() {
+        const double t = 0.02;
+        // Two triangles crossing each other, one of them standing up through the other.
+        Scene scene;
+        scene.objects.push_back(clothObject("flat", {{0, 0, 0.5}, {2, 0, 0.5}, {0, 2, 0.5}}, {{0, 1, 2}}, t));
+        scene.objects.push_back(
+            clothObject("up", {{0.5, 0.5, 0}, {0.5, 0.5, 1}, {1, 0.2, 0.5}}, {{0, 1, 2}}, t));
+        check::CheckReport report = check::checkScene(scene);
+        QCOMPARE(report.facePairs.size(), std::size_t(1));
+        QVERIFY(!report.whole());
+        QVERIFY(std::abs(report.facePairs[0].at.z() - 0.5) < 1e-9);
+        // Stacked a thickness apart: nothing crosses.
+        scene.objects[1] =
+            clothObject("above", {{0, 0, 0.5 + t}, {2, 0, 0.5 + t}, {0, 2, 0.5 + t}}, {{0, 1, 2}}, t);
+        report = check::checkScene(scene);
+        QVERIFY2(report.whole(), qPrintable(problemsOf(scene, report)));
+        // Coplanar and overlapping: they occupy the same sheet.
+        scene.objects[1] =
+            clothObject("same", {{0.5, 0.5, 0.5}, {3, 0.5, 0.5}, {0.5, 3, 0.5}}, {{0, 1, 2}}, t);
+        report = check::checkScene(scene);
+        QCOMPARE(report.facePairs.size(), std::size_t(1));
+        // A rope sphere lying in the cloth.
+        scene.objects[1] = ropeObject("rope", straight({0.3, 0.3, 0.5}, {0.6, 0.3, 0.5}, 0.1), 0.25);
+        report = check::checkScene(scene);
+        QVERIFY(!report.sphereFaces.empty());
+        QVERIFY(problemsOf(scene, report).contains("inside cloth"));
+    }
+
+    void measuresStretchAgainstTheRest() {
+        const double r = 0.5;
+        Scene rest;
+        rest.objects.push_back(ropeObject("rope", straight({0, 0, r}, {10, 0, r}, 0.5 * r), r));
+        Scene scene = rest.clone();
+        for (Vec3& p : scene.objects[0].rope().points) {
+            p.x() *= 1.03;
+        }
+        check::CheckReport report = check::checkScene(scene, {}, &rest);
+        QVERIFY(report.ropes[0].stretch && std::abs(*report.ropes[0].stretch - 0.03) < 1e-9);
+        QVERIFY(report.whole());
+        for (Vec3& p : scene.objects[0].rope().points) {
+            p.x() *= 1.05;
+        }
+        report = check::checkScene(scene, {}, &rest);
+        QVERIFY(!report.whole());
+        QVERIFY(problemsOf(scene, report).contains("stretched"));
+        // A rest scene of other objects is not one.
+        Scene other;
+        other.objects.push_back(ropeObject("rope", straight({0, 0, r}, {5, 0, r}, 0.5 * r), r));
+        QVERIFY(!check::sameShape(scene, other).empty());
+    }
+
+    void trianglesIntersectAgreesWithSampling() {
+        // Random pairs of triangles: where the test says they cross, a point of one lies on the other (the
+        // point it returns); where it says not, dense sampling finds no point of one within rounding of the
+        // other's plane inside it.
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        int crossing = 0;
+        for (int k = 0; k < 2000; ++k) {
+            Vec3 a[3], b[3];
+            for (int i = 0; i < 3; ++i) {
+                a[i] = Vec3(u(rng), u(rng), u(rng));
+                b[i] = Vec3(u(rng), u(rng), u(rng));
+            }
+            Vec3 at;
+            const bool hit = check::trianglesIntersect(a[0], a[1], a[2], b[0], b[1], b[2], &at);
+            // The segment test by signed volumes, independently: some edge of one passes through the other.
+            const auto volume = [](const Vec3& p, const Vec3& q, const Vec3& s, const Vec3& t) {
+                return (q - p).cross(s - p).dot(t - p);
+            };
+            const auto edgeThrough = [&](const Vec3& p, const Vec3& q, const Vec3* t) {
+                const double v1 = volume(t[0], t[1], t[2], p), v2 = volume(t[0], t[1], t[2], q);
+                if ((v1 > 0) == (v2 > 0)) {
+                    return false;
+                }
+                const double s0 = volume(p, q, t[0], t[1]), s1 = volume(p, q, t[1], t[2]),
+                             s2 = volume(p, q, t[2], t[0]);
+                return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0);
+            };
+            bool expected = false;
+            for (int i = 0; i < 3; ++i) {
+                expected =
+                    expected || edgeThrough(a[i], a[(i + 1) % 3], b) || edgeThrough(b[i], b[(i + 1) % 3], a);
+            }
+            QCOMPARE(hit, expected);
+            crossing += hit ? 1 : 0;
+        }
+        QVERIFY(crossing > 100 && crossing < 1900);
+    }
+
+    void examplesAreWhole_data() {
+        QTest::addColumn<QString>("file");
+        for (const char* name : knotExamples) {
+            QTest::newRow(name) << QString(name);
+        }
+        // The cloth examples but the napkin folded twice, whose generator puts the two crease vertices of its
+        // nested folds at one point (issue 14 re-makes it).
+        for (const char* name :
+             {"cards.ovu", "napkin-half.ovu", "spiral.ovu", "scarf.ovu", "ribbon.ovu", "tie.ovu"}) {
+            QTest::newRow(name) << QString(name);
+        }
+    }
+
+    void examplesAreWhole() {
+        QFETCH(QString, file);
+        const Scene scene = loadExample(file.toStdString());
+        const check::CheckReport report = check::checkScene(scene);
+        QVERIFY2(report.whole(), qPrintable(problemsOf(scene, report)));
+    }
+
+    void operationsKeepRopesWhole_data() {
+        QTest::addColumn<QString>("file");
+        for (const char* name : {"trefoil.ovu", "figure-eight.ovu", "cinquefoil.ovu", "overhand.ovu",
+                                 "square-knot.ovu", "hopf-link.ovu"}) {
+            QTest::newRow(name) << QString(name);
+        }
+    }
+
+    void operationsKeepRopesWhole() {
+        // Settle, then a swap at every crossing: each ends whole against the scene before it (no sphere pair
+        // interpenetrating, no bend sharper than k·r 0.6, no rope stretched more than 4%), in at most 300
+        // steps of settle but for the square knot (known: its tails slide for up to 420).
+        QFETCH(QString, file);
+        Scene scene = loadExample(file.toStdString());
+        {
+            Scene settled = scene.clone();
+            const physics::SettleReport report = physics::settle(settled);
+            QVERIFY(report.converged);
+            const check::CheckReport whole = check::checkScene(settled, {}, &scene);
+            QVERIFY2(whole.whole(), qPrintable("settle: " + problemsOf(settled, whole)));
+        }
+        const layers::ApparentLayers apparent(scene);
+        int swaps = 0;
+        for (const auto& region : apparent.regions()) {
+            if (region.layers.size() < 2) {
+                continue;
+            }
+            Scene copy = scene.clone();
+            const swap::SwapResult result = swap::layerSwap(copy, region.sample);
+            QVERIFY2(result.ok, result.message.c_str());
+            QVERIFY(result.settle.converged);
+            if (!file.startsWith("square-knot")) {
+                QVERIFY2(result.settle.steps <= 300, qPrintable(QString::number(result.settle.steps)));
+            }
+            const check::CheckReport whole = check::checkScene(copy, {}, &scene);
+            QVERIFY2(whole.whole(), qPrintable(QStringLiteral("swap at (%1, %2): %3")
+                                                   .arg(region.sample.x())
+                                                   .arg(region.sample.y())
+                                                   .arg(problemsOf(copy, whole))));
+            ++swaps;
+        }
+        QVERIFY(swaps >= 2);
+    }
+
+    void dragsOfClosedRopesStayWhole_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<bool>("under");
+        for (const char* name : {"trefoil.ovu", "figure-eight.ovu", "cinquefoil.ovu", "hopf-link.ovu"}) {
+            QTest::newRow(qPrintable(QString(name) + " over")) << QString(name) << false;
+            QTest::newRow(qPrintable(QString(name) + " under")) << QString(name) << true;
+        }
+    }
+
+    void dragsOfClosedRopesStayWhole() {
+        // A strand of a knot dragged across the middle of the knot, over or under what it meets: no spike at
+        // the hand, nothing passing through anything. (Open ropes dragged by a middle sphere still keep a
+        // bend of k·r up to 0.8 at the hand: see the README's known gaps.)
+        QFETCH(QString, file);
+        QFETCH(bool, under);
+        for (const int sphere : {0, 100}) {
+            Scene scene = loadExample(file.toStdString());
+            drag::LayerDragOptions options;
+            options.mode = under ? drag::DragMode::Under : drag::DragMode::Over;
+            const drag::DragReport report = drag::dragAlong(scene, 0, sphere, Vec2(0, 0), options);
+            QVERIFY(report.settle.converged);
+            const check::CheckReport whole = check::checkScene(scene);
+            QVERIFY2(whole.whole(),
+                     qPrintable(QStringLiteral("sphere %1: %2").arg(sphere).arg(problemsOf(scene, whole))));
+        }
+    }
+
+    void cliCheck() {
+        QTemporaryDir dir;
+        const auto run = [](const QStringList& args) {
+            QProcess p;
+            p.start(QStringLiteral(OVERUNDER_CLI), QStringList{QStringLiteral("check")} + args);
+            p.waitForFinished(60000);
+            return std::make_pair(p.exitCode(),
+                                  QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError()));
+        };
+        const QString trefoil = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/trefoil.ovu");
+        auto [code, out] = run({trefoil});
+        QCOMPARE(code, 0);
+        QVERIFY2(out.contains("whole") && out.contains("largest k·r"), qPrintable(out));
+        // A kinked rope: exit 1, and it says where.
+        const double r = 0.5;
+        std::vector<Vec3> points = straight({-5, 0, r}, {0, 0, r}, 0.5 * r);
+        const std::vector<Vec3> up = straight({0, 0, r}, {0, 5, r}, 0.5 * r);
+        points.insert(points.end(), up.begin() + 1, up.end());
+        Scene kinked;
+        kinked.objects.push_back(ropeObject("corner", points, r));
+        const std::string file = dir.filePath("kinked.ovu").toStdString();
+        QCOMPARE(saveScene(kinked, file), std::string());
+        std::tie(code, out) = run({QString::fromStdString(file), QStringLiteral("--json")});
+        QCOMPARE(code, 1);
+        const auto json = nlohmann::json::parse(out.toStdString());
+        QCOMPARE(json["whole"].get<bool>(), false);
+        QCOMPARE(json["ropes"][0]["at"].get<int>(), int(points.size() - up.size()));
+        QVERIFY(json["problems"][0].get<std::string>().find("bends too sharply") != std::string::npos);
+        // A rest scene of other objects, a bad limit, a missing file: exit 2.
+        std::tie(code, out) = run({QString::fromStdString(file), QStringLiteral("--rest"), trefoil});
+        QCOMPARE(code, 2);
+        QVERIFY2(out.contains("not the rest scene"), qPrintable(out));
+        std::tie(code, out) = run({trefoil, QStringLiteral("--max-kr"), QStringLiteral("x")});
+        QCOMPARE(code, 2);
+        std::tie(code, out) = run({dir.filePath("none.ovu")});
+        QCOMPARE(code, 2);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCheck)
+#include "test_check.moc"
