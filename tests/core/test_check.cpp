@@ -41,6 +41,15 @@ const char* const knotExamples[] = {"trefoil.ovu",        "figure-eight.ovu",   
                                     "overhand.ovu",       "square-knot.ovu",       "hopf-link.ovu",
                                     "overhand-steps.ovu", "square-knot-steps.ovu", "bowline-steps.ovu"};
 
+/// A rope of radius r along x to the origin, then along y: a right-angle corner at sphere `corner`.
+std::vector<Vec3> rightAngle(double r, int* corner) {
+    std::vector<Vec3> points = straight({-5, 0, r}, {0, 0, r}, 0.5 * r);
+    const std::vector<Vec3> up = straight({0, 0, r}, {0, 5, r}, 0.5 * r);
+    *corner = int(points.size()) - 1;
+    points.insert(points.end(), up.begin() + 1, up.end());
+    return points;
+}
+
 QString problemsOf(const Scene& scene, const check::CheckReport& report) {
     QStringList out;
     for (const std::string& p : report.problems(scene)) {
@@ -78,15 +87,13 @@ private Q_SLOTS:
     void findsSharpBends() {
         // A right-angle corner: k·r = (π/2) / spacing · r (π at a spacing of r/2).
         const double r = 0.5;
-        std::vector<Vec3> points = straight({-5, 0, r}, {0, 0, r}, 0.5 * r);
-        const std::vector<Vec3> up = straight({0, 0, r}, {0, 5, r}, 0.5 * r);
-        points.insert(points.end(), up.begin() + 1, up.end());
+        int corner = 0;
+        const std::vector<Vec3> points = rightAngle(r, &corner);
         Scene scene;
         scene.objects.push_back(ropeObject("corner", points, r));
         const check::CheckReport report = check::checkScene(scene);
         QVERIFY(!report.whole());
         const double spacing = (points[1] - points[0]).norm();
-        const int corner = int(points.size() - up.size());
         QVERIFY(std::abs(report.ropes[0].largestCurvature - 0.5 * std::numbers::pi / spacing * r) < 1e-6);
         QCOMPARE(report.ropes[0].at, corner);
         QVERIFY(problemsOf(scene, report).contains("bends too sharply"));
@@ -299,9 +306,8 @@ private Q_SLOTS:
         QVERIFY2(out.contains("whole") && out.contains("largest k·r"), qPrintable(out));
         // A kinked rope: exit 1, and it says where.
         const double r = 0.5;
-        std::vector<Vec3> points = straight({-5, 0, r}, {0, 0, r}, 0.5 * r);
-        const std::vector<Vec3> up = straight({0, 0, r}, {0, 5, r}, 0.5 * r);
-        points.insert(points.end(), up.begin() + 1, up.end());
+        int corner = 0;
+        const std::vector<Vec3> points = rightAngle(r, &corner);
         Scene kinked;
         kinked.objects.push_back(ropeObject("corner", points, r));
         const std::string file = dir.filePath("kinked.ovu").toStdString();
@@ -310,7 +316,7 @@ private Q_SLOTS:
         QCOMPARE(code, 1);
         const auto json = nlohmann::json::parse(out.toStdString());
         QCOMPARE(json["whole"].get<bool>(), false);
-        QCOMPARE(json["ropes"][0]["at"].get<int>(), int(points.size() - up.size()));
+        QCOMPARE(json["ropes"][0]["at"].get<int>(), corner);
         QVERIFY(json["problems"][0].get<std::string>().find("bends too sharply") != std::string::npos);
         // A rest scene of other objects, a bad limit, a missing file: exit 2.
         std::tie(code, out) = run({QString::fromStdString(file), QStringLiteral("--rest"), trefoil});
