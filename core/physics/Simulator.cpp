@@ -3,6 +3,7 @@
 #include "physics/BroadPhase.h"
 #include "physics/Closest.h"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -157,6 +158,7 @@ struct Simulator::State {
     std::vector<RopeInfo> ropes;
     std::vector<Constraint> chain;         // rope segments, rope by rope in order
     std::vector<int> chainBegin;           // per rope, first constraint; plus the end
+    std::vector<char> taut;                // per point: on a rope segment stretched beyond what friction holds
     std::vector<Constraint> edges;         // cloth edges
     std::vector<std::array<int, 3>> faces; // global point indices
     std::vector<int> edgeFace;             // a face adjacent to each cloth edge
@@ -188,7 +190,8 @@ struct Simulator::State {
     /// theirs.
     void load(const Scene& scene);
     /// Take `rest` (positions of every point) as the rest shape: chain and edge lengths, bends, clusters.
-    void capture(const Scene& scene, const SimulationOptions& options, std::vector<Vec3> rest);
+    void capture(const Scene& scene, const SimulationOptions& options, std::vector<Vec3> rest,
+                 bool keepLengths = false);
 };
 
 void Simulator::State::build(const Scene& scene) {
@@ -285,7 +288,8 @@ void Simulator::State::load(const Scene& scene) {
     }
 }
 
-void Simulator::State::capture(const Scene& scene, const SimulationOptions& options, std::vector<Vec3> rest) {
+void Simulator::State::capture(const Scene& scene, const SimulationOptions& options, std::vector<Vec3> rest,
+                               bool keepLengths) {
     // A rope's segments all rest at one length, the median of its segments: what the rope is made of. Taken
     // segment by segment, a strand stretched over a crossing or by a swap's new depths would keep its
     // stretch as its rest, and every operation would leave the rope a little longer.
@@ -310,7 +314,9 @@ void Simulator::State::capture(const Scene& scene, const SimulationOptions& opti
         rope.length = rope.spacing * (ce - cb);
     }
     for (Constraint& c : edges) {
-        c.rest = (rest[c.b] - rest[c.a]).norm();
+        if (!keepLengths) {
+            c.rest = (rest[c.b] - rest[c.a]).norm();
+        }
     }
     // A rope rests with no bend sharper than the limit: its rest shape (what shape matching and the in-plane
     // bends hold it to) is the shape it was given with such bends rounded (a drag can leave a spike at the
@@ -472,6 +478,26 @@ void Simulator::State::capture(const Scene& scene, const SimulationOptions& opti
         for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
             restOffset[m] = rest[members[m]] - centre;
         }
+        // Each step refines a cluster's rotation by one iteration from the last; a new capture finds it in
+        // full from where the points are now. Started from the identity instead, the first steps of every
+        // settle pulled the clusters towards a wrong rotation, and a scene at rest moved 1/20 of a radius.
+        Vec3 now = Vec3::Zero();
+        for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
+            now += clusterWeight[members[m]] * x[members[m]];
+        }
+        now /= weight;
+        Mat3 a = Mat3::Zero();
+        for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
+            a.noalias() += (clusterWeight[members[m]] * (x[members[m]] - now)) * restOffset[m].transpose();
+        }
+        const Eigen::JacobiSVD<Mat3> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        Mat3 u = svd.matrixU();
+        if ((u * svd.matrixV().transpose()).determinant() < 0) {
+            u.col(2) = -u.col(2);
+        }
+        rotation[c] = Quat(Mat3(u * svd.matrixV().transpose()));
+        rotation[c].normalize();
+        extractRotation(a, rotation[c], 20);
     }
 }
 
@@ -599,6 +625,14 @@ Simulator::~Simulator() {
 }
 
 void Simulator::captureRestShape(const Scene* rest) {
+    captureRestShape(rest, false);
+}
+
+void Simulator::reshape() {
+    captureRestShape(nullptr, true);
+}
+
+void Simulator::captureRestShape(const Scene* rest, bool keepLengths) {
     State& s = *state_;
     if (s.signature != State::signatureOf(scene_) || s.x.empty()) {
         s.build(scene_);
@@ -615,8 +649,22 @@ void Simulator::captureRestShape(const Scene* rest) {
             }
         }
     }
-    s.capture(scene_, options_, restPositions);
+    s.capture(scene_, options_, restPositions, keepLengths);
     s.contactsStale = true;
+}
+
+double Simulator::kineticEnergy() const {
+    double e = 0.0;
+    for (const Vec3& v : state_->v) {
+        e += 0.5 * v.squaredNorm();
+    }
+    return e;
+}
+
+void Simulator::stopMotion(double fraction) {
+    for (Vec3& v : state_->v) {
+        v *= 1.0 - std::clamp(fraction, 0.0, 1.0);
+    }
 }
 
 Vec3 Simulator::position(int object, int point) const {
@@ -1239,10 +1287,21 @@ void solveGroundAndHeld(Simulator::State& s, const DragStep& drag) {
 /// dragged rope: its chain was just made exact from the dragged sphere outwards, and taking back part of each
 /// sphere's slide would leave every segment a little stretched, which the next step's sweep would pull in
 /// from the whole rope at once (the rope would slide wholesale towards the drag and coil up there).
+///
+/// Nor where the rope is taut: a segment stretched 1% pulls harder than friction can hold a rope of any
+/// stiffness a rope has, so the rope slides. Position-based static friction knows no forces, only the slide
+/// it cancels, and held every sphere of a strand the swap had lifted: the strand stayed 3-5% stretched.
 void applyGroundFriction(Simulator::State& s, const SimulationOptions& options, const DragStep& drag) {
     const double mu = std::max(0.0, options.friction);
+    s.taut.assign(s.x.size(), 0);
+    for (const Constraint& c : s.chain) {
+        const double strain = (s.x[c.b] - s.x[c.a]).norm() / c.rest - 1.0;
+        if (std::abs(strain) > 0.002) {
+            s.taut[c.a] = s.taut[c.b] = 1;
+        }
+    }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-        if (drag.rope >= 0 && s.ropeOf[i] == drag.rope) {
+        if ((drag.rope >= 0 && s.ropeOf[i] == drag.rope) || s.taut[i]) {
             continue;
         }
         if (s.groundDepth[i] > 0 && s.invMass[i] > 0) {
@@ -1340,13 +1399,15 @@ void Simulator::step() {
     // The rope chains once more after friction: it takes back part of each grounded sphere's slide, and
     // where one strand pressed on another it held rope segments up to 5% short that the lengths had just
     // put right.
-    solveDistances(s, drag, options_.solverIterations, false);
     // The bend limit too: friction held the spheres of a kink pressed to the ground where they were, and the
-    // kink stayed.
-    solveBending(s, options_, drag, options_.solverIterations, true);
-    // And the sphere contacts last, so that a step ends with strands resting on each other rather than a
-    // hair inside (the bends and lengths after them pressed an over-strand 1-2% into the one below).
-    solveSphereContacts(s, options_, drag);
+    // kink stayed. And the sphere contacts last, so that a step ends with strands resting on each other
+    // rather than a hair inside (the bends and lengths after them pressed an over-strand 1-2% into the one
+    // below). Twice: once, the contacts left the segment over the top of a crossing 4% long.
+    for (int pass = 0; pass < 2; ++pass) {
+        solveDistances(s, drag, options_.solverIterations + pass, false);
+        solveBending(s, options_, drag, options_.solverIterations + pass, true);
+        solveSphereContacts(s, options_, drag);
+    }
     solveGroundAndHeld(s, drag);
     lastMotion_ = updateVelocities(s, options_, drag);
     for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
@@ -1373,13 +1434,35 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
     Simulator sim(scene, options.simulation, rest);
     const int maxSteps = std::max(0, options.maxSteps);
     const int minSteps = std::clamp(options.minSteps, 0, maxSteps);
-    while (report.steps < maxSteps) {
+    // At rest under its rest shape is not yet at rest: the scene written out is loaded again with its own
+    // shape as the rest (clusters, bends), and what shape matching still pulled towards would move it again.
+    // So once at rest, the shape is taken again and the scene let go once more, until it stays where it is
+    // (a scene loaded at rest then moved 1/20 of a radius over 20 steps; each round takes that about half).
+    int roundStart = 0;
+    double energy = 0.0;
+    for (int round = 0; report.steps < maxSteps;) {
         sim.step();
         ++report.steps;
         report.finalMotion = sim.lastMotion();
-        if (report.steps >= minSteps && report.finalMotion < tolerance) {
-            report.converged = true;
-            break;
+        const double now = sim.kineticEnergy();
+        if (options.kineticDamping > 0 && now < energy) {
+            sim.stopMotion(options.kineticDamping);
+            energy = 0.0;
+        } else {
+            energy = now;
+        }
+        if (report.steps - roundStart >= minSteps && report.finalMotion < tolerance) {
+            // Still: at rest as soon as it may be, with room to spare, so that the same scene loaded again
+            // is at rest in as many steps.
+            const bool still = report.steps - roundStart == minSteps && report.finalMotion < 0.5 * tolerance;
+            if (still || round == options.rounds) {
+                report.converged = true;
+                break;
+            }
+            ++round;
+            roundStart = report.steps;
+            sim.reshape();
+            sim.stopMotion();
         }
     }
     report.milliseconds =

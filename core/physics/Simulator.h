@@ -106,6 +106,9 @@ public:
     /// of the same objects and points, its shape instead: the scene before an operation changed it (a swap
     /// sets new depths, which stretch the rope and cloth where they rise; those lengths are not the rest).
     void captureRestShape(const Scene* rest = nullptr);
+    /// Take the current shape as the rest shape (cluster shapes, bends) but keep the rest lengths: what the
+    /// rope and cloth are made of does not change with the shape they were left in.
+    void reshape();
 
     /// One time step. Velocities persist between steps.
     void step();
@@ -120,6 +123,10 @@ public:
 
     /// Largest distance any point moved in the last step, in scene units (0 before the first step).
     double lastMotion() const { return lastMotion_; }
+    /// The kinetic energy of the points (unit mass each) after the last step.
+    double kineticEnergy() const;
+    /// Take this fraction of every point's velocity away (1: stop every point where it is).
+    void stopMotion(double fraction = 1.0);
     /// Steps taken since construction.
     std::int64_t stepCount() const { return steps_; }
 
@@ -133,6 +140,7 @@ public:
 
 private:
     static void findContacts(State& state, const SimulationOptions& options);
+    void captureRestShape(const Scene* rest, bool keepLengths);
 
     Scene& scene_;
     SimulationOptions options_;
@@ -152,6 +160,10 @@ struct SettleOptions {
     int maxSteps = 2000;
     /// At least this many steps, so that a scene let go at rest gets time to start moving.
     int minSteps = 10;
+    /// Times the rest shape is taken again once the scene is at rest (see settle), so that the result is at
+    /// rest under its own shape as well.
+    int rounds = 3;
+    double kineticDamping = 1.0;
 };
 
 struct SettleReport {
