@@ -70,6 +70,11 @@ int runDrag(const Args& args) {
     options.intact = args.flag("intact");
     const drag::DragReport report =
         drag::dragAlong(*scene, static_cast<int>(*object), static_cast<int>(*index), *target, options, steps);
+    if (!report.problems.empty()) {
+        error("drag", "the drag failed and nothing was written: the result would not be physically whole (" +
+                          report.problems.front() + ")");
+        return CannotDo;
+    }
     if (const int code = saveOrReport("drag", *scene, *output); code != Success) {
         return code;
     }

@@ -1,5 +1,6 @@
 #include "drag/LayerDrag.h"
 
+#include "check/SceneCheck.h"
 #include "model/Polyline.h"
 
 #include <algorithm>
@@ -496,6 +497,7 @@ DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to, const 
     if (steps <= 0) {
         steps = defaultDragSteps(scene, object, point, to);
     }
+    const Scene before = scene.clone();
     LayerDrag drag(scene, object, point, options);
     const Vec2 from = scene.objects[object].points()[point].head<2>();
     for (int k = 1; k <= steps; ++k) {
@@ -514,6 +516,13 @@ DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to, const 
         drag.moveTo(to);
     }
     report.settle = drag.finish();
+    // As the swap does: the ropes as a person sees them. (Cloth: issue 14.)
+    check::CheckOptions ropes;
+    ropes.cloth = false;
+    const check::CheckReport after = check::checkScene(scene, ropes, &before);
+    if (!after.whole() && check::checkScene(before, ropes).whole()) {
+        report.problems = after.problems(scene);
+    }
     return report;
 }
 

@@ -125,10 +125,13 @@ struct DragReport {
     physics::SettleReport settle;
     /// The lower and upper bound fractions of the last drag step that had one.
     std::optional<FractionRef> lastLower, lastUpper;
+    /// What makes the result not physically whole (check::checkScene of its ropes: kinks, strands through
+    /// each other, stretch against the scene before), when the scene before was whole; empty when it is.
+    std::vector<std::string> problems;
 };
 
 /// Drag `point` of object `object` along the straight path to `to` (x, y) in `steps` drag steps (0: enough
-/// that no step moves more than a quarter of the radius or thickness), then settle.
+/// that no step moves more than a quarter of the radius or thickness), then settle, and check the result.
 DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to,
                      const LayerDragOptions& options = {}, int steps = 0);
 

@@ -43,6 +43,22 @@ void extractRotation(const Mat3& a, Quat& q, int iterations) {
     }
 }
 
+// One iteration of extractRotation for shape matching, from the rotation `q` and its matrix `r`, both
+// updated; the matrix is returned. The turn is taken as the quaternion (1, ω/2) normalised, which is the
+// exact turn to second order and needs no sine or cosine: the iteration converges to the same rotation.
+const Mat3& refineRotation(const Mat3& a, Quat& q, Mat3& r) {
+    const Vec3 torque = r.col(0).cross(a.col(0)) + r.col(1).cross(a.col(1)) + r.col(2).cross(a.col(2));
+    const double scale = std::abs(r.col(0).dot(a.col(0)) + r.col(1).dot(a.col(1)) + r.col(2).dot(a.col(2)));
+    const Vec3 half = torque * (0.5 / (scale + 1e-12));
+    if (!(half.squaredNorm() > 1e-24) || !finite(half)) {
+        return r;
+    }
+    q = Quat(1.0, half.x(), half.y(), half.z()) * q;
+    q.normalize();
+    r = q.toRotationMatrix();
+    return r;
+}
+
 struct Constraint {
     int a, b;
     double rest;
@@ -156,16 +172,17 @@ struct Simulator::State {
     std::vector<int> object, ropeOf; // ropeOf: index into ropes, or -1 for cloth
     std::vector<int> objectBegin;    // per object, first point; plus the end
     std::vector<RopeInfo> ropes;
-    std::vector<Constraint> chain;         // rope segments, rope by rope in order
-    std::vector<int> chainBegin;           // per rope, first constraint; plus the end
-    std::vector<char> taut;                // per point: on a rope segment stretched beyond what friction holds
-    std::vector<Constraint> edges;         // cloth edges
+    std::vector<Constraint> chain; // rope segments, rope by rope in order
+    std::vector<int> chainBegin;   // per rope, first constraint; plus the end
+    std::vector<char> taut;        // per point: on a rope segment stretched beyond what friction holds
+    std::vector<Constraint> edges; // cloth edges
     std::vector<std::array<int, 3>> faces; // global point indices
     std::vector<int> edgeFace;             // a face adjacent to each cloth edge
     // Clusters: members and rest offsets from the rest centroid.
     std::vector<int> clusterBegin, members;
     std::vector<Vec3> restOffset;
     std::vector<Quat> rotation;
+    std::vector<Mat3> rotationMatrix; // of `rotation`
     // Contacts found by the broad phase for this step.
     std::vector<std::pair<int, int>> sphereSphere, sphereFace, vertexFace, edgeEdge;
     SpatialHash sphereHash, faceHash, edgeHash;
@@ -458,6 +475,7 @@ void Simulator::State::capture(const Scene& scene, const SimulationOptions& opti
     const std::size_t clusters = clusterBegin.size() - 1;
     restOffset.resize(members.size());
     rotation.assign(clusters, Quat::Identity());
+    rotationMatrix.assign(clusters, Mat3::Identity());
     clusterWeight.assign(x.size(), 0.0);
     for (int m : members) {
         clusterWeight[m] += 1.0;
@@ -498,6 +516,7 @@ void Simulator::State::capture(const Scene& scene, const SimulationOptions& opti
         rotation[c] = Quat(Mat3(u * svd.matrixV().transpose()));
         rotation[c].normalize();
         extractRotation(a, rotation[c], 20);
+        rotationMatrix[c] = rotation[c].toRotationMatrix();
     }
 }
 
@@ -868,8 +887,7 @@ void matchShapes(Simulator::State& s, const SimulationOptions& options, const Dr
             a.noalias() +=
                 (s.clusterWeight[s.members[m]] * (s.x[s.members[m]] - centre)) * s.restOffset[m].transpose();
         }
-        extractRotation(a, s.rotation[c], 1);
-        const Mat3 r = s.rotation[c].toRotationMatrix();
+        const Mat3& r = refineRotation(a, s.rotation[c], s.rotationMatrix[c]);
         for (int m = b; m < e; ++m) {
             s.delta[s.members[m]] += r * s.restOffset[m] + centre - s.x[s.members[m]];
         }
@@ -1294,9 +1312,10 @@ void solveGroundAndHeld(Simulator::State& s, const DragStep& drag) {
 void applyGroundFriction(Simulator::State& s, const SimulationOptions& options, const DragStep& drag) {
     const double mu = std::max(0.0, options.friction);
     s.taut.assign(s.x.size(), 0);
+    constexpr double longest = 1.002 * 1.002, shortest = 0.998 * 0.998; // strain ±0.2%, squared
     for (const Constraint& c : s.chain) {
-        const double strain = (s.x[c.b] - s.x[c.a]).norm() / c.rest - 1.0;
-        if (std::abs(strain) > 0.002) {
+        const double squared = (s.x[c.b] - s.x[c.a]).squaredNorm(), rest = c.rest * c.rest;
+        if (squared > longest * rest || squared < shortest * rest) {
             s.taut[c.a] = s.taut[c.b] = 1;
         }
     }

@@ -231,15 +231,28 @@ private Q_SLOTS:
     void operationsKeepRopesWhole() {
         // Settle, then a swap at every crossing: each ends whole against the scene before it (no sphere pair
         // interpenetrating, no bend sharper than k·r 0.6, no rope stretched more than 4%), in at most 300
-        // steps of settle but for the square knot (known: its tails slide for up to 420).
+        // steps of settle. A settled scene is at rest: settled again, no point moves 1/20 of its radius.
         QFETCH(QString, file);
         Scene scene = loadExample(file.toStdString());
         {
             Scene settled = scene.clone();
             const physics::SettleReport report = physics::settle(settled);
             QVERIFY(report.converged);
+            QVERIFY2(report.steps <= 300, qPrintable(QString::number(report.steps)));
             const check::CheckReport whole = check::checkScene(settled, {}, &scene);
             QVERIFY2(whole.whole(), qPrintable("settle: " + problemsOf(settled, whole)));
+            Scene again = settled.clone();
+            QVERIFY(physics::settle(again).converged);
+            double moved = 0.0;
+            for (std::size_t k = 0; k < again.objects.size(); ++k) {
+                for (std::size_t i = 0; i < again.objects[k].pointCount(); ++i) {
+                    moved = std::max(moved,
+                                     (again.objects[k].points()[i] - settled.objects[k].points()[i]).norm() /
+                                         again.objects[k].rope().radius);
+                }
+            }
+            QVERIFY2(moved <= 0.05,
+                     qPrintable(QStringLiteral("settled again, a point moved %1 r").arg(moved)));
         }
         const layers::ApparentLayers apparent(scene);
         int swaps = 0;
@@ -251,9 +264,7 @@ private Q_SLOTS:
             const swap::SwapResult result = swap::layerSwap(copy, region.sample);
             QVERIFY2(result.ok, result.message.c_str());
             QVERIFY(result.settle.converged);
-            if (!file.startsWith("square-knot")) {
-                QVERIFY2(result.settle.steps <= 300, qPrintable(QString::number(result.settle.steps)));
-            }
+            QVERIFY2(result.settle.steps <= 300, qPrintable(QString::number(result.settle.steps)));
             const check::CheckReport whole = check::checkScene(copy, {}, &scene);
             QVERIFY2(whole.whole(), qPrintable(QStringLiteral("swap at (%1, %2): %3")
                                                    .arg(region.sample.x())
@@ -289,6 +300,51 @@ private Q_SLOTS:
             QVERIFY2(whole.whole(),
                      qPrintable(QStringLiteral("sphere %1: %2").arg(sphere).arg(problemsOf(scene, whole))));
         }
+    }
+
+    void cliDragNeverWritesABrokenRope() {
+        // Open ropes dragged by an end or the middle, over and under, to the middle of the knot and beside
+        // it: `overunder-cli drag` either writes a scene whose ropes are whole, or refuses (exit 1), says
+        // why and writes nothing.
+        QTemporaryDir dir;
+        const QString overhand = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/overhand.ovu");
+        int written = 0, refused = 0;
+        for (const char* sphere : {"0", "101", "202"}) {
+            for (const char* to : {"0,-7.12", "4,-10.12"}) {
+                for (const bool under : {false, true}) {
+                    const QString out = dir.filePath(QStringLiteral("dragged-%1-%2-%3.ovu")
+                                                         .arg(sphere)
+                                                         .arg(QString(to).replace(',', '_'))
+                                                         .arg(under));
+                    QStringList args{QStringLiteral("drag"),       overhand,
+                                     QStringLiteral("--object"),   QStringLiteral("rope-1"),
+                                     QStringLiteral("--fraction"), sphere,
+                                     QStringLiteral("--to"),       to,
+                                     QStringLiteral("-o"),         out};
+                    if (under) {
+                        args << QStringLiteral("--under");
+                    }
+                    QProcess p;
+                    p.start(QStringLiteral(OVERUNDER_CLI), args);
+                    QVERIFY(p.waitForFinished(120000));
+                    const QString said = QString::fromUtf8(p.readAllStandardError());
+                    if (p.exitCode() == 1) {
+                        QVERIFY2(said.contains("not be physically whole"), qPrintable(said));
+                        QVERIFY(!QFile::exists(out));
+                        ++refused;
+                        continue;
+                    }
+                    QCOMPARE(p.exitCode(), 0);
+                    const Scene result = loadExample(out.toStdString());
+                    const check::CheckReport whole = check::checkScene(result);
+                    QVERIFY2(whole.whole(), qPrintable(out + ": " + problemsOf(result, whole)));
+                    ++written;
+                }
+            }
+        }
+        // Most drags succeed.
+        QVERIFY2(written >= 9,
+                 qPrintable(QStringLiteral("%1 written, %2 refused").arg(written).arg(refused)));
     }
 
     void cliCheck() {
