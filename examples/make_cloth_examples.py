@@ -42,26 +42,43 @@ def grid_faces(cols, rows, index):
 # ---------------------------------------------------------------------------------------------------------
 # Napkins: a square folded along lines; each fold reflects one side over the other, on top.
 
+INSET = 2 * T  # the grid line each side of a fold line where folds nest
+
+
 def napkin(n, folds):
     """A square [0, 2]^2 with n x n vertices, folded along vertical/horizontal lines in turn.
 
     folds: list of ("x" | "y", position): the part beyond the position is reflected onto the part before it
     and laid on top. Returns vertices (x, y, z) and faces."""
-    pts = [[2.0 * i / (n - 1), 2.0 * j / (n - 1)] for i in range(n) for j in range(n)]
+    # Where folds will nest (every fold after the first folds a stack), the grid has one more line each side
+    # of the fold line, INSET from it: the layers stay flat up to it and turn there, so that a fold
+    # wrapping round another clears it.
+    lines = [[2.0 * i / (n - 1) for i in range(n)] for _ in range(2)]
+    for axis, at in folds[1:]:
+        k = 0 if axis == "x" else 1
+        lines[k] = sorted(set(lines[k] + [at - INSET, at + INSET]))
+    pts = [[x, y] for x in lines[0] for y in lines[1]]
     level = [0.0] * len(pts)  # in layers: 0 is the bottom
     stacks = 1
     for axis, at in folds:
         k = 0 if axis == "x" else 1
+        # Where a stack of layers is folded, the fold of layer L (0 the bottom) joins it to layer
+        # 2 * stacks - 1 - L and wraps round the folds of the layers above it: its crease lies outside
+        # theirs, two thicknesses further out for each, so that its sides clear the inner crease by a
+        # thickness (nested folds; two creases at one point would be cloth through cloth).
+        crease = [abs(p[k] - at) <= 1e-12 for p in pts]
         for p, v in zip(pts, range(len(pts))):
-            if p[k] > at + 1e-12:
+            if crease[v]:
+                p[k] = at + 2 * T * (stacks - 1 - level[v])
+                level[v] = stacks - 0.5 if stacks > 0 else 0
+            elif p[k] > at:
                 p[k] = 2 * at - p[k]
                 level[v] = 2 * stacks - 1 - level[v]
-            elif abs(p[k] - at) <= 1e-12:
-                level[v] = stacks - 0.5 if stacks > 0 else 0
         stacks *= 2
     # Fold-line vertices: midway between the layers they join.
     verts = [[p[0], p[1], T / 2 + T * lv] for p, lv in zip(pts, level)]
-    faces = grid_faces(n, n, lambda i, j: i * n + j)
+    rows = len(lines[1])
+    faces = grid_faces(len(lines[0]), rows, lambda i, j: i * rows + j)
     return verts, faces
 
 

@@ -303,11 +303,13 @@ bool trianglesIntersect(const Vec3& a0, const Vec3& a1, const Vec3& a2, const Ve
     if (oneSide(da) || oneSide(db)) {
         return false;
     }
-    if (da[0] == 0 && da[1] == 0 && da[2] == 0) {
+    // Both triangles meet the line where the two planes meet: they cross where their sections overlap. When
+    // the planes are all but parallel (two faces lying on the ground, a few ulps apart) that line is lost in
+    // rounding, and the faces cross just where they overlap in their common plane.
+    const Vec3 line = na.cross(nb);
+    if ((da[0] == 0 && da[1] == 0 && da[2] == 0) || line.norm() <= 1e-6 * naLength * nbLength) {
         return coplanarOverlap(a, b, na, at);
     }
-    // Both triangles meet the line where the two planes meet: they cross where their sections overlap.
-    const Vec3 line = na.cross(nb);
     const std::array<Vec3, 2> sa = planeSection(a, da), sb = planeSection(b, db);
     double a0t = line.dot(sa[0]), a1t = line.dot(sa[1]), b0t = line.dot(sb[0]), b1t = line.dot(sb[1]);
     Vec3 aLow = sa[0], aHigh = sa[1];

@@ -516,11 +516,9 @@ DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to, const 
         drag.moveTo(to);
     }
     report.settle = drag.finish();
-    // As the swap does: the ropes as a person sees them. (Cloth: issue 14.)
-    check::CheckOptions ropes;
-    ropes.cloth = false;
-    const check::CheckReport after = check::checkScene(scene, ropes, &before);
-    if (!after.whole() && check::checkScene(before, ropes).whole()) {
+    // As the swap does: the scene as a person sees it.
+    const check::CheckReport after = check::checkScene(scene, {}, &before);
+    if (!after.whole() && check::checkScene(before).whole()) {
         report.problems = after.problems(scene);
     }
     return report;

@@ -125,8 +125,8 @@ struct DragReport {
     physics::SettleReport settle;
     /// The lower and upper bound fractions of the last drag step that had one.
     std::optional<FractionRef> lastLower, lastUpper;
-    /// What makes the result not physically whole (check::checkScene of its ropes: kinks, strands through
-    /// each other, stretch against the scene before), when the scene before was whole; empty when it is.
+    /// What makes the result not physically whole (check::checkScene: kinks, strands or cloth through each
+    /// other, stretch against the scene before), when the scene before was whole; empty when it is.
     std::vector<std::string> problems;
 };
 

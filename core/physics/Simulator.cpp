@@ -176,8 +176,14 @@ struct Simulator::State {
     std::vector<int> chainBegin;   // per rope, first constraint; plus the end
     std::vector<char> taut;        // per point: on a rope segment stretched beyond what friction holds
     std::vector<Constraint> edges; // cloth edges
-    std::vector<std::array<int, 3>> faces; // global point indices
-    std::vector<int> edgeFace;             // a face adjacent to each cloth edge
+    std::vector<std::array<int, 3>> faces;       // global point indices
+    std::vector<int> edgeFace;                   // a face adjacent to each cloth edge
+    std::vector<int> faceLocal;                  // per face, its index in its cloth
+    std::vector<int> pointFaceBegin, pointFaces; // per cloth point, the faces round it (CSR)
+    // The contact order, when set; per face contact and edge contact, +1 when the first is meant above the
+    // second, −1 below, 0 unknown (the side it is on is kept).
+    const ContactOrder* order = nullptr;
+    std::vector<signed char> sphereFaceOrder, vertexFaceOrder, edgeEdgeOrder;
     // Clusters: members and rest offsets from the rest centroid.
     std::vector<int> clusterBegin, members;
     std::vector<Vec3> restOffset;
@@ -259,6 +265,7 @@ void Simulator::State::build(const Scene& scene) {
             for (std::size_t f = 0; f < cloth.faces.size(); ++f) {
                 const Face& face = cloth.faces[f];
                 faces.push_back({face[0] + begin, face[1] + begin, face[2] + begin});
+                faceLocal.push_back(static_cast<int>(f));
                 for (int e = 0; e < 3; ++e) {
                     const int a = face[e] + begin, b = face[(e + 1) % 3] + begin;
                     halfEdges.push_back({std::min(a, b), std::max(a, b), static_cast<int>(faces.size() - 1)});
@@ -289,6 +296,22 @@ void Simulator::State::build(const Scene& scene) {
         }
     }
     chainBegin.push_back(static_cast<int>(chain.size()));
+    pointFaceBegin.assign(N + 1, 0);
+    for (const auto& F : faces) {
+        for (const int p : F) {
+            ++pointFaceBegin[std::size_t(p) + 1];
+        }
+    }
+    for (std::size_t i = 0; i < N; ++i) {
+        pointFaceBegin[i + 1] += pointFaceBegin[i];
+    }
+    pointFaces.assign(std::size_t(pointFaceBegin[N]), 0);
+    std::vector<int> fill(pointFaceBegin.begin(), pointFaceBegin.end() - 1);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+        for (const int p : faces[f]) {
+            pointFaces[std::size_t(fill[std::size_t(p)]++)] = static_cast<int>(f);
+        }
+    }
     prev = x;
     start = x;
     delta.assign(N, Vec3::Zero());
@@ -536,9 +559,49 @@ Box paddedBox(const Simulator::State& s, std::initializer_list<int> points, doub
 
 } // namespace
 
+namespace {
+
+/// What the contact order says of point p (a sphere, or a cloth vertex through the faces round it) against
+/// face f, which it meets near the ground point `at`.
+int orderOfPointAndFace(const Simulator::State& s, int p, int f, const Vec2& at) {
+    const int objectF = s.object[s.faces[f][0]], faceF = s.faceLocal[f];
+    if (s.ropeOf[p] >= 0) {
+        return s.order->above(at, s.object[p], p - s.objectBegin[s.object[p]], objectF, faceF);
+    }
+    // A vertex on a fold line belongs to both sides of it: only when all the faces round it agree.
+    int agreed = 0;
+    for (int k = s.pointFaceBegin[p]; k < s.pointFaceBegin[p + 1]; ++k) {
+        const int g = s.pointFaces[k];
+        const int o = s.order->above(at, s.object[p], s.faceLocal[g], objectF, faceF);
+        if (o == 0 || (agreed != 0 && o != agreed)) {
+            return 0;
+        }
+        agreed = o;
+    }
+    return agreed;
+}
+
+/// The same for two cloth faces.
+int orderOfFaces(const Simulator::State& s, int f, int g, const Vec2& at) {
+    return s.order->above(at, s.object[s.faces[f][0]], s.faceLocal[f], s.object[s.faces[g][0]],
+                          s.faceLocal[g]);
+}
+
+} // namespace
+
+void Simulator::setContactOrder(const ContactOrder* order) {
+    state_->order = order;
+    state_->contactsStale = true;
+}
+
 void Simulator::findContacts(State& s, const SimulationOptions& options) {
     const int np = static_cast<int>(s.x.size());
     auto pad = [&](int p) { return s.contact[p] + options.collisionMargin * s.size[p]; };
+    // With an order to resolve towards, parts that passed through each other are contacts too: the faces
+    // are looked for a thickness and a half further (the swap's depths leave them up to two thicknesses
+    // through).
+    const double through = s.order ? 1.5 : 0.0;
+    auto facePad = [&](int p) { return pad(p) + through * s.size[p]; };
     auto reach = [&](int p, int q) {
         return s.contact[p] + s.contact[q] + options.collisionMargin * std::max(s.size[p], s.size[q]);
     };
@@ -546,6 +609,9 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
     s.sphereFace.clear();
     s.vertexFace.clear();
     s.edgeEdge.clear();
+    s.sphereFaceOrder.clear();
+    s.vertexFaceOrder.clear();
+    s.edgeEdgeOrder.clear();
 
     // Spheres against spheres, except chain neighbours.
     s.sphereBoxes.clear();
@@ -585,12 +651,12 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
     s.faceBoxes.resize(s.faces.size());
     for (std::size_t f = 0; f < s.faces.size(); ++f) {
         const auto& F = s.faces[f];
-        s.faceBoxes[f] = paddedBox(s, {F[0], F[1], F[2]}, pad(F[0]));
+        s.faceBoxes[f] = paddedBox(s, {F[0], F[1], F[2]}, facePad(F[0]));
     }
     s.faceHash.build(s.faceBoxes, 0.0);
     for (int p = 0; p < np; ++p) {
         const bool sphere = s.ropeOf[p] >= 0;
-        s.faceHash.query(paddedBox(s, {p}, pad(p)), [&](int f) {
+        s.faceHash.query(paddedBox(s, {p}, facePad(p)), [&](int f) {
             const auto& F = s.faces[f];
             if (p == F[0] || p == F[1] || p == F[2]) {
                 return;
@@ -598,9 +664,13 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
             bool interior = false;
             const Vec3 bary = closestOnTriangle(s.x[p], s.x[F[0]], s.x[F[1]], s.x[F[2]], interior);
             const Vec3 closest = bary[0] * s.x[F[0]] + bary[1] * s.x[F[1]] + bary[2] * s.x[F[2]];
-            const double r = reach(p, F[0]);
+            const double r = reach(p, F[0]) + through * std::max(s.size[p], s.size[F[0]]);
             if ((s.x[p] - closest).squaredNorm() < r * r) {
                 (sphere ? s.sphereFace : s.vertexFace).emplace_back(p, f);
+                if (s.order) {
+                    (sphere ? s.sphereFaceOrder : s.vertexFaceOrder)
+                        .push_back(static_cast<signed char>(orderOfPointAndFace(s, p, f, closest.head<2>())));
+                }
             }
         });
     }
@@ -608,7 +678,7 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
     // Cloth edges against cloth edges.
     s.edgeBoxes.resize(s.edges.size());
     for (std::size_t e = 0; e < s.edges.size(); ++e) {
-        s.edgeBoxes[e] = paddedBox(s, {s.edges[e].a, s.edges[e].b}, pad(s.edges[e].a));
+        s.edgeBoxes[e] = paddedBox(s, {s.edges[e].a, s.edges[e].b}, facePad(s.edges[e].a));
     }
     s.edgeHash.build(s.edgeBoxes, 0.0);
     s.edgeHash.selfPairs([&](int ea, int eb) {
@@ -621,7 +691,7 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
         closestOnSegments(s.x[e1.a], s.x[e1.b], s.x[e2.a], s.x[e2.b], u, t);
         const Vec3 diff =
             (s.x[e1.a] + u * (s.x[e1.b] - s.x[e1.a])) - (s.x[e2.a] + t * (s.x[e2.b] - s.x[e2.a]));
-        const double r = reach(e1.a, e2.a);
+        const double r = reach(e1.a, e2.a) + through * s.size[e1.a];
         if (diff.squaredNorm() < r * r) {
             s.edgeEdge.emplace_back(ea, eb);
         }
@@ -629,6 +699,17 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
     // The hash hands the pairs over cell by cell; in edge order the solver's passes walk the points in
     // memory order instead of jumping about (a large cloth no longer slows down faster than it grows).
     std::sort(s.edgeEdge.begin(), s.edgeEdge.end());
+    if (s.order) {
+        for (const auto& [ea, eb] : s.edgeEdge) {
+            const Constraint &A = s.edges[ea], &B = s.edges[eb];
+            double u = 0, t = 0;
+            closestOnSegments(s.x[A.a], s.x[A.b], s.x[B.a], s.x[B.b], u, t);
+            const Vec3 mid =
+                0.5 * ((s.x[A.a] + u * (s.x[A.b] - s.x[A.a])) + (s.x[B.a] + t * (s.x[B.b] - s.x[B.a])));
+            s.edgeEdgeOrder.push_back(
+                static_cast<signed char>(orderOfFaces(s, s.edgeFace[ea], s.edgeFace[eb], mid.head<2>())));
+        }
+    }
 }
 
 Simulator::Simulator(Scene& scene, const SimulationOptions& options, const Scene* rest)
@@ -975,9 +1056,12 @@ void solveSphereContacts(Simulator::State& s, const SimulationOptions& options, 
 
 /// Rope spheres (`interiorOnly` false) or cloth vertices (true) against cloth faces, with friction.
 void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, const DragStep& drag,
-                       const std::vector<std::pair<int, int>>& contacts, bool interiorOnly) {
+                       const std::vector<std::pair<int, int>>& contacts,
+                       const std::vector<signed char>& orders, bool interiorOnly) {
     const double mu = std::max(0.0, options.friction);
-    for (const auto& [p, f] : contacts) {
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+        const auto [p, f] = contacts[c];
+        const int meant = orders.empty() ? 0 : orders[c];
         const auto& F = s.faces[f];
         const double minD = s.contact[p] + s.contact[F[0]];
         bool interior = false;
@@ -985,7 +1069,7 @@ void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, co
         const Vec3 closest = bary[0] * s.x[F[0]] + bary[1] * s.x[F[1]] + bary[2] * s.x[F[2]];
         const Vec3 diff = s.x[p] - closest;
         const double len = diff.norm();
-        if (len >= minD) {
+        if (len >= minD && meant == 0) {
             continue;
         }
         Vec3 normal;
@@ -1013,6 +1097,10 @@ void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, co
             if (side == 0) {
                 side = diff.dot(faceNormal);
             }
+            if (meant != 0 && std::abs(faceNormal.z()) > 0.5 * faceNormal.norm()) {
+                // The side the order means, wherever the point is now: above or below the face as it lies.
+                side = faceNormal.z() >= 0 ? meant : -meant;
+            }
             if (drag.under >= 0 && (s.object[p] == drag.under) != (s.object[F[0]] == drag.under) &&
                 std::abs(diff.dot(faceNormal)) < 0.5 * minD * faceNormal.norm()) {
                 // A drag under: the dragged object's point goes below the other's face, or the other's point
@@ -1027,6 +1115,9 @@ void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, co
             normal = faceNormal / fn * (side < 0 ? -1.0 : 1.0);
             distance = diff.dot(normal);
         } else {
+            if (len >= minD) {
+                continue;
+            }
             normal = diff / len;
             distance = len;
         }
@@ -1060,7 +1151,9 @@ void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, co
 /// Cloth edges against cloth edges, where they cross between their ends (the vertex-face contacts handle
 /// the ends).
 void solveEdgeContacts(Simulator::State& s, const SimulationOptions& options) {
-    for (const auto& [e1, e2] : s.edgeEdge) {
+    for (std::size_t c = 0; c < s.edgeEdge.size(); ++c) {
+        const auto [e1, e2] = s.edgeEdge[c];
+        const int meant = s.edgeEdgeOrder.empty() ? 0 : s.edgeEdgeOrder[c];
         const Constraint& A = s.edges[e1];
         const Constraint& B = s.edges[e2];
         double u = 0, t = 0;
@@ -1072,6 +1165,28 @@ void solveEdgeContacts(Simulator::State& s, const SimulationOptions& options) {
         const Vec3 pa = s.x[A.a] + u * (s.x[A.b] - s.x[A.a]);
         const Vec3 pb = s.x[B.a] + t * (s.x[B.b] - s.x[B.a]);
         const Vec3 diff = pa - pb;
+        if (meant != 0) {
+            // Layers the order stacks: apart along z, the first on the side meant, wherever they are now.
+            if (diff.head<2>().squaredNorm() >= minD * minD) {
+                continue;
+            }
+            const double distance = diff.z() * meant;
+            if (distance >= minD) {
+                continue;
+            }
+            const double wa = (1 - u) * (1 - u) * s.invMass[A.a] + u * u * s.invMass[A.b];
+            const double wb = (1 - t) * (1 - t) * s.invMass[B.a] + t * t * s.invMass[B.b];
+            if (!(wa + wb > 0)) {
+                continue;
+            }
+            const double lambda =
+                std::min(minD - distance, collisionLimit(s, options, A.a, B.a)) / (wa + wb) * meant;
+            s.x[A.a].z() += lambda * (1 - u) * s.invMass[A.a];
+            s.x[A.b].z() += lambda * u * s.invMass[A.b];
+            s.x[B.a].z() -= lambda * (1 - t) * s.invMass[B.a];
+            s.x[B.b].z() -= lambda * t * s.invMass[B.b];
+            continue;
+        }
         if (diff.squaredNorm() >= minD * minD) {
             continue;
         }
@@ -1319,6 +1434,13 @@ void applyGroundFriction(Simulator::State& s, const SimulationOptions& options, 
             s.taut[c.a] = s.taut[c.b] = 1;
         }
     }
+    // Cloth the same, stretched 1%: a cloth's edges are stretched more than that only where something pulls
+    // it (a layer pushed over another by a swap: the edge up onto it stretched 5% against friction).
+    for (const Constraint& c : s.edges) {
+        if ((s.x[c.b] - s.x[c.a]).squaredNorm() > c.rest * c.rest * (1.01 * 1.01)) {
+            s.taut[c.a] = s.taut[c.b] = 1;
+        }
+    }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
         if ((drag.rope >= 0 && s.ropeOf[i] == drag.rope) || s.taut[i]) {
             continue;
@@ -1407,8 +1529,8 @@ void Simulator::step() {
     for (int it = 0; it < options_.solverIterations; ++it) {
         matchShapes(s, options_, drag);
         solveSphereContacts(s, options_, drag);
-        solveFaceContacts(s, options_, drag, s.sphereFace, false);
-        solveFaceContacts(s, options_, drag, s.vertexFace, true);
+        solveFaceContacts(s, options_, drag, s.sphereFace, s.sphereFaceOrder, false);
+        solveFaceContacts(s, options_, drag, s.vertexFace, s.vertexFaceOrder, true);
         solveEdgeContacts(s, options_);
         solveBending(s, options_, drag, it);
         solveDistances(s, drag, it);
@@ -1423,7 +1545,7 @@ void Simulator::step() {
     // rather than a hair inside (the bends and lengths after them pressed an over-strand 1-2% into the one
     // below). Twice: once, the contacts left the segment over the top of a crossing 4% long.
     for (int pass = 0; pass < 2; ++pass) {
-        solveDistances(s, drag, options_.solverIterations + pass, false);
+        solveDistances(s, drag, options_.solverIterations + pass, pass == 0);
         solveBending(s, options_, drag, options_.solverIterations + pass, true);
         solveSphereContacts(s, options_, drag);
     }
@@ -1451,6 +1573,7 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
     }
     const double tolerance = options.tolerance * smallest;
     Simulator sim(scene, options.simulation, rest);
+    sim.setContactOrder(options.order);
     const int maxSteps = std::max(0, options.maxSteps);
     const int minSteps = std::clamp(options.minSteps, 0, maxSteps);
     // At rest under its rest shape is not yet at rest: the scene written out is loaded again with its own

@@ -91,6 +91,18 @@ struct DragTarget {
     bool passUnder = false;
 };
 
+/// The order meant between overlapping parts of the scene, where it is known: after a swap, the new layer
+/// order of every region. The simulation resolves contacts towards it, also between parts that the swap's
+/// new depths left on the wrong sides of each other, instead of keeping each on the side it started on.
+class ContactOrder {
+public:
+    virtual ~ContactOrder() = default;
+    /// +1 when fraction `a` (a sphere of a rope, a face of a cloth) of object `objectA` is meant to lie above
+    /// fraction `b` of object `objectB` where they meet near the ground point `at`, −1 when below, 0 when
+    /// nothing is known.
+    virtual int above(const Vec2& at, int objectA, int a, int objectB, int b) const = 0;
+};
+
 /// The stateful simulator of one scene. It keeps a reference to the scene and writes the positions back
 /// after every step; the scene must outlive it. Edits of point positions between steps are picked up.
 class Simulator {
@@ -119,6 +131,9 @@ public:
     /// Change the depth (z) of the current drag's target.
     void setDragDepth(double z);
     void clearDrag();
+    /// Resolve contacts towards this order from the next step on (null: keep each part on the side of what it
+    /// touches that it is on). Not owned: it must outlive its use.
+    void setContactOrder(const ContactOrder* order);
     const std::optional<DragTarget>& drag() const { return drag_; }
 
     /// Largest distance any point moved in the last step, in scene units (0 before the first step).
@@ -164,6 +179,8 @@ struct SettleOptions {
     /// rest under its own shape as well.
     int rounds = 3;
     double kineticDamping = 1.0;
+    /// The order contacts are resolved towards (see ContactOrder), or null. Not owned.
+    const ContactOrder* order = nullptr;
 };
 
 struct SettleReport {

@@ -46,6 +46,30 @@ bool foldLineValid(const LayerProblem::FoldLine& line, const std::vector<int>& p
                 }
                 return false;
             }
+            // Folds at one line keep how they lie (layers are numbered in their original order): nested
+            // ones their nesting, disjoint ones apart.
+            for (const auto& [inner, outer] :
+                 {std::pair{line.folds[j], line.folds[i]}, std::pair{line.folds[i], line.folds[j]}}) {
+                if (foldNestedIn(inner, outer) &&
+                    !(between(pos[inner.first], pos[outer.first], pos[outer.second]) &&
+                      between(pos[inner.second], pos[outer.first], pos[outer.second]))) {
+                    if (why) {
+                        *why = "type II: the fold of layers " + std::to_string(inner.first) + "-" +
+                               std::to_string(inner.second) + " no longer lies inside the fold of layers " +
+                               std::to_string(outer.first) + "-" + std::to_string(outer.second);
+                    }
+                    return false;
+                }
+            }
+            if (foldsDisjoint(line.folds[i], line.folds[j]) &&
+                (between(pos[b1], pos[a1], pos[a2]) || between(pos[a1], pos[b1], pos[b2]))) {
+                if (why) {
+                    *why = "type II: the folds of layers " + std::to_string(a1) + "-" + std::to_string(a2) +
+                           " and " + std::to_string(b1) + "-" + std::to_string(b2) +
+                           " lay apart and now one lies inside the other";
+                }
+                return false;
+            }
         }
     }
     return true;

@@ -4,6 +4,7 @@
 // the regions of the list graph connected to the clicked one, their layers, and the constraints between them.
 // Layers are numbered in their original order in each region, 0 on top.
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,6 +58,22 @@ LayerProblem buildLayerProblem(const layers::ApparentLayers& layers, int region)
 
 /// Drop the constraints the original order violates; returns how many.
 int dropConstraintsViolatedByOriginal(LayerProblem& problem);
+
+/// Whether fold `inner` (two layers of a region joined at a fold line) lies inside fold `outer` at the same
+/// line in the original order: both its layers between the outer fold's two.
+inline bool foldNestedIn(const std::pair<int, int>& inner, const std::pair<int, int>& outer) {
+    const auto within = [&](int x) {
+        return std::min(outer.first, outer.second) < x && x < std::max(outer.first, outer.second);
+    };
+    return inner != outer && within(inner.first) && within(inner.second);
+}
+
+/// Whether folds `a` and `b` lie apart at their line in the original order: neither between the other's
+/// two layers.
+inline bool foldsDisjoint(const std::pair<int, int>& a, const std::pair<int, int>& b) {
+    return std::max(a.first, a.second) < std::min(b.first, b.second) ||
+           std::max(b.first, b.second) < std::min(a.first, a.second);
+}
 
 /// The original orders (0, 1, 2, ... in each region).
 LayerOrders originalOrders(const LayerProblem& problem);

@@ -153,6 +153,26 @@ struct ExactSearch::Impl {
                     }
                 }
             }
+            // Folds at one line keep how they lie: a depth change cannot bring one crease round another at
+            // the same place. Nested folds keep their nesting (each layer of the inner fold stays between the
+            // two of the outer one: the outer two lie on opposite sides of it); disjoint ones stay apart
+            // (the four pairs of their layers all one way).
+            for (const auto& outer : line.folds) {
+                for (const auto& inner : line.folds) {
+                    if (foldNestedIn(inner, outer)) {
+                        for (const int c : {inner.first, inner.second}) {
+                            auto opposite = literal(line.region, outer.second, c);
+                            opposite.second ^= 1;
+                            unite(literal(line.region, outer.first, c), opposite);
+                        }
+                    } else if (outer < inner && foldsDisjoint(outer, inner)) {
+                        const auto one = literal(line.region, outer.first, inner.first);
+                        unite(one, literal(line.region, outer.first, inner.second));
+                        unite(one, literal(line.region, outer.second, inner.first));
+                        unite(one, literal(line.region, outer.second, inner.second));
+                    }
+                }
+            }
         }
         classOf.assign(pairs, -1);
         std::vector<int> classOfRoot(pairs, -1);

@@ -297,28 +297,52 @@ private Q_SLOTS:
     }
 
     void napkinInQuarters() {
+        // The napkin folded twice. Its second fold (y = 1) folds a stack of two, so its outer fold (layers 0
+        // and 3) wraps round the inner one (1 and 2), the outer crease two thicknesses further out: beyond
+        // the quarter, a strip of two layers along y = 1.
         const Scene scene = loadExample("napkin.ovu");
         const ApparentLayers al(scene);
-        QCOMPARE(int(al.regions().size()), 1);
-        const Region& r = al.regions()[0];
-        QCOMPARE(int(r.layers.size()), 4);
-        QVERIFY(std::abs(r.area - 1.0) < 1e-9);
-        // Two folds on the line x = 1 and two on y = 1; each layer folds at both lines; folds pair up
-        // symmetrically; on y = 1 they nest (0-3 around 1-2), on x = 1 they are disjoint (0-1, 2-3).
-        for (const RegionEdge& e : r.edges) {
+        QCOMPARE(int(al.regions().size()), 2);
+        const Region& quarter = al.regions()[al.regionAt(0.5, 0.5)];
+        const Region& strip = al.regions()[al.regionAt(0.5, 1.02)];
+        QCOMPARE(int(quarter.layers.size()), 4);
+        QCOMPARE(int(strip.layers.size()), 2);
+        QVERIFY(std::abs(quarter.area - 1.0) < 0.01);
+        QVERIFY2(std::abs(strip.area - 0.04) < 0.005, qPrintable(QString::number(strip.area)));
+        // On x = 1 the folds are disjoint (0-1, 2-3); on y = 1 the inner fold folds (1-2) and the outer
+        // layers go on into the strip; elsewhere the napkin ends.
+        int inner = 0, continuing = 0;
+        for (const RegionEdge& e : quarter.edges) {
             const bool onX = std::abs(e.a.x() - 1.0) < 1e-9 && std::abs(e.b.x() - 1.0) < 1e-9;
-            const bool onY = std::abs(e.a.y() - 1.0) < 1e-9 && std::abs(e.b.y() - 1.0) < 1e-9;
+            const bool onY = e.neighbour == strip.id; // y = 1, and its corner at (1, 1.02)
             for (int k = 0; k < 4; ++k) {
                 const LayerBoundary lb = e.layers[k];
-                if (onX || onY) {
+                if (onX) {
                     QCOMPARE(lb.kind, LayerCrossing::Folds);
-                    QCOMPARE(e.layers[lb.layer].layer, k);
-                    QCOMPARE(lb.layer, onX ? (k ^ 1) : 3 - k);
+                    QCOMPARE(lb.layer, k ^ 1);
+                } else if (onY && (k == 1 || k == 2)) {
+                    QCOMPARE(lb.kind, LayerCrossing::Folds);
+                    QCOMPARE(lb.layer, 3 - k);
+                    ++inner;
+                } else if (onY) {
+                    QCOMPARE(lb.kind, LayerCrossing::Continues);
+                    ++continuing;
                 } else {
                     QCOMPARE(lb.kind, LayerCrossing::Ends);
                 }
             }
         }
+        QVERIFY(inner > 0 && continuing > 0);
+        // The strip's two layers are the outer fold: they fold into each other at its far side.
+        int outer = 0;
+        for (const RegionEdge& e : strip.edges) {
+            if (e.neighbour < 0 && std::min(e.a.y(), e.b.y()) > 1.0 + 0.02 - 1e-9) { // the far side
+                QCOMPARE(e.layers[0].kind, LayerCrossing::Folds);
+                QCOMPARE(e.layers[0].layer, 1);
+                ++outer;
+            }
+        }
+        QVERIFY(outer > 0);
         checkInvariants(scene, al, 5);
     }
 

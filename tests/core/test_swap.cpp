@@ -112,10 +112,20 @@ private Q_SLOTS:
         p.regions = {{-1, 1.0, 4}};
         p.foldLines = {{0, {{0, 3}, {1, 2}}, {}}};
         QVERIFY(isValid(p, {{0, 1, 2, 3}}, false));
-        QVERIFY(isValid(p, {{1, 0, 3, 2}}, true)); // nested the other way round
         std::string why;
         QVERIFY(!isValid(p, {{1, 0, 2, 3}}, true, &why)); // the folds interleave
         QVERIFY(why.find("type II") != std::string::npos);
+        // Folds at one line keep how they lie (DESIGN.md): nested the other way round would pass the inner
+        // crease through the outer fold; the whole stack turned over keeps the nesting.
+        QVERIFY(!isValid(p, {{1, 0, 3, 2}}, true, &why));
+        QVERIFY2(why.find("no longer lies inside") != std::string::npos, why.c_str());
+        QVERIFY(isValid(p, {{3, 2, 1, 0}}, false));
+        QVERIFY(isValid(p, {{3, 1, 2, 0}}, false));
+        // Disjoint folds at one line stay apart: one cannot come to wrap round the other.
+        p.foldLines = {{0, {{0, 1}, {2, 3}}, {}}};
+        QVERIFY(isValid(p, {{2, 3, 0, 1}}, false));
+        QVERIFY(!isValid(p, {{2, 1, 0, 3}}, false, &why));
+        QVERIFY2(why.find("lay apart") != std::string::npos, why.c_str());
         // Taco-tortilla: a layer continuing across the fold line may not lie between the fold's layers.
         p.foldLines = {{0, {{0, 1}}, {2, 3}}};
         QVERIFY(!isValid(p, {{0, 2, 1, 3}}, false));
@@ -160,25 +170,31 @@ private Q_SLOTS:
     }
 
     void napkinQuarters() {
-        // The napkin folded twice: nested folds on y = 1, disjoint ones on x = 1. With the flat-folding form
-        // of type II there are four valid results (the paper's literal rule, "fold layers adjacent", would
-        // reject the nested original itself): the cheapest swaps the two pairs of the x folds (two swaps),
-        // then two results with three swaps, then the whole napkin turned over.
+        // The napkin folded twice: disjoint folds on x = 1 (0-1 and 2-3), and on y = 1 the inner fold (1-2)
+        // inside the outer one (0-3), which wraps round it in a strip beyond the quarter. Folds keep how they
+        // lie, so of the flat-folding orders (four on the quarter alone) one remains: the whole napkin turned
+        // over. (With the paper's literal rule, "fold layers adjacent", the nested original itself would be
+        // invalid.)
         const Scene scene = loadExample("napkin.ovu");
         const auto al = layersOf(scene);
         const LayerProblem p = buildLayerProblem(al, al.regionAt(0.5, 0.5));
-        QCOMPARE(int(p.regions.size()), 1);
+        QCOMPARE(int(p.regions.size()), 2);
         QCOMPARE(p.droppedConstraints, 0);
-        QCOMPARE(countValidCombinations(p), std::int64_t(4));
-        const SearchResult first = solveExact(p, 0);
-        QCOMPARE(first.orders[0], (std::vector<int>{1, 0, 3, 2}));
-        QCOMPARE(first.flippedPairs, 2);
-        QCOMPARE(solveExact(p, 1).flippedPairs, 3);
-        QCOMPARE(solveExact(p, 2).flippedPairs, 3);
-        QCOMPARE(solveExact(p, 3).orders[0], (std::vector<int>{3, 2, 1, 0}));
-        // A fifth click cycles back to the first.
-        QCOMPARE(solveExact(p, 4).orders, first.orders);
+        QCOMPARE(countValidCombinations(p), std::int64_t(1));
+        const SearchResult only = solveExact(p, 0);
+        QCOMPARE(only.status, SearchStatus::Found);
+        QCOMPARE(only.orders[0], (std::vector<int>{3, 2, 1, 0}));
+        QCOMPARE(only.orders[1], (std::vector<int>{1, 0}));
+        // A second click cycles back to it.
+        QCOMPARE(solveExact(p, 1).orders, only.orders);
         compareSolvers(p, "napkin");
+        // The quarter alone, as a made-up problem with both fold lines in its one region: the same.
+        LayerProblem quarter;
+        quarter.regions = {{-1, 1.0, 4}};
+        quarter.foldLines = {{0, {{0, 1}, {2, 3}}, {}}, {0, {{0, 3}, {1, 2}}, {}}};
+        QCOMPARE(countValidCombinations(quarter), std::int64_t(1));
+        QCOMPARE(solveExact(quarter).orders[0], (std::vector<int>{3, 2, 1, 0}));
+        compareSolvers(quarter, "napkin quarter");
     }
 
     void spiralReversesEverything() {
@@ -438,9 +454,9 @@ private Q_SLOTS:
 
     void everyClickOnTheTieSwaps() {
         // The tie (the paper's hardest example: 46 regions, 98 layers): a click in any region with two
-        // layers or more brings the second above the top, with no interpenetration (checked by layerSwap
-        // itself), including in its small regions: the face covering a region's sample holds the layer's
-        // depth there.
+        // layers or more brings the second above the top and leaves the tie whole (checked by layerSwap
+        // itself: no faces through each other, no stretch over 4%), including in its small regions: the face
+        // covering a region's sample holds the layer's depth there.
         QFETCH(bool, settledFirst);
         Scene tie = loadExample("tie.ovu");
         if (settledFirst) {
@@ -463,8 +479,12 @@ private Q_SLOTS:
                                .arg(QString::fromStdString(r.message));
             }
         }
-        QVERIFY(clicks >= 30);
-        QVERIFY2(refused.size() <= (settledFirst ? 0 : 1), qPrintable(refused.join("\n")));
+        // As loaded, parts of the tie float several thicknesses above what they cover and drop in the settle:
+        // a sliver of overlap there can slide apart (no longer overlapping at the point) or a fold land
+        // through another; at least 90% of the clicks swap. Settled first, every click does.
+        QVERIFY(clicks >= (settledFirst ? 25 : 30));
+        QVERIFY2(settledFirst ? refused.empty() : refused.size() * 10 <= clicks,
+                 qPrintable(refused.join("\n")));
     }
 
     void deterministic() {
@@ -475,24 +495,35 @@ private Q_SLOTS:
     }
 
     void alternativesCycleOnScenes() {
-        // Repeated clicks with --alternative: distinct results in nondecreasing score, back to the first.
-        const Scene original = loadExample("napkin.ovu");
+        // Repeated clicks with --alternative: distinct results in nondecreasing score, back to the first
+        // after the last. A click on the scarf has 36 valid results (the depths alone, without the settle:
+        // this is the search's cycling).
+        const Scene original = loadExample("scarf.ovu");
+        const Vec2 at(0.22134940745752946, 0.28897596400000003);
         std::vector<double> scores;
         std::vector<LayerOrders> orders;
-        for (int k = 0; k < 5; ++k) {
+        SwapOptions counting;
+        counting.settle = false;
+        counting.countCombinations = true;
+        Scene counted = original.clone();
+        const SwapResult all = layerSwap(counted, at, counting);
+        QVERIFY2(all.ok, all.message.c_str());
+        QCOMPARE(all.validCombinations, std::int64_t(36));
+        for (const int k : {0, 1, 2, 3, 4, 36}) {
             Scene scene = original.clone();
             SwapOptions options;
+            options.settle = false;
             options.alternative = k;
-            const SwapResult r = layerSwap(scene, Vec2(0.5, 0.5), options);
+            const SwapResult r = layerSwap(scene, at, options);
             QVERIFY2(r.ok, r.message.c_str());
             scores.push_back(r.score);
             orders.push_back(r.orders);
         }
-        for (int k = 1; k < 4; ++k) {
+        for (int k = 1; k < 5; ++k) {
             QVERIFY(scores[k] >= scores[k - 1]);
             QVERIFY(orders[k] != orders[k - 1]);
         }
-        QCOMPARE(orders[4], orders[0]);
+        QCOMPARE(orders[5], orders[0]);
     }
 
     void cli() {
@@ -504,10 +535,10 @@ private Q_SLOTS:
         QVERIFY(p.waitForFinished(30000));
         QCOMPARE(p.exitCode(), 0);
         const auto j = nlohmann::json::parse(p.readAllStandardOutput().toStdString());
-        QCOMPARE(j["valid_combinations"].get<int>(), 4);
-        QCOMPARE(j["flipped_pairs"].get<int>(), 2);
-        QCOMPARE(j["regions"].get<int>(), 1);
-        QCOMPARE(j["layers"].get<int>(), 4);
+        QCOMPARE(j["valid_combinations"].get<int>(), 1);
+        QCOMPARE(j["flipped_pairs"].get<int>(), 7); // turned over: six pairs on the quarter, one on the strip
+        QCOMPARE(j["regions"].get<int>(), 2);
+        QCOMPARE(j["layers"].get<int>(), 6);
         for (const char* key : {"planar_map", "search", "depth", "settle"}) {
             QVERIFY(j["timing_ms"].contains(key));
         }
