@@ -1,7 +1,9 @@
 #include "drag/LayerDrag.h"
 
 #include "check/SceneCheck.h"
+#include "layers/ApparentLayers.h"
 #include "model/Polyline.h"
+#include "swap/LayerOrder.h"
 
 #include <algorithm>
 #include <cmath>
@@ -373,6 +375,35 @@ DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected,
 // --- LayerDrag
 // -----------------------------------------------------------------------------------------------
 
+/// The order a drag means for the contacts of cloth: what overlapped when the drag began keeps its order
+/// (the scene's apparent layers then); what the dragged object newly meets, it passes over, or under. The
+/// simulation resolves contacts towards it, so that a card dragged across others never ends through one.
+class LayerDrag::Order final : public physics::ContactOrder {
+public:
+    Order(const Scene& scene, int dragged, DragMode mode)
+        : start_(scene.clone()), layers_(start_), order_(start_, layers_), dragged_(dragged), mode_(mode) {}
+
+    void setMode(DragMode mode) { mode_ = mode; }
+
+    int above(const Vec2& at, int objectA, int a, int objectB, int b) const override {
+        if (const int o = order_.above(at, objectA, a, objectB, b); o != 0) {
+            return o;
+        }
+        if ((objectA == dragged_) == (objectB == dragged_)) {
+            return 0;
+        }
+        const int over = mode_ == DragMode::Over ? 1 : -1;
+        return objectA == dragged_ ? over : -over;
+    }
+
+private:
+    Scene start_;
+    layers::ApparentLayers layers_;
+    swap::LayerOrder order_;
+    int dragged_;
+    DragMode mode_;
+};
+
 LayerDrag::LayerDrag(Scene& scene, int object, int point, const LayerDragOptions& options)
     : scene_(scene), object_(object), point_(point), options_(options) {
     if (object < 0 || object >= static_cast<int>(scene.objects.size()) || point < 0 ||
@@ -380,10 +411,23 @@ LayerDrag::LayerDrag(Scene& scene, int object, int point, const LayerDragOptions
         throw std::invalid_argument("no such object or point");
     }
     simulator_ = std::make_unique<physics::Simulator>(scene, options.simulation);
+    if (std::any_of(scene.objects.begin(), scene.objects.end(),
+                    [](const SceneObject& o) { return o.isCloth(); })) {
+        order_ = std::make_unique<Order>(scene, object, options.mode);
+        simulator_->setContactOrder(order_.get());
+    }
     depth_ = scene.objects[object].points()[point].z();
 }
 
 LayerDrag::~LayerDrag() = default;
+
+void LayerDrag::setMode(DragMode mode) {
+    options_.mode = mode;
+    if (order_) {
+        order_->setMode(mode);
+        simulator_->setContactOrder(order_.get()); // the contacts take the new order
+    }
+}
 
 DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
     const SceneObject& o = scene_.objects[object_];
@@ -478,6 +522,9 @@ physics::SettleReport LayerDrag::finish(const physics::SettleOptions& options) {
     simulator_->clearDrag();
     physics::SettleOptions settleOptions = options;
     settleOptions.simulation = options_.simulation;
+    if (order_ && !settleOptions.order) {
+        settleOptions.order = order_.get();
+    }
     return physics::settle(scene_, settleOptions);
 }
 

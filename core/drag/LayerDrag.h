@@ -97,7 +97,7 @@ public:
     LayerDrag(const LayerDrag&) = delete;
     LayerDrag& operator=(const LayerDrag&) = delete;
 
-    void setMode(DragMode mode) { options_.mode = mode; }
+    void setMode(DragMode mode);
     DragMode mode() const { return options_.mode; }
 
     /// One drag step: the depth of the dragged fraction (and for an intact drag of the advancing front) at
@@ -111,9 +111,13 @@ public:
     physics::Simulator& simulator() { return *simulator_; }
 
 private:
+    class Order;
+
     Scene& scene_;
     int object_, point_;
     LayerDragOptions options_;
+    /// With cloth in the scene: the order its contacts are resolved towards (see Order).
+    std::unique_ptr<Order> order_;
     std::unique_ptr<physics::Simulator> simulator_;
     ProjectedFractions projected_;
     double depth_ = 0; // the dragged point's target depth in the last step

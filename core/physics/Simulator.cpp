@@ -1545,9 +1545,17 @@ void Simulator::step() {
     // rather than a hair inside (the bends and lengths after them pressed an over-strand 1-2% into the one
     // below). Twice: once, the contacts left the segment over the top of a crossing 4% long.
     for (int pass = 0; pass < 2; ++pass) {
-        solveDistances(s, drag, options_.solverIterations + pass, pass == 0);
+        solveDistances(s, drag, options_.solverIterations + pass, false);
         solveBending(s, options_, drag, options_.solverIterations + pass, true);
         solveSphereContacts(s, options_, drag);
+    }
+    // And the cloth edges that friction left stretched beyond what it holds (see applyGroundFriction): a
+    // strip pushed up onto another kept 5% of stretch. Only those: the others, projected after friction
+    // every step, slid the cloth along the ground by their last correction and it never came to rest.
+    for (const Constraint& c : s.edges) {
+        if ((s.x[c.b] - s.x[c.a]).squaredNorm() > c.rest * c.rest * (1.01 * 1.01)) {
+            projectDistance(s, c);
+        }
     }
     solveGroundAndHeld(s, drag);
     lastMotion_ = updateVelocities(s, options_, drag);
@@ -1580,6 +1588,18 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
     // shape as the rest (clusters, bends), and what shape matching still pulled towards would move it again.
     // So once at rest, the shape is taken again and the scene let go once more, until it stays where it is
     // (a scene loaded at rest then moved 1/20 of a radius over 20 steps; each round takes that about half).
+    //
+    // At rest is also going nowhere: contacts that the order resolves against a fold can leave a few points
+    // cycling over two or three steps by a hundredth of a thickness, for ever. So the motion is also measured
+    // over the last `window` steps (the largest distance of any point from where it was then, per step).
+    constexpr int window = 60;
+    std::vector<std::vector<Vec3>> history(window);
+    const auto flatten = [&](std::vector<Vec3>& into) {
+        into.clear();
+        for (const SceneObject& o : scene.objects) {
+            into.insert(into.end(), o.points().begin(), o.points().end());
+        }
+    };
     int roundStart = 0;
     double energy = 0.0;
     for (int round = 0; report.steps < maxSteps;) {
@@ -1593,6 +1613,18 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
         } else {
             energy = now;
         }
+        std::vector<Vec3>& then = history[std::size_t(report.steps % window)];
+        if (report.steps - roundStart > window && report.finalMotion >= tolerance) {
+            double farthest = 0.0;
+            std::size_t i = 0;
+            for (const SceneObject& o : scene.objects) {
+                for (const Vec3& p : o.points()) {
+                    farthest = std::max(farthest, (p - then[i++]).squaredNorm());
+                }
+            }
+            report.finalMotion = std::min(report.finalMotion, std::sqrt(farthest) / window);
+        }
+        flatten(then);
         if (report.steps - roundStart >= minSteps && report.finalMotion < tolerance) {
             // Still: at rest as soon as it may be, with room to spare, so that the same scene loaded again
             // is at rest in as many steps.

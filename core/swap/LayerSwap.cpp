@@ -3,8 +3,8 @@
 #include "swap/LayerSwap.h"
 
 #include "check/SceneCheck.h"
-#include "physics/BroadPhase.h"
 #include "physics/Simulator.h"
+#include "swap/LayerOrder.h"
 
 #include <Eigen/Sparse>
 #include <algorithm>
@@ -26,231 +26,6 @@ double thicknessOf(const Scene& scene, int object) {
     const SceneObject& o = scene.objects[object];
     return o.isRope() ? 2.0 * o.rope().radius : o.cloth().thickness;
 }
-
-/// The new layer order of the swap, for the simulation to resolve contacts towards (section 4.1's "the
-/// simulation settles the new order"): in every region of two or more layers, the new rank of each layer,
-/// from the searched orders where the swap changed them and as they were elsewhere.
-///
-/// Between two cloth faces it asks at the point where they meet: in the scene before the swap, the faces over
-/// that point, highest first, are the region's layers there, and each of the two faces is the one of them at
-/// its own depth (a face just beside the point by its plane). That holds where one sheet lies in one region
-/// twice (a spiral's overlap is one band in which the lower lap of one turn is the upper lap of the next:
-/// both are the same two layers of the region). Otherwise, and for rope spheres, two fractions that a region
-/// holds in different layers are ordered as those layers; two that no region holds both (the settle brings
-/// together what did not overlap) are ordered as the pieces they belong to, a piece being a layer together
-/// with the layers it continues into across region boundaries.
-class SwapOrder final : public physics::ContactOrder {
-public:
-    SwapOrder(const Scene& before, const layers::ApparentLayers& apparent, const LayerProblem& problem,
-              const LayerOrders& orders)
-        : before_(before), apparent_(apparent) {
-        std::map<int, std::size_t> searched;
-        for (std::size_t k = 0; k < problem.regions.size(); ++k) {
-            searched[problem.regions[k].source] = k;
-        }
-        const auto& regions = apparent.regions();
-        // Every layer of every region is a node; layers that continue into each other are one piece.
-        std::vector<int> first(regions.size() + 1, 0);
-        for (std::size_t r = 0; r < regions.size(); ++r) {
-            first[r + 1] = first[r] + int(regions[r].layers.size());
-        }
-        std::vector<int> parent(std::size_t(first.back()));
-        for (std::size_t i = 0; i < parent.size(); ++i) {
-            parent[i] = int(i);
-        }
-        const auto find = [&](int v) {
-            while (parent[std::size_t(v)] != v) {
-                parent[std::size_t(v)] = parent[std::size_t(parent[std::size_t(v)])];
-                v = parent[std::size_t(v)];
-            }
-            return v;
-        };
-        for (const layers::Region& region : regions) {
-            for (const layers::RegionEdge& edge : region.edges) {
-                for (std::size_t i = 0; i < edge.layers.size(); ++i) {
-                    if (edge.layers[i].kind == layers::LayerCrossing::Continues && edge.neighbour >= 0) {
-                        parent[std::size_t(find(first[std::size_t(region.id)] + int(i)))] =
-                            find(first[std::size_t(edge.neighbour)] + edge.layers[i].layer);
-                    }
-                }
-            }
-        }
-        position_.resize(regions.size());
-        clothOnly_.assign(regions.size(), 1);
-        for (const layers::Region& region : regions) {
-            std::vector<int>& position = position_[std::size_t(region.id)];
-            position.resize(region.layers.size());
-            for (std::size_t i = 0; i < position.size(); ++i) {
-                position[i] = int(i);
-            }
-            if (const auto it = searched.find(region.id); it != searched.end()) {
-                const auto& order = orders[it->second];
-                for (std::size_t m = 0; m < order.size(); ++m) {
-                    position[std::size_t(order[m])] = int(m);
-                }
-            }
-            for (std::size_t i = 0; i < region.layers.size(); ++i) {
-                const layers::Layer& layer = region.layers[i];
-                clothOnly_[std::size_t(region.id)] &=
-                    before.objects[std::size_t(layer.object)].isCloth() ? 1 : 0;
-                const int piece = find(first[std::size_t(region.id)] + int(i));
-                if (region.layers.size() >= 2) {
-                    pieceRanks_[piece].push_back({region.id, position[i]});
-                }
-                for (const int f : layer.fractions) {
-                    Fraction& fraction = fractions_[key(layer.object, f)];
-                    if (region.layers.size() >= 2) {
-                        fraction.ranks.push_back({region.id, position[i]});
-                    }
-                    if (std::find(fraction.pieces.begin(), fraction.pieces.end(), piece) ==
-                        fraction.pieces.end()) {
-                        fraction.pieces.push_back(piece);
-                    }
-                }
-            }
-        }
-        // The cloth faces of the scene before, flat, for the point queries.
-        std::vector<physics::Box> boxes;
-        for (std::size_t k = 0; k < before.objects.size(); ++k) {
-            if (!before.objects[k].isCloth()) {
-                continue;
-            }
-            const Cloth& cloth = before.objects[k].cloth();
-            for (std::size_t f = 0; f < cloth.faces.size(); ++f) {
-                physics::Box box{Vec3::Constant(INFINITY), Vec3::Constant(-INFINITY)};
-                for (const int v : cloth.faces[f]) {
-                    box.min = box.min.cwiseMin(Vec3(cloth.vertices[v].x(), cloth.vertices[v].y(), 0.0));
-                    box.max = box.max.cwiseMax(Vec3(cloth.vertices[v].x(), cloth.vertices[v].y(), 0.0));
-                }
-                boxes.push_back(box);
-                faces_.push_back({int(k), int(f)});
-            }
-        }
-        tree_.build(boxes);
-    }
-
-    int above(const Vec2& at, int objectA, int a, int objectB, int b) const override {
-        const auto fa = fractions_.find(key(objectA, a)), fb = fractions_.find(key(objectB, b));
-        if (fa == fractions_.end() || fb == fractions_.end()) {
-            return 0;
-        }
-        if (const int o = compare(fa->second.ranks, fb->second.ranks); o != 0) {
-            return o;
-        }
-        if (before_.objects[std::size_t(objectA)].isCloth() &&
-            before_.objects[std::size_t(objectB)].isCloth()) {
-            const auto [cached, fresh] = faceOrder_.try_emplace({key(objectA, a), key(objectB, b)}, 0);
-            if (fresh) {
-                cached->second = atPoint(at, objectA, a, objectB, b);
-            }
-            if (cached->second != 0) {
-                return cached->second;
-            }
-        }
-        for (const int pa : fa->second.pieces) {
-            for (const int pb : fb->second.pieces) {
-                if (pa == pb) {
-                    continue; // one piece lying over itself: only its faces can say
-                }
-                const auto [cached, fresh] = pieceOrder_.try_emplace(key(pa, pb), 0);
-                if (fresh) {
-                    cached->second = compare(pieceRanks_.at(pa), pieceRanks_.at(pb));
-                }
-                if (cached->second != 0) {
-                    return cached->second;
-                }
-            }
-        }
-        return 0;
-    }
-
-private:
-    using Ranks = std::vector<std::pair<int, int>>; // (region, rank of the layer there)
-    struct Fraction {
-        Ranks ranks;
-        std::vector<int> pieces;
-    };
-
-    static std::uint64_t key(int first, int second) {
-        return (std::uint64_t(std::uint32_t(first)) << 32) | std::uint32_t(second);
-    }
-    /// +1 when the first is above the second in a region that holds both, −1 below, 0 when none does.
-    static int compare(const Ranks& a, const Ranks& b) {
-        for (const auto& [region, rankA] : a) {
-            for (const auto& [other, rankB] : b) {
-                if (region == other && rankA != rankB) {
-                    return rankA < rankB ? 1 : -1;
-                }
-            }
-        }
-        return 0;
-    }
-
-    /// The depth of a face's plane (in the scene before) over a ground point, and whether the point lies
-    /// in the face.
-    std::pair<double, bool> depthOf(int object, int face, const Vec2& at) const {
-        const Cloth& cloth = before_.objects[std::size_t(object)].cloth();
-        const Face& F = cloth.faces[std::size_t(face)];
-        const Vec3 &p = cloth.vertices[F[0]], &q = cloth.vertices[F[1]], &r = cloth.vertices[F[2]];
-        const Vec2 u = (q - p).head<2>(), v = (r - p).head<2>(), w = at - p.head<2>();
-        const double det = u.x() * v.y() - u.y() * v.x();
-        if (!(std::abs(det) > 1e-18)) {
-            return {0.5 * (p.z() + r.z()), false};
-        }
-        const double s = (w.x() * v.y() - w.y() * v.x()) / det, t = (u.x() * w.y() - u.y() * w.x()) / det;
-        return {p.z() + s * (q.z() - p.z()) + t * (r.z() - p.z()), s >= 0 && t >= 0 && s + t <= 1};
-    }
-
-    int atPoint(const Vec2& at, int objectA, int a, int objectB, int b) const {
-        const int region = apparent_.regionAt(at.x(), at.y());
-        if (region < 0 || !clothOnly_[std::size_t(region)]) {
-            return 0;
-        }
-        std::vector<double> laps;
-        tree_.query(physics::Box{Vec3(at.x(), at.y(), 0.0), Vec3(at.x(), at.y(), 0.0)}, [&](int item) {
-            const auto [z, inside] =
-                depthOf(faces_[std::size_t(item)].first, faces_[std::size_t(item)].second, at);
-            if (inside) {
-                laps.push_back(z);
-            }
-        });
-        std::sort(laps.begin(), laps.end(), std::greater<>());
-        // A point on an edge is in both faces round it: one lap.
-        laps.erase(
-            std::unique(laps.begin(), laps.end(), [](double x, double y) { return std::abs(x - y) < 1e-9; }),
-            laps.end());
-        const std::vector<int>& position = position_[std::size_t(region)];
-        if (laps.size() != position.size() || laps.size() < 2) {
-            return 0;
-        }
-        const auto lapOf = [&](int object, int face) {
-            const double z = depthOf(object, face, at).first;
-            std::size_t best = 0;
-            for (std::size_t i = 1; i < laps.size(); ++i) {
-                if (std::abs(laps[i] - z) < std::abs(laps[best] - z)) {
-                    best = i;
-                }
-            }
-            return best;
-        };
-        const std::size_t la = lapOf(objectA, a), lb = lapOf(objectB, b);
-        if (la == lb) {
-            return 0;
-        }
-        return position[la] < position[lb] ? 1 : -1;
-    }
-
-    const Scene& before_;
-    const layers::ApparentLayers& apparent_;
-    std::vector<std::vector<int>> position_;                // per region: the new rank of each layer
-    std::vector<char> clothOnly_;                           // per region: all its layers are cloth
-    std::unordered_map<std::uint64_t, Fraction> fractions_; // per (object, fraction)
-    std::unordered_map<int, Ranks> pieceRanks_;
-    physics::BoxTree tree_;
-    std::vector<std::pair<int, int>> faces_;                    // per box of the tree: (object, face)
-    mutable std::unordered_map<std::uint64_t, int> pieceOrder_; // per (piece, piece), found once
-    mutable std::map<std::pair<std::uint64_t, std::uint64_t>, int> faceOrder_; // per pair of faces
-};
 
 /// The one place where the simulation is called after a swap: the scene as it was before is the rest shape,
 /// and contacts are resolved towards the new order.
@@ -733,7 +508,11 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
 
     if (options.settle) {
         start = Clock::now();
-        const SwapOrder order(scene, apparent, problem, found.orders);
+        std::map<int, std::vector<int>> newOrders;
+        for (std::size_t k = 0; k < problem.regions.size(); ++k) {
+            newOrders[problem.regions[k].source] = found.orders[k];
+        }
+        const LayerOrder order(scene, apparent, newOrders);
         result.settle = settleScene(changed, scene, order);
         result.settled = true;
         result.timing.settleMs = msSince(start);

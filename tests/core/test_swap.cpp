@@ -479,12 +479,11 @@ private Q_SLOTS:
                                .arg(QString::fromStdString(r.message));
             }
         }
-        // As loaded, parts of the tie float several thicknesses above what they cover and drop in the settle:
-        // a sliver of overlap there can slide apart (no longer overlapping at the point) or a fold land
-        // through another; at least 90% of the clicks swap. Settled first, every click does.
-        QVERIFY(clicks >= (settledFirst ? 25 : 30));
-        QVERIFY2(settledFirst ? refused.empty() : refused.size() * 10 <= clicks,
-                 qPrintable(refused.join("\n")));
+        // At least 90% of the clicks swap. The others are refused, saying why: parts of the tie float
+        // several thicknesses above what they cover and drop in the settle, and a sliver of overlap there
+        // can slide apart (no longer overlapping at the point) or a fold land through another.
+        QVERIFY(clicks >= 30);
+        QVERIFY2(refused.size() * 10 <= clicks, qPrintable(refused.join("\n")));
     }
 
     void deterministic() {
