@@ -40,6 +40,8 @@ SceneObject clothObject(const std::string& id, std::vector<Vec3> vertices, std::
 const char* const knotExamples[] = {"trefoil.ovu",        "figure-eight.ovu",      "cinquefoil.ovu",
                                     "overhand.ovu",       "square-knot.ovu",       "hopf-link.ovu",
                                     "overhand-steps.ovu", "square-knot-steps.ovu", "bowline-steps.ovu"};
+const char* const clothFiles[] = {"cards.ovu", "napkin.ovu", "napkin-half.ovu", "spiral.ovu",
+                                  "scarf.ovu", "ribbon.ovu", "tie.ovu"};
 
 /// A rope of radius r along x to the origin, then along y: a right-angle corner at sphere `corner`.
 std::vector<Vec3> rightAngle(double r, int* corner) {
@@ -205,10 +207,7 @@ private Q_SLOTS:
         for (const char* name : knotExamples) {
             QTest::newRow(name) << QString(name);
         }
-        // The cloth examples but the napkin folded twice, whose generator puts the two crease vertices of its
-        // nested folds at one point (issue 14 re-makes it).
-        for (const char* name :
-             {"cards.ovu", "napkin-half.ovu", "spiral.ovu", "scarf.ovu", "ribbon.ovu", "tie.ovu"}) {
+        for (const char* name : clothFiles) {
             QTest::newRow(name) << QString(name);
         }
     }
@@ -345,6 +344,125 @@ private Q_SLOTS:
         // Most drags succeed.
         QVERIFY2(written >= 9,
                  qPrintable(QStringLiteral("%1 written, %2 refused").arg(written).arg(refused)));
+    }
+
+    void clothExamples_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<int>("mustSwap"); // the percentage of region clicks that must swap
+        for (const char* name : clothFiles) {
+            const QString file(name);
+            QTest::newRow(name) << file
+                                << (file.startsWith("scarf") || file.startsWith("ribbon") ||
+                                            file.startsWith("tie")
+                                        ? 90
+                                        : 100);
+        }
+    }
+
+    void clothExamples() {
+        // Settled, the cloth stays whole. A swap at every region of two layers or more: the result has no
+        // faces through each other and no edge stretched over 4% (the exact triangle test over every pair
+        // of faces, not depths at region points), or the click is refused, saying why, and nothing changes;
+        // on the cards, the napkins and the spiral every click swaps (the napkin folded twice and the spiral
+        // turn over as a whole), on the folded strips at least 90%.
+        QFETCH(QString, file);
+        QFETCH(int, mustSwap);
+        const Scene original = loadExample(file.toStdString());
+        {
+            Scene settled = original.clone();
+            QVERIFY(physics::settle(settled).converged);
+            const check::CheckReport whole = check::checkScene(settled, {}, &original);
+            QVERIFY2(whole.whole(), qPrintable("settle: " + problemsOf(settled, whole)));
+        }
+        const layers::ApparentLayers apparent(original);
+        int clicks = 0, swapped = 0;
+        QStringList refused;
+        for (const auto& region : apparent.regions()) {
+            if (region.layers.size() < 2) {
+                continue;
+            }
+            ++clicks;
+            Scene copy = original.clone();
+            const swap::SwapResult result = swap::layerSwap(copy, region.sample);
+            if (!result.ok) {
+                QVERIFY2(result.message.starts_with("the swap failed and nothing changed") ||
+                             result.message.starts_with("no valid layer order"),
+                         result.message.c_str());
+                QVERIFY(copy == original);
+                refused << QString::fromStdString(result.message);
+                continue;
+            }
+            const check::CheckReport whole = check::checkScene(copy, {}, &original);
+            QVERIFY2(whole.whole(), qPrintable(QStringLiteral("swap at (%1, %2): %3")
+                                                   .arg(region.sample.x())
+                                                   .arg(region.sample.y())
+                                                   .arg(problemsOf(copy, whole))));
+            QVERIFY(whole.facePairs.empty() && whole.sphereFaces.empty());
+            for (const check::ClothReport& cloth : whole.cloths) {
+                QVERIFY(cloth.stretch && *cloth.stretch <= 0.04);
+            }
+            ++swapped;
+        }
+        QVERIFY(clicks >= 1);
+        QVERIFY2(swapped * 100 >= mustSwap * clicks,
+                 qPrintable(QStringLiteral("%1 of %2 clicks swapped; refused: %3")
+                                .arg(swapped)
+                                .arg(clicks)
+                                .arg(refused.join("; "))));
+    }
+
+    void cardDragsStayWhole() {
+        // Each card dragged by its middle, over and under, whole or by its edge, to the middle of the three
+        // and off to either side: the cards never end through each other. A card dragged onto the place where
+        // the other two overlap each other (card A onto B over C, B onto C over A) is refused instead, saying
+        // why: the drag's depths squeeze it between the two there (README, known gaps). Either way nothing
+        // broken is left.
+        const Scene original = loadExample("cards.ovu");
+        const Vec2 targets[3][3] = {{{0, 0}, {-0.5, 0.4}, {0.5, -0.3}},
+                                    {{0, 0}, {0.5, -0.3}, {-0.5, 0.4}},
+                                    {{0, 0}, {0.5, -0.3}, {-0.5, 0.4}}};
+        int refused = 0;
+        for (int card = 0; card < 3; ++card) {
+            for (int t = 0; t < 3; ++t) {
+                const Vec2& to = targets[card][t];
+                const bool ontoTheOthers = card < 2 && t == 2;
+                for (const bool under : {false, true}) {
+                    for (const bool intact : {false, true}) {
+                        Scene scene = original.clone();
+                        drag::LayerDragOptions options;
+                        options.mode = under ? drag::DragMode::Under : drag::DragMode::Over;
+                        options.intact = intact;
+                        const drag::DragReport report = drag::dragAlong(scene, card, 10, to, options);
+                        const QString what = QStringLiteral("card %1 to (%2, %3)%4%5")
+                                                 .arg(card)
+                                                 .arg(to.x())
+                                                 .arg(to.y())
+                                                 .arg(under ? " under" : " over")
+                                                 .arg(intact ? ", whole" : "");
+                        if (!report.problems.empty()) {
+                            QVERIFY2(ontoTheOthers,
+                                     qPrintable(what + ": " + report.problems.front().c_str()));
+                            ++refused;
+                            continue;
+                        }
+                        const check::CheckReport whole = check::checkScene(scene, {}, &original);
+                        QVERIFY2(whole.whole(), qPrintable(what + ": " + problemsOf(scene, whole)));
+                    }
+                }
+            }
+        }
+        qInfo("%d of 36 card drags refused", refused);
+    }
+
+    void nearlyCoplanarFacesApart() {
+        // Two faces lying on the ground a few ulps apart, side by side: they do not cross (the line where
+        // their planes meet is lost in rounding; the check took such pairs as crossing).
+        const Vec3 a0(0.667, 0.333, 0.01), a1(0.5, 0.333, 0.01 + 3e-17), a2(0.5, 0.5, 0.01);
+        const Vec3 b0(0.667, 0.5, 0.01 - 2e-17), b1(0.5, 0.667, 0.01), b2(0.667, 0.667, 0.01 + 1e-17);
+        QVERIFY(!check::trianglesIntersect(a0, a1, a2, b0, b1, b2));
+        // Overlapping, they do.
+        QVERIFY(check::trianglesIntersect(a0, a1, a2, a0 + Vec3(-0.05, 0.02, 1e-17), a1,
+                                          a2 + Vec3(0, 0, -1e-17)));
     }
 
     void cliCheck() {
