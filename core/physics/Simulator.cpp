@@ -1600,6 +1600,12 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
             into.insert(into.end(), o.points().begin(), o.points().end());
         }
     };
+    // Only ropes need the rounds: their shape matching and bends hold their top view, while a cloth's
+    // clusters are weak (clothShapeStiffness) and its shape is what its edges and contacts make it; a folded
+    // cloth took three rounds of a second each to be found at rest again.
+    const bool ropes = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                   [](const SceneObject& o) { return o.isRope(); });
+    const int rounds = ropes ? options.rounds : 0;
     int roundStart = 0;
     double energy = 0.0;
     for (int round = 0; report.steps < maxSteps;) {
@@ -1629,7 +1635,7 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
             // Still: at rest as soon as it may be, with room to spare, so that the same scene loaded again
             // is at rest in as many steps.
             const bool still = report.steps - roundStart == minSteps && report.finalMotion < 0.5 * tolerance;
-            if (still || round == options.rounds) {
+            if (still || round >= rounds) {
                 report.converged = true;
                 break;
             }

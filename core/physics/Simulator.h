@@ -176,7 +176,7 @@ struct SettleOptions {
     /// At least this many steps, so that a scene let go at rest gets time to start moving.
     int minSteps = 10;
     /// Times the rest shape is taken again once the scene is at rest (see settle), so that the result is at
-    /// rest under its own shape as well.
+    /// rest under its own shape as well. Scenes of cloth alone take none.
     int rounds = 3;
     double kineticDamping = 1.0;
     /// The order contacts are resolved towards (see ContactOrder), or null. Not owned.
