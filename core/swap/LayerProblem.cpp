@@ -23,7 +23,8 @@ bool between(int x, int a, int b) {
     return (a < x && x < b) || (b < x && x < a);
 }
 
-bool foldLineValid(const LayerProblem::FoldLine& line, const std::vector<int>& pos, std::string* why) {
+bool foldLineValid(const LayerProblem::FoldLine& line, const std::vector<int>& pos, std::string* why,
+                   bool keepHowTheyLie) {
     for (const auto& [f1, f2] : line.folds) {
         for (int c : line.continuing) {
             if (between(pos[c], pos[f1], pos[f2])) {
@@ -50,7 +51,7 @@ bool foldLineValid(const LayerProblem::FoldLine& line, const std::vector<int>& p
             // ones their nesting, disjoint ones apart.
             for (const auto& [inner, outer] :
                  {std::pair{line.folds[j], line.folds[i]}, std::pair{line.folds[i], line.folds[j]}}) {
-                if (foldNestedIn(inner, outer) &&
+                if (keepHowTheyLie && foldNestedIn(inner, outer) &&
                     !(between(pos[inner.first], pos[outer.first], pos[outer.second]) &&
                       between(pos[inner.second], pos[outer.first], pos[outer.second]))) {
                     if (why) {
@@ -61,7 +62,7 @@ bool foldLineValid(const LayerProblem::FoldLine& line, const std::vector<int>& p
                     return false;
                 }
             }
-            if (foldsDisjoint(line.folds[i], line.folds[j]) &&
+            if (keepHowTheyLie && foldsDisjoint(line.folds[i], line.folds[j]) &&
                 (between(pos[b1], pos[a1], pos[a2]) || between(pos[a1], pos[b1], pos[b2]))) {
                 if (why) {
                     *why = "type II: the folds of layers " + std::to_string(a1) + "-" + std::to_string(a2) +
@@ -114,7 +115,7 @@ LayerOrders originalOrders(const LayerProblem& problem) {
 bool regionOrderValid(const LayerProblem& problem, int region, const std::vector<int>& order) {
     const std::vector<int> pos = positions(order);
     for (const auto& line : problem.foldLines) {
-        if (line.region == region && !foldLineValid(line, pos, nullptr)) {
+        if (line.region == region && !foldLineValid(line, pos, nullptr, problem.foldsKeepHowTheyLie)) {
             return false;
         }
     }
@@ -143,7 +144,7 @@ bool isValid(const LayerProblem& problem, const LayerOrders& orders, bool reques
         pos.push_back(positions(orders[r]));
     }
     for (const auto& line : problem.foldLines) {
-        if (!foldLineValid(line, pos[line.region], why)) {
+        if (!foldLineValid(line, pos[line.region], why, problem.foldsKeepHowTheyLie)) {
             return false;
         }
     }

@@ -44,6 +44,10 @@ struct LayerProblem {
     std::vector<FoldLine> foldLines;
     /// The clicked region: there, layer 1 must end up above layer 0.
     int clicked = 0;
+    /// Folds at one line keep how they lie: nested ones their nesting, disjoint ones apart (DESIGN.md). Off,
+    /// only the flat-folding rule holds (nested or disjoint, either way): for saying why a click has no
+    /// result.
+    bool foldsKeepHowTheyLie = true;
     /// Constraints the original configuration itself violated (inconsistent input), dropped.
     int droppedConstraints = 0;
 };

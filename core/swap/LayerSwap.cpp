@@ -484,6 +484,13 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
     }
     if (found.status != SearchStatus::Found) {
         result.message = "no valid layer order brings the second layer above the top one here";
+        // Say why when it is the folds: with them free to come round each other there would be one.
+        LayerProblem free = problem;
+        free.foldsKeepHowTheyLie = false;
+        if (solveExact(free, 0, searchOptions).status == SearchStatus::Found) {
+            result.message += ": it would bring one fold round another at the same line (or turn a nested "
+                              "fold inside out), which passes cloth through cloth";
+        }
         return result;
     }
     result.score = found.score;

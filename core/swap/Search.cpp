@@ -159,6 +159,9 @@ struct ExactSearch::Impl {
             // (the four pairs of their layers all one way).
             for (const auto& outer : line.folds) {
                 for (const auto& inner : line.folds) {
+                    if (!problem.foldsKeepHowTheyLie) {
+                        break;
+                    }
                     if (foldNestedIn(inner, outer)) {
                         for (const int c : {inner.first, inner.second}) {
                             auto opposite = literal(line.region, outer.second, c);

@@ -195,6 +195,12 @@ private Q_SLOTS:
         QCOMPARE(countValidCombinations(quarter), std::int64_t(1));
         QCOMPARE(solveExact(quarter).orders[0], (std::vector<int>{3, 2, 1, 0}));
         compareSolvers(quarter, "napkin quarter");
+        // With the flat-folding rule alone (nested or disjoint, either way: what a refused click asks to say
+        // why), four: the x folds swapped in place (two pairs), two with three swaps, and the turn-over.
+        quarter.foldsKeepHowTheyLie = false;
+        QCOMPARE(countValidCombinations(quarter), std::int64_t(4));
+        QCOMPARE(solveExact(quarter).orders[0], (std::vector<int>{1, 0, 3, 2}));
+        compareSolvers(quarter, "napkin quarter, flat folding");
     }
 
     void spiralReversesEverything() {
