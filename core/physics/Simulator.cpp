@@ -1165,50 +1165,39 @@ void solveEdgeContacts(Simulator::State& s, const SimulationOptions& options) {
         const Vec3 pa = s.x[A.a] + u * (s.x[A.b] - s.x[A.a]);
         const Vec3 pb = s.x[B.a] + t * (s.x[B.b] - s.x[B.a]);
         const Vec3 diff = pa - pb;
+        Vec3 normal;
+        double distance;
         if (meant != 0) {
             // Layers the order stacks: apart along z, the first on the side meant, wherever they are now.
             if (diff.head<2>().squaredNorm() >= minD * minD) {
                 continue;
             }
-            const double distance = diff.z() * meant;
-            if (distance >= minD) {
-                continue;
-            }
-            const double wa = (1 - u) * (1 - u) * s.invMass[A.a] + u * u * s.invMass[A.b];
-            const double wb = (1 - t) * (1 - t) * s.invMass[B.a] + t * t * s.invMass[B.b];
-            if (!(wa + wb > 0)) {
-                continue;
-            }
-            const double lambda =
-                std::min(minD - distance, collisionLimit(s, options, A.a, B.a)) / (wa + wb) * meant;
-            s.x[A.a].z() += lambda * (1 - u) * s.invMass[A.a];
-            s.x[A.b].z() += lambda * u * s.invMass[A.b];
-            s.x[B.a].z() -= lambda * (1 - t) * s.invMass[B.a];
-            s.x[B.b].z() -= lambda * t * s.invMass[B.b];
-            continue;
-        }
-        if (diff.squaredNorm() >= minD * minD) {
-            continue;
-        }
-        const Vec3 prevDiff =
-            (s.prev[A.a] + u * (s.prev[A.b] - s.prev[A.a])) - (s.prev[B.a] + t * (s.prev[B.b] - s.prev[B.a]));
-        Vec3 normal;
-        if (prevDiff.norm() > 1e-9 * minD) {
-            normal = prevDiff.normalized();
-        } else if (diff.norm() > 1e-9 * minD) {
-            normal = diff.normalized();
+            normal = Vec3(0.0, 0.0, meant);
+            distance = diff.z() * meant;
         } else {
-            continue;
+            if (diff.squaredNorm() >= minD * minD) {
+                continue;
+            }
+            const Vec3 prevDiff = (s.prev[A.a] + u * (s.prev[A.b] - s.prev[A.a])) -
+                                  (s.prev[B.a] + t * (s.prev[B.b] - s.prev[B.a]));
+            if (prevDiff.norm() > 1e-9 * minD) {
+                normal = prevDiff.normalized();
+            } else if (diff.norm() > 1e-9 * minD) {
+                normal = diff.normalized();
+            } else {
+                continue;
+            }
+            // Neighbouring edges of one flat sheet are close within the sheet's plane: not a contact.
+            auto faceNormalOf = [&](int e) {
+                const auto& F = s.faces[s.edgeFace[e]];
+                return Vec3((s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]).normalized());
+            };
+            if (std::abs(normal.dot(faceNormalOf(e1))) < 0.5 &&
+                std::abs(normal.dot(faceNormalOf(e2))) < 0.5) {
+                continue;
+            }
+            distance = diff.dot(normal);
         }
-        // Neighbouring edges of one flat sheet are close within the sheet's plane: not a contact.
-        auto faceNormalOf = [&](int e) {
-            const auto& F = s.faces[s.edgeFace[e]];
-            return Vec3((s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]).normalized());
-        };
-        if (std::abs(normal.dot(faceNormalOf(e1))) < 0.5 && std::abs(normal.dot(faceNormalOf(e2))) < 0.5) {
-            continue;
-        }
-        const double distance = diff.dot(normal);
         if (distance >= minD) {
             continue;
         }
