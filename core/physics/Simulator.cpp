@@ -174,8 +174,8 @@ struct Simulator::State {
     std::vector<RopeInfo> ropes;
     std::vector<Constraint> chain; // rope segments, rope by rope in order
     std::vector<int> chainBegin;   // per rope, first constraint; plus the end
-    std::vector<char> taut;        // per point: on a rope segment stretched beyond what friction holds
-    std::vector<Constraint> edges; // cloth edges
+    std::vector<char> taut; // per point: on a rope segment or cloth edge strained beyond what friction holds
+    std::vector<Constraint> edges;               // cloth edges
     std::vector<std::array<int, 3>> faces;       // global point indices
     std::vector<int> edgeFace;                   // a face adjacent to each cloth edge
     std::vector<int> faceLocal;                  // per face, its index in its cloth
@@ -1410,9 +1410,10 @@ void solveGroundAndHeld(Simulator::State& s, const DragStep& drag) {
 /// sphere's slide would leave every segment a little stretched, which the next step's sweep would pull in
 /// from the whole rope at once (the rope would slide wholesale towards the drag and coil up there).
 ///
-/// Nor where the rope is taut: a segment stretched 1% pulls harder than friction can hold a rope of any
-/// stiffness a rope has, so the rope slides. Position-based static friction knows no forces, only the slide
-/// it cancels, and held every sphere of a strand the swap had lifted: the strand stayed 3-5% stretched.
+/// Nor where the rope is taut: a segment strained 0.2% (stretched or pressed short) pulls harder than
+/// friction can hold a rope of any stiffness a rope has, so the rope slides. Position-based static friction
+/// knows no forces, only the slide it cancels, and held every sphere of a strand the swap had lifted: the
+/// strand stayed 3-5% stretched.
 void applyGroundFriction(Simulator::State& s, const SimulationOptions& options, const DragStep& drag) {
     const double mu = std::max(0.0, options.friction);
     s.taut.assign(s.x.size(), 0);

@@ -92,8 +92,9 @@ struct DragTarget {
 };
 
 /// The order meant between overlapping parts of the scene, where it is known: after a swap, the new layer
-/// order of every region. The simulation resolves contacts towards it, also between parts that the swap's
-/// new depths left on the wrong sides of each other, instead of keeping each on the side it started on.
+/// order of every region; during a drag, the order the scene had, the dragged object over (or under) what it
+/// newly meets. The simulation resolves cloth contacts towards it, also between parts that new depths left on
+/// the wrong sides of each other, instead of keeping each on the side it started on.
 class ContactOrder {
 public:
     virtual ~ContactOrder() = default;
@@ -118,8 +119,9 @@ public:
     /// of the same objects and points, its shape instead: the scene before an operation changed it (a swap
     /// sets new depths, which stretch the rope and cloth where they rise; those lengths are not the rest).
     void captureRestShape(const Scene* rest = nullptr);
-    /// Take the current shape as the rest shape (cluster shapes, bends) but keep the rest lengths: what the
-    /// rope and cloth are made of does not change with the shape they were left in.
+    /// Take the current shape as the rest shape (cluster shapes, bends, each rope's spacing as the median of
+    /// its segments, as a load does) but keep the cloth's edge lengths: a cloth's edges are what it is made
+    /// of, and a stretched edge taken as its rest would stay stretched.
     void reshape();
 
     /// One time step. Velocities persist between steps.
@@ -178,6 +180,8 @@ struct SettleOptions {
     /// Times the rest shape is taken again once the scene is at rest (see settle), so that the result is at
     /// rest under its own shape as well. Scenes of cloth alone take none.
     int rounds = 3;
+    /// Kinetic damping (dynamic relaxation): at each peak of the kinetic energy, this fraction of every
+    /// point's velocity is taken away, in [0, 1]. 0 turns it off.
     double kineticDamping = 1.0;
     /// The order contacts are resolved towards (see ContactOrder), or null. Not owned.
     const ContactOrder* order = nullptr;
