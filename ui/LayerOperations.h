@@ -36,6 +36,9 @@ public:
     virtual Scene finish() = 0;
     /// Describes the kind of drag for the status bar.
     virtual std::string description() const = 0;
+    /// After finish(): why the result is not physically whole (the whole-scene check against the scene the
+    /// drag began with, when that one was whole), or empty.
+    virtual std::string problem() const { return {}; }
 };
 
 /// The point (sphere of a rope, the nearest vertex of the picked face of a cloth) a pick lands on; −1 for

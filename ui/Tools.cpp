@@ -172,13 +172,19 @@ void DragTool::release(const ViewInput& input) {
     const int serial = serial_;
     runner_(
         tr("Settling"), [session, settled](const std::atomic<bool>&) { *settled = session->finish(); },
-        [this, settled, serial] {
+        [this, settled, serial, session] {
             if (!isTopEntryOfDrag(serial)) {
                 return; // undone or followed by another edit meanwhile: the settled result no longer applies
             }
             QUndoStack* stack = document_->undoStack();
             stack->push(new ReplaceScene(document_, tr("Drag"), std::move(*settled), serial));
             Q_EMIT operationFinished(tr("Drag"));
+            // Never a broken result in silence (the CLI refuses it): say what is wrong; Undo takes it back.
+            if (const std::string problem = session->problem(); !problem.empty()) {
+                Q_EMIT message(
+                    tr("The drag left the scene not physically whole: %1. Edit ▸ Undo takes it back.")
+                        .arg(QString::fromStdString(problem)));
+            }
         });
 }
 
