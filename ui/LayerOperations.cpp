@@ -1,6 +1,5 @@
 #include "LayerOperations.h"
 
-#include "check/SceneCheck.h"
 #include "drag/LayerDrag.h"
 #include "swap/LayerSwap.h"
 
@@ -30,7 +29,7 @@ namespace {
 class LayerDragSession : public DragSession {
 public:
     LayerDragSession(const Scene& scene, int object, int point, bool intact)
-        : start_(scene.clone()), working_(scene.clone()), intact_(intact) {
+        : working_(scene.clone()), intact_(intact) {
         drag::LayerDragOptions options;
         options.intact = intact;
         drag_ = std::make_unique<drag::LayerDrag>(working_, object, point, options);
@@ -53,20 +52,15 @@ public:
 
     Scene finish() override {
         drag_->finish();
-        const check::CheckReport after = check::checkScene(working_, {}, &start_);
-        if (!after.whole() && check::checkScene(start_).whole()) {
-            const auto problems = after.problems(working_);
-            problem_ = problems.empty() ? "not whole" : problems.front();
-        }
         return working_.clone();
     }
 
     std::string description() const override { return intact_ ? "moving it whole" : "pulling it"; }
-    std::string problem() const override { return problem_; }
+    std::string problem() const override {
+        return drag_->problems().empty() ? std::string() : drag_->problems().front();
+    }
 
 private:
-    Scene start_;
-    std::string problem_;
     Scene working_;
     std::unique_ptr<drag::LayerDrag> drag_;
     bool intact_;

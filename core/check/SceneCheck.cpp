@@ -505,4 +505,16 @@ std::vector<std::string> CheckReport::problems(const Scene& scene) const {
     return out;
 }
 
+std::vector<std::string> problemsIntroduced(const Scene& after, const Scene& before) {
+    const CheckReport report = checkScene(after, {}, &before);
+    if (report.whole() || !checkScene(before).whole()) {
+        return {};
+    }
+    std::vector<std::string> problems = report.problems(after);
+    if (problems.empty()) {
+        problems.push_back("not physically whole");
+    }
+    return problems;
+}
+
 } // namespace ou::check

@@ -87,6 +87,11 @@ struct CheckReport {
 /// `sameShape`); each object's stretch is then measured against it.
 CheckReport checkScene(const Scene& scene, const CheckOptions& options = {}, const Scene* rest = nullptr);
 
+/// What an operation broke: the problems of `after` (its stretch measured against `before`) when `before`
+/// itself was whole, one sentence each; empty when `after` is whole or `before` was not. The rule by which
+/// the swap and the drag refuse a result.
+std::vector<std::string> problemsIntroduced(const Scene& after, const Scene& before);
+
 /// Whether `rest` can serve as the rest scene of `scene`: the same kinds of object in the same order with the
 /// same numbers of points (and the same faces). Empty when it can; else what differs.
 std::string sameShape(const Scene& scene, const Scene& rest);

@@ -380,8 +380,9 @@ DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected,
 /// simulation resolves contacts towards it, so that a card dragged across others never ends through one.
 class LayerDrag::Order final : public physics::ContactOrder {
 public:
-    Order(const Scene& scene, int dragged, DragMode mode)
-        : start_(scene.clone()), layers_(start_), order_(start_, layers_), dragged_(dragged), mode_(mode) {}
+    /// `start`, the scene when the drag began, must outlive the order.
+    Order(const Scene& start, int dragged, DragMode mode)
+        : layers_(start), order_(start, layers_), dragged_(dragged), mode_(mode) {}
 
     void setMode(DragMode mode) { mode_ = mode; }
 
@@ -397,7 +398,6 @@ public:
     }
 
 private:
-    Scene start_;
     layers::ApparentLayers layers_;
     swap::LayerOrder order_;
     int dragged_;
@@ -405,7 +405,7 @@ private:
 };
 
 LayerDrag::LayerDrag(Scene& scene, int object, int point, const LayerDragOptions& options)
-    : scene_(scene), object_(object), point_(point), options_(options) {
+    : scene_(scene), start_(scene.clone()), object_(object), point_(point), options_(options) {
     if (object < 0 || object >= static_cast<int>(scene.objects.size()) || point < 0 ||
         point >= static_cast<int>(scene.objects[object].pointCount())) {
         throw std::invalid_argument("no such object or point");
@@ -413,7 +413,7 @@ LayerDrag::LayerDrag(Scene& scene, int object, int point, const LayerDragOptions
     simulator_ = std::make_unique<physics::Simulator>(scene, options.simulation);
     if (std::any_of(scene.objects.begin(), scene.objects.end(),
                     [](const SceneObject& o) { return o.isCloth(); })) {
-        order_ = std::make_unique<Order>(scene, object, options.mode);
+        order_ = std::make_unique<Order>(start_, object, options.mode);
         simulator_->setContactOrder(order_.get());
     }
     depth_ = scene.objects[object].points()[point].z();
@@ -525,7 +525,10 @@ physics::SettleReport LayerDrag::finish(const physics::SettleOptions& options) {
     if (order_ && !settleOptions.order) {
         settleOptions.order = order_.get();
     }
-    return physics::settle(scene_, settleOptions);
+    const physics::SettleReport report = physics::settle(scene_, settleOptions);
+    // As the swap does: the scene as a person sees it.
+    problems_ = check::problemsIntroduced(scene_, start_);
+    return report;
 }
 
 int defaultDragSteps(const Scene& scene, int object, int point, const Vec2& to) {
@@ -544,7 +547,6 @@ DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to, const 
     if (steps <= 0) {
         steps = defaultDragSteps(scene, object, point, to);
     }
-    const Scene before = scene.clone();
     LayerDrag drag(scene, object, point, options);
     const Vec2 from = scene.objects[object].points()[point].head<2>();
     for (int k = 1; k <= steps; ++k) {
@@ -563,11 +565,7 @@ DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to, const 
         drag.moveTo(to);
     }
     report.settle = drag.finish();
-    // As the swap does: the scene as a person sees it.
-    const check::CheckReport after = check::checkScene(scene, {}, &before);
-    if (!after.whole() && check::checkScene(before).whole()) {
-        report.problems = after.problems(scene);
-    }
+    report.problems = drag.problems();
     return report;
 }
 

@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace ou::drag {
@@ -107,6 +108,9 @@ public:
 
     /// Release the point and settle the scene.
     physics::SettleReport finish(const physics::SettleOptions& options = {});
+    /// After finish(): what makes the result not physically whole (check::problemsIntroduced against the
+    /// scene the drag began with), or empty.
+    const std::vector<std::string>& problems() const { return problems_; }
 
     physics::Simulator& simulator() { return *simulator_; }
 
@@ -114,11 +118,13 @@ private:
     class Order;
 
     Scene& scene_;
+    Scene start_; ///< the scene when the drag began
     int object_, point_;
     LayerDragOptions options_;
     /// With cloth in the scene: the order its contacts are resolved towards (see Order).
     std::unique_ptr<Order> order_;
     std::unique_ptr<physics::Simulator> simulator_;
+    std::vector<std::string> problems_;
     ProjectedFractions projected_;
     double depth_ = 0; // the dragged point's target depth in the last step
 };

@@ -1405,6 +1405,11 @@ void solveGroundAndHeld(Simulator::State& s, const DragStep& drag) {
     }
 }
 
+/// A cloth edge stretched beyond what ground friction holds (1%): see applyGroundFriction.
+inline bool clothEdgeTaut(const Simulator::State& s, const Constraint& c) {
+    return (s.x[c.b] - s.x[c.a]).squaredNorm() > c.rest * c.rest * (1.01 * 1.01);
+}
+
 /// Friction with the ground, for the depth the ground pushed each point up by in this step. Not for the
 /// dragged rope: its chain was just made exact from the dragged sphere outwards, and taking back part of each
 /// sphere's slide would leave every segment a little stretched, which the next step's sweep would pull in
@@ -1427,7 +1432,7 @@ void applyGroundFriction(Simulator::State& s, const SimulationOptions& options, 
     // Cloth the same, stretched 1%: a cloth's edges are stretched more than that only where something pulls
     // it (a layer pushed over another by a swap: the edge up onto it stretched 5% against friction).
     for (const Constraint& c : s.edges) {
-        if ((s.x[c.b] - s.x[c.a]).squaredNorm() > c.rest * c.rest * (1.01 * 1.01)) {
+        if (clothEdgeTaut(s, c)) {
             s.taut[c.a] = s.taut[c.b] = 1;
         }
     }
@@ -1543,7 +1548,7 @@ void Simulator::step() {
     // strip pushed up onto another kept 5% of stretch. Only those: the others, projected after friction
     // every step, slid the cloth along the ground by their last correction and it never came to rest.
     for (const Constraint& c : s.edges) {
-        if ((s.x[c.b] - s.x[c.a]).squaredNorm() > c.rest * c.rest * (1.01 * 1.01)) {
+        if (clothEdgeTaut(s, c)) {
             projectDistance(s, c);
         }
     }
