@@ -1571,6 +1571,73 @@ void Simulator::step() {
     ++steps_;
 }
 
+double Simulator::sharpestBend() const {
+    const State& s = *state_;
+    double worst = 0.0;
+    for (const RopeInfo& rope : s.ropes) {
+        forEachBend(rope, [&](int a, int b, int c) {
+            const Vec3 u = s.x[b] - s.x[a], v = s.x[c] - s.x[b];
+            const double mean = 0.5 * (u.norm() + v.norm());
+            if (mean > 0) {
+                worst = std::max(worst, std::atan2(u.cross(v).norm(), u.dot(v)) / mean * rope.radius);
+            }
+        });
+    }
+    return worst;
+}
+
+double Simulator::relaxBends(double fraction, int iterations) {
+    State& s = *state_;
+    if (!(options_.maxBend > 0) || s.ropes.empty()) {
+        return sharpestBend();
+    }
+    // A projection onto what the rope may be, not a motion: no gravity, no friction (friction would hold
+    // each sphere of a kink where the step began, which is what kept the kink), the limit a little under
+    // the one the steps keep so that the settle that follows has room.
+    SimulationOptions relaxed = options_;
+    relaxed.maxBend = std::clamp(fraction, 0.1, 1.0) * options_.maxBend;
+    relaxed.friction = 0.0;
+    relaxed.bendingLength = 0.0;
+    s.load(scene_);
+    holdPins(s, scene_);
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (s.ropeOf[i] < 0) {
+            s.invMass[i] = 0.0; // cloth keeps its shape: its edges are not projected here
+        }
+    }
+    s.start = s.x;
+    s.prev = s.x;
+    findContacts(s, relaxed);
+    s.built = s.x;
+    DragStep none;
+    const double goal = relaxed.maxBend * 1.01;
+    for (int it = 0; it < iterations && sharpestBend() > goal; ++it) {
+        solveBending(s, relaxed, none, it, true);
+        solveDistances(s, none, it, false);
+        solveSphereContacts(s, relaxed, none);
+        solveFaceContacts(s, relaxed, none, s.sphereFace, s.sphereFaceOrder, false);
+        solveGroundAndHeld(s, none);
+        if (it % 8 == 7) {
+            // The broad phase again once the strands have moved (they may meet new ones).
+            findContacts(s, relaxed);
+            s.built = s.x;
+        }
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (!finite(s.x[i])) {
+            s.x = s.start;
+            break;
+        }
+    }
+    std::fill(s.v.begin(), s.v.end(), Vec3::Zero());
+    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
+        auto& pts = scene_.objects[k].points();
+        std::copy(s.x.begin() + s.objectBegin[k], s.x.begin() + s.objectBegin[k + 1], pts.begin());
+    }
+    s.contactsStale = true;
+    return sharpestBend();
+}
+
 SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* rest) {
     const auto started = std::chrono::steady_clock::now();
     SettleReport report;
@@ -1612,6 +1679,7 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
                                    [](const SceneObject& o) { return o.isRope(); });
     const int rounds = ropes ? options.rounds : 0;
     int roundStart = 0;
+    int relaxations = 0;
     double energy = 0.0;
     for (int round = 0; report.steps < maxSteps;) {
         sim.step();
@@ -1640,6 +1708,16 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
             // Still: at rest as soon as it may be, with room to spare, so that the same scene loaded again
             // is at rest in as many steps.
             const bool still = report.steps - roundStart == minSteps && report.finalMotion < tolerance;
+            if (ropes && relaxations < 2 && sim.sharpestBend() > 1.1 * options.simulation.maxBend &&
+                options.simulation.maxBend > 0) {
+                // At rest with a kink: friction held a loop pulled tight over another strand, or the
+                // contacts pressed a bend past the limit. Rounded without friction, then let go again.
+                ++relaxations;
+                sim.relaxBends();
+                sim.reshape();
+                roundStart = report.steps;
+                continue;
+            }
             if (still || round >= rounds) {
                 report.converged = true;
                 break;

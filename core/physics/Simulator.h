@@ -144,6 +144,13 @@ public:
     double kineticEnergy() const;
     /// Take this fraction of every point's velocity away (1: stop every point where it is).
     void stopMotion(double fraction = 1.0);
+    /// The sharpest bend of any rope, as k·r (the turning angle between neighbouring segments over their mean
+    /// length, times the radius, as the whole-scene check measures it); 0 without ropes.
+    double sharpestBend() const;
+    /// Round every rope bend sharper than `fraction` × maxBend, as a projection rather than a step: the bend
+    /// limit, the rope lengths, the contacts without friction and the ground, until no bend is sharper or
+    /// `iterations` have passed. Velocities are stopped. Returns the sharpest bend left, as k·r.
+    double relaxBends(double fraction = 0.9, int iterations = 3000);
     /// Steps taken since construction.
     std::int64_t stepCount() const { return steps_; }
 

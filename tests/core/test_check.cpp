@@ -292,8 +292,7 @@ private Q_SLOTS:
 
     void dragsOfClosedRopesStayWhole() {
         // A strand of a knot dragged across the middle of the knot, over or under what it meets: no spike at
-        // the hand, nothing passing through anything. (Open ropes dragged by a middle sphere still keep a
-        // bend of k·r up to 0.8 at the hand: see the README's known gaps.)
+        // the hand, nothing passing through anything (open ropes: cliDragsOfOpenRopesStayWhole).
         QFETCH(QString, file);
         QFETCH(bool, under);
         for (const int sphere : {0, 100}) {
@@ -308,49 +307,80 @@ private Q_SLOTS:
         }
     }
 
-    void cliDragNeverWritesABrokenRope() {
-        // Open ropes dragged by an end or the middle, over and under, to the middle of the knot and beside
-        // it: `overunder-cli drag` either writes a scene whose ropes are whole, or refuses (exit 1), says
-        // why and writes nothing.
+    void cliDragsOfOpenRopesStayWhole() {
+        // Open ropes dragged by an end, a quarter and the middle, over and under, to the middle of the knot
+        // and beside it: every `overunder-cli drag` writes a scene whose ropes are whole (it would refuse,
+        // exit 1 and write nothing, rather than write a broken one). The middle of the overhand's rope
+        // dragged beside the knot once pulled a loop tight over another strand (k·r 0.63) and was refused.
         QTemporaryDir dir;
-        const QString overhand = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/overhand.ovu");
-        int written = 0, refused = 0;
-        for (const char* sphere : {"0", "101", "202"}) {
-            for (const char* to : {"0,-7.12", "4,-10.12"}) {
-                for (const bool under : {false, true}) {
-                    const QString out = dir.filePath(QStringLiteral("dragged-%1-%2-%3.ovu")
-                                                         .arg(sphere)
-                                                         .arg(QString(to).replace(',', '_'))
-                                                         .arg(under));
-                    QStringList args{QStringLiteral("drag"),       overhand,
-                                     QStringLiteral("--object"),   QStringLiteral("rope-1"),
-                                     QStringLiteral("--fraction"), sphere,
-                                     QStringLiteral("--to"),       to,
-                                     QStringLiteral("-o"),         out};
-                    if (under) {
-                        args << QStringLiteral("--under");
+        struct Case {
+            const char* file;
+            std::array<const char*, 3> spheres;
+            std::array<const char*, 2> targets;
+        };
+        const Case cases[] = {{"overhand.ovu", {"0", "101", "202"}, {"0,-7.12", "4,-10.12"}},
+                              {"square-knot.ovu", {"0", "86", "173"}, {"-5.6,0", "-1.6,-3"}}};
+        int written = 0;
+        for (const Case& c : cases) {
+            const QString file = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/") + c.file;
+            for (const char* sphere : c.spheres) {
+                for (const char* to : c.targets) {
+                    for (const bool under : {false, true}) {
+                        const QString out = dir.filePath(QStringLiteral("dragged-%1-%2-%3.ovu")
+                                                             .arg(sphere)
+                                                             .arg(QString(to).replace(',', '_'))
+                                                             .arg(under));
+                        QStringList args{QStringLiteral("drag"),       file,
+                                         QStringLiteral("--object"),   QStringLiteral("rope-1"),
+                                         QStringLiteral("--fraction"), sphere,
+                                         QStringLiteral("--to"),       to,
+                                         QStringLiteral("-o"),         out};
+                        if (under) {
+                            args << QStringLiteral("--under");
+                        }
+                        const QString what = QStringLiteral("%1 sphere %2 to %3%4")
+                                                 .arg(c.file, sphere, to, under ? " under" : " over");
+                        QProcess p;
+                        p.start(QStringLiteral(OVERUNDER_CLI), args);
+                        QVERIFY(p.waitForFinished(120000));
+                        const QString said = QString::fromUtf8(p.readAllStandardError());
+                        QVERIFY2(p.exitCode() == 0, qPrintable(what + ": " + said));
+                        const Scene result = loadExample(out.toStdString());
+                        const check::CheckReport whole = check::checkScene(result);
+                        QVERIFY2(whole.whole(), qPrintable(what + ": " + problemsOf(result, whole)));
+                        ++written;
                     }
-                    QProcess p;
-                    p.start(QStringLiteral(OVERUNDER_CLI), args);
-                    QVERIFY(p.waitForFinished(120000));
-                    const QString said = QString::fromUtf8(p.readAllStandardError());
-                    if (p.exitCode() == 1) {
-                        QVERIFY2(said.contains("not be physically whole"), qPrintable(said));
-                        QVERIFY(!QFile::exists(out));
-                        ++refused;
-                        continue;
-                    }
-                    QCOMPARE(p.exitCode(), 0);
-                    const Scene result = loadExample(out.toStdString());
-                    const check::CheckReport whole = check::checkScene(result);
-                    QVERIFY2(whole.whole(), qPrintable(out + ": " + problemsOf(result, whole)));
-                    ++written;
                 }
             }
         }
-        // Most drags succeed.
-        QVERIFY2(written >= 9,
-                 qPrintable(QStringLiteral("%1 written, %2 refused").arg(written).arg(refused)));
+        QCOMPARE(written, 24);
+    }
+
+    void cliDragRefusesABrokenResult() {
+        // What the drag cannot make whole it refuses: exit 1, a message that says why, and the output file
+        // left as it was. A card dragged onto the place where the other two overlap is such a drag today
+        // (see cardDragsStayWhole and the README's known gaps).
+        QTemporaryDir dir;
+        const QString out = dir.filePath(QStringLiteral("out.ovu"));
+        {
+            QFile f(out);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("the old file");
+        }
+        QProcess p;
+        p.start(QStringLiteral(OVERUNDER_CLI),
+                {QStringLiteral("drag"), QStringLiteral(OVERUNDER_EXAMPLES_DIR "/cards.ovu"),
+                 QStringLiteral("--object"), QStringLiteral("card-a"), QStringLiteral("--fraction"),
+                 QStringLiteral("10"), QStringLiteral("--to"), QStringLiteral("0.5,-0.3"),
+                 QStringLiteral("-o"), out});
+        QVERIFY(p.waitForFinished(120000));
+        const QString said = QString::fromUtf8(p.readAllStandardError());
+        QCOMPARE(p.exitCode(), 1);
+        QVERIFY2(said.contains("not be physically whole") && said.contains("cloth faces pass through"),
+                 qPrintable(said));
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), QByteArray("the old file"));
     }
 
     void clothExamples_data() {
