@@ -11,8 +11,10 @@ namespace {
 
 /// The knot's summary for the status bar, or nothing when no rope is shown.
 std::string identifyForStatus(const Scene& scene) {
-    knot::IdentifyOptions options;
-    options.useCensus = false; // the live status bar stays quick; the census is for `identify` proper
+    // With the census: its index (made once into the user's cache folder) makes a lookup of an 11-14
+    // crossing knot about as quick as the table's (BM_Identify_Live), and the first lookup of a process,
+    // which reads the index, runs here on the worker thread, not in the interface's.
+    const knot::IdentifyOptions options = knot::IdentifyOptions::live();
     try {
         const bool hasRope = std::any_of(scene.objects.begin(), scene.objects.end(),
                                          [](const SceneObject& o) { return o.isRope() && o.visible; });

@@ -33,9 +33,8 @@ std::filesystem::path defaultCacheFolder();
 
 struct IdentifyOptions {
     DiagramOptions diagram;
-    /// Look knots that simplify to 11..14 crossings up in Regina's census. Loading the census takes about a
-    /// second, and computing its Jones polynomials up to a few seconds more for 13 and 14 crossings, once per
-    /// process; the app's live status bar turns this off.
+    /// Look knots that simplify to 11..14 crossings up in Regina's census, through the index of its
+    /// invariants in `cacheFolder` (made on first use: a few seconds; read in about 50 ms once per process).
     bool useCensus = true;
     /// Regina's knot census (Debian's regina-normal package).
     std::filesystem::path censusFile = "/usr/share/regina-normal/examples/knot-census.rga";
@@ -55,11 +54,10 @@ struct IdentifyOptions {
     /// The Kauffman bracket of the diagram as drawn is computed up to this many crossings.
     int maxBracketCrossings = 200;
 
-    /// For a live knot name after every edit (the app's status bar): no census, lighter bounds; a scene of a
-    /// few hundred spheres takes well under a millisecond.
+    /// For a live knot name after every edit (the app's status bar): lighter bounds; a scene of a few hundred
+    /// spheres takes well under a millisecond once the tables and the census index are read.
     static IdentifyOptions live() {
         IdentifyOptions o;
-        o.useCensus = false;
         o.exhaustiveSimplifyUpTo = 10;
         o.maxHomflyCrossings = 24;
         o.maxBracketCrossings = 60;

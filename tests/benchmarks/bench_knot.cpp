@@ -49,8 +49,7 @@ BENCHMARK(BM_Diagram_Trefoil)->Unit(benchmark::kMicrosecond);
 
 void BM_Identify_Example(benchmark::State& state, const char* name) {
     const ou::Scene scene = example(name);
-    ou::knot::IdentifyOptions options;
-    options.useCensus = false;          // as the status bar does
+    const ou::knot::IdentifyOptions options = ou::knot::IdentifyOptions::live(); // as the status bar does
     ou::knot::identify(scene, options); // the tables are built once per process
     for (auto _ : state) {
         benchmark::DoNotOptimize(ou::knot::identify(scene, options));

@@ -276,6 +276,15 @@ private Q_SLOTS:
                                           Qt::Unchecked, Qt::CheckStateRole);
         window_->knotStatus()->wait();
         QCOMPARE(window_->knotStatus()->text(), QString());
+        // A knot beyond the Rolfsen table is named from the census, as `identify` names it.
+        const knot::KnotReadResult read = knot::readKnot(knot::KnotSource::Name, "12n_242");
+        QVERIFY(read.code);
+        knot::KnotLayoutResult laid = knot::layOutKnot(*read.code);
+        QVERIFY(laid.scene);
+        QVERIFY(window_->newSceneFrom(std::move(*laid.scene)));
+        window_->knotStatus()->wait();
+        QVERIFY2(window_->knotStatus()->text().startsWith("12n_242"),
+                 qPrintable(window_->knotStatus()->text()));
     }
 
     // View > Show layers tints the planar map's regions by their number of layers: at a crossing of the
