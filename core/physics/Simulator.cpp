@@ -1704,20 +1704,28 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
             report.finalMotion = std::min(report.finalMotion, std::sqrt(farthest) / window);
         }
         flatten(then);
-        if (report.steps - roundStart >= minSteps && report.finalMotion < tolerance) {
+        const int inRound = report.steps - roundStart;
+        const bool atRest = inRound >= minSteps && report.finalMotion < tolerance;
+        // A kink that stays: friction holds a loop pulled tight over another strand (its static friction
+        // cancels, every iteration, the slide the bend limit makes), or the contacts press a bend past the
+        // limit. Found at rest, or still there after relaxAfter steps of motion, it is rounded without
+        // friction and the scene let go again from there.
+        if (ropes && relaxations < options.relaxations && (atRest || inRound >= options.relaxAfter) &&
+            options.simulation.maxBend > 0 && sim.sharpestBend() > 1.1 * options.simulation.maxBend) {
+            ++relaxations;
+            sim.relaxBends();
+            sim.reshape();
+            roundStart = report.steps;
+            continue;
+        }
+        if (ropes && !atRest && options.reshapeEvery > 0 && inRound > 0 &&
+            inRound % options.reshapeEvery == 0) {
+            sim.reshape();
+        }
+        if (atRest) {
             // Still: at rest as soon as it may be, with room to spare, so that the same scene loaded again
             // is at rest in as many steps.
-            const bool still = report.steps - roundStart == minSteps && report.finalMotion < tolerance;
-            if (ropes && relaxations < 2 && sim.sharpestBend() > 1.1 * options.simulation.maxBend &&
-                options.simulation.maxBend > 0) {
-                // At rest with a kink: friction held a loop pulled tight over another strand, or the
-                // contacts pressed a bend past the limit. Rounded without friction, then let go again.
-                ++relaxations;
-                sim.relaxBends();
-                sim.reshape();
-                roundStart = report.steps;
-                continue;
-            }
+            const bool still = inRound == minSteps;
             if (still || round >= rounds) {
                 report.converged = true;
                 break;

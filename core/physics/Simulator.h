@@ -187,6 +187,14 @@ struct SettleOptions {
     /// Times the rest shape is taken again once the scene is at rest (see settle), so that the result is at
     /// rest under its own shape as well. Scenes of cloth alone take none.
     int rounds = 3;
+    /// Ropes: while the scene still moves, its shape is taken as the rest shape again every this many steps
+    /// (0: never), so that a settle is not a tug between where the ropes go and a shape they have left (a
+    /// strand sliding off another crept for 500 steps against its own rest). The rope lengths are kept.
+    int reshapeEvery = 50;
+    /// Ropes bent sharper than 1.1 × maxBend are rounded (Simulator::relaxBends) once at rest, or once they
+    /// have moved this many steps of a round without coming to rest; at most `relaxations` times a settle.
+    int relaxAfter = 60;
+    int relaxations = 2;
     /// Kinetic damping (dynamic relaxation): at each peak of the kinetic energy, this fraction of every
     /// point's velocity is taken away, in [0, 1]. 0 turns it off.
     double kineticDamping = 1.0;

@@ -310,8 +310,9 @@ private Q_SLOTS:
     void cliDragsOfOpenRopesStayWhole() {
         // Open ropes dragged by an end, a quarter and the middle, over and under, to the middle of the knot
         // and beside it: every `overunder-cli drag` writes a scene whose ropes are whole (it would refuse,
-        // exit 1 and write nothing, rather than write a broken one). The middle of the overhand's rope
-        // dragged beside the knot once pulled a loop tight over another strand (k·r 0.63) and was refused.
+        // exit 1 and write nothing, rather than write a broken one), settled in at most 300 steps. The middle
+        // of the overhand's rope dragged beside the knot once pulled a loop tight over another strand (k·r
+        // 0.63) and was refused; the end dragged along a strand lay on it and slid off for 576 steps.
         QTemporaryDir dir;
         struct Case {
             const char* file;
@@ -334,7 +335,8 @@ private Q_SLOTS:
                                          QStringLiteral("--object"),   QStringLiteral("rope-1"),
                                          QStringLiteral("--fraction"), sphere,
                                          QStringLiteral("--to"),       to,
-                                         QStringLiteral("-o"),         out};
+                                         QStringLiteral("-o"),         out,
+                                         QStringLiteral("--json")};
                         if (under) {
                             args << QStringLiteral("--under");
                         }
@@ -345,6 +347,11 @@ private Q_SLOTS:
                         QVERIFY(p.waitForFinished(120000));
                         const QString said = QString::fromUtf8(p.readAllStandardError());
                         QVERIFY2(p.exitCode() == 0, qPrintable(what + ": " + said));
+                        const auto json = nlohmann::json::parse(p.readAllStandardOutput().toStdString());
+                        QVERIFY2(json["settle"]["converged"].get<bool>(), qPrintable(what));
+                        const int steps = json["settle"]["steps"].get<int>();
+                        QVERIFY2(steps <= 300,
+                                 qPrintable(what + QStringLiteral(": settled in %1 steps").arg(steps)));
                         const Scene result = loadExample(out.toStdString());
                         const check::CheckReport whole = check::checkScene(result);
                         QVERIFY2(whole.whole(), qPrintable(what + ": " + problemsOf(result, whole)));
