@@ -187,6 +187,9 @@ struct Simulator::State {
     // Clusters: members and rest offsets from the rest centroid.
     std::vector<int> clusterBegin, members;
     std::vector<Vec3> restOffset;
+    std::vector<double> memberWeight;     // per member: its point's clusterWeight
+    std::vector<Vec3> weightedRest;       // per member: memberWeight × restOffset
+    std::vector<double> clusterInvWeight; // per cluster: 1 / the sum of its members' weights
     std::vector<Quat> rotation;
     std::vector<Mat3> rotationMatrix; // of `rotation`
     // Contacts found by the broad phase for this step.
@@ -504,6 +507,9 @@ void Simulator::State::capture(const Scene& scene, const SimulationOptions& opti
     clusterBegin.push_back(static_cast<int>(members.size()));
     const std::size_t clusters = clusterBegin.size() - 1;
     restOffset.resize(members.size());
+    memberWeight.resize(members.size());
+    weightedRest.resize(members.size());
+    clusterInvWeight.resize(clusters);
     rotation.assign(clusters, Quat::Identity());
     rotationMatrix.assign(clusters, Mat3::Identity());
     clusterWeight.assign(x.size(), 0.0);
@@ -523,8 +529,11 @@ void Simulator::State::capture(const Scene& scene, const SimulationOptions& opti
             weight += clusterWeight[members[m]];
         }
         centre /= weight;
+        clusterInvWeight[c] = 1.0 / weight;
         for (int m = clusterBegin[c]; m < clusterBegin[c + 1]; ++m) {
             restOffset[m] = rest[members[m]] - centre;
+            memberWeight[m] = clusterWeight[members[m]];
+            weightedRest[m] = memberWeight[m] * restOffset[m];
         }
         // Each step refines a cluster's rotation by one iteration from the last; a new capture finds it in
         // full from where the points are now. Started from the identity instead, the first steps of every
@@ -965,19 +974,15 @@ void matchShapes(Simulator::State& s, const SimulationOptions& options, const Dr
             // the whole rope along.)
             continue;
         }
+        // One pass: the weighted rest offsets sum to zero, so Σ w (x − centre) restᵀ = Σ x (w rest)ᵀ.
         Vec3 centre = Vec3::Zero();
-        double weight = 0.0;
-        for (int m = b; m < e; ++m) {
-            const double w = s.clusterWeight[s.members[m]];
-            centre += w * s.x[s.members[m]];
-            weight += w;
-        }
-        centre /= weight;
         Mat3 a = Mat3::Zero();
         for (int m = b; m < e; ++m) {
-            a.noalias() +=
-                (s.clusterWeight[s.members[m]] * (s.x[s.members[m]] - centre)) * s.restOffset[m].transpose();
+            const Vec3& p = s.x[s.members[m]];
+            centre += s.memberWeight[m] * p;
+            a.noalias() += p * s.weightedRest[m].transpose();
         }
+        centre *= s.clusterInvWeight[c];
         const Mat3& r = refineRotation(a, s.rotation[c], s.rotationMatrix[c]);
         for (int m = b; m < e; ++m) {
             s.delta[s.members[m]] += r * s.restOffset[m] + centre - s.x[s.members[m]];
@@ -1258,6 +1263,7 @@ void solveBending(Simulator::State& s, const SimulationOptions& options, const D
         const double alpha = elastic ? h * h / (length * length * length * options.gravity) / (dt * dt) : 0.0;
         const double cap = options.maxBend > 0 ? options.maxBend * h / rope.radius : INFINITY;
         const double cosCap = cap < 0.5 * std::numbers::pi ? std::cos(cap) : 0.0;
+        const double cosCap2 = cosCap * cosCap;
         const double invH = 1.0 / h, invH2 = invH * invH;
         const auto bend = [&](int a, int b, int c) {
             const double wa = invMass[a], wb = invMass[b], wc = invMass[c];
@@ -1293,7 +1299,12 @@ void solveBending(Simulator::State& s, const SimulationOptions& options, const D
                 }
             }
             if (cap < INFINITY) {
-                limitBend(x[a], x[b], x[c], wa, wb, wc, cap, cosCap);
+                // Most bends are well within the limit: the test is made here, without a call.
+                const Vec3 u = x[b] - x[a], v = x[c] - x[b];
+                const double dot = u.dot(v);
+                if (!(dot > 0 && dot * dot >= cosCap2 * u.squaredNorm() * v.squaredNorm())) {
+                    limitBend(x[a], x[b], x[c], wa, wb, wc, cap, cosCap);
+                }
             }
         };
         forEachBend(rope, bend, iteration % 2 == 1);
