@@ -575,52 +575,88 @@ std::optional<PieceDrawing> drawPiece(const PlaneGraph& g, const std::vector<int
         }
         boundaries.push_back(std::move(b));
     }
-    // The outer face: the face of most arcs (then of most points) that passes no vertex twice.
-    int outer = -1;
+    // The outer face: one that passes no vertex twice. A packing is conformal, so the faces far from the
+    // outer one come out small, and the drawing is then scaled until its smallest features clear (10_13 laid
+    // out round its face of most arcs was 1,096 r wide, a clasp of two crossings squeezed to nothing on the
+    // far side). So the few simple faces of most arcs are each tried as the outer face, and the drawing
+    // kept whose shortest arc between two crossings is longest beside its width.
+    std::vector<int> candidates;
     for (std::size_t f = 0; f < boundaries.size(); ++f) {
         const std::set<int> distinct(boundaries[f].begin(), boundaries[f].end());
-        if (distinct.size() != boundaries[f].size()) {
-            continue;
-        }
-        if (outer < 0 ||
-            std::pair(arcsRound[f], boundaries[f].size()) >
-                std::pair(arcsRound[std::size_t(outer)], boundaries[std::size_t(outer)].size())) {
-            outer = int(f);
+        if (distinct.size() == boundaries[f].size()) {
+            candidates.push_back(int(f));
         }
     }
-    if (outer < 0) {
+    if (candidates.empty()) {
         error = "the diagram has no face bounded by a simple loop to draw it round";
         return std::nullopt;
     }
-    // The triangles: each inner face fanned from a point inside it, in the faces' turning sense.
-    std::vector<std::array<int, 3>> triangles;
-    for (std::size_t f = 0; f < boundaries.size(); ++f) {
-        if (int(f) == outer) {
-            continue;
-        }
-        const int centre = vertices++;
-        const auto& b = boundaries[f];
-        const std::size_t n = b.size();
-        if (std::set<int>(b.begin(), b.end()).size() == n) {
-            for (std::size_t i = 0; i < n; ++i) {
-                triangles.push_back({centre, b[i], b[(i + 1) % n]});
+    std::stable_sort(candidates.begin(), candidates.end(), [&](int a, int b) {
+        return std::pair(arcsRound[std::size_t(a)], boundaries[std::size_t(a)].size()) >
+               std::pair(arcsRound[std::size_t(b)], boundaries[std::size_t(b)].size());
+    });
+    constexpr std::size_t outerFacesTried = 6;
+    candidates.resize(std::min(candidates.size(), outerFacesTried));
+    std::vector<Vec2> x;
+    double bestSpread = INFINITY;
+    for (const int outer : candidates) {
+        // The triangles: each inner face fanned from a point inside it, in the faces' turning sense.
+        int count = vertices;
+        std::vector<std::array<int, 3>> triangles;
+        for (std::size_t f = 0; f < boundaries.size(); ++f) {
+            if (int(f) == outer) {
+                continue;
             }
+            const int centre = count++;
+            const auto& b = boundaries[f];
+            const std::size_t n = b.size();
+            if (std::set<int>(b.begin(), b.end()).size() == n) {
+                for (std::size_t i = 0; i < n; ++i) {
+                    triangles.push_back({centre, b[i], b[(i + 1) % n]});
+                }
+                continue;
+            }
+            // A face that passes a vertex twice (round a kink, the crossing of a loop): fanned from the
+            // centre, it would join the centre to that vertex twice, and two tangent circles touch once, so
+            // the packing shrank what lies between to nothing. A ring of points inside the face, one for
+            // each point round it, keeps the two passes apart.
+            const int ring = count;
+            count += int(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                const int q = ring + int(i), next = ring + int((i + 1) % n);
+                triangles.push_back({q, b[i], b[(i + 1) % n]});
+                triangles.push_back({q, b[(i + 1) % n], next});
+                triangles.push_back({centre, q, next});
+            }
+        }
+        std::vector<Vec2> packed = packCircles(count, triangles, boundaries[std::size_t(outer)]);
+        if (packed.empty()) {
             continue;
         }
-        // A face that passes a vertex twice (round a kink, the crossing of a loop): fanned from the centre,
-        // it would join the centre to that vertex twice, and two tangent circles touch once, so the packing
-        // shrank what lies between to nothing. A ring of points inside the face, one for each point round
-        // it, keeps the two passes apart.
-        const int ring = vertices;
-        vertices += int(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const int q = ring + int(i), next = ring + int((i + 1) % n);
-            triangles.push_back({q, b[i], b[(i + 1) % n]});
-            triangles.push_back({q, b[(i + 1) % n], next});
-            triangles.push_back({centre, q, next});
+        // How much the drawing must grow for its tightest arc: its width over its shortest arc.
+        Vec2 low = Vec2::Constant(INFINITY), high = Vec2::Constant(-INFINITY);
+        for (int v = 0; v < vertices; ++v) {
+            low = low.cwiseMin(packed[std::size_t(v)]);
+            high = high.cwiseMax(packed[std::size_t(v)]);
+        }
+        double shortest = INFINITY;
+        for (const int a : arcs) {
+            const Arc& arc = g.arcs[std::size_t(a)];
+            Vec2 from = packed[std::size_t(crossingVertex[arc.tail])];
+            double length = 0.0;
+            for (int i = 0; i < arcPoints[a]; ++i) {
+                length += (packed[std::size_t(arcVertex[a] + i)] - from).norm();
+                from = packed[std::size_t(arcVertex[a] + i)];
+            }
+            length += (packed[std::size_t(crossingVertex[arc.head])] - from).norm();
+            shortest = std::min(shortest, length);
+        }
+        const double spread = (high - low).maxCoeff() / std::max(shortest, 1e-300);
+        if (spread < bestSpread) {
+            bestSpread = spread;
+            x = std::move(packed);
         }
     }
-    const std::vector<Vec2> x = packCircles(vertices, triangles, boundaries[std::size_t(outer)]);
     if (x.empty()) {
         error = "the diagram's circle packing did not converge";
         return std::nullopt;

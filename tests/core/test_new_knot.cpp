@@ -74,10 +74,13 @@ class TestNewKnot : public QObject {
 
 private Q_SLOTS:
     void everyRolfsenKnotComesBackAsItself() {
-        // All 250 names of the table (0_1 to 10_165), and the mirror image of every tenth chiral one.
+        // All 250 names of the table (0_1 to 10_165), and the mirror image of every tenth chiral one. Compact
+        // too: the widest at most 320 radii across, half of them at most 70 (round its face of most arcs,
+        // 10_13 was 1,096 r wide and 10_58 560 r: a clasp on the far side squeezed to nothing).
         knot::IdentifyOptions options;
         options.useCensus = false;
         int made = 0, chiral = 0;
+        std::vector<double> widths;
         for (const knot::TableKnot& t : knot::rolfsenTable()) {
             std::vector<std::string> names = {t.name};
             if (!t.amphichiral && t.crossingNumber > 0 && chiral++ % 10 == 0) {
@@ -86,6 +89,12 @@ private Q_SLOTS:
             for (const std::string& name : names) {
                 const Scene scene = laidOut(knot::KnotSource::Name, name);
                 QVERIFY2(!scene.objects.empty(), name.c_str());
+                const Bounds b = scene.bounds();
+                const double across =
+                    std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y()) / scene.objects[0].rope().radius;
+                QVERIFY2(across <= 320,
+                         qPrintable(QStringLiteral("%1 is %2 r wide").arg(name.c_str()).arg(across)));
+                widths.push_back(across);
                 QString why;
                 QVERIFY2(wholeOnTheGround(scene, why), qPrintable(QString::fromStdString(name) + ": " + why));
                 const knot::KnotIdentification id = knot::identify(scene, options);
@@ -95,6 +104,8 @@ private Q_SLOTS:
             }
         }
         QVERIFY(made > 270);
+        std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+        QVERIFY2(widths[widths.size() / 2] <= 70, qPrintable(QString::number(widths[widths.size() / 2])));
     }
 
     void namesOfSumsLinksAndEverydayKnots_data() {
