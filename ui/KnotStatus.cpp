@@ -14,7 +14,7 @@ std::string identifyForStatus(const Scene& scene) {
     // With the census: its index (made once into the user's cache folder) makes a lookup of an 11-14
     // crossing knot about as quick as the table's (BM_Identify_Live), and the first lookup of a process,
     // which reads the index, runs here on the worker thread, not in the interface's.
-    const knot::IdentifyOptions options = knot::IdentifyOptions::live();
+    const knot::IdentifyOptions options;
     try {
         const bool hasRope = std::any_of(scene.objects.begin(), scene.objects.end(),
                                          [](const SceneObject& o) { return o.isRope() && o.visible; });

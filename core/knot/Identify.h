@@ -53,16 +53,6 @@ struct IdentifyOptions {
     int maxJonesCrossings = 200;
     /// The Kauffman bracket of the diagram as drawn is computed up to this many crossings.
     int maxBracketCrossings = 200;
-
-    /// For a live knot name after every edit (the app's status bar): lighter bounds; a scene of a few hundred
-    /// spheres takes well under a millisecond once the tables and the census index are read.
-    static IdentifyOptions live() {
-        IdentifyOptions o;
-        o.exhaustiveSimplifyUpTo = 10;
-        o.maxHomflyCrossings = 24;
-        o.maxBracketCrossings = 60;
-        return o;
-    }
 };
 
 struct LinkingNumber {

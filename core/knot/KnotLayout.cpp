@@ -597,8 +597,65 @@ std::optional<PieceDrawing> drawPiece(const PlaneGraph& g, const std::vector<int
     });
     constexpr std::size_t outerFacesTried = 6;
     candidates.resize(std::min(candidates.size(), outerFacesTried));
-    std::vector<Vec2> x;
-    double bestSpread = INFINITY;
+    // The drawing of a packing, turned to the rotation system's sense, or nothing (and why) when its
+    // crossings do not all turn one way.
+    const auto orient = [&](const std::vector<Vec2>& x, std::string& why) -> std::optional<PieceDrawing> {
+        PieceDrawing drawing;
+        for (const auto& [k, v] : crossingVertex) {
+            drawing.crossing[k] = x[std::size_t(v)];
+        }
+        for (const auto& [a, base] : arcVertex) {
+            for (int i = 0; i < arcPoints[a]; ++i) {
+                drawing.along[a].push_back(x[std::size_t(base + i)]);
+            }
+        }
+        // The drawing may have come out as the mirror image of the rotation system (which way the faces turn
+        // is not known in advance): each crossing's ends must lie counterclockwise in their rotation's order.
+        int counterclockwise = 0, clockwise = 0;
+        for (const int k : piece) {
+            std::array<double, 4> angle{};
+            for (int s = 0; s < 4; ++s) {
+                const End& e = g.rotation[k][s];
+                const Vec2 towards = (e.head ? drawing.along[e.arc].back() : drawing.along[e.arc].front()) -
+                                     drawing.crossing[k];
+                angle[s] = std::atan2(towards.y(), towards.x());
+            }
+            const auto turn = [&](int s) {
+                double t = angle[s] - angle[0];
+                while (t < 0) {
+                    t += 2.0 * std::numbers::pi;
+                }
+                return t;
+            };
+            if (turn(1) < turn(2) && turn(2) < turn(3)) {
+                ++counterclockwise;
+            } else if (turn(1) > turn(2) && turn(2) > turn(3)) {
+                ++clockwise;
+            }
+        }
+        const int all = int(piece.size());
+        if (clockwise == all) {
+            for (auto& [k, p] : drawing.crossing) {
+                p.x() = -p.x();
+            }
+            for (auto& [a, points] : drawing.along) {
+                for (Vec2& p : points) {
+                    p.x() = -p.x();
+                }
+            }
+        } else if (counterclockwise != all) {
+            // Both senses: the drawing is not an embedding. One sense and some crossings neither: the
+            // packing's circles there came out too small to tell the four ends apart (a long braid's tightest
+            // twists).
+            why = clockwise > 0 && counterclockwise > 0
+                      ? "the diagram could not be drawn in the plane without its crossings turning over"
+                      : "the diagram's drawing packs " + std::to_string(all - counterclockwise - clockwise) +
+                            " of its crossings too tightly to draw (too many crossings in too little room)";
+            return std::nullopt;
+        }
+        return drawing;
+    };
+    std::vector<std::pair<double, std::vector<Vec2>>> packings; // (width over shortest arc, drawing)
     for (const int outer : candidates) {
         // The triangles: each inner face fanned from a point inside it, in the faces' turning sense.
         int count = vertices;
@@ -642,78 +699,35 @@ std::optional<PieceDrawing> drawPiece(const PlaneGraph& g, const std::vector<int
         double shortest = INFINITY;
         for (const int a : arcs) {
             const Arc& arc = g.arcs[std::size_t(a)];
-            Vec2 from = packed[std::size_t(crossingVertex[arc.tail])];
+            Vec2 from = packed[std::size_t(crossingVertex.at(arc.tail))];
             double length = 0.0;
             for (int i = 0; i < arcPoints[a]; ++i) {
                 length += (packed[std::size_t(arcVertex[a] + i)] - from).norm();
                 from = packed[std::size_t(arcVertex[a] + i)];
             }
-            length += (packed[std::size_t(crossingVertex[arc.head])] - from).norm();
+            length += (packed[std::size_t(crossingVertex.at(arc.head))] - from).norm();
             shortest = std::min(shortest, length);
         }
-        const double spread = (high - low).maxCoeff() / std::max(shortest, 1e-300);
-        if (spread < bestSpread) {
-            bestSpread = spread;
-            x = std::move(packed);
-        }
+        packings.emplace_back((high - low).maxCoeff() / std::max(shortest, 1e-300), std::move(packed));
     }
-    if (x.empty()) {
+    if (packings.empty()) {
         error = "the diagram's circle packing did not converge";
         return std::nullopt;
     }
-    PieceDrawing drawing;
-    for (const auto& [k, v] : crossingVertex) {
-        drawing.crossing[k] = x[v];
-    }
-    for (const auto& [a, base] : arcVertex) {
-        for (int i = 0; i < arcPoints[a]; ++i) {
-            drawing.along[a].push_back(x[base + i]);
+    std::stable_sort(packings.begin(), packings.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::string firstError;
+    for (const auto& [spread, x] : packings) {
+        std::string why;
+        if (auto drawing = orient(x, why)) {
+            return drawing;
+        }
+        if (firstError.empty()) {
+            firstError = why;
         }
     }
-    // The drawing may have come out as the mirror image of the rotation system (which way the faces turn is
-    // not known in advance): each crossing's ends must lie counterclockwise in their rotation's order.
-    int counterclockwise = 0, clockwise = 0;
-    for (const int k : piece) {
-        std::array<double, 4> angle{};
-        for (int s = 0; s < 4; ++s) {
-            const End& e = g.rotation[k][s];
-            const Vec2 towards =
-                (e.head ? drawing.along[e.arc].back() : drawing.along[e.arc].front()) - drawing.crossing[k];
-            angle[s] = std::atan2(towards.y(), towards.x());
-        }
-        const auto turn = [&](int s) {
-            double t = angle[s] - angle[0];
-            while (t < 0) {
-                t += 2.0 * std::numbers::pi;
-            }
-            return t;
-        };
-        if (turn(1) < turn(2) && turn(2) < turn(3)) {
-            ++counterclockwise;
-        } else if (turn(1) > turn(2) && turn(2) > turn(3)) {
-            ++clockwise;
-        }
-    }
-    const int all = int(piece.size());
-    if (clockwise == all) {
-        for (auto& [k, p] : drawing.crossing) {
-            p.x() = -p.x();
-        }
-        for (auto& [a, points] : drawing.along) {
-            for (Vec2& p : points) {
-                p.x() = -p.x();
-            }
-        }
-    } else if (counterclockwise != all) {
-        // Both senses: the drawing is not an embedding. One sense and some crossings neither: the packing's
-        // circles there came out too small to tell the four ends apart (a long braid's tightest twists).
-        error = clockwise > 0 && counterclockwise > 0
-                    ? "the diagram could not be drawn in the plane without its crossings turning over"
-                    : "the diagram's drawing packs " + std::to_string(all - counterclockwise - clockwise) +
-                          " of its crossings too tightly to draw (too many crossings in too little room)";
-        return std::nullopt;
-    }
-    return drawing;
+    error = firstError;
+    return std::nullopt;
 }
 
 // ---------------------------------------------------------------------------------------------------------

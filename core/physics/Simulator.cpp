@@ -1599,12 +1599,16 @@ double Simulator::sharpestBend() const {
 
 double Simulator::relaxBends(double fraction, int iterations) {
     State& s = *state_;
+    if (s.signature != State::signatureOf(scene_)) {
+        captureRestShape();
+        drag_.reset();
+    }
     if (!(options_.maxBend > 0) || s.ropes.empty()) {
         return sharpestBend();
     }
     // A projection onto what the rope may be, not a motion: no gravity, no friction (friction would hold
     // each sphere of a kink where the step began, which is what kept the kink), the limit a little under
-    // the one the steps keep so that the settle that follows has room.
+    // the one the steps keep so that the settle that follows has room. Pins hold; a drag is not applied.
     SimulationOptions relaxed = options_;
     relaxed.maxBend = std::clamp(fraction, 0.1, 1.0) * options_.maxBend;
     relaxed.friction = 0.0;
@@ -1618,24 +1622,34 @@ double Simulator::relaxBends(double fraction, int iterations) {
     }
     s.start = s.x;
     s.prev = s.x;
+    s.groundDepth.assign(s.x.size(), 0.0);
     findContacts(s, relaxed);
     s.built = s.x;
     DragStep none;
     const double goal = relaxed.maxBend * 1.01;
-    for (int it = 0; it < iterations && sharpestBend() > goal; ++it) {
+    for (int it = 0; it < iterations; ++it) {
+        if (it % 8 == 0 && sharpestBend() <= goal) {
+            break;
+        }
         solveBending(s, relaxed, none, it, true);
         solveDistances(s, none, it, false);
         solveSphereContacts(s, relaxed, none);
         solveFaceContacts(s, relaxed, none, s.sphereFace, s.sphereFaceOrder, false);
         solveGroundAndHeld(s, none);
-        if (it % 8 == 7) {
-            // The broad phase again once the strands have moved (they may meet new ones).
+        // The broad phase again once a point has moved 40% of the margin, as a step finds it.
+        bool stale = false;
+        for (std::size_t i = 0; i < s.x.size() && !stale; ++i) {
+            const double allowed = 0.4 * relaxed.collisionMargin * s.size[i];
+            stale = (s.x[i] - s.built[i]).squaredNorm() > allowed * allowed;
+        }
+        if (stale) {
             findContacts(s, relaxed);
             s.built = s.x;
         }
     }
+    // Never a runaway or a value that is not finite: then the scene stays as it was.
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-        if (!finite(s.x[i])) {
+        if (!finite(s.x[i]) || (s.x[i] - s.start[i]).norm() > 10.0 * s.size[i]) {
             s.x = s.start;
             break;
         }
@@ -1721,12 +1735,14 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
         // cancels, every iteration, the slide the bend limit makes), or the contacts press a bend past the
         // limit. Found at rest, or still there after relaxAfter steps of motion, it is rounded without
         // friction and the scene let go again from there.
-        if (ropes && relaxations < options.relaxations && (atRest || inRound >= options.relaxAfter) &&
-            options.simulation.maxBend > 0 && sim.sharpestBend() > 1.1 * options.simulation.maxBend) {
+        if (ropes && relaxations < options.relaxations &&
+            (atRest || inRound >= std::max(1, options.relaxAfter)) && options.simulation.maxBend > 0 &&
+            sim.sharpestBend() > 1.1 * options.simulation.maxBend) {
             ++relaxations;
             sim.relaxBends();
             sim.reshape();
             roundStart = report.steps;
+            energy = 0.0; // stopped: the next step's energy is no peak
             continue;
         }
         if (ropes && !atRest && options.reshapeEvery > 0 && inRound > 0 &&

@@ -192,7 +192,8 @@ struct SettleOptions {
     /// strand sliding off another crept for 500 steps against its own rest). The rope lengths are kept.
     int reshapeEvery = 50;
     /// Ropes bent sharper than 1.1 × maxBend are rounded (Simulator::relaxBends) once at rest, or once they
-    /// have moved this many steps of a round without coming to rest; at most `relaxations` times a settle.
+    /// have moved this many steps (at least 1) of a round without coming to rest; at most `relaxations` times
+    /// a settle.
     int relaxAfter = 60;
     int relaxations = 2;
     /// Kinetic damping (dynamic relaxation): at each peak of the kinetic energy, this fraction of every
@@ -213,7 +214,9 @@ struct SettleReport {
 };
 
 /// Settle the scene: capture its rest shape (of `rest` when given, as in captureRestShape) and step until
-/// motion stops or the step limit is reached.
+/// motion stops or the step limit is reached. `rest` is the rest shape only at the start: in a scene with
+/// ropes the shape is taken again from the scene itself (Simulator::reshape: rope spacings and cloth edge
+/// lengths kept) every `reshapeEvery` steps while it moves, after a rounding of kinks, and at each round.
 SettleReport settle(Scene& scene, const SettleOptions& options = {}, const Scene* rest = nullptr);
 
 /// Two spheres of one rope are chain neighbours, exempt from collisions with each other, when their arc

@@ -49,8 +49,8 @@ BENCHMARK(BM_Diagram_Trefoil)->Unit(benchmark::kMicrosecond);
 
 void BM_Identify_Example(benchmark::State& state, const char* name) {
     const ou::Scene scene = example(name);
-    const ou::knot::IdentifyOptions options = ou::knot::IdentifyOptions::live(); // as the status bar does
-    ou::knot::identify(scene, options); // the tables are built once per process
+    const ou::knot::IdentifyOptions options; // as the status bar does
+    ou::knot::identify(scene, options);      // the tables are built once per process
     for (auto _ : state) {
         benchmark::DoNotOptimize(ou::knot::identify(scene, options));
     }
@@ -115,7 +115,7 @@ void BM_Identify_Live(benchmark::State& state, const char* name) {
         state.SkipWithError("new failed");
         return;
     }
-    const ou::knot::IdentifyOptions live = ou::knot::IdentifyOptions::live();
+    const ou::knot::IdentifyOptions live;  // as the status bar does
     ou::knot::identify(*laid.scene, live); // the tables, once per process
     for (auto _ : state) {
         benchmark::DoNotOptimize(ou::knot::identify(*laid.scene, live));

@@ -56,7 +56,10 @@ void settleAfterSwap(benchmark::State& state, const std::string& name) {
 void checkSettled(benchmark::State& state, const std::string& name) {
     const Scene before = loadExample(name);
     Scene settled = before.clone();
-    swap::layerSwap(settled, firstCrossing(before));
+    if (!swap::layerSwap(settled, firstCrossing(before)).ok) {
+        state.SkipWithError("the swap failed");
+        return;
+    }
     for (auto _ : state) {
         const check::CheckReport report = check::checkScene(settled, {}, &before);
         benchmark::DoNotOptimize(report.spherePairs.data());

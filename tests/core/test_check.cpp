@@ -327,7 +327,8 @@ private Q_SLOTS:
             for (const char* sphere : c.spheres) {
                 for (const char* to : c.targets) {
                     for (const bool under : {false, true}) {
-                        const QString out = dir.filePath(QStringLiteral("dragged-%1-%2-%3.ovu")
+                        const QString out = dir.filePath(QStringLiteral("%1-dragged-%2-%3-%4.ovu")
+                                                             .arg(QString(c.file).remove(".ovu"))
                                                              .arg(sphere)
                                                              .arg(QString(to).replace(',', '_'))
                                                              .arg(under));

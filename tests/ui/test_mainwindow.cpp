@@ -114,6 +114,7 @@ class TestMainWindow : public QObject {
     Q_OBJECT
 private:
     std::unique_ptr<MainWindow> window_;
+    QTemporaryDir cache_;
 
     void openAndWait(const QString& path) {
         window_->openFile(path);
@@ -174,6 +175,9 @@ private Q_SLOTS:
 
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
+        // The census index the knot indicator makes goes to a folder of the test's, not the user's.
+        QVERIFY(cache_.isValid());
+        qputenv("XDG_CACHE_HOME", cache_.path().toUtf8());
         QSurfaceFormat::setDefaultFormat(Viewport::requestedFormat());
     }
 
