@@ -3,6 +3,7 @@
 #include "Cli.h"
 #include "io/export/Exporter.h"
 #include "knot/Drawing.h"
+#include "knot/Identify.h"
 #include "knot/KnotLayout.h"
 
 #include <QtGui/QGuiApplication>
@@ -55,6 +56,18 @@ int runExport(const Args& args) {
             return BadInput;
         }
     }
+    if (const auto convention = args.option("convention")) {
+        options.nameConvention = knot::nameConventionNamed(*convention);
+        if (!options.nameConvention) {
+            error("export", "--convention is knotatlas or knotinfo, not '" + *convention + "'");
+            return BadInput;
+        }
+        if (*format != "svg" && *format != "pdf" && *format != "png" && *format != "tikz") {
+            error("export", "--convention names the knot in a picture's title (svg, pdf, png, tikz); " +
+                                *format + " has no place for a name");
+            return BadInput;
+        }
+    }
     const std::string layout = args.option("layout").value_or("rope");
     if (layout != "rope" && layout != "tidy") {
         error("export", "--layout is rope or tidy, not '" + layout + "'");
@@ -99,7 +112,8 @@ const Registrar exportCommand{
      "Write the knot diagram (svg, pdf, png, tikz), its codes (pd, gauss, dt) or the 3D tubes and cloth "
      "(obj).",
      "SCENE --format " + formatList() +
-         " -o OUT [--layout rope|tidy] [--numbers] [--arrows] [--width PX] [--each-rope]",
+         " -o OUT [--layout rope|tidy] [--numbers] [--arrows] [--width PX] [--each-rope] [--convention "
+         "knotatlas|knotinfo]",
      {{"format", true, "the output format: " + formatList(), "FORMAT"},
       {"layout", true,
        "rope: the ropes' own projection (default); tidy: the knot's simplified diagram laid out anew",
@@ -107,7 +121,11 @@ const Registrar exportCommand{
       {"numbers", false, "print crossing numbers beside the crossings (pictures)"},
       {"arrows", false, "draw the orientation of each component (pictures)"},
       {"width", true, "picture width in pixels (svg, png, pdf points; default 800)", "PX"},
-      {"each-rope", false, "close every open rope by itself (one component per rope)"}},
+      {"each-rope", false, "close every open rope by itself (one component per rope)"},
+      {"convention", true,
+       "title the picture with the knot's name in this convention: knotatlas (identify's) or knotinfo "
+       "(pictures)",
+       "CONVENTION"}},
      runExport}};
 
 } // namespace

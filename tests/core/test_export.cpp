@@ -220,6 +220,45 @@ private Q_SLOTS:
         QVERIFY(inRange);
     }
 
+    void picturesNameTheKnotInTheConventionAsked() {
+        // --convention titles a picture with its knot's name as identify gives it in that convention: the
+        // example trefoil is the Knot Atlas's 3_1, which KnotInfo calls 3_1* (it takes the other mirror image
+        // for 3_1). Without it the title stays "Knot diagram"; codes have no place for a name.
+        QTemporaryDir dir;
+        const QString trefoil = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/trefoil.ovu");
+        const auto run = [&](const QStringList& extra, const QString& format, QByteArray& out) {
+            const QString file = dir.filePath("out." + format);
+            QFile::remove(file);
+            QProcess cli;
+            cli.start(QStringLiteral(OVERUNDER_CLI),
+                      QStringList{"export", trefoil, "--format", format, "-o", file} + extra);
+            cli.waitForFinished(30000);
+            QFile f(file);
+            out = f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+            return cli.exitCode();
+        };
+        QByteArray svg;
+        QCOMPARE(run({}, "svg", svg), 0);
+        QVERIFY(svg.contains("<title>Knot diagram</title>"));
+        QCOMPARE(run({"--convention", "knotatlas"}, "svg", svg), 0);
+        QVERIFY2(svg.contains("<title>Knot diagram: 3_1 (Knot Atlas convention)</title>"),
+                 svg.left(400).constData());
+        QCOMPARE(run({"--convention", "knotinfo"}, "svg", svg), 0);
+        QVERIFY2(svg.contains("<title>Knot diagram: 3_1* (KnotInfo convention)</title>"),
+                 svg.left(400).constData());
+        QByteArray tikz;
+        QCOMPARE(run({"--convention", "knotinfo"}, "tikz", tikz), 0);
+        QVERIFY(tikz.contains("\n% Knot diagram: 3_1* (KnotInfo convention)\n"));
+        QByteArray png;
+        QCOMPARE(run({"--convention", "knotinfo"}, "png", png), 0);
+        QCOMPARE(QImage::fromData(png).text("Title"),
+                 QStringLiteral("Knot diagram: 3_1* (KnotInfo convention)"));
+        QByteArray pd;
+        QCOMPARE(run({"--convention", "knotinfo"}, "pd", pd), 2);
+        QVERIFY(pd.isEmpty());
+        QCOMPARE(run({"--convention", "rolfsen"}, "svg", svg), 2);
+    }
+
     void cliExportWritesEveryFormat() {
         QTemporaryDir dir;
         const QString scene = dir.filePath("trefoil.ovu");

@@ -137,7 +137,7 @@ public:
             writer.setPageSize(QPageSize(QSizeF(p.width, p.height), QPageSize::Point));
             writer.setPageMargins(QMarginsF(0, 0, 0, 0));
             writer.setCreator(QStringLiteral("Overunder"));
-            writer.setTitle(QStringLiteral("Knot diagram"));
+            writer.setTitle(QString::fromStdString(pictureTitle(scene, options)));
             QPainter painter(&writer);
             paint(painter, p);
             painter.end();
@@ -148,6 +148,7 @@ public:
             QPainter painter(&image);
             paint(painter, p);
             painter.end();
+            image.setText(QStringLiteral("Title"), QString::fromStdString(pictureTitle(scene, options)));
             if (!image.save(&out, "PNG")) {
                 error_ = file.string() + ": cannot encode the PNG image";
                 return false;
@@ -161,6 +162,23 @@ private:
 };
 
 } // namespace
+
+std::string pictureTitle(const Scene& scene, const ExportOptions& options) {
+    std::string title = "Knot diagram";
+    if (!options.nameConvention) {
+        return title;
+    }
+    knot::IdentifyOptions identifyOptions;
+    identifyOptions.diagram = options.diagram;
+    const knot::KnotIdentification id =
+        knot::inConvention(knot::identify(scene, identifyOptions), *options.nameConvention);
+    if (!id.knot.empty()) {
+        title += ": " + id.knot +
+                 (*options.nameConvention == knot::NameConvention::KnotInfo ? " (KnotInfo convention)"
+                                                                            : " (Knot Atlas convention)");
+    }
+    return title;
+}
 
 std::unique_ptr<Exporter> createExporter(const std::string& name) {
     if (name == "svg") {

@@ -5,10 +5,12 @@
 // export list whatever is registered.
 
 #include "knot/Diagram.h"
+#include "knot/Identify.h"
 #include "model/Scene.h"
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +27,15 @@ struct ExportOptions {
     knot::DiagramOptions diagram;
     /// Sides of the polygon around each rope sphere in OBJ tubes (>= 3).
     int tubeSides = 12;
+    /// When set, a picture is titled with its knot's name in this convention (the SVG's <title>, the PDF's
+    /// and the PNG's Title, a TikZ comment), as `identify` names it; unset, the title is "Knot diagram". The
+    /// codes and OBJ have no place for a name.
+    std::optional<knot::NameConvention> nameConvention;
 };
+
+/// The title of a picture of the scene: "Knot diagram", or with `nameConvention` set "Knot diagram: 3_1*
+/// (Knot Atlas convention)" when `identify` names the knot.
+std::string pictureTitle(const Scene& scene, const ExportOptions& options);
 
 class Exporter {
 public:

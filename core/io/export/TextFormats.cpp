@@ -29,6 +29,26 @@ std::string fixed(double x, int digits) {
     return s;
 }
 
+std::string xmlEscaped(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        default:
+            out += c;
+        }
+    }
+    return out;
+}
+
 std::string general(double x) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.6g", x);
@@ -43,7 +63,7 @@ std::string svgText(const Scene& scene, const ExportOptions& options) {
     std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed(p.width, 0) + "\" height=\"" +
          fixed(p.height, 0) + "\" viewBox=\"0 0 " + fixed(p.width, 2) + " " + fixed(p.height, 2) + "\">\n";
-    s += "  <title>Knot diagram</title>\n";
+    s += "  <title>" + xmlEscaped(pictureTitle(scene, options)) + "</title>\n";
     s += "  <desc>Exported by Overunder: the ropes seen from above, each under-strand broken at its "
          "crossing (" +
          std::to_string(p.gapCount) + " crossings).</desc>\n";
@@ -94,6 +114,9 @@ std::string tikzText(const Scene& scene, const ExportOptions& options) {
     std::string s =
         "% Knot diagram exported by Overunder (\\usepackage{tikz}; each under-strand is broken at its "
         "crossing)\n";
+    if (options.nameConvention) {
+        s += "% " + pictureTitle(scene, options) + "\n";
+    }
     s += "\\begin{tikzpicture}[x=1cm, y=1cm, line cap=round, line join=round]\n";
     // One TikZ colour per rope colour, named in order of appearance.
     std::vector<std::string> palette;
