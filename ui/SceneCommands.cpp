@@ -8,9 +8,6 @@ ReplaceScene::ReplaceScene(Document* document, const QString& text, Scene after,
 
 void ReplaceScene::undo() {
     document_->replaceSceneForCommand(before_.clone());
-    if (discard_) {
-        setObsolete(true); // QUndoStack deletes an entry that is obsolete after its undo
-    }
 }
 
 void ReplaceScene::redo() {

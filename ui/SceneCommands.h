@@ -21,9 +21,6 @@ public:
     int id() const override { return dragSerial_ >= 0 ? int(DragSceneId) : -1; }
     bool mergeWith(const QUndoCommand* other) override;
 
-    /// The drag was cancelled: the next undo restores the scene and drops this entry from the stack.
-    void discardOnUndo() { discard_ = true; }
-
     /// The drag this entry belongs to (−1: none).
     int dragSerial() const { return dragSerial_; }
     const Scene& before() const { return before_; }
@@ -34,7 +31,6 @@ private:
     Scene before_;
     Scene after_;
     int dragSerial_;
-    bool discard_ = false;
 };
 
 } // namespace ou::ui

@@ -121,16 +121,19 @@ void DragTool::press(const ViewInput& input) {
     }
     under_ = input.modifiers & Qt::ShiftModifier;
     last_ = Vec2(input.ground->x(), input.ground->y());
-    pushed_ = false;
+    moved_ = false;
+    before_ = scene.clone();
     serial_ = nextSerial_++;
     Q_EMIT hintChanged();
 }
 
 void DragTool::apply(const Vec2& target) {
     last_ = target;
-    document_->undoStack()->push(
-        new ReplaceScene(document_, tr("Drag"), session_->moveTo(target, under_), serial_));
-    pushed_ = true;
+    // Shown, not yet an undo entry: the entry is pushed once, at release, so that a cancelled drag leaves
+    // the undo stack as it was (a push here cleared the Redo of an undone drag, and Escape could not bring it
+    // back).
+    document_->replaceSceneForCommand(session_->moveTo(target, under_));
+    moved_ = true;
 }
 
 void DragTool::move(const ViewInput& input) {
@@ -146,7 +149,7 @@ void DragTool::setUnder(bool under) {
         return;
     }
     under_ = under;
-    if (pushed_) {
+    if (moved_) {
         apply(last_);
     }
 }
@@ -158,16 +161,21 @@ void DragTool::release(const ViewInput& input) {
     if (input.ground) {
         under_ = input.modifiers & Qt::ShiftModifier;
         const Vec2 target(input.ground->x(), input.ground->y());
-        if (!pushed_ || target != last_) {
+        if (!moved_ || target != last_) {
             apply(target);
         }
     }
     // Settle off the UI thread; the settled scene folds into this drag's entry if nothing happened since.
     std::shared_ptr<DragSession> session(std::move(session_));
     Q_EMIT hintChanged();
-    if (!pushed_) {
+    if (!moved_) {
         return;
     }
+    // The drag's one undo entry, from the scene before it to the scene as dragged.
+    Scene dragged = document_->scene().clone();
+    document_->replaceSceneForCommand(std::move(before_));
+    document_->undoStack()->push(new ReplaceScene(document_, tr("Drag"), std::move(dragged), serial_));
+    moved_ = false;
     auto settled = std::make_shared<Scene>();
     const int serial = serial_;
     runner_(
@@ -228,15 +236,11 @@ bool DragTool::cancel() {
         return false;
     }
     session_.reset();
-    if (pushed_ && isTopEntryOfDrag(serial_)) {
-        // The merged entry of this drag is on top: undo it and let the stack drop it.
-        QUndoStack* stack = document_->undoStack();
-        auto* command =
-            static_cast<ReplaceScene*>(const_cast<QUndoCommand*>(stack->command(stack->index() - 1)));
-        command->discardOnUndo();
-        stack->undo();
+    if (moved_) {
+        // Nothing of the drag is on the undo stack yet: the scene from before it comes back as it was.
+        document_->replaceSceneForCommand(std::move(before_));
     }
-    pushed_ = false;
+    moved_ = false;
     Q_EMIT hintChanged();
     return true;
 }

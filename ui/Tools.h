@@ -107,7 +107,8 @@ private:
     std::unique_ptr<DragSession> session_;
     Vec2 last_ = Vec2::Zero();
     bool under_ = false;
-    bool pushed_ = false;
+    bool moved_ = false; ///< the scene shows the drag (not yet on the undo stack)
+    Scene before_;       ///< the scene when the drag began
     int serial_ = 0;
     static int nextSerial_;
 };

@@ -527,7 +527,9 @@ private Q_SLOTS:
         stack->undo();
         QVERIFY(window_->document()->scene() == before);
 
-        // Escape during a drag restores the scene and leaves no entry behind.
+        // Escape during a drag restores the scene and leaves the undo stack as it was (the drag under, undone,
+        // still to redo).
+        QCOMPARE(stack->count(), 1);
         sendMouse(view, QEvent::MouseButtonPress, path.front(), Qt::LeftButton, Qt::LeftButton);
         for (std::size_t i = 1; i < path.size(); ++i) {
             sendMouse(view, QEvent::MouseMove, path[i], Qt::NoButton, Qt::LeftButton);
@@ -535,10 +537,33 @@ private Q_SLOTS:
         QVERIFY(!(window_->document()->scene() == before));
         QTest::keyClick(view, Qt::Key_Escape);
         QVERIFY(window_->document()->scene() == before);
-        QCOMPARE(stack->count(), 0);
+        QCOMPARE(stack->count(), 1);
+        QCOMPARE(stack->index(), 0);
         QVERIFY(!window_->isWindowModified());
         sendMouse(view, QEvent::MouseButtonRelease, path.back(), Qt::LeftButton, Qt::NoButton);
         QVERIFY(window_->document()->scene() == before);
+
+        // Drag, undo, start another drag and cancel it: the undo stack is as it was, and Redo brings the
+        // first drag back (the cancelled drag's first move cleared it).
+        leftDrag(view, path);
+        window_->tasks()->wait();
+        const Scene dragged = window_->document()->scene().clone();
+        stack->undo();
+        QCOMPARE(stack->count(), 1);
+        QVERIFY(stack->canRedo());
+        sendMouse(view, QEvent::MouseButtonPress, path.front(), Qt::LeftButton, Qt::LeftButton);
+        for (std::size_t i = 1; i < path.size(); ++i) {
+            sendMouse(view, QEvent::MouseMove, path[i], Qt::NoButton, Qt::LeftButton);
+        }
+        QVERIFY(!(window_->document()->scene() == before));
+        QTest::keyClick(view, Qt::Key_Escape);
+        sendMouse(view, QEvent::MouseButtonRelease, path.back(), Qt::LeftButton, Qt::NoButton);
+        QVERIFY(window_->document()->scene() == before);
+        QCOMPARE(stack->count(), 1);
+        QCOMPARE(stack->index(), 0);
+        QVERIFY(stack->canRedo());
+        stack->redo();
+        QVERIFY(window_->document()->scene() == dragged);
     }
 
     void tyingAnOverhandByMouseRecordsTheSteps() {
