@@ -14,11 +14,15 @@ SwapOutcome swapLayersAt(const Scene& scene, const Vec2& point, int alternative,
     swap::SwapOptions options;
     options.alternative = alternative;
     options.cancel = &cancel;
+    // For "result 2 of 3", and to know when the cycle is back at the start; a count that takes longer than
+    // a fifth of a second is left unknown (the cycle then wraps from the last to the best).
+    options.countCombinations = true;
+    options.countTimeLimitSeconds = 0.2;
     const swap::SwapResult result = swap::layerSwap(changed, point, options);
     if (!result.ok || cancel.load()) {
         return {std::nullopt, result.ok ? "the swap was cancelled; nothing changed" : result.message};
     }
-    return {std::move(changed), result.message};
+    return {std::move(changed), result.message, result.validCombinations};
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include "model/Scene.h"
 
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +18,8 @@ struct SwapOutcome {
     /// The scene after the swap; nullopt when there is nothing to swap there (see `message`).
     std::optional<Scene> scene;
     std::string message;
+    /// How many valid results the click has (-1: too many to count in time).
+    std::int64_t results = -1;
 };
 
 /// Section 4.1: swap the two top layers at the ground point `point`; `alternative` = 0 for the best

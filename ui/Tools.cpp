@@ -24,13 +24,22 @@ void SwapTool::release(const ViewInput& input) {
     const Vec2 point(input.ground->x(), input.ground->y());
     QUndoStack* stack = document_->undoStack();
     const QUndoCommand* top = stack->index() > 0 ? stack->command(stack->index() - 1) : nullptr;
-    // A click near the previous one, with nothing done in between, asks for the next alternative.
+    // A click near the previous one, with nothing done in between, asks for the next alternative; after the
+    // last, the layers as they were; then the best again.
     const double near = 0.25;
-    const bool again =
-        lastPoint_ && top != nullptr && top == lastCommand_ && (point - *lastPoint_).norm() < near;
-    if (again) {
+    const bool again = lastPoint_ && top == lastCommand_ && (lastWasSwap_ || results_ >= 0) &&
+                       (point - *lastPoint_).norm() < near;
+    if (again && lastWasSwap_) {
         stack->undo();
         ++alternative_;
+        if (results_ >= 0 && alternative_ >= results_) {
+            // Past the last result: the layers as they were, the last of the cycle.
+            lastCommand_ = stack->index() > 0 ? stack->command(stack->index() - 1) : nullptr;
+            lastWasSwap_ = false;
+            Q_EMIT message(
+                tr("Layers as they were: result %1 of %1; click again for the best").arg(results_ + 1));
+            return;
+        }
     } else {
         alternative_ = 0;
         lastPoint_ = point;
@@ -47,6 +56,8 @@ void SwapTool::release(const ViewInput& input) {
             if (!outcome->scene) {
                 Q_EMIT message(QString::fromStdString(outcome->message));
                 lastCommand_ = nullptr;
+                lastWasSwap_ = false;
+                results_ = -1;
                 return;
             }
             auto* command = new ReplaceScene(
@@ -54,7 +65,15 @@ void SwapTool::release(const ViewInput& input) {
                 std::move(*outcome->scene));
             document_->undoStack()->push(command);
             lastCommand_ = command;
+            lastWasSwap_ = true;
+            results_ = outcome->results;
             Q_EMIT operationFinished(command->text());
+            // The layers as they were count as the last result of the cycle.
+            Q_EMIT message(results_ >= 0
+                               ? tr("Swapped: result %1 of %2; click again for the next")
+                                     .arg(alternative + 1)
+                                     .arg(results_ + 1)
+                               : tr("Swapped: result %1; click again for the next").arg(alternative + 1));
         });
 }
 

@@ -9,6 +9,7 @@
 
 #include <QObject>
 #include <QPointF>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -63,7 +64,9 @@ protected:
 };
 
 /// Swap: a click swaps the layers under the cursor; clicking again at the same place cycles the
-/// alternatives. The search runs through the background runner (off the UI thread, cancellable).
+/// alternatives, best first, and after the last the layers as they were ("result 2 of 2" on a crossing of
+/// one valid result: the second click swaps back). The search runs through the background runner (off the
+/// UI thread, cancellable).
 class SwapTool : public Tool {
     Q_OBJECT
 public:
@@ -76,7 +79,11 @@ private:
     BackgroundRunner runner_;
     std::optional<Vec2> lastPoint_;
     int alternative_ = 0;
+    /// The entry the last click left on top of the undo stack: its swap, or (showing the layers as they
+    /// were) the entry before it.
     const QUndoCommand* lastCommand_ = nullptr;
+    bool lastWasSwap_ = false;  ///< the last click's entry is a swap (not the layers as they were)
+    std::int64_t results_ = -1; ///< valid results at the last click's point (-1: not known)
 };
 
 /// Drag: left drag on an object; Ctrl (or a cloth's interior) moves it intact; Shift passes under. The

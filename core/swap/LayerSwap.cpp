@@ -470,7 +470,10 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
         }
     }
     if (options.countCombinations && options.solver == Solver::Exact) {
-        result.validCombinations = countValidCombinations(problem, searchOptions);
+        SearchOptions countOptions = searchOptions;
+        countOptions.timeLimitSeconds =
+            std::min(searchOptions.timeLimitSeconds, options.countTimeLimitSeconds);
+        result.validCombinations = countValidCombinations(problem, countOptions);
     }
     result.timing.searchMs = msSince(start);
     if (found.status == SearchStatus::TimedOut && options.cancel != nullptr && options.cancel->load()) {

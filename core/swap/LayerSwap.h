@@ -28,6 +28,8 @@ struct SwapOptions {
     int alternative = 0;
     /// Also count all valid combinations (the paper's Table 1).
     bool countCombinations = false;
+    /// Limit for the count, in seconds (at most timeLimitSeconds); beyond it the count is -1.
+    double countTimeLimitSeconds = 2.0;
     /// Limit for the search, in seconds; beyond it the swap stops and changes nothing.
     double timeLimitSeconds = 2.0;
     /// When set and it becomes true, the search stops and nothing changes (the app's Cancel button).

@@ -173,6 +173,38 @@ private Q_SLOTS:
         QVERIFY(window_->document()->scene() == swapped);
     }
 
+    void clickingAgainCyclesBackToTheLayersAsTheyWere() {
+        // A trefoil crossing has one valid result: the first click swaps it ("result 1 of 2"), the second
+        // at the same place gives the layers as they were ("result 2 of 2"), the third swaps again.
+        openAndWait(trefoil);
+        window_->viewport()->viewTop();
+        QCoreApplication::processEvents();
+        const Scene original = window_->document()->scene().clone();
+        const auto crossings = test::crossings(original);
+        const QPointF at = screenOf(Vec3(crossings[0].point.x(), crossings[0].point.y(), 0.0));
+        const auto click = [&] {
+            sendMouse(window_->viewport(), QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+            sendMouse(window_->viewport(), QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+            window_->tasks()->wait();
+            QCoreApplication::processEvents();
+        };
+        QUndoStack* stack = window_->document()->undoStack();
+        click();
+        const Scene swapped = window_->document()->scene().clone();
+        QVERIFY(!(swapped == original));
+        QVERIFY2(window_->statusBar()->currentMessage().contains("result 1 of 2"),
+                 qPrintable(window_->statusBar()->currentMessage()));
+        click();
+        QVERIFY(window_->document()->scene() == original);
+        QVERIFY2(window_->statusBar()->currentMessage().contains("result 2 of 2"),
+                 qPrintable(window_->statusBar()->currentMessage()));
+        QCOMPARE(stack->index(), 0);
+        click();
+        QVERIFY(window_->document()->scene() == swapped);
+        QCOMPARE(stack->count(), 1);
+        QCOMPARE(stack->command(0)->text(), QStringLiteral("Swap layers"));
+    }
+
     void initTestCase() {
         QStandardPaths::setTestModeEnabled(true);
         // The census index the knot indicator makes goes to a folder of the test's, not the user's.
@@ -527,8 +559,8 @@ private Q_SLOTS:
         stack->undo();
         QVERIFY(window_->document()->scene() == before);
 
-        // Escape during a drag restores the scene and leaves the undo stack as it was (the drag under, undone,
-        // still to redo).
+        // Escape during a drag restores the scene and leaves the undo stack as it was (the drag under,
+        // undone, still to redo).
         QCOMPARE(stack->count(), 1);
         sendMouse(view, QEvent::MouseButtonPress, path.front(), Qt::LeftButton, Qt::LeftButton);
         for (std::size_t i = 1; i < path.size(); ++i) {
