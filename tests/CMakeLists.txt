@@ -29,6 +29,7 @@ if(TARGET overunder_ui)
     foreach(source ${OVERUNDER_UI_TESTS})
         get_filename_component(name ${source} NAME_WE)
         overunder_add_test(${name} SOURCES ${source} LIBS overunder::ui)
+        add_dependencies(${name} overunder-cli)
     endforeach()
 endif()
 

@@ -101,4 +101,42 @@ void LayerMapOverlay::wait() {
     worker_.wait();
 }
 
+LayerIndex::LayerIndex(Document* document, QObject* parent)
+    : QObject(parent), document_(document), worker_([this] { return prepareRun(); }, 100) {
+    connect(document_, &Document::structureChanged, &worker_, &LatestWorker::request);
+    connect(document_, &Document::objectChanged, &worker_, &LatestWorker::request);
+    worker_.start();
+}
+
+LayerIndex::~LayerIndex() = default;
+
+int LayerIndex::layersAt(double x, double y) const {
+    if (!layers_) {
+        return 0;
+    }
+    const int region = layers_->regionAt(x, y);
+    return region < 0 ? 0 : int(layers_->regions()[std::size_t(region)].layers.size());
+}
+
+void LayerIndex::wait() {
+    worker_.start();
+    worker_.wait();
+}
+
+LatestWorker::Run LayerIndex::prepareRun() {
+    auto scene = std::make_shared<Scene>(document_->scene().clone());
+    auto made = std::make_shared<std::shared_ptr<const layers::ApparentLayers>>();
+    return {[scene, made] {
+                try {
+                    *made = std::make_shared<const layers::ApparentLayers>(*scene);
+                } catch (const std::exception&) {
+                    *made = nullptr;
+                }
+            },
+            [this, made] {
+                layers_ = *made;
+                Q_EMIT ready();
+            }};
+}
+
 } // namespace ou::ui

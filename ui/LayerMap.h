@@ -9,6 +9,11 @@
 #include <QImage>
 #include <QObject>
 #include <QRectF>
+#include <memory>
+
+namespace ou::layers {
+class ApparentLayers;
+}
 
 namespace ou::ui {
 
@@ -47,6 +52,32 @@ private:
     Document* document_;
     bool enabled_ = false;
     LatestWorker worker_;
+};
+
+/// The status bar's layer count under the cursor: the regions of the planar map that `overunder-cli layers`
+/// prints, made off the UI thread after each edit, so that the app and the CLI count the same layers (the
+/// hover count picked the meshes under the cursor, and gave the napkin 3 layers where the map has 4).
+class LayerIndex : public QObject {
+    Q_OBJECT
+public:
+    explicit LayerIndex(Document* document, QObject* parent = nullptr);
+    ~LayerIndex() override;
+    /// The layers of the region at the ground point (x, y) in the newest map made; 0 outside every region
+    /// or before the first map.
+    int layersAt(double x, double y) const;
+    /// Make the map of the scene as it is now and wait for it (tests).
+    void wait();
+
+Q_SIGNALS:
+    /// A new map is in: counts may have changed under a still cursor.
+    void ready();
+
+private:
+    LatestWorker::Run prepareRun();
+
+    Document* document_;
+    LatestWorker worker_;
+    std::shared_ptr<const layers::ApparentLayers> layers_;
 };
 
 } // namespace ou::ui

@@ -70,6 +70,8 @@ MainWindow::MainWindow(QWidget* parent)
     }
 
     layerMap_ = new LayerMapOverlay(document_, this);
+    layerIndex_ = new LayerIndex(document_, this);
+    viewport_->setLayerIndex(layerIndex_);
     connect(layerMap_, &LayerMapOverlay::pictureReady, this,
             [this](const LayerMapPicture& picture) { viewport_->setLayerMap(picture.image, picture.area); });
     createDocks();

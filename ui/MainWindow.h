@@ -26,6 +26,7 @@ class DragTool;
 class DrawRopeTool;
 class KnotStatus;
 class LayerMapOverlay;
+class LayerIndex;
 class OutlinerModel;
 class PropertiesPanel;
 class StepsDock;
@@ -85,6 +86,7 @@ public:
     /// The knot name shown in the status bar (identified off the UI thread).
     KnotStatus* knotStatus() { return knotStatus_; }
     LayerMapOverlay* layerMap() { return layerMap_; }
+    LayerIndex* layerIndex() { return layerIndex_; }
     QAction* showLayersAction() { return showLayersAction_; }
 
 Q_SIGNALS:
@@ -135,6 +137,7 @@ private:
     QLabel* knotLabel_ = nullptr;
     KnotStatus* knotStatus_ = nullptr;
     LayerMapOverlay* layerMap_ = nullptr;
+    LayerIndex* layerIndex_ = nullptr;
     QAction* showLayersAction_ = nullptr;
     QProgressBar* busyBar_ = nullptr;
     QPushButton* cancelButton_ = nullptr;

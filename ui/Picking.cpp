@@ -143,44 +143,4 @@ std::optional<PickHit> pick(const Scene& scene, const Ray& ray) {
     return hits.front();
 }
 
-int layerCountAt(const Scene& scene, const Ray& ray) {
-    int count = 0;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const SceneObject& object = scene.objects[i];
-        if (!object.visible) {
-            continue;
-        }
-        std::vector<PickHit> hits = objectHits(object, int(i), ray);
-        if (hits.empty()) {
-            continue;
-        }
-        if (object.isRope()) {
-            // Hits on segments that follow one another along the rope are one stretch.
-            const double n = double(object.rope().points.size());
-            std::vector<double> params;
-            for (const PickHit& h : hits) {
-                params.push_back(h.param);
-            }
-            std::sort(params.begin(), params.end());
-            int stretches = 1;
-            for (std::size_t k = 1; k < params.size(); ++k) {
-                stretches += params[k] - params[k - 1] > 2.5 ? 1 : 0;
-            }
-            if (object.rope().closed && stretches > 1 && params.front() + n - params.back() <= 2.5) {
-                --stretches;
-            }
-            count += stretches;
-        } else {
-            // Faces hit at clearly different heights belong to different sheets.
-            const double gap = std::max(object.cloth().thickness, 1e-6);
-            int sheets = 1;
-            for (std::size_t k = 1; k < hits.size(); ++k) {
-                sheets += hits[k].t - hits[k - 1].t > gap ? 1 : 0;
-            }
-            count += sheets;
-        }
-    }
-    return count;
-}
-
 } // namespace ou::ui

@@ -29,8 +29,4 @@ std::vector<PickHit> pickAll(const Scene& scene, const Ray& ray);
 /// The nearest visible object under the ray.
 std::optional<PickHit> pick(const Scene& scene, const Ray& ray);
 
-/// How many layers lie under the ray: each separate stretch of a rope (or sheet of a cloth) that the ray
-/// passes through counts once, as the apparent layers of the paper's section 4.1.1 would.
-int layerCountAt(const Scene& scene, const Ray& ray);
-
 } // namespace ou::ui

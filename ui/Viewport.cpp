@@ -199,7 +199,25 @@ void Viewport::updateHover(QPointF position) {
         hover_ = hover;
         update();
     }
-    Q_EMIT hoverChanged(layerCountAt(document_->scene(), ray), hover.object);
+    // The layers of the planar map's region where the ray meets the ground, as `overunder-cli layers`
+    // counts them.
+    int layers = 0;
+    if (layerIndex_ != nullptr && ray.direction.z() < 0) {
+        const Vec3 ground = ray.at(-ray.origin.z() / ray.direction.z());
+        layers = layerIndex_->layersAt(ground.x(), ground.y());
+    }
+    Q_EMIT hoverChanged(layers, hover.object);
+}
+
+void Viewport::setLayerIndex(LayerIndex* index) {
+    layerIndex_ = index;
+    if (index != nullptr) {
+        connect(index, &LayerIndex::ready, this, [this] {
+            if (underMouse()) {
+                updateHover(lastPosition_);
+            }
+        });
+    }
 }
 
 void Viewport::mousePressEvent(QMouseEvent* event) {

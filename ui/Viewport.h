@@ -5,6 +5,7 @@
 
 #include "Camera.h"
 #include "Document.h"
+#include "LayerMap.h"
 #include "SceneRenderer.h"
 #include "Tools.h"
 
@@ -33,6 +34,8 @@ public:
     Camera& camera() { return camera_; }
     /// View > Show layers: draw this picture over the ground area (a null image hides it).
     void setLayerMap(const QImage& image, const QRectF& area);
+    /// Where the hover's layer count comes from (not owned); none: 0.
+    void setLayerIndex(LayerIndex* index);
     void viewTop();
     void viewOrbit();
     void viewFit();
@@ -88,6 +91,7 @@ private:
     Hover hover_;
     QImage layerMap_;
     QRectF layerMapArea_;
+    LayerIndex* layerIndex_ = nullptr;
     bool layerMapDirty_ = false;
 };
 

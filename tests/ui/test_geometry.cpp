@@ -159,12 +159,7 @@ private Q_SLOTS:
             QVERIFY2(
                 d < 2.0,
                 qPrintable(QString("picked at %1, over strand at %2").arg(hit->param).arg(c.over.param)));
-            QCOMPARE(layerCountAt(scene, down(c.point.x(), c.point.y())), 2);
         }
-        // On a single strand: one layer; far outside: none.
-        const Vec3 p = scene.objects[0].rope().points[0];
-        QCOMPARE(layerCountAt(scene, down(p.x(), p.y())), 1);
-        QCOMPARE(layerCountAt(scene, down(1000, 1000)), 0);
         QVERIFY(!pick(scene, down(1000, 1000)).has_value());
     }
 

@@ -24,6 +24,7 @@ private Q_SLOTS:
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         window.openFile(OVERUNDER_EXAMPLES_DIR "/trefoil.ovu");
         window.tasks()->wait();
+        window.layerIndex()->wait(); // the planar map the layer count reads, made off the UI thread
         Viewport* view = window.viewport();
         QCOMPARE(view->devicePixelRatio(), 2.0);
 

@@ -19,12 +19,16 @@
 
 #include <QComboBox>
 #include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -717,12 +721,42 @@ private Q_SLOTS:
         window_->setTool(window_->drawRopeTool());
         // Lay a rope over both, then hover its crossing with rope a: two layers there, one beside it.
         leftDrag(window_->viewport(), line(screenOf({-2, -2, 0}), screenOf({-2, 5, 0})));
+        window_->layerIndex()->wait(); // the planar map, made off the UI thread after the edit
         sendMouse(window_->viewport(), QEvent::MouseMove, screenOf({-2, 0, 0.5}), Qt::NoButton, Qt::NoButton);
         QCOMPARE(window_->statusLayersText(), QString("Layers: 2"));
         sendMouse(window_->viewport(), QEvent::MouseMove, screenOf({4, 0, 0.5}), Qt::NoButton, Qt::NoButton);
         QCOMPARE(window_->statusLayersText(), QString("Layers: 1"));
         sendMouse(window_->viewport(), QEvent::MouseMove, screenOf({4, 1.5, 0}), Qt::NoButton, Qt::NoButton);
         QCOMPARE(window_->statusLayersText(), QString("Layers: 0"));
+    }
+
+    void statusBarCountsTheLayersTheCliCounts() {
+        // Hovering each region of the napkin and the tie, the status bar says as many layers as
+        // `overunder-cli layers` lists for that region (the napkin's centre was 3 in the app and 4 by the
+        // CLI).
+        for (const char* name : {"napkin.ovu", "tie.ovu"}) {
+            const QString file = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/") + name;
+            QProcess cli;
+            cli.start(QStringLiteral(OVERUNDER_CLI), {"layers", file, "--json"});
+            QVERIFY(cli.waitForFinished(60000));
+            QCOMPARE(cli.exitCode(), 0);
+            const QJsonArray regions =
+                QJsonDocument::fromJson(cli.readAllStandardOutput()).object()["regions"].toArray();
+            QVERIFY(regions.size() >= 2);
+            openAndWait(file);
+            window_->layerIndex()->wait();
+            int checked = 0;
+            for (const QJsonValue& r : regions) {
+                const QJsonArray sample = r.toObject()["sample"].toArray();
+                const int layers = int(r.toObject()["layers"].toArray().size());
+                sendMouse(window_->viewport(), QEvent::MouseMove,
+                          screenOf({sample[0].toDouble(), sample[1].toDouble(), 0.0}), Qt::NoButton,
+                          Qt::NoButton);
+                QCOMPARE(window_->statusLayersText(), QStringLiteral("Layers: %1").arg(layers));
+                ++checked;
+            }
+            QCOMPARE(checked, int(regions.size()));
+        }
     }
 
     void deleteRemovesTheSelectionUndoably() {
