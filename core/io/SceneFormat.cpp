@@ -262,10 +262,8 @@ const std::set<std::string> ropeKeys = {"kind",   "id",     "name",   "color",  
 const std::set<std::string> clothKeys = {"kind",      "id",       "name",  "color", "visible", "active",
                                          "thickness", "vertices", "faces", "mesh",  "pinned"};
 
-/// The optional "pinned" list: point indices below `count`, each once, read in increasing order. A rope
-/// resampled on loading (`renumbered`) has other indices: its pins are dropped with a warning.
-std::vector<int> readPinned(const Json& object, const std::string& path, std::size_t count, bool renumbered,
-                            std::vector<std::string>& warnings) {
+/// The optional "pinned" list: point indices below `count`, each once, read in increasing order.
+std::vector<int> readPinned(const Json& object, const std::string& path, std::size_t count) {
     const auto it = object.find("pinned");
     if (it == object.end()) {
         return {};
@@ -287,11 +285,32 @@ std::vector<int> readPinned(const Json& object, const std::string& path, std::si
     if (std::adjacent_find(pinned.begin(), pinned.end()) != pinned.end()) {
         fail(here, "a point is pinned twice");
     }
-    if (renumbered && !pinned.empty()) {
-        warnings.push_back(here + ": the points were renumbered on loading; their pins were dropped");
-        return {};
-    }
     return pinned;
+}
+
+/// The pins of a rope the loader resampled, from the points as read (`read`) to the points kept: each moves
+/// to the nearest point kept (two that land on one point become one pin), and the warning says so.
+std::vector<int> movePins(const std::vector<int>& pinned, const std::vector<Vec3>& read,
+                          const std::vector<Vec3>& kept, const std::string& path,
+                          std::vector<std::string>& warnings) {
+    std::vector<int> moved;
+    for (const int p : pinned) {
+        std::size_t nearest = 0;
+        for (std::size_t i = 1; i < kept.size(); ++i) {
+            if ((kept[i] - read[std::size_t(p)]).squaredNorm() <
+                (kept[nearest] - read[std::size_t(p)]).squaredNorm()) {
+                nearest = i;
+            }
+        }
+        moved.push_back(int(nearest));
+    }
+    std::sort(moved.begin(), moved.end());
+    moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
+    if (!pinned.empty()) {
+        warnings.push_back(member(path, "pinned") + ": the points were renumbered on loading; " +
+                           std::to_string(pinned.size()) + " pin(s) moved to the nearest new point");
+    }
+    return moved;
 }
 
 SceneObject readObject(const Json& object, const std::string& path, const std::filesystem::path& sceneFile,
@@ -380,7 +399,10 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
         if (rope.points != read) {
             rope.spacing = 0.0; // resampled: made of other segments now
         }
-        result.pinned = readPinned(object, path, read.size(), rope.points != read, warnings);
+        result.pinned = readPinned(object, path, read.size());
+        if (rope.points != read) {
+            result.pinned = movePins(result.pinned, read, rope.points, path, warnings);
+        }
         result.shape = std::move(rope);
     } else {
         Cloth cloth;
@@ -389,7 +411,7 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
         }
         cloth.thickness = positiveNumber(object["thickness"], member(path, "thickness"));
         readCloth(object, path, sceneFile, cloth, budget);
-        result.pinned = readPinned(object, path, cloth.vertices.size(), false, warnings);
+        result.pinned = readPinned(object, path, cloth.vertices.size());
         result.shape = std::move(cloth);
     }
     return result;

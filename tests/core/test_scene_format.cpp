@@ -370,16 +370,22 @@ private Q_SLOTS:
         const auto ordered = parseScene(rope, "mem.ovu");
         QVERIFY2(ordered.ok(), ordered.error.c_str());
         QCOMPARE(ordered.scene->objects[0].pinned, (std::vector<int>{0, 2}));
-        // A rope the loader resamples has new point numbers: its pins are dropped, and it says so.
+        // A rope the loader resamples has new point numbers: each pin moves to the nearest new point (the
+        // end stays the end, the middle one the point nearest (5, 0)), and it says so. (They were dropped.)
         const std::string sparse =
             R"({"format": "overunder-scene", "version": 1, "objects": [{"kind": "rope", "id": "r", "radius": 1, )"
-            R"("points": [[0,0,1],[5,0,1]], "pinned": [1]}]})";
+            R"("points": [[0,0,1],[5,0,1],[10,0,1]], "pinned": [0, 1, 2]}]})";
         const auto resampled = parseScene(sparse, "mem.ovu");
         QVERIFY2(resampled.ok(), resampled.error.c_str());
-        QVERIFY(resampled.scene->objects[0].pinned.empty());
+        const SceneObject& r = resampled.scene->objects[0];
+        QVERIFY(r.pointCount() > 3);
+        QCOMPARE(int(r.pinned.size()), 3);
+        QCOMPARE(r.pinned.front(), 0);
+        QCOMPARE(r.pinned.back(), int(r.pointCount()) - 1);
+        QVERIFY((r.points()[std::size_t(r.pinned[1])] - Vec3(5, 0, 1)).norm() <= 0.5);
         bool said = false;
         for (const std::string& w : resampled.warnings) {
-            said = said || w.find("pins were dropped") != std::string::npos;
+            said = said || w.find("3 pin(s) moved to the nearest new point") != std::string::npos;
         }
         QVERIFY(said);
     }
