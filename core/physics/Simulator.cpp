@@ -1311,6 +1311,21 @@ void solveBending(Simulator::State& s, const SimulationOptions& options, const D
     }
 }
 
+/// Whether the contact lists found at `built` may miss a pair: some point has moved more than 40% of the
+/// collision margin since (or the points changed).
+bool movedPastMargin(const Simulator::State& s, const SimulationOptions& options) {
+    if (s.built.size() != s.x.size()) {
+        return true;
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+        const double allowed = 0.4 * options.collisionMargin * s.size[i];
+        if ((s.x[i] - s.built[i]).squaredNorm() > allowed * allowed) {
+            return true;
+        }
+    }
+    return false;
+}
+
 /// One distance constraint, projected by the points' inverse masses.
 inline void projectDistance(Simulator::State& s, const Constraint& c) {
     const Vec3 d = s.x[c.b] - s.x[c.a];
@@ -1529,13 +1544,7 @@ void Simulator::step() {
     // Broad phase: the pairs closer than their contact distance plus a margin, kept over several steps (a
     // Verlet list) until some point has moved more than 40% of the margin since they were found, so that no
     // pair outside the list can have come into contact.
-    const std::size_t n = s.x.size();
-    bool rebuild = s.contactsStale || s.built.size() != n;
-    for (std::size_t i = 0; i < n && !rebuild; ++i) {
-        const double allowed = 0.4 * options_.collisionMargin * s.size[i];
-        rebuild = (s.x[i] - s.built[i]).squaredNorm() > allowed * allowed;
-    }
-    if (rebuild) {
+    if (s.contactsStale || movedPastMargin(s, options_)) {
         findContacts(s, options_);
         s.built = s.x;
         s.contactsStale = false;
@@ -1637,12 +1646,7 @@ double Simulator::relaxBends(double fraction, int iterations) {
         solveFaceContacts(s, relaxed, none, s.sphereFace, s.sphereFaceOrder, false);
         solveGroundAndHeld(s, none);
         // The broad phase again once a point has moved 40% of the margin, as a step finds it.
-        bool stale = false;
-        for (std::size_t i = 0; i < s.x.size() && !stale; ++i) {
-            const double allowed = 0.4 * relaxed.collisionMargin * s.size[i];
-            stale = (s.x[i] - s.built[i]).squaredNorm() > allowed * allowed;
-        }
-        if (stale) {
+        if (movedPastMargin(s, relaxed)) {
             findContacts(s, relaxed);
             s.built = s.x;
         }
