@@ -36,12 +36,27 @@ KnotStatus::KnotStatus(Document* document, QObject* parent)
     });
 }
 
+void KnotStatus::showObjects(const std::optional<std::vector<SceneObject>>& objects, const QString& label) {
+    if (objects) {
+        Scene shown;
+        shown.objects = *objects;
+        shown_ = std::move(shown);
+    } else if (!shown_) {
+        return;
+    } else {
+        shown_.reset();
+    }
+    label_ = objects ? label : QString();
+    worker_.start();
+}
+
 LatestWorker::Run KnotStatus::prepareRun() {
-    auto scene = std::make_shared<Scene>(document_->scene().clone());
+    auto scene = std::make_shared<Scene>(shown_ ? shown_->clone() : document_->scene().clone());
     auto summary = std::make_shared<std::string>();
     return {[scene, summary] { *summary = identifyForStatus(*scene); },
-            [this, summary] {
-                text_ = QString::fromStdString(*summary);
+            [this, summary, label = label_] {
+                const QString name = QString::fromStdString(*summary);
+                text_ = label.isEmpty() || name.isEmpty() ? name : tr("%1: %2").arg(label, name);
                 Q_EMIT textChanged(text_);
             }};
 }

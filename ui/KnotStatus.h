@@ -7,6 +7,8 @@
 #include "LatestWorker.h"
 
 #include <QObject>
+#include <optional>
+#include <vector>
 
 namespace ou::ui {
 
@@ -17,6 +19,9 @@ public:
     ~KnotStatus() override;
 
     QString text() const { return text_; }
+    /// Name the knot of these objects (a tying step the view shows) instead of the scene's; nullopt: the
+    /// scene's again. `label` goes before the name ("Step 2").
+    void showObjects(const std::optional<std::vector<SceneObject>>& objects, const QString& label = {});
     /// Wait for a running identification and deliver it (tests).
     void wait();
 
@@ -27,6 +32,8 @@ private:
     LatestWorker::Run prepareRun();
 
     Document* document_;
+    std::optional<Scene> shown_;
+    QString label_;
     QString text_;
     LatestWorker worker_;
 };

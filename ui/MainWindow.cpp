@@ -279,6 +279,15 @@ void MainWindow::createStatusBar() {
     knotLabel_ = new QLabel(this);
     knotStatus_ = new KnotStatus(document_, this);
     connect(knotStatus_, &KnotStatus::textChanged, knotLabel_, &QLabel::setText);
+    // While the Steps dock shows a step, the knot named is the step's.
+    connect(steps_, &StepsDock::shownStepChanged, knotStatus_, [this](int step) {
+        const auto& all = document_->scene().steps;
+        if (step >= 0 && step < int(all.size())) {
+            knotStatus_->showObjects(all[std::size_t(step)].objects, tr("Step %1").arg(step + 1));
+        } else {
+            knotStatus_->showObjects(std::nullopt);
+        }
+    });
     busyBar_ = new QProgressBar(this);
     busyBar_->setRange(0, 0);
     busyBar_->setMaximumWidth(160);

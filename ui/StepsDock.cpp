@@ -9,6 +9,7 @@
 #include <QListWidget>
 #include <QSlider>
 #include <QStyle>
+#include <QStyledItemDelegate>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <cmath>
@@ -28,6 +29,25 @@ QToolButton* button(QWidget* parent, const QString& text, const QString& tip, QS
     b->setAutoRaise(true);
     return b;
 }
+/// Each step shown with its number ("2. Make a loop"); the caption alone is edited.
+class NumberedDelegate : public QStyledItemDelegate {
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+
+    /// The text the list shows for a row.
+    QString shownText(const QModelIndex& index) const {
+        QStyleOptionViewItem option;
+        initStyleOption(&option, index);
+        return option.text;
+    }
+
+protected:
+    void initStyleOption(QStyleOptionViewItem* option, const QModelIndex& index) const override {
+        QStyledItemDelegate::initStyleOption(option, index);
+        option->text = QStringLiteral("%1. %2").arg(index.row() + 1).arg(option->text);
+    }
+};
+
 } // namespace
 
 StepsDock::StepsDock(Document* document, QWidget* parent) : QWidget(parent), document_(document) {
@@ -52,6 +72,7 @@ StepsDock::StepsDock(Document* document, QWidget* parent) : QWidget(parent), doc
     list_->setSelectionMode(QAbstractItemView::SingleSelection);
     list_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     list_->setToolTip(tr("Double-click a step to edit its caption; select it to see it in the view"));
+    list_->setItemDelegate(new NumberedDelegate(list_));
     layout->addWidget(list_, 1);
 
     record_ = new QCheckBox(tr("Record a step after every operation"), this);
@@ -98,6 +119,11 @@ bool StepsDock::autoRecord() const {
 }
 void StepsDock::setAutoRecord(bool on) {
     record_->setChecked(on);
+}
+
+QString StepsDock::displayedText(int row) const {
+    const auto* delegate = static_cast<const NumberedDelegate*>(list_->itemDelegate());
+    return row >= 0 && row < list_->count() ? delegate->shownText(list_->model()->index(row, 0)) : QString();
 }
 
 int StepsDock::selectedRow() const {
@@ -194,14 +220,36 @@ void StepsDock::selectionChanged() {
         clearPreview();
         return;
     }
-    if (!isPlaying()) {
-        position_ = row;
-        rebuilding_ = true;
-        slider_->setValue(row * sliderUnitsPerStep);
-        rebuilding_ = false;
+    // A step picked by the user, during a replay too: the replay stops there.
+    if (isPlaying()) {
+        pause();
     }
+    position_ = row;
+    rebuilding_ = true;
+    slider_->setValue(row * sliderUnitsPerStep);
+    rebuilding_ = false;
     previewing_ = true;
     Q_EMIT previewRequested(document_->scene().steps[std::size_t(row)].objects);
+    setShownStep(row);
+}
+
+void StepsDock::highlight(int row) {
+    if (row == selectedRow()) {
+        return;
+    }
+    rebuilding_ = true;
+    list_->setCurrentRow(row);
+    list_->scrollToItem(list_->item(row));
+    rebuilding_ = false;
+    updateButtons();
+}
+
+void StepsDock::setShownStep(int step) {
+    const int before = shownStep();
+    shownStep_ = step;
+    if (shownStep() != before) {
+        Q_EMIT shownStepChanged(shownStep());
+    }
 }
 
 void StepsDock::clearPreview() {
@@ -211,6 +259,7 @@ void StepsDock::clearPreview() {
     if (previewing_) {
         previewing_ = false;
         Q_EMIT previewCleared();
+        Q_EMIT shownStepChanged(-1);
     }
 }
 
@@ -254,11 +303,15 @@ void StepsDock::setPosition(double steps) {
     slider_->setValue(int(std::lround(position_ * sliderUnitsPerStep)));
     rebuilding_ = false;
     previewing_ = true;
-    if (k + 1 < all.size()) {
+    if (k + 1 < all.size() && t > 0) {
         Q_EMIT previewRequested(steps::interpolate(all[k], all[k + 1], t));
     } else {
         Q_EMIT previewRequested(all[k].objects);
     }
+    // The step being played is the one the transition goes to.
+    const int shown = int(t > 0 ? k + 1 : k);
+    highlight(shown);
+    setShownStep(shown);
 }
 
 void StepsDock::operationFinished(const QString& label) {

@@ -31,6 +31,11 @@ public:
     bool isPlaying() const { return timer_.isActive(); }
     /// Replay position in steps (0 = the first step, n − 1 = the last).
     double position() const { return position_; }
+    /// The step the view shows (during a replay, the one being played: the transition to it), or −1 when
+    /// the view shows the scene.
+    int shownStep() const { return previewing_ ? shownStep_ : -1; }
+    /// The text the list shows for step `row`: its number and caption ("2. Make a loop").
+    QString displayedText(int row) const;
     /// Seconds per transition at speed 1.
     static constexpr double secondsPerStep = 1.5;
 
@@ -51,6 +56,8 @@ Q_SIGNALS:
     /// Show these objects in the view instead of the scene's.
     void previewRequested(const std::vector<SceneObject>& objects);
     void previewCleared();
+    /// The step the view shows changed (shownStep()); −1: the view shows the scene again.
+    void shownStepChanged(int step);
 
 private:
     void rebuild();
@@ -59,6 +66,9 @@ private:
     void tick();
     void updateButtons();
     int selectedRow() const;
+    /// Highlight step `row` in the list as the one shown, without taking it for a click.
+    void highlight(int row);
+    void setShownStep(int step);
 
     Document* document_;
     QListWidget* list_;
@@ -75,6 +85,7 @@ private:
     double position_ = 0.0;
     bool rebuilding_ = false;
     bool previewing_ = false;
+    int shownStep_ = -1;
 };
 
 } // namespace ou::ui

@@ -107,19 +107,23 @@ void Viewport::setStepPreview(const std::optional<std::vector<SceneObject>>& obj
     update();
 }
 
+const Scene& Viewport::shownScene() const {
+    return stepPreview_ ? *stepPreview_ : document_->scene();
+}
+
 void Viewport::viewTop() {
-    camera_.setTopView(document_->scene().bounds());
+    camera_.setTopView(shownScene().bounds());
     fitPending_ = document_->scene().objects.empty();
     update();
 }
 
 void Viewport::viewOrbit() {
-    camera_.setOrbitView(document_->scene().bounds());
+    camera_.setOrbitView(shownScene().bounds());
     update();
 }
 
 void Viewport::viewFit() {
-    camera_.fit(document_->scene().bounds());
+    camera_.fit(shownScene().bounds());
     update();
 }
 
@@ -163,7 +167,7 @@ void Viewport::paintGL() {
         fitPending_ = false;
     }
     if (sceneDirty_) {
-        renderer_.setScene(stepPreview_ ? *stepPreview_ : document_->scene());
+        renderer_.setScene(shownScene());
         sceneDirty_ = false;
     }
     if (previewDirty_) {

@@ -44,6 +44,8 @@ public:
     /// scene again. Picking and tools still work on the scene.
     void setStepPreview(const std::optional<std::vector<SceneObject>>& objects);
     bool isPreviewingStep() const { return stepPreview_.has_value(); }
+    /// What the view shows: the step previewed, or the scene. View ▸ Top, Orbit and Fit frame it.
+    const Scene& shownScene() const;
 
     /// Empty when OpenGL started, otherwise why it did not.
     QString glError() const { return glError_; }

@@ -1,6 +1,8 @@
 // The Steps dock: every step edit through the undo stack, auto-recording, selection preview and replay.
 
+#include "Camera.h"
 #include "Document.h"
+#include "KnotStatus.h"
 #include "MainWindow.h"
 #include "StepsDock.h"
 #include "TestSupport.h"
@@ -168,6 +170,120 @@ private Q_SLOTS:
         QVERIFY(last == document.scene().steps[1].objects);
         // Many frames were shown on the way, each between the two steps.
         QVERIFY(preview.count() > 10);
+    }
+
+    void stepsAreNumberedAndTheCaptionAloneIsEdited() {
+        Document document;
+        document.reset(example("trefoil.ovu"), {});
+        StepsDock dock(&document);
+        dock.addStep();
+        dock.addStep();
+        auto* list = dock.findChild<QListWidget*>();
+        list->item(1)->setText("Make a loop");
+        QCOMPARE(dock.displayedText(0), QString("1. Step 1"));
+        QCOMPARE(dock.displayedText(1), QString("2. Make a loop"));
+        QCOMPARE(document.scene().steps[1].caption, std::string("Make a loop"));
+        // Moved up, it is step 1.
+        list->setCurrentRow(1);
+        dock.moveSelected(-1);
+        QCOMPARE(dock.displayedText(0), QString("1. Make a loop"));
+    }
+
+    void theStepPlayedIsHighlightedAndAClickDuringPlayStopsThere() {
+        Document document;
+        document.reset(example("trefoil.ovu"), {});
+        StepsDock dock(&document);
+        dock.resize(300, 400);
+        dock.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dock));
+        for (double dx : {0.0, 4.0, 4.0}) {
+            document.undoStack()->push(new Shift(&document, dx));
+            dock.addStep();
+        }
+        auto* list = dock.findChild<QListWidget*>();
+        QSignalSpy preview(&dock, &StepsDock::previewRequested);
+        QSignalSpy shown(&dock, &StepsDock::shownStepChanged);
+        dock.setPosition(0.0);
+        QCOMPARE(dock.shownStep(), 0);
+        dock.play();
+        // Between steps 1 and 2 the step played (the one it goes to) is highlighted, and said to be shown.
+        QTRY_VERIFY_WITH_TIMEOUT(dock.position() > 1.2, 10000);
+        QVERIFY(dock.isPlaying());
+        QCOMPARE(list->currentRow(), 2);
+        QCOMPARE(dock.shownStep(), 2);
+        QVERIFY(shown.count() >= 3); // 0, 1, 2
+        QCOMPARE(shown.last().at(0).toInt(), 2);
+        // A click on step 1 during the replay: the replay stops and shows step 1.
+        const QRect rect = list->visualItemRect(list->item(0));
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, rect.center());
+        QVERIFY(!dock.isPlaying());
+        QCOMPARE(dock.position(), 0.0);
+        QCOMPARE(dock.shownStep(), 0);
+        const auto objects = preview.last().at(0).value<std::vector<SceneObject>>();
+        QVERIFY(objects == document.scene().steps[0].objects);
+        QTest::qWait(100);
+        QCOMPARE(dock.position(), 0.0); // no frame of the replay came after the click
+        // Showing the scene again (the window does so on any edit) is said too.
+        dock.clearPreview();
+        QCOMPARE(dock.shownStep(), -1);
+        QCOMPARE(shown.last().at(0).toInt(), -1);
+    }
+
+    void theStatusBarAndFitFollowTheStepShown() {
+        // Step 1 of the overhand is a straight rope: while it is shown the status bar names its knot (the
+        // unknot), not the scene's, and View > Fit frames it rather than the finished knot.
+        MainWindow window;
+        window.setErrorDialogsEnabled(false);
+        window.resize(1200, 800);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.openFile(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/overhand-steps.ovu"));
+        window.tasks()->wait();
+        auto* label = window.knotStatus();
+        label->wait();
+        QTRY_VERIFY(label->text().startsWith("3_1"));
+        auto* list = window.stepsDock()->findChild<QListWidget*>();
+        list->setCurrentRow(0);
+        QVERIFY(window.viewport()->isPreviewingStep());
+        label->wait();
+        QTRY_COMPARE(label->text(), QString("Step 1: unknot"));
+        list->setCurrentRow(6);
+        label->wait();
+        QTRY_VERIFY(label->text().startsWith("Step 7: 3_1"));
+
+        list->setCurrentRow(0);
+        QAction* fit = nullptr;
+        for (QAction* a : window.findChildren<QAction*>()) {
+            if (a->text() == "&Fit") {
+                fit = a;
+            }
+        }
+        QVERIFY(fit);
+        fit->trigger();
+        const Camera& camera = window.viewport()->camera();
+        const QSizeF size(camera.viewportSize());
+        const auto& rope = window.document()->scene().steps[0].objects[0].rope();
+        double left = 1e9, right = -1e9;
+        for (const Vec3& p : rope.points) {
+            const QPointF s = camera.project(p);
+            QVERIFY2(s.x() >= 0 && s.x() <= size.width() && s.y() >= 0 && s.y() <= size.height(),
+                     qPrintable(QString("(%1, %2) off the view").arg(s.x()).arg(s.y())));
+            left = std::min(left, s.x());
+            right = std::max(right, s.x());
+        }
+        QVERIFY(right - left > 0.6 * size.width()); // framed, not lost in the middle
+        // The finished knot, framed the same way, would not show the whole straight rope.
+        list->clearSelection();
+        QVERIFY(!window.viewport()->isPreviewingStep());
+        fit->trigger();
+        bool outside = false;
+        for (const Vec3& p : rope.points) {
+            const QPointF s = camera.project(p);
+            outside = outside || s.x() < 0 || s.x() > size.width();
+        }
+        QVERIFY(outside);
+        label->wait();
+        QTRY_VERIFY(label->text().startsWith("3_1"));
     }
 
     void stepsAreSavedWithTheScene() {
