@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include "ExportDialogs.h"
+#include "HelpDialogs.h"
 #include "KnotStatus.h"
 #include "LayerMap.h"
 #include "LayerOperations.h"
@@ -20,6 +22,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QColorDialog>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -72,8 +75,15 @@ MainWindow::MainWindow(QWidget* parent)
     layerMap_ = new LayerMapOverlay(document_, this);
     layerIndex_ = new LayerIndex(document_, this);
     viewport_->setLayerIndex(layerIndex_);
-    connect(layerMap_, &LayerMapOverlay::pictureReady, this,
-            [this](const LayerMapPicture& picture) { viewport_->setLayerMap(picture.image, picture.area); });
+    layerLegend_ = new QLabel(viewport_);
+    layerLegend_->setObjectName("layerLegend");
+    layerLegend_->setStyleSheet(QStringLiteral("QLabel { background: rgba(255, 255, 255, 225); border: 1px "
+                                               "solid #999; border-radius: 4px; padding: 6px; }"));
+    layerLegend_->hide();
+    connect(layerMap_, &LayerMapOverlay::pictureReady, this, [this](const LayerMapPicture& picture) {
+        viewport_->setLayerMap(picture.image, picture.area);
+        updateLayerLegend(picture.maxLayers);
+    });
     createDocks();
     createActions();
     createStatusBar();
@@ -85,6 +95,10 @@ MainWindow::MainWindow(QWidget* parent)
     qApp->installEventFilter(this);
     setTool(swapTool_);
     updateTitle();
+    // The window's size and its docks as the user left them.
+    QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
 }
 
 MainWindow::~MainWindow() {
@@ -129,17 +143,29 @@ void MainWindow::createActions() {
             saveAs(path);
         }
     });
-    saveAsAction->setShortcut(QKeySequence::SaveAs);
+    // Not QKeySequence::SaveAs: it is empty on desktops other than KDE and GNOME.
+    saveAsAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
     file->addSeparator();
-    QAction* exportStepsAction = file->addAction(tr("Export S&teps…"), this, [this] {
-        const QString path = QFileDialog::getSaveFileName(
-            this, tr("Export tying steps"), {},
-            tr("PDF step sheet (*.pdf);;PNG image per step (*.png);;SVG diagram per step (*.svg)"));
-        if (!path.isEmpty()) {
-            exportSteps(path);
+    QAction* exportDiagramAction = file->addAction(tr("&Export Diagram…"), this, [this] {
+        ExportDiagramDialog dialog(defaultExportPath(QStringLiteral("svg")), this);
+        if (dialog.exec() == QDialog::Accepted) {
+            exportDiagram(dialog.choice());
         }
     });
-    exportStepsAction->setToolTip(tr("The tying steps as a PDF step sheet, or one PNG or SVG per step"));
+    exportDiagramAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    exportDiagramAction->setToolTip(tr("The knot diagram of the scene as it is: a picture (SVG, PDF, PNG, "
+                                       "TikZ) or its codes (PD, Gauss, DT)"));
+    exportStepsAction_ = file->addAction(tr("Export S&teps…"), this, [this] {
+        ExportStepsDialog dialog(defaultExportPath(QStringLiteral("pdf"), tr("-steps")), this);
+        if (dialog.exec() == QDialog::Accepted) {
+            exportSteps(dialog.choice());
+        }
+    });
+    exportStepsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+    exportStepsAction_->setToolTip(tr("The tying steps as a PDF step sheet, or one PNG or SVG per step"));
+    connect(document_, &Document::stepsChanged, this, &MainWindow::updateExportSteps);
+    connect(document_, &Document::structureChanged, this, &MainWindow::updateExportSteps);
+    updateExportSteps();
     file->addSeparator();
     QAction* quitAction = file->addAction(tr("&Quit"), this, &QWidget::close);
     quitAction->setShortcut(QKeySequence::Quit);
@@ -173,8 +199,10 @@ void MainWindow::createActions() {
         QAction* action = tools->addAction(tool->name());
         action->setCheckable(true);
         action->setShortcut(QKeySequence(shortcut));
+        // Wherever the focus is in the window (the outliner, a dock), not only in the view.
+        action->setShortcutContext(Qt::WindowShortcut);
         action->setData(QVariant::fromValue(static_cast<QObject*>(tool)));
-        action->setToolTip(tool->hint());
+        action->setToolTip(tr("%1 (%2): %3").arg(tool->name(), shortcut, tool->hint()));
         toolActions_->addAction(action);
         toolbar->addAction(action);
         connect(action, &QAction::triggered, this, [this, tool] { setTool(tool); });
@@ -183,8 +211,26 @@ void MainWindow::createActions() {
     toolbar->addAction(openAction);
     toolbar->addAction(saveAction);
     toolbar->addSeparator();
-    toolbar->addAction(undo);
-    toolbar->addAction(redo);
+    // The toolbar's Undo and Redo keep their width: what they would undo is said in the tooltip (the
+    // menu's entries name it, "Undo Rename rope-2 to Red crossing rope", and the toolbar jumped as it grew).
+    for (const bool isUndo : {true, false}) {
+        QUndoStack* stack = document_->undoStack();
+        QAction* button = new QAction(isUndo ? tr("Undo") : tr("Redo"), toolbar);
+        button->setObjectName(isUndo ? "toolbarUndo" : "toolbarRedo");
+        connect(button, &QAction::triggered, stack, isUndo ? &QUndoStack::undo : &QUndoStack::redo);
+        auto update = [button, stack, isUndo] {
+            const QString text = isUndo ? stack->undoText() : stack->redoText();
+            const QString key = (isUndo ? QKeySequence(QKeySequence::Undo) : QKeySequence(QKeySequence::Redo))
+                                    .toString(QKeySequence::NativeText);
+            button->setEnabled(isUndo ? stack->canUndo() : stack->canRedo());
+            button->setToolTip(text.isEmpty() ? QStringLiteral("%1 (%2)").arg(button->text(), key)
+                                              : QStringLiteral("%1 %2 (%3)").arg(button->text(), text, key));
+        };
+        connect(stack, &QUndoStack::indexChanged, button, update);
+        connect(stack, &QUndoStack::cleanChanged, button, update);
+        update();
+        toolbar->addAction(button);
+    }
     toolbar->addSeparator();
     addTool(swapTool_, "S");
     addTool(dragTool_, "D");
@@ -208,10 +254,111 @@ void MainWindow::createActions() {
     layers->setToolTip(tr("Tint each region of the planar map by its number of layers"));
     showLayersAction_ = layers;
     connect(layers, &QAction::toggled, layerMap_, &LayerMapOverlay::setEnabled);
+    connect(layers, &QAction::toggled, this, [this](bool on) {
+        if (!on) {
+            layerLegend_->hide();
+        }
+    });
     view->addSeparator();
     for (QDockWidget* dock : findChildren<QDockWidget*>()) {
         view->addAction(dock->toggleViewAction());
     }
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* keys = help->addAction(tr("&Keyboard Shortcuts"), this, &MainWindow::showShortcuts);
+    keys->setShortcut(QKeySequence(Qt::Key_F1));
+    keys->setShortcutContext(Qt::WindowShortcut);
+    help->addAction(tr("&About Overunder"), this, [this] {
+        auto* box =
+            new QMessageBox(QMessageBox::NoIcon, tr("About Overunder"), aboutText(), QMessageBox::Ok, this);
+        box->setObjectName("aboutBox");
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
+    });
+
+    // Every toolbar button says its key.
+    for (QAction* action : toolbar->actions()) {
+        if (!action->shortcut().isEmpty() && !action->toolTip().contains(QLatin1Char('('))) {
+            action->setToolTip(
+                QStringLiteral("%1 (%2)").arg(QString(action->text()).remove(QLatin1Char('&')),
+                                              action->shortcut().toString(QKeySequence::NativeText)));
+        }
+    }
+}
+
+QList<ShortcutEntry> MainWindow::shortcuts() const {
+    QList<ShortcutEntry> entries;
+    const std::function<void(const QMenu*, const QString&)> walk = [&](const QMenu* menu,
+                                                                       const QString& path) {
+        for (QAction* action : menu->actions()) {
+            const QString name = QString(action->text()).remove(QLatin1Char('&')).remove(QStringLiteral("…"));
+            if (action->menu()) {
+                walk(action->menu(), path + name + QStringLiteral(" ▸ "));
+            } else if (!action->shortcut().isEmpty()) {
+                entries.push_back({action->shortcut().toString(QKeySequence::NativeText), path + name});
+            }
+        }
+    };
+    for (QAction* top : menuBar()->actions()) {
+        if (top->menu()) {
+            walk(top->menu(), QString(top->text()).remove(QLatin1Char('&')) + QStringLiteral(" ▸ "));
+        }
+    }
+    // What the view does with the mouse and the keys that are not menu entries.
+    entries.push_back({tr("Click"), tr("Swap tool: swap the two top layers; again: the next result")});
+    entries.push_back({tr("Drag"), tr("Drag tool: drag the point, over what it meets")});
+    entries.push_back({tr("Shift+Drag"), tr("Drag or Draw rope: pass under what it meets")});
+    entries.push_back({tr("Ctrl+Drag"), tr("Drag tool: move the whole object")});
+    entries.push_back({tr("Alt+Click"), tr("Drag tool: pin or let go the point")});
+    entries.push_back({tr("Esc"), tr("Cancel the drag or the rope being drawn")});
+    entries.push_back({tr("Right drag"), tr("Orbit the view")});
+    entries.push_back({tr("Middle drag"), tr("Pan the view")});
+    entries.push_back({tr("Wheel"), tr("Zoom towards the cursor")});
+    return entries;
+}
+
+void MainWindow::showShortcuts() {
+    auto* dialog = new ShortcutsDialog(shortcuts(), this);
+    dialog->setObjectName("shortcutsDialog");
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->open();
+}
+
+QString MainWindow::defaultExportPath(const QString& suffix, const QString& addition) const {
+    const QString file = document_->filePath();
+    const QFileInfo info(file);
+    const QString dir = file.isEmpty() ? QDir::homePath() : info.absolutePath();
+    const QString base = file.isEmpty() ? tr("untitled") : info.completeBaseName();
+    return dir + QLatin1Char('/') + base + addition + QLatin1Char('.') + suffix;
+}
+
+void MainWindow::updateExportSteps() {
+    const bool any = !document_->scene().steps.empty();
+    exportStepsAction_->setEnabled(any);
+    exportStepsAction_->setStatusTip(any ? QString()
+                                         : tr("The scene has no tying steps (see the Steps dock)"));
+}
+
+QString MainWindow::exportDiagram(const DiagramExport& choice) {
+    const std::unique_ptr<io::Exporter> exporter = io::createExporter(choice.format);
+    std::string message;
+    if (!exporter) {
+        message = "unknown format '" + choice.format + "'";
+    } else if (choice.path.isEmpty()) {
+        message = "choose a file to export to";
+    } else {
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        message = io::writeDiagram(*exporter, document_->scene(), choice.path.toStdString(), choice.options,
+                                   choice.layout);
+        QApplication::restoreOverrideCursor();
+    }
+    if (!message.empty()) {
+        const QString text = tr("Not exported: %1").arg(QString::fromStdString(message));
+        showError(text);
+        return text;
+    }
+    statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(choice.path)), 4000);
+    return {};
 }
 
 void MainWindow::createDocks() {
@@ -348,7 +495,45 @@ void MainWindow::setUnder(bool under) {
     dragTool_->setUnder(under);
 }
 
+void MainWindow::updateLayerLegend(int maxLayers) {
+    if (!showLayersAction_->isChecked() || maxLayers < 1) {
+        layerLegend_->hide();
+        return;
+    }
+    // Each tint as it looks over the ground (the tints are translucent).
+    const QColor ground(226, 222, 212);
+    QString rows;
+    for (int n = 1; n <= maxLayers; ++n) {
+        const QColor tint = layerTint(n);
+        const double a = tint.alphaF();
+        const QColor seen(int(a * tint.red() + (1 - a) * ground.red()),
+                          int(a * tint.green() + (1 - a) * ground.green()),
+                          int(a * tint.blue() + (1 - a) * ground.blue()));
+        rows += QStringLiteral(
+                    "<tr><td style=\"background:%1\">&nbsp;&nbsp;&nbsp;&nbsp;</td><td>&nbsp;%2</td></tr>")
+                    .arg(seen.name(), n == 1 ? tr("1 layer") : tr("%1 layers").arg(n));
+    }
+    layerLegend_->setText(QStringLiteral("<b>%1</b><table cellspacing=\"2\">%2</table>%3")
+                              .arg(tr("Layers"), rows, tr("Dark lines: region boundaries")));
+    layerLegend_->adjustSize();
+    placeLayerLegend();
+    layerLegend_->show();
+    layerLegend_->raise();
+}
+
+void MainWindow::placeLayerLegend() {
+    constexpr int margin = 10;
+    layerLegend_->move(margin, viewport_->height() - layerLegend_->height() - margin);
+}
+
+QString MainWindow::layerLegendText() const {
+    return layerLegend_->isVisible() ? layerLegend_->text() : QString();
+}
+
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == viewport_ && event->type() == QEvent::Resize && layerLegend_ != nullptr) {
+        placeLayerLegend();
+    }
     if (event->type() == QEvent::KeyPress || event->type() == QEvent::KeyRelease) {
         const auto* key = static_cast<QKeyEvent*>(event);
         if (key->key() == Qt::Key_Shift && !key->isAutoRepeat()) {
@@ -492,6 +677,9 @@ void MainWindow::updateRecentMenu() {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (maybeSave()) {
+        QSettings settings;
+        settings.setValue("window/geometry", saveGeometry());
+        settings.setValue("window/state", saveState());
         tasks_.cancel();
         event->accept();
     } else {
@@ -603,15 +791,24 @@ void MainWindow::chooseColor(const std::string& id) {
 }
 
 QString MainWindow::exportSteps(const QString& path) {
-    const std::filesystem::path file = path.toStdString();
-    const QString suffix = QFileInfo(path).suffix().toLower();
+    StepsExport choice;
+    choice.path = path;
+    choice.format = QFileInfo(path).suffix().toLower();
+    return exportSteps(choice);
+}
+
+QString MainWindow::exportSteps(const StepsExport& choice) {
+    const std::filesystem::path file = choice.path.toStdString();
     std::string message;
-    if (suffix == "pdf") {
-        message = steps::writeStepSheetPdf(document_->scene(), file);
-    } else if (suffix == "png" || suffix == "svg") {
-        message = steps::writeStepImages(document_->scene(), file, suffix.toStdString());
+    if (document_->scene().steps.empty()) {
+        message = "the scene has no tying steps: add them in the Steps dock";
+    } else if (choice.format == "pdf") {
+        message = steps::writeStepSheetPdf(document_->scene(), file, choice.options);
+    } else if (choice.format == "png" || choice.format == "svg") {
+        message =
+            steps::writeStepImages(document_->scene(), file, choice.format.toStdString(), choice.options);
     } else {
-        message = path.toStdString() + ": choose a .pdf, .png or .svg file name";
+        message = choice.path.toStdString() + ": choose a .pdf, .png or .svg file name";
     }
     if (!message.empty()) {
         showError(QString::fromStdString(message));

@@ -5,6 +5,8 @@
 
 #include "BackgroundTask.h"
 #include "Document.h"
+#include "ExportDialogs.h"
+#include "HelpDialogs.h"
 
 #include <QMainWindow>
 #include <QMessageBox>
@@ -68,6 +70,16 @@ public:
     /// File > Export Steps: the step sheet (PDF) or one PNG or SVG per step. Returns an empty string or the
     /// message (also shown to the user).
     QString exportSteps(const QString& path);
+    /// File > Export Steps with the dialog's choices.
+    QString exportSteps(const StepsExport& choice);
+    /// File > Export Diagram: the knot diagram of the scene as it is. Returns an empty string or the message
+    /// (also shown to the user).
+    QString exportDiagram(const DiagramExport& choice);
+    /// Every shortcut of the window, as Help > Keyboard Shortcuts lists them: the menus' entries with their
+    /// keys ("File ▸ Save", "Ctrl+S"), then what the mouse and the keys do in the view.
+    QList<ShortcutEntry> shortcuts() const;
+    /// The file name an export offers first: the scene's own, in its folder, with this suffix.
+    QString defaultExportPath(const QString& suffix, const QString& addition = {}) const;
     void setTool(Tool* tool);
 
     /// The last error shown to the user (empty: none since the last successful open).
@@ -88,6 +100,8 @@ public:
     LayerMapOverlay* layerMap() { return layerMap_; }
     LayerIndex* layerIndex() { return layerIndex_; }
     QAction* showLayersAction() { return showLayersAction_; }
+    /// The legend of View > Show layers as shown (rich text), or empty while it is hidden.
+    QString layerLegendText() const;
 
 Q_SIGNALS:
     void errorShown(const QString& message);
@@ -113,6 +127,10 @@ private:
     void deleteSelection();
     std::string selectedObjectId() const;
     void chooseColor(const std::string& id);
+    void showShortcuts();
+    void updateLayerLegend(int maxLayers);
+    void placeLayerLegend();
+    void updateExportSteps();
 
     Document* document_;
     Viewport* viewport_;
@@ -122,6 +140,7 @@ private:
     PropertiesPanel* properties_ = nullptr;
     QDockWidget* stepsDockWidget_ = nullptr;
     QAction* pinAction_ = nullptr;
+    QAction* exportStepsAction_ = nullptr;
     StepsDock* steps_ = nullptr;
     SwapTool* swapTool_ = nullptr;
     DragTool* dragTool_ = nullptr;
@@ -139,6 +158,7 @@ private:
     LayerMapOverlay* layerMap_ = nullptr;
     LayerIndex* layerIndex_ = nullptr;
     QAction* showLayersAction_ = nullptr;
+    QLabel* layerLegend_ = nullptr;
     QProgressBar* busyBar_ = nullptr;
     QPushButton* cancelButton_ = nullptr;
 

@@ -2,9 +2,7 @@
 
 #include "Cli.h"
 #include "io/export/Exporter.h"
-#include "knot/Drawing.h"
 #include "knot/Identify.h"
-#include "knot/KnotLayout.h"
 
 #include <QtGui/QGuiApplication>
 #include <iostream>
@@ -77,18 +75,6 @@ int runExport(const Args& args) {
     if (!scene) {
         return BadInput;
     }
-    if (layout == "tidy") {
-        knot::KnotLayoutOptions tidyOptions;
-        if (const double r = knot::largestRopeRadius(*scene); r > 0) {
-            tidyOptions.radius = r;
-        }
-        knot::KnotLayoutResult tidy = knot::tidyKnot(*scene, options.diagram, tidyOptions);
-        if (!tidy.scene) {
-            error("export", "no tidy diagram: " + tidy.error);
-            return CannotDo;
-        }
-        scene = std::move(tidy.scene);
-    }
     // PNG and PDF paint text with Qt's fonts, which need a QGuiApplication; no window is shown.
     std::unique_ptr<QGuiApplication> app;
     if ((*format == "png" || *format == "pdf") && !QCoreApplication::instance()) {
@@ -100,8 +86,11 @@ int runExport(const Args& args) {
         static char* argv[] = {name, nullptr};
         app = std::make_unique<QGuiApplication>(argc, argv);
     }
-    if (!exporter->write(*scene, *output, options)) {
-        error("export", exporter->errorString());
+    const std::string failed =
+        io::writeDiagram(*exporter, *scene, *output, options,
+                         layout == "tidy" ? io::DiagramLayout::Tidy : io::DiagramLayout::Rope);
+    if (!failed.empty()) {
+        error("export", failed);
         return CannotDo;
     }
     return Success;

@@ -2,6 +2,8 @@
 // shows the loader's message and keeps the scene, the view draws, and mouse drags on the view draw and drag
 // ropes over and under, with undo and Escape restoring the scene exactly.
 
+#include "ExportDialogs.h"
+#include "HelpDialogs.h"
 #include "KnotStatus.h"
 #include "LayerMap.h"
 #include "MainWindow.h"
@@ -17,8 +19,10 @@
 #include "knot/Identify.h"
 #include "knot/KnotLayout.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -31,7 +35,9 @@
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QTemporaryDir>
+#include <QToolBar>
 #include <QTreeView>
 #include <QtTest>
 #include <algorithm>
@@ -218,6 +224,7 @@ private Q_SLOTS:
     }
 
     void init() {
+        QSettings().remove("window"); // no window state left by another test or run
         window_ = std::make_unique<MainWindow>();
         window_->setErrorDialogsEnabled(false);
         window_->setUnsavedChangesHandler([] { return QMessageBox::Discard; });
@@ -349,6 +356,227 @@ private Q_SLOTS:
         }
         window_->showLayersAction()->setChecked(false);
         QCOMPARE(view->grabFramebuffer(), plain);
+    }
+
+    void f1ListsEveryShortcutAndAboutSaysWhatItIs() {
+        window_->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+        QTest::keyClick(window_->viewport(), Qt::Key_F1);
+        auto* dialog = window_->findChild<ShortcutsDialog*>("shortcutsDialog");
+        QVERIFY(dialog);
+        QTRY_VERIFY(dialog->isVisible());
+        QStringList listed;
+        for (int row = 0; row < dialog->table()->rowCount(); ++row) {
+            listed << dialog->table()->item(row, 0)->text() + " = " + dialog->table()->item(row, 1)->text();
+        }
+        const QString all = listed.join('\n');
+        // Every action of the window that has a key is in the table with it.
+        int withKeys = 0;
+        for (QAction* action : window_->findChildren<QAction*>()) {
+            if (action->shortcut().isEmpty() || !action->isVisible()) {
+                continue;
+            }
+            ++withKeys;
+            const QString key = action->shortcut().toString(QKeySequence::NativeText);
+            const QString name = QString(action->text()).remove('&').remove(QStringLiteral("…"));
+            QVERIFY2(all.contains(key + " = ") && all.contains(name),
+                     qPrintable(key + " " + name + "\n" + all));
+        }
+        QVERIFY(withKeys >= 15);
+        for (const char* line :
+             {"Ctrl+Shift+S = File ▸ Save As", "F1 = Help ▸ Keyboard Shortcuts", "S = Tools ▸ Swap",
+              "D = Tools ▸ Drag", "Ctrl+E = File ▸ Export Diagram", "Shift+Drag = ", "Esc = "}) {
+            QVERIFY2(all.contains(QString::fromUtf8(line)), line);
+        }
+        dialog->close();
+
+        QAction* about = nullptr;
+        for (QAction* action : window_->findChildren<QAction*>()) {
+            if (action->text() == "&About Overunder") {
+                about = action;
+            }
+        }
+        QVERIFY(about);
+        about->trigger();
+        auto* box = window_->findChild<QMessageBox*>("aboutBox");
+        QVERIFY(box);
+        QVERIFY(box->text().contains("Overunder 0.1.0"));
+        QVERIFY(box->text().contains(qVersion()));
+        box->close();
+    }
+
+    void toolbarButtonsSayTheirKeysAndKeepTheirWidth() {
+        openAndWait(trefoil);
+        auto* toolbar = window_->findChild<QToolBar*>("mainToolbar");
+        QVERIFY(toolbar);
+        QStringList tips;
+        for (QAction* action : toolbar->actions()) {
+            tips << action->toolTip();
+        }
+        for (const char* tip :
+             {"Swap (S): ", "Drag (D): ", "Draw rope (R): ", "Fit (F)", "Top (T)", "Save (Ctrl+S)"}) {
+            QVERIFY2(tips.join('\n').contains(tip), qPrintable(tip + QString("\n") + tips.join('\n')));
+        }
+        // The tool keys work with the focus in the outliner too.
+        window_->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+        window_->outliner()->setFocus();
+        QTest::keyClick(window_->outliner(), Qt::Key_D);
+        QVERIFY(window_->statusToolText().startsWith("Drag"));
+        QTest::keyClick(window_->outliner(), Qt::Key_S);
+        QVERIFY(window_->statusToolText().startsWith("Swap"));
+        // Undo's button keeps its text; what it undoes is in its tooltip.
+        QAction* undo = window_->findChild<QAction*>("toolbarUndo");
+        QVERIFY(undo);
+        QVERIFY(!undo->isEnabled());
+        QWidget* button = toolbar->widgetForAction(undo);
+        const int width = button->width();
+        window_->document()->undoStack()->push(
+            renameCommand(window_->document(), 0, "A rather long name for a rope"));
+        QVERIFY(undo->isEnabled());
+        QCOMPARE(undo->text(), QString("Undo"));
+        QVERIFY2(undo->toolTip().contains("A rather long name"), qPrintable(undo->toolTip()));
+        QCOMPARE(button->width(), width);
+        undo->trigger();
+        QVERIFY(!window_->document()->undoStack()->canUndo());
+    }
+
+    void exportDiagramWritesWhatTheCliWrites() {
+        // File > Export Diagram of the scene as it is: every format byte for byte as `overunder-cli export`
+        // writes it from the same file (pictures with the numbers and arrows), and the tidy layout too.
+        openAndWait(trefoil);
+        QTemporaryDir dir;
+        QCOMPARE(window_->defaultExportPath("svg"), QFileInfo(trefoil).absolutePath() + "/trefoil.svg");
+        for (const std::string& format : ExportDiagramDialog::formats()) {
+            for (const bool tidy : {false, true}) {
+                const QString name = QString::fromStdString(format) + (tidy ? "-tidy" : "");
+                DiagramExport choice;
+                choice.format = format;
+                choice.path = dir.filePath("app-" + name);
+                choice.layout = tidy ? io::DiagramLayout::Tidy : io::DiagramLayout::Rope;
+                const bool picture =
+                    format == "svg" || format == "tikz" || format == "pdf" || format == "png";
+                choice.options.crossingNumbers = choice.options.orientationArrows = picture;
+                QCOMPARE(window_->exportDiagram(choice), QString());
+                QStringList args{"export",   trefoil,
+                                 "--format", QString::fromStdString(format),
+                                 "-o",       dir.filePath("cli-" + name)};
+                if (picture) {
+                    args << "--numbers"
+                         << "--arrows";
+                }
+                if (tidy) {
+                    args << "--layout"
+                         << "tidy";
+                }
+                QProcess cli;
+                cli.start(QStringLiteral(OVERUNDER_CLI), args);
+                QVERIFY(cli.waitForFinished(60000));
+                QCOMPARE(cli.exitCode(), 0);
+                QFile app(choice.path), ref(dir.filePath("cli-" + name));
+                QVERIFY(app.open(QIODevice::ReadOnly) && ref.open(QIODevice::ReadOnly));
+                const QByteArray a = app.readAll(), r = ref.readAll();
+                QVERIFY2(a.size() >= 5, qPrintable(name)); // "4 6 2" and a newline, the least
+                if (format == "png") {
+                    // The same picture; the numbers' glyphs may be rasterised a little differently on the
+                    // app's platform than on the CLI's offscreen one.
+                    const QImage ia = QImage::fromData(a).convertToFormat(QImage::Format_RGB32),
+                                 ir = QImage::fromData(r).convertToFormat(QImage::Format_RGB32);
+                    QCOMPARE(ia.size(), ir.size());
+                    qint64 differ = 0;
+                    for (int y = 0; y < ia.height(); ++y) {
+                        for (int x = 0; x < ia.width(); ++x) {
+                            differ += ia.pixel(x, y) != ir.pixel(x, y);
+                        }
+                    }
+                    QVERIFY2(differ < ia.width() * ia.height() / 100,
+                             qPrintable(QString("%1: %2 pixels differ").arg(name).arg(differ)));
+                } else if (format == "pdf") {
+                    QVERIFY(a.startsWith("%PDF") && std::abs(a.size() - r.size()) < 200); // dates differ
+                } else {
+                    QVERIFY2(a == r, qPrintable(name + ":\n" + a.left(300) + "\n---\n" + r.left(300)));
+                }
+            }
+        }
+        // A failure changes nothing and says why.
+        DiagramExport bad;
+        bad.format = "pd";
+        bad.path = dir.filePath("no-such-folder/x.txt");
+        QVERIFY(!window_->exportDiagram(bad).isEmpty());
+        QVERIFY(!QFileInfo::exists(bad.path));
+
+        // The dialog: the scene's name, the suffix following the format, options the format cannot hold
+        // greyed out.
+        ExportDiagramDialog dialog(window_->defaultExportPath("svg"));
+        QVERIFY(dialog.fileField()->path().endsWith("/trefoil.svg"));
+        dialog.formatBox()->setCurrentIndex(dialog.formatBox()->findData("pd"));
+        QVERIFY(dialog.fileField()->path().endsWith("/trefoil.txt"));
+        QVERIFY(!dialog.findChild<QCheckBox*>()->isEnabled());
+        QCOMPARE(dialog.choice().format, std::string("pd"));
+        dialog.formatBox()->setCurrentIndex(dialog.formatBox()->findData("tikz"));
+        QVERIFY(dialog.fileField()->path().endsWith("/trefoil.tikz"));
+        QVERIFY(dialog.findChild<QCheckBox*>()->isEnabled());
+    }
+
+    void exportStepsIsGreyedWithoutStepsAndTakesItsLayout() {
+        QAction* exportSteps = nullptr;
+        for (QAction* action : window_->findChildren<QAction*>()) {
+            if (action->text() == "Export S&teps…") {
+                exportSteps = action;
+            }
+        }
+        QVERIFY(exportSteps);
+        openAndWait(trefoil);
+        QVERIFY(!exportSteps->isEnabled());
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/overhand-steps.ovu"));
+        QVERIFY(exportSteps->isEnabled());
+        ExportStepsDialog dialog(window_->defaultExportPath("pdf", "-sheet"));
+        QVERIFY(dialog.fileField()->path().endsWith("/overhand-steps-sheet.pdf"));
+        QTemporaryDir dir;
+        auto pages = [](const QString& file) {
+            QFile f(file);
+            return f.open(QIODevice::ReadOnly) ? int(f.readAll().count("/Type /Page\n")) : -1;
+        };
+        StepsExport choice = dialog.choice();
+        choice.path = dir.filePath("one-per-page.pdf");
+        QCOMPARE(window_->exportSteps(choice), QString());
+        choice.path = dir.filePath("grid.pdf");
+        choice.options.grid = true;
+        choice.options.columns = 2;
+        choice.options.rows = 2;
+        QCOMPARE(window_->exportSteps(choice), QString());
+        const int single = pages(dir.filePath("one-per-page.pdf")), grid = pages(dir.filePath("grid.pdf"));
+        QVERIFY2(single == 7 && grid == 2, qPrintable(QString("%1 and %2 pages").arg(single).arg(grid)));
+        // The last step's edits undone: no steps, greyed again.
+        window_->document()->reset(test::loadExample("trefoil.ovu"), {});
+        QVERIFY(!exportSteps->isEnabled());
+    }
+
+    void theWindowComesBackAsItWasLeft() {
+        window_->resize(1000, 700);
+        auto* outliner = window_->findChild<QDockWidget*>("outlinerDock");
+        QVERIFY(outliner);
+        outliner->hide();
+        QVERIFY(window_->close());
+        window_ = std::make_unique<MainWindow>();
+        window_->setErrorDialogsEnabled(false);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        QCOMPARE(window_->size(), QSize(1000, 700));
+        QVERIFY(!window_->findChild<QDockWidget*>("outlinerDock")->isVisible());
+        QVERIFY(window_->findChild<QDockWidget*>("propertiesDock")->isVisible());
+    }
+
+    void showLayersHasALegend() {
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/napkin.ovu"));
+        QCOMPARE(window_->layerLegendText(), QString());
+        window_->showLayersAction()->setChecked(true);
+        window_->layerMap()->wait();
+        const QString legend = window_->layerLegendText();
+        QVERIFY2(legend.contains("1 layer<") && legend.contains("4 layers") && !legend.contains("5 layers"),
+                 qPrintable(legend));
+        window_->showLayersAction()->setChecked(false);
+        QCOMPARE(window_->layerLegendText(), QString());
     }
 
     void outlinerRenameGoesThroughTheUndoStack() {

@@ -2,6 +2,8 @@
 
 #include "io/export/Picture.h"
 #include "io/export/TextFormats.h"
+#include "knot/Drawing.h"
+#include "knot/KnotLayout.h"
 
 #include <QtCore/QSaveFile>
 #include <QtGui/QGuiApplication>
@@ -206,6 +208,25 @@ std::unique_ptr<Exporter> createExporter(const std::string& name) {
         return std::make_unique<TextExporter>("obj", "Wavefront OBJ of tubes and cloth (*.obj)", "obj");
     }
     return nullptr;
+}
+
+std::string writeDiagram(Exporter& exporter, const Scene& scene, const std::filesystem::path& file,
+                         const ExportOptions& options, DiagramLayout layout) {
+    const Scene* drawn = &scene;
+    std::optional<Scene> tidy;
+    if (layout == DiagramLayout::Tidy) {
+        knot::KnotLayoutOptions tidyOptions;
+        if (const double r = knot::largestRopeRadius(scene); r > 0) {
+            tidyOptions.radius = r;
+        }
+        knot::KnotLayoutResult result = knot::tidyKnot(scene, options.diagram, tidyOptions);
+        if (!result.scene) {
+            return "no tidy diagram: " + result.error;
+        }
+        tidy = std::move(result.scene);
+        drawn = &*tidy;
+    }
+    return exporter.write(*drawn, file, options) ? std::string() : exporter.errorString();
 }
 
 std::vector<std::string> exporterNames() {

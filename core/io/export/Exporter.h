@@ -57,6 +57,16 @@ protected:
     std::string error_;
 };
 
+/// How the diagram is drawn: the ropes' own projection, or the knot's simplified diagram laid out anew
+/// (knot::tidyKnot, the ropes at the scene's largest rope radius).
+enum class DiagramLayout { Rope, Tidy };
+
+/// Write the scene with `exporter` in `layout`, as `overunder-cli export` and the app's File > Export
+/// Diagram do. Returns an empty string, or why nothing was written (no tidy diagram, or the exporter's
+/// errorString()); the old file is then untouched.
+std::string writeDiagram(Exporter& exporter, const Scene& scene, const std::filesystem::path& file,
+                         const ExportOptions& options, DiagramLayout layout = DiagramLayout::Rope);
+
 /// A new exporter for a format name, or nullptr.
 std::unique_ptr<Exporter> createExporter(const std::string& name);
 

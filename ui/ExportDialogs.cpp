@@ -1,0 +1,213 @@
+#include "ExportDialogs.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+
+namespace ou::ui {
+
+namespace {
+
+/// "SVG knot diagram (*.svg)" without its patterns.
+QString labelOf(const std::string& filter) {
+    const QString f = QString::fromStdString(filter);
+    const auto open = f.indexOf(QLatin1String(" ("));
+    return open < 0 ? f : f.left(open);
+}
+
+bool isPicture(const std::string& format) {
+    return format == "svg" || format == "pdf" || format == "png" || format == "tikz";
+}
+
+QDialogButtonBox* okCancel(QDialog* dialog, const QString& ok) {
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, dialog);
+    buttons->button(QDialogButtonBox::Ok)->setText(ok);
+    QObject::connect(buttons, &QDialogButtonBox::accepted, dialog, &QDialog::accept);
+    QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+    return buttons;
+}
+
+} // namespace
+
+// --- FileField --------------------------------------------------------------------------------------------
+
+FileField::FileField(const QString& path, QWidget* parent)
+    : QWidget(parent), edit_(new QLineEdit(path, this)) {
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(edit_, 1);
+    auto* browse = new QPushButton(tr("Browse…"), this);
+    layout->addWidget(browse);
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString chosen = QFileDialog::getSaveFileName(this, tr("Export to"), this->path(), filter_);
+        if (!chosen.isEmpty()) {
+            setPath(chosen);
+        }
+    });
+}
+
+QString FileField::path() const {
+    return edit_->text().trimmed();
+}
+
+void FileField::setPath(const QString& path) {
+    edit_->setText(path);
+}
+
+void FileField::setSuffix(const QString& suffix, const QString& filter) {
+    filter_ = filter;
+    const QFileInfo info(path());
+    if (info.fileName().isEmpty()) {
+        return;
+    }
+    const QString base = info.completeBaseName().isEmpty() ? info.fileName() : info.completeBaseName();
+    const QString dir = info.path() == QLatin1String(".") && !path().startsWith(QLatin1String("./"))
+                            ? QString()
+                            : info.path() + QLatin1Char('/');
+    setPath(dir + base + QLatin1Char('.') + suffix);
+}
+
+// --- Export Diagram ---------------------------------------------------------------------------------------
+
+std::vector<std::string> ExportDiagramDialog::formats() {
+    std::vector<std::string> names = io::exporterNames();
+    std::erase(names, std::string("obj"));
+    return names;
+}
+
+ExportDiagramDialog::ExportDiagramDialog(const QString& defaultPath, QWidget* parent)
+    : QDialog(parent), format_(new QComboBox(this)), layout_(new QComboBox(this)),
+      convention_(new QComboBox(this)), numbers_(new QCheckBox(tr("Crossing numbers"), this)),
+      arrows_(new QCheckBox(tr("Orientation arrows"), this)), width_(new QSpinBox(this)),
+      file_(new FileField(defaultPath, this)) {
+    setWindowTitle(tr("Export Diagram"));
+    for (const std::string& name : formats()) {
+        format_->addItem(labelOf(io::createExporter(name)->fileFilter()), QString::fromStdString(name));
+    }
+    layout_->addItem(tr("As the ropes lie"), int(io::DiagramLayout::Rope));
+    layout_->addItem(tr("Tidy: the simplified diagram, laid out anew"), int(io::DiagramLayout::Tidy));
+    convention_->addItem(tr("None (\"Knot diagram\")"), -1);
+    convention_->addItem(tr("Knot Atlas names"), int(knot::NameConvention::KnotAtlas));
+    convention_->addItem(tr("KnotInfo names"), int(knot::NameConvention::KnotInfo));
+    numbers_->setToolTip(tr("Print the crossing numbers of the codes beside the crossings"));
+    arrows_->setToolTip(tr("One arrow per component, in the orientation the codes use"));
+    width_->setRange(16, 20000);
+    width_->setValue(io::ExportOptions{}.imageWidth);
+    width_->setSuffix(tr(" px"));
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("&Format:"), format_);
+    form->addRow(tr("&Layout:"), layout_);
+    form->addRow(tr("&Title:"), convention_);
+    form->addRow(QString(), numbers_);
+    form->addRow(QString(), arrows_);
+    form->addRow(tr("&Width:"), width_);
+    form->addRow(tr("F&ile:"), file_);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addWidget(okCancel(this, tr("Export")));
+    connect(format_, &QComboBox::currentIndexChanged, this, &ExportDiagramDialog::formatChanged);
+    formatChanged();
+}
+
+void ExportDiagramDialog::formatChanged() {
+    const std::string name = format_->currentData().toString().toStdString();
+    const auto exporter = io::createExporter(name);
+    file_->setSuffix(QString::fromStdString(exporter->suffix()),
+                     QString::fromStdString(exporter->fileFilter()));
+    // What the format has no place for is greyed out.
+    const bool picture = isPicture(name);
+    convention_->setEnabled(picture);
+    numbers_->setEnabled(picture);
+    arrows_->setEnabled(picture);
+    width_->setEnabled(name == "svg" || name == "png" || name == "pdf");
+}
+
+DiagramExport ExportDiagramDialog::choice() const {
+    DiagramExport e;
+    e.path = file_->path();
+    e.format = format_->currentData().toString().toStdString();
+    e.layout = io::DiagramLayout(layout_->currentData().toInt());
+    const bool picture = isPicture(e.format);
+    e.options.crossingNumbers = picture && numbers_->isChecked();
+    e.options.orientationArrows = picture && arrows_->isChecked();
+    e.options.imageWidth = width_->value();
+    if (const int c = convention_->currentData().toInt(); picture && c >= 0) {
+        e.options.nameConvention = knot::NameConvention(c);
+    }
+    return e;
+}
+
+// --- Export Steps -----------------------------------------------------------------------------------------
+
+ExportStepsDialog::ExportStepsDialog(const QString& defaultPath, QWidget* parent)
+    : QDialog(parent), format_(new QComboBox(this)),
+      grid_(new QCheckBox(tr("A grid of steps per page"), this)), columns_(new QSpinBox(this)),
+      rows_(new QSpinBox(this)), arrows_(new QCheckBox(tr("Arrows where the strand goes next"), this)),
+      width_(new QSpinBox(this)), file_(new FileField(defaultPath, this)) {
+    setWindowTitle(tr("Export Steps"));
+    format_->addItem(tr("PDF step sheet"), QStringLiteral("pdf"));
+    format_->addItem(tr("PNG image per step"), QStringLiteral("png"));
+    format_->addItem(tr("SVG diagram per step"), QStringLiteral("svg"));
+    const steps::StepSheetOptions defaults;
+    grid_->setToolTip(tr("Unticked: one step per page"));
+    columns_->setRange(1, 8);
+    columns_->setValue(defaults.columns);
+    rows_->setRange(1, 8);
+    rows_->setValue(defaults.rows);
+    arrows_->setChecked(defaults.arrows);
+    width_->setRange(16, 20000);
+    width_->setValue(defaults.imageWidth);
+    width_->setSuffix(tr(" px"));
+    auto* gridSize = new QHBoxLayout;
+    gridSize->addWidget(columns_);
+    gridSize->addWidget(new QLabel(QStringLiteral("×"), this));
+    gridSize->addWidget(rows_);
+    gridSize->addStretch();
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("&Format:"), format_);
+    form->addRow(QString(), grid_);
+    form->addRow(tr("Columns × rows:"), gridSize);
+    form->addRow(QString(), arrows_);
+    form->addRow(tr("&Width:"), width_);
+    form->addRow(tr("F&ile:"), file_);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addWidget(okCancel(this, tr("Export")));
+    connect(format_, &QComboBox::currentIndexChanged, this, &ExportStepsDialog::formatChanged);
+    connect(grid_, &QCheckBox::toggled, this, &ExportStepsDialog::formatChanged);
+    formatChanged();
+}
+
+void ExportStepsDialog::formatChanged() {
+    const QString format = format_->currentData().toString();
+    file_->setSuffix(format, format_->currentText() + QStringLiteral(" (*.") + format + QLatin1Char(')'));
+    const bool pdf = format == QLatin1String("pdf");
+    grid_->setEnabled(pdf);
+    columns_->setEnabled(pdf && grid_->isChecked());
+    rows_->setEnabled(pdf && grid_->isChecked());
+    width_->setEnabled(!pdf);
+}
+
+StepsExport ExportStepsDialog::choice() const {
+    StepsExport e;
+    e.path = file_->path();
+    e.format = format_->currentData().toString();
+    e.options.grid = e.format == QLatin1String("pdf") && grid_->isChecked();
+    e.options.columns = columns_->value();
+    e.options.rows = rows_->value();
+    e.options.arrows = arrows_->isChecked();
+    e.options.imageWidth = width_->value();
+    return e;
+}
+
+} // namespace ou::ui
