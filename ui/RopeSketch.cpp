@@ -75,7 +75,10 @@ Rope sketchRope(const Scene& scene, const std::vector<Vec3>& stroke, const LayRo
     if (rope.closed) {
         flat.pop_back();
     }
-    rope.points = resampleEvenly(flat, rope.closed, options.radius);
+    // Spheres half a radius apart, as every rope the project makes: the loader resamples a rope with a
+    // segment longer than its radius (and its pins move), so a drawn rope must not have one even where it
+    // climbs over another.
+    rope.points = resampleEvenly(flat, rope.closed, 0.5 * options.radius);
     if (options.under) {
         return rope;
     }
@@ -96,6 +99,14 @@ Rope sketchRope(const Scene& scene, const std::vector<Vec3>& stroke, const LayRo
         }
     }
     smoothUpwards(rope.points, rope.closed, 3);
+    double longest = 0.0;
+    for (std::size_t i = 0; i < rope.segmentCount(); ++i) {
+        longest = std::max(longest, (rope.points[(i + 1) % rope.points.size()] - rope.points[i]).norm());
+    }
+    if (longest > options.radius) {
+        // A steep climb: even again along the rope as it rises.
+        rope.points = resampleEvenly(rope.points, rope.closed, 0.5 * options.radius);
+    }
     return rope;
 }
 

@@ -712,9 +712,20 @@ private Q_SLOTS:
         QCOMPARE(over.objects.size(), std::size_t(3));
         const Rope& drawn = over.objects[2].rope();
         QVERIFY(!drawn.closed);
-        // Resampled evenly at the rope spacing (its radius).
+        // Spheres half a radius apart, and no segment longer than the radius where it climbs over the
+        // others: saved and opened again, the rope is read as it was drawn, not resampled (which moved its
+        // pins).
         for (std::size_t i = 0; i + 1 < drawn.points.size(); ++i) {
-            QVERIFY((drawn.points[i + 1] - drawn.points[i]).head<2>().norm() <= 0.5 + 1e-6);
+            QVERIFY((drawn.points[i + 1] - drawn.points[i]).head<2>().norm() <= 0.25 + 1e-6);
+            QVERIFY((drawn.points[i + 1] - drawn.points[i]).norm() <= 0.5);
+        }
+        {
+            QTemporaryDir dir;
+            QVERIFY(window_->saveAs(dir.filePath("drawn.ovu")));
+            const SceneLoadResult back = loadScene(dir.filePath("drawn.ovu").toStdString());
+            QVERIFY(back.ok());
+            QVERIFY2(back.warnings.empty(), back.warnings.empty() ? "" : back.warnings.front().c_str());
+            QCOMPARE(back.scene->objects[2].rope().points.size(), drawn.points.size());
         }
         for (int other : {0, 1}) {
             const auto cs = crossingsBetween(over, 2, other);
