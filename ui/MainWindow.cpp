@@ -64,7 +64,7 @@ MainWindow::MainWindow(QWidget* parent)
     };
     swapTool_ = new SwapTool(document_, runner, this);
     dragTool_ = new DragTool(document_, runner, this);
-    drawRopeTool_ = new DrawRopeTool(document_, this);
+    drawRopeTool_ = new DrawRopeTool(document_, runner, this);
     for (Tool* tool :
          {static_cast<Tool*>(swapTool_), static_cast<Tool*>(dragTool_), static_cast<Tool*>(drawRopeTool_)}) {
         connect(tool, &Tool::hintChanged, this, &MainWindow::updateToolStatus);

@@ -1,7 +1,8 @@
 #include "Tools.h"
 
-#include "RopeSketch.h"
 #include "SceneCommands.h"
+#include "drag/DrawRope.h"
+#include "model/RopeSketch.h"
 
 #include <algorithm>
 #include <map>
@@ -79,7 +80,21 @@ void SwapTool::release(const ViewInput& input) {
 
 // --- Drag -------------------------------------------------------------------------------------------------
 
-int DragTool::nextSerial_ = 1;
+int Tool::nextSerial_ = 1;
+
+int Tool::newEditSerial() {
+    return nextSerial_++;
+}
+
+bool Tool::isTopEntryOf(int serial) const {
+    const QUndoStack* stack = document_->undoStack();
+    if (stack->index() == 0) {
+        return false;
+    }
+    // The serial, not the entry's address: an entry undone and deleted may leave its address to another.
+    const auto* top = dynamic_cast<const ReplaceScene*>(stack->command(stack->index() - 1));
+    return top != nullptr && top->dragSerial() == serial;
+}
 
 DragTool::DragTool(Document* document, BackgroundRunner runner, QObject* parent)
     : Tool(document, parent), runner_(std::move(runner)) {}
@@ -142,7 +157,7 @@ void DragTool::press(const ViewInput& input) {
     last_ = Vec2(input.ground->x(), input.ground->y());
     moved_ = false;
     before_ = scene.clone();
-    serial_ = nextSerial_++;
+    serial_ = newEditSerial();
     Q_EMIT hintChanged();
 }
 
@@ -200,7 +215,7 @@ void DragTool::release(const ViewInput& input) {
     runner_(
         tr("Settling"), [session, settled](const std::atomic<bool>&) { *settled = session->finish(); },
         [this, settled, serial, session] {
-            if (!isTopEntryOfDrag(serial)) {
+            if (!isTopEntryOf(serial)) {
                 return; // undone or followed by another edit meanwhile: the settled result no longer applies
             }
             QUndoStack* stack = document_->undoStack();
@@ -240,16 +255,6 @@ bool DragTool::togglePinAt(const ViewInput& input) {
     return true;
 }
 
-bool DragTool::isTopEntryOfDrag(int serial) const {
-    const QUndoStack* stack = document_->undoStack();
-    if (stack->index() == 0) {
-        return false;
-    }
-    // The serial, not the entry's address: an entry undone and deleted may leave its address to another.
-    const auto* top = dynamic_cast<const ReplaceScene*>(stack->command(stack->index() - 1));
-    return top != nullptr && top->dragSerial() == serial;
-}
-
 bool DragTool::cancel() {
     if (!session_) {
         return false;
@@ -266,7 +271,8 @@ bool DragTool::cancel() {
 
 // --- Draw rope --------------------------------------------------------------------------------------------
 
-DrawRopeTool::DrawRopeTool(Document* document, QObject* parent) : Tool(document, parent) {}
+DrawRopeTool::DrawRopeTool(Document* document, BackgroundRunner runner, QObject* parent)
+    : Tool(document, parent), runner_(std::move(runner)) {}
 
 QString DrawRopeTool::hint() const {
     if (drawing_) {
@@ -322,8 +328,32 @@ void DrawRopeTool::release(const ViewInput& input) {
         return;
     }
     const QString label = result.closed ? tr("Draw closed rope") : tr("Draw rope");
-    document_->undoStack()->push(new ReplaceScene(document_, label, std::move(result.scene)));
-    Q_EMIT operationFinished(label);
+    // The rope as laid at once; settled off the UI thread, the result folds into the same entry if nothing
+    // happened since (as a drag's does).
+    const int serial = newEditSerial();
+    auto before = std::make_shared<Scene>(document_->scene().clone());
+    auto settled = std::make_shared<Scene>(result.scene.clone());
+    document_->undoStack()->push(new ReplaceScene(document_, label, std::move(result.scene), serial));
+    auto problems = std::make_shared<std::vector<std::string>>();
+    const bool started = runner_(
+        tr("Settling"),
+        [before, settled, problems](const std::atomic<bool>&) {
+            *problems = drag::settleDrawnRope(*settled, *before).problems;
+        },
+        [this, label, serial, settled, problems] {
+            if (!isTopEntryOf(serial)) {
+                return; // undone or followed by another edit meanwhile
+            }
+            document_->undoStack()->push(new ReplaceScene(document_, label, std::move(*settled), serial));
+            Q_EMIT operationFinished(label);
+            if (!problems->empty()) {
+                Q_EMIT message(tr("The rope does not rest physically whole: %1. Edit ▸ Undo takes it back.")
+                                   .arg(QString::fromStdString(problems->front())));
+            }
+        });
+    if (!started) {
+        Q_EMIT operationFinished(label); // laid, not settled: the runner is busy
+    }
 }
 
 bool DrawRopeTool::cancel() {

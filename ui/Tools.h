@@ -1,7 +1,7 @@
 #pragma once
 
 // The view's tools: Swap, Drag and Draw rope. A tool turns mouse input on the view into one call on the
-// scene (LayerOperations.h, RopeSketch.h) wrapped in an undo command.
+// scene (LayerOperations.h, model/RopeSketch.h) wrapped in an undo command.
 
 #include "Document.h"
 #include "LayerOperations.h"
@@ -60,7 +60,15 @@ Q_SIGNALS:
     void operationFinished(const QString& label);
 
 protected:
+    /// A new number for the undo entries of one edit that merge (the edit and its settled result).
+    static int newEditSerial();
+    /// Whether the newest undo entry is the one of edit `serial`: nothing was undone or done since.
+    bool isTopEntryOf(int serial) const;
+
     Document* document_;
+
+private:
+    static int nextSerial_;
 };
 
 /// Swap: a click swaps the layers under the cursor; clicking again at the same place cycles the
@@ -107,8 +115,6 @@ public:
 
 private:
     void apply(const Vec2& target);
-    /// Whether the entry on top of the undo stack is the one of drag `serial`.
-    bool isTopEntryOfDrag(int serial) const;
 
     BackgroundRunner runner_;
     std::unique_ptr<DragSession> session_;
@@ -117,7 +123,6 @@ private:
     bool moved_ = false; ///< the scene shows the drag (not yet on the undo stack)
     Scene before_;       ///< the scene when the drag began
     int serial_ = 0;
-    static int nextSerial_;
 };
 
 /// Draw rope: sketch a stroke on the ground; it becomes a rope resampled at its spacing, over what it
@@ -125,7 +130,7 @@ private:
 class DrawRopeTool : public Tool {
     Q_OBJECT
 public:
-    explicit DrawRopeTool(Document* document, QObject* parent = nullptr);
+    DrawRopeTool(Document* document, BackgroundRunner runner, QObject* parent = nullptr);
     QString name() const override { return tr("Draw rope"); }
     QString hint() const override;
     void press(const ViewInput& input) override;
@@ -140,6 +145,7 @@ public:
     double radius() const { return radius_; }
 
 private:
+    BackgroundRunner runner_;
     std::vector<Vec3> stroke_;
     bool drawing_ = false;
     bool under_ = false;

@@ -16,6 +16,14 @@
 
 namespace ou {
 
+bool isSceneColor(const std::string& s) {
+    if (s.size() != 7 || s[0] != '#') {
+        return false;
+    }
+    return std::all_of(s.begin() + 1, s.end(),
+                       [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+}
+
 namespace {
 
 using Json = nlohmann::json;
@@ -97,14 +105,6 @@ const Json& array(const Json& object, const std::string& key, const std::string&
         fail(member(path, key), "expected an array, got " + typeName(*it));
     }
     return *it;
-}
-
-bool isColor(const std::string& s) {
-    if (s.size() != 7 || s[0] != '#') {
-        return false;
-    }
-    return std::all_of(s.begin() + 1, s.end(),
-                       [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
 }
 
 /// Counts elements against the scene's limit as they are read.
@@ -348,7 +348,7 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
     }
     result.color = Scene::paletteColor(ordinal);
     if (const auto it = object.find("color"); it != object.end()) {
-        if (!it->is_string() || !isColor(it->get<std::string>())) {
+        if (!it->is_string() || !isSceneColor(it->get<std::string>())) {
             fail(member(path, "color"), "expected a colour \"#rrggbb\", got " + it->dump());
         }
         result.color = it->get<std::string>();

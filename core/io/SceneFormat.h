@@ -32,6 +32,9 @@ struct SceneLoadResult {
     bool ok() const { return scene.has_value(); }
 };
 
+/// A colour as the format writes it: "#rrggbb".
+bool isSceneColor(const std::string& text);
+
 /// Load a scene file. Never throws; never crashes on bad input.
 SceneLoadResult loadScene(const std::filesystem::path& file, const SceneLoadOptions& options = {});
 

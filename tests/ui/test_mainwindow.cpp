@@ -15,6 +15,7 @@
 #include "TestSupport.h"
 #include "Tools.h"
 #include "Viewport.h"
+#include "check/SceneCheck.h"
 #include "io/SceneFormat.h"
 #include "knot/Identify.h"
 #include "knot/KnotLayout.h"
@@ -704,10 +705,16 @@ private Q_SLOTS:
         QUndoStack* stack = window_->document()->undoStack();
         const Scene before = window_->document()->scene().clone();
 
-        // A vertical stroke across both ropes at x = -2, passing over.
+        // A vertical stroke across both ropes at x = -2, passing over; laid at once, then settled off the
+        // interface thread into the same undo entry, physically whole.
         leftDrag(view, line(screenOf({-2, -2, 0}), screenOf({-2, 5, 0})));
+        QCOMPARE(stack->count(), 1);
+        QCOMPARE(window_->document()->scene().objects.size(), std::size_t(3));
+        window_->tasks()->wait();
+        QCoreApplication::processEvents();
         keep(window_->viewport(), "draw-over");
         QCOMPARE(stack->count(), 1);
+        QVERIFY(check::checkScene(window_->document()->scene()).whole());
         const Scene& over = window_->document()->scene();
         QCOMPARE(over.objects.size(), std::size_t(3));
         const Rope& drawn = over.objects[2].rope();
@@ -739,7 +746,11 @@ private Q_SLOTS:
 
         // With Shift: under, and the crossed ropes are lifted.
         leftDrag(view, line(screenOf({2, -2, 0}), screenOf({2, 5, 0})), Qt::ShiftModifier);
+        window_->tasks()->wait();
+        QCoreApplication::processEvents();
         keep(window_->viewport(), "draw-under");
+        QCOMPARE(stack->count(), 1);
+        QVERIFY(check::checkScene(window_->document()->scene()).whole());
         const Scene& under = window_->document()->scene();
         QCOMPARE(under.objects.size(), std::size_t(3));
         for (int other : {0, 1}) {

@@ -340,6 +340,8 @@ private Q_SLOTS:
             tool->move(at(-20 + k, -15));
         }
         tool->release(at(0, -15));
+        window.tasks()->wait(); // the settle of the drawn rope
+        QCoreApplication::processEvents();
         QCOMPARE(window.document()->scene().objects.size(), std::size_t(3));
         QCOMPARE(window.document()->scene().steps.size(), std::size_t(1));
         QCOMPARE(window.document()->scene().steps[0].caption, std::string("Draw rope"));

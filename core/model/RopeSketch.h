@@ -1,23 +1,25 @@
 #pragma once
 
-// Laying a new rope along a sketched stroke (the Draw rope tool). Plain geometry on the scene, no widgets,
-// so that it can move to core/ and serve overunder-cli too.
+// Laying a new rope along a sketched stroke: the app's Draw rope tool and overunder-cli draw. Plain geometry
+// on the scene.
 
 #include "model/Scene.h"
 
 #include <string>
 #include <vector>
 
-namespace ou::ui {
+namespace ou {
 
 struct LayRopeOptions {
-    /// Sphere radius of the new rope, in scene units; the spheres are spaced one radius apart (the
-    /// format's rule).
+    /// Sphere radius of the new rope, in scene units; the spheres are spaced half a radius apart (no
+    /// segment longer than the radius, the format's rule, even where it climbs).
     double radius = 0.5;
     /// Pass under the ropes and cloths the stroke crosses (lifting them) instead of over.
     bool under = false;
     /// Close the rope into a loop when the stroke ends within this many radii of its start.
     double closeDistanceInRadii = 3.0;
+    /// Close the rope into a loop wherever the stroke ends.
+    bool closed = false;
 };
 
 struct LayRopeResult {
@@ -43,4 +45,4 @@ void smoothUpwards(std::vector<Vec3>& points, bool closed, int passes, const std
 /// Lay the rope: append it to a copy of the scene; when passing under, raise the crossed objects above it.
 LayRopeResult layRope(const Scene& scene, const std::vector<Vec3>& stroke, const LayRopeOptions& options);
 
-} // namespace ou::ui
+} // namespace ou

@@ -1,4 +1,4 @@
-#include "RopeSketch.h"
+#include "model/RopeSketch.h"
 
 #include "model/Polyline.h"
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-namespace ou::ui {
+namespace ou {
 
 namespace {
 
@@ -29,6 +29,37 @@ double clothTopAt(const Cloth& cloth, const Vec2& p) {
         best = std::max(best, a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z()) + 0.5 * cloth.thickness);
     }
     return best;
+}
+
+/// Round the corners of an evenly spaced flat stroke until no turn is sharper than a rope of this radius
+/// bends (k·r 0.45, inside the simulation's limit of 0.5), keeping it evenly spaced: a corner drawn sharp
+/// would be rounded by the settle anyway, and its short chord read as the rope stretching there.
+std::vector<Vec3> roundCorners(std::vector<Vec3> points, bool closed, double radius) {
+    const double h = 0.5 * radius;
+    const double cap = 0.45 * h / radius; // the largest turn at one sphere, in radians
+    for (int pass = 0; pass < 400; ++pass) {
+        const std::size_t n = points.size();
+        if (n < 3) {
+            break;
+        }
+        double worst = 0.0;
+        std::vector<Vec3> next = points;
+        for (std::size_t i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i) {
+            const Vec3& a = points[(i + n - 1) % n];
+            const Vec3& c = points[(i + 1) % n];
+            const Vec3 u = points[i] - a, v = c - points[i];
+            const double turn = std::atan2(u.cross(v).norm(), u.dot(v));
+            if (turn > cap) {
+                worst = std::max(worst, turn);
+                next[i] += 0.5 * (0.5 * (a + c) - points[i]);
+            }
+        }
+        if (worst == 0.0) {
+            break;
+        }
+        points = resampleEvenly(next, closed, h);
+    }
+    return points;
 }
 
 } // namespace
@@ -70,15 +101,17 @@ Rope sketchRope(const Scene& scene, const std::vector<Vec3>& stroke, const LayRo
     }
     const double length = arcLengths(flat, false).back();
     const double gap = (flat.back() - flat.front()).norm();
-    rope.closed = flat.size() >= 3 && length > 4.0 * gap &&
-                  gap < options.closeDistanceInRadii * options.radius && length > 8.0 * options.radius;
-    if (rope.closed) {
-        flat.pop_back();
+    rope.closed = (options.closed && flat.size() >= 3) ||
+                  (flat.size() >= 3 && length > 4.0 * gap &&
+                   gap < options.closeDistanceInRadii * options.radius && length > 8.0 * options.radius);
+    if (rope.closed && gap < options.closeDistanceInRadii * options.radius) {
+        flat.pop_back(); // the end that came back to the start
     }
     // Spheres half a radius apart, as every rope the project makes: the loader resamples a rope with a
     // segment longer than its radius (and its pins move), so a drawn rope must not have one even where it
     // climbs over another.
-    rope.points = resampleEvenly(flat, rope.closed, 0.5 * options.radius);
+    rope.points =
+        roundCorners(resampleEvenly(flat, rope.closed, 0.5 * options.radius), rope.closed, options.radius);
     if (options.under) {
         return rope;
     }
@@ -99,14 +132,9 @@ Rope sketchRope(const Scene& scene, const std::vector<Vec3>& stroke, const LayRo
         }
     }
     smoothUpwards(rope.points, rope.closed, 3);
-    double longest = 0.0;
-    for (std::size_t i = 0; i < rope.segmentCount(); ++i) {
-        longest = std::max(longest, (rope.points[(i + 1) % rope.points.size()] - rope.points[i]).norm());
-    }
-    if (longest > options.radius) {
-        // A steep climb: even again along the rope as it rises.
-        rope.points = resampleEvenly(rope.points, rope.closed, 0.5 * options.radius);
-    }
+    // Even again along the rope as it climbs: a segment up a ramp is longer than one on the flat, and the
+    // simulation rests every segment at one spacing.
+    rope.points = resampleEvenly(rope.points, rope.closed, 0.5 * options.radius);
     return rope;
 }
 
@@ -166,4 +194,4 @@ LayRopeResult layRope(const Scene& scene, const std::vector<Vec3>& stroke, const
     return result;
 }
 
-} // namespace ou::ui
+} // namespace ou

@@ -1,0 +1,143 @@
+// overunder-cli draw: lay a new rope along a stroke, over what it crosses or under it, and settle it, as the
+// app's Draw rope tool does (the same code, model/RopeSketch and drag/DrawRope).
+
+#include "Cli.h"
+#include "drag/DrawRope.h"
+#include "model/RopeSketch.h"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace ou::cli {
+namespace {
+
+/// Stroke points farther out than this make no sense as a scene (the loader's ropes are no larger).
+constexpr double maxCoordinate = 1e6;
+
+/// "X,Y X,Y ..." (spaces between the points, a comma inside each) as ground points.
+std::optional<std::vector<Vec3>> parseStroke(const std::string& text, std::string& problem) {
+    std::vector<Vec3> points;
+    std::stringstream in(text);
+    std::string item;
+    while (in >> item) {
+        const auto p = parsePoint2(item);
+        if (!p) {
+            problem = "point " + std::to_string(points.size() + 1) + " '" + item + "' is not X,Y";
+            return std::nullopt;
+        }
+        if (std::abs(p->x()) > maxCoordinate || std::abs(p->y()) > maxCoordinate) {
+            problem = "point " + std::to_string(points.size() + 1) + " '" + item + "' lies beyond " +
+                      std::to_string(int(maxCoordinate)) + " scene units";
+            return std::nullopt;
+        }
+        points.emplace_back(p->x(), p->y(), 0.0);
+    }
+    if (points.size() < 2) {
+        problem = "a stroke needs at least two points \"X,Y X,Y ...\"";
+        return std::nullopt;
+    }
+    return points;
+}
+
+int runDraw(const Args& args) {
+    if (args.positional.size() != 1) {
+        error("draw", "expected one scene file (see --help)");
+        return BadInput;
+    }
+    const auto output = args.option("output");
+    const auto strokeText = args.option("stroke");
+    if (!output || !strokeText) {
+        error("draw", "--stroke and -o are required (see --help)");
+        return BadInput;
+    }
+    std::string problem;
+    const auto stroke = parseStroke(*strokeText, problem);
+    if (!stroke) {
+        error("draw", "--stroke: " + problem);
+        return BadInput;
+    }
+    LayRopeOptions options;
+    options.under = args.flag("under");
+    options.closed = args.flag("closed");
+    if (const auto r = args.option("radius")) {
+        const auto radius = parseNumber(*r);
+        if (!radius || !(*radius > 0) || *radius > maxCoordinate) {
+            error("draw", "--radius needs a positive number, not '" + *r + "'");
+            return BadInput;
+        }
+        options.radius = *radius;
+    }
+    double length = 0.0;
+    for (std::size_t i = 1; i < stroke->size(); ++i) {
+        length += ((*stroke)[i] - (*stroke)[i - 1]).norm();
+    }
+    const double spheres = length / (0.5 * options.radius);
+    if (spheres > double(SceneLoadOptions{}.maxElements)) {
+        error("draw", "the rope would have " + std::to_string(std::llround(spheres)) +
+                          " spheres, more than the " + std::to_string(SceneLoadOptions{}.maxElements) +
+                          " a scene holds: draw a shorter stroke or a thicker rope");
+        return BadInput;
+    }
+    auto scene = loadOrReport("draw", args.positional[0]);
+    if (!scene) {
+        return BadInput;
+    }
+    LayRopeResult result = layRope(*scene, *stroke, options);
+    if (result.ropeId.empty()) {
+        error("draw", "the stroke is too short for a rope of radius " + std::to_string(options.radius) +
+                          " (it needs at least two radii)");
+        return CannotDo;
+    }
+    drag::DrawnRopeSettle settled;
+    if (!args.flag("no-settle")) {
+        settled = drag::settleDrawnRope(result.scene, *scene);
+        if (!settled.problems.empty()) {
+            error("draw", "the rope would not rest physically whole, so nothing was written: " +
+                              settled.problems.front());
+            return CannotDo;
+        }
+    }
+    if (const int code = saveOrReport("draw", result.scene, *output); code != Success) {
+        return code;
+    }
+    const Rope& rope = result.scene.objects.back().rope();
+    if (args.flag("json")) {
+        printJson({{"file", args.positional[0]},
+                   {"output", *output},
+                   {"object", result.ropeId},
+                   {"closed", rope.closed},
+                   {"spheres", rope.points.size()},
+                   {"under", options.under},
+                   {"settle_steps", settled.settle.steps},
+                   {"settle_converged", settled.settle.converged}});
+    } else {
+        std::cout << result.ropeId << ": " << (rope.closed ? "closed" : "open") << " rope of "
+                  << rope.points.size() << " spheres, " << (options.under ? "under" : "over")
+                  << " what it crosses";
+        if (!args.flag("no-settle")) {
+            std::cout << ", settled in " << settled.settle.steps << " steps";
+        }
+        std::cout << "; wrote " << *output << "\n";
+    }
+    return Success;
+}
+
+const Registrar drawCommand{
+    {"draw",
+     "Lay a new rope along a stroke, over what it crosses (or under it), and settle it, as the app's Draw "
+     "rope "
+     "tool does.",
+     "SCENE --stroke \"X,Y X,Y ...\" [--under] [--radius R] [--closed] [--no-settle] -o OUT [--json]",
+     {{"stroke", true, "the stroke's points in the top view, spaces between them", "\"X,Y X,Y ...\""},
+      {"under", false, "pass under what the stroke crosses, lifting it (default: over)"},
+      {"radius", true, "sphere radius of the new rope (default 0.5)", "R"},
+      {"closed", false,
+       "close the rope into a loop (it closes by itself when the stroke ends near its start)"},
+      {"no-settle", false, "lay the rope but do not run the simulation"},
+      {"output", true, "the changed scene (also -o)", "OUT"},
+      {"json", false, "print the new rope's id and size as JSON"}},
+     runDraw}};
+
+} // namespace
+} // namespace ou::cli

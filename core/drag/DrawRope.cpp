@@ -1,0 +1,28 @@
+#include "drag/DrawRope.h"
+
+#include "check/SceneCheck.h"
+
+namespace ou::drag {
+
+DrawnRopeSettle settleDrawnRope(Scene& laid, const Scene& before) {
+    DrawnRopeSettle result;
+    // The rest shape, and what stretch is measured against: what was there as it was before (a rope or a
+    // cloth passed under is lifted over the new rope, its segments up the ramps drawn out, which it must
+    // take back from its sides), the new rope as laid.
+    Scene rest = laid.clone();
+    if (rest.objects.size() == before.objects.size() + 1) {
+        for (std::size_t k = 0; k < before.objects.size(); ++k) {
+            rest.objects[k] = before.objects[k];
+        }
+    }
+    result.settle = physics::settle(laid, {}, &rest);
+    if (check::checkScene(before).whole()) {
+        const check::CheckReport report = check::checkScene(laid, {}, &rest);
+        if (!report.whole()) {
+            result.problems = report.problems(laid);
+        }
+    }
+    return result;
+}
+
+} // namespace ou::drag

@@ -1,0 +1,212 @@
+// overunder-cli draw and edit: what the app's Draw rope tool, Outliner and Properties do, headless, through
+// the real executable and real files (issue 17, "Everything headless too").
+
+#include "TestSupport.h"
+#include "check/SceneCheck.h"
+#include "io/SceneFormat.h"
+#include "knot/Diagram.h"
+#include "knot/Identify.h"
+#include "model/RopeSketch.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace ou;
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QString out;
+    QString err;
+};
+
+Run cli(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(OVERUNDER_CLI), args);
+    Run r;
+    if (p.waitForFinished(120000)) {
+        r.code = p.exitCode();
+        r.out = QString::fromUtf8(p.readAllStandardOutput());
+        r.err = QString::fromUtf8(p.readAllStandardError());
+    }
+    return r;
+}
+
+const QString hopf = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/hopf-link.ovu");
+const QString trefoil = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/trefoil.ovu");
+
+Scene loaded(const QString& file) {
+    SceneLoadResult r = loadScene(file.toStdString());
+    if (!r.ok()) {
+        qFatal("%s", r.error.c_str());
+    }
+    if (!r.warnings.empty()) {
+        qFatal("warning: %s", r.warnings.front().c_str());
+    }
+    return std::move(*r.scene);
+}
+
+/// The crossings of rope `a` with the other ropes, and how many of them `a` is over.
+std::pair<int, int> crossingsOf(const Scene& scene, int a) {
+    int all = 0, over = 0;
+    knot::DiagramOptions options;
+    options.closure = knot::Closure::EachRope;
+    const knot::Diagram diagram = knot::buildDiagram(scene, options);
+    const auto objectOf = [&](const knot::StrandPoint& p) {
+        return diagram.components[std::size_t(p.component)].sources[std::size_t(p.segment)].object;
+    };
+    for (const knot::Crossing& c : diagram.crossings) {
+        const int o = objectOf(c.over), u = objectOf(c.under);
+        if (!c.onClosure && (o == a) != (u == a)) {
+            ++all;
+            over += o == a;
+        }
+    }
+    return {all, over};
+}
+
+} // namespace
+
+class TestCliEdits : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void drawLaysASettledRopeOverWhatItCrosses() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("drawn.ovu");
+        const Run r = cli({"draw", trefoil, "--stroke", "-12,-9 -3,0 4,2 12,10", "-o", out, "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject report = QJsonDocument::fromJson(r.out.toUtf8()).object();
+        QCOMPARE(report["object"].toString(), QString("rope-2"));
+        QCOMPARE(report["closed"].toBool(), false);
+        QVERIFY(report["settle_converged"].toBool());
+        const Scene scene = loaded(out); // and no warning: the rope is not resampled on reading
+        QCOMPARE(scene.objects.size(), std::size_t(2));
+        const Rope& rope = scene.objects[1].rope();
+        QCOMPARE(rope.radius, 0.5);
+        QCOMPARE(int(rope.points.size()), report["spheres"].toInt());
+        // Over the trefoil at every crossing, whole; the trefoil is still the trefoil beside an unknot.
+        const auto [all, over] = crossingsOf(scene, 1);
+        QVERIFY2(all >= 2 && over == all, qPrintable(QString("%1 of %2 over").arg(over).arg(all)));
+        QVERIFY(check::checkScene(scene).whole());
+        QCOMPARE(QString::fromStdString(knot::identify(scene).summary()).left(9), QString("3_1 ⊔ 0_1"));
+        // The same stroke as the app's tool lays it (model/RopeSketch, before the settle).
+        const Run laid = cli({"draw", trefoil, "--stroke", "-12,-9 -3,0 4,2 12,10", "--no-settle", "-o",
+                              dir.filePath("laid.ovu")});
+        QCOMPARE(laid.code, 0);
+        const Scene original = loaded(trefoil);
+        const Rope tool = sketchRope(original, {{-12, -9, 0}, {-3, 0, 0}, {4, 2, 0}, {12, 10, 0}}, {});
+        QVERIFY(loaded(dir.filePath("laid.ovu")).objects[1].rope().points == tool.points);
+    }
+
+    void drawUnderLiftsWhatItCrossesAndClosesWhenAsked() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("under.ovu");
+        const Run r = cli({"draw", hopf, "--stroke", "-14,0 8,0", "--under", "--radius", "0.4", "-o", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Scene scene = loaded(out);
+        const auto [all, over] = crossingsOf(scene, 2);
+        QVERIFY2(all >= 2 && over == 0, qPrintable(QString("%1 of %2 over").arg(over).arg(all)));
+        QCOMPARE(scene.objects[2].rope().radius, 0.4);
+        QVERIFY(check::checkScene(scene).whole());
+
+        const Run closed = cli({"draw", hopf, "--stroke", "-20,-12 20,-12 20,12 -20,12", "--closed", "-o",
+                                dir.filePath("ring.ovu"), "--json"});
+        QVERIFY2(closed.code == 0, qPrintable(closed.err));
+        QVERIFY(QJsonDocument::fromJson(closed.out.toUtf8()).object()["closed"].toBool());
+        QVERIFY(loaded(dir.filePath("ring.ovu")).objects[2].rope().closed);
+    }
+
+    void drawRefusesBadStrokesAndWritesNothing() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("never.ovu");
+        const struct {
+            QStringList args;
+            int code;
+            const char* said;
+        } cases[] = {
+            {{"--stroke", "3,4"}, 2, "at least two points"},
+            {{"--stroke", "3,4 x,5"}, 2, "point 2 'x,5'"},
+            {{"--stroke", "0,0 1e7,0"}, 2, "beyond"},
+            {{"--stroke", "0,0 1000,0", "--radius", "1e-5"}, 2, "more than the 10000000"},
+            {{"--stroke", "0,0 5,0", "--radius", "-1"}, 2, "--radius"},
+            {{"--stroke", "0,0 0.2,0"}, 1, "too short"},
+            {{}, 2, "--stroke and -o are required"},
+        };
+        for (const auto& c : cases) {
+            const Run r = cli(QStringList{"draw", trefoil} + c.args + QStringList{"-o", out});
+            QVERIFY2(r.code == c.code && r.err.contains(c.said), qPrintable(c.args.join(' ') + ": " + r.err));
+            QVERIFY(!QFile::exists(out));
+        }
+        const Run missing = cli({"draw", dir.filePath("missing.ovu"), "--stroke", "0,0 5,0", "-o", out});
+        QCOMPARE(missing.code, 2);
+        QVERIFY(!QFile::exists(out));
+    }
+
+    void editChangesWhatTheOutlinerChanges() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("edited.ovu");
+        Run r = cli({"edit", hopf, "--object", "rope-1", "--name", "Red ring", "--color", "#ff0000", "--hide",
+                     "--deactivate", "-o", out, "--json"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        Scene scene = loaded(out);
+        const Scene original = loaded(hopf);
+        QCOMPARE(scene.objects[0].name, std::string("Red ring"));
+        QCOMPARE(scene.objects[0].id, std::string("rope-1"));
+        QCOMPARE(scene.objects[0].color, std::string("#ff0000"));
+        QVERIFY(!scene.objects[0].visible && !scene.objects[0].active);
+        QVERIFY(scene.objects[0].points() == original.objects[0].points());
+        QVERIFY(scene.objects[1] == original.objects[1]);
+        // Hidden, the ring leaves the knot: the other ring alone is an unknot.
+        QCOMPARE(QString::fromStdString(knot::identify(scene).summary()), QString("unknot"));
+
+        r = cli({"edit", out, "--object", "rope-1", "--show", "--activate", "-o", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        scene = loaded(out);
+        QVERIFY(scene.objects[0].visible && scene.objects[0].active);
+        QCOMPARE(scene.objects[0].name, std::string("Red ring"));
+
+        r = cli({"edit", out, "--object", "rope-2", "--delete", "-o", dir.filePath("one.ovu")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        scene = loaded(dir.filePath("one.ovu"));
+        QCOMPARE(scene.objects.size(), std::size_t(1));
+        QCOMPARE(scene.objects[0].id, std::string("rope-1"));
+    }
+
+    void editRefusesBadInputAndLeavesTheOldFile() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("old.ovu");
+        {
+            QFile f(out);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("the old file");
+        }
+        const struct {
+            QStringList args;
+            const char* said;
+        } cases[] = {
+            {{"--object", "nope", "--hide"}, "no object with id 'nope'"},
+            {{"--object", "rope-1"}, "nothing to change"},
+            {{"--object", "rope-1", "--color", "red"}, "#rrggbb, not 'red'"},
+            {{"--object", "rope-1", "--hide", "--show"}, "contradict"},
+            {{"--object", "rope-1", "--delete", "--hide"}, "--delete takes no other change"},
+            {{"--object", "rope-1", "--name", ""}, "--name needs a name"},
+            {{"--hide"}, "--object and -o are required"},
+        };
+        for (const auto& c : cases) {
+            const Run r = cli(QStringList{"edit", hopf} + c.args + QStringList{"-o", out});
+            QVERIFY2(r.code == 2 && r.err.contains(c.said), qPrintable(c.args.join(' ') + ": " + r.err));
+            QFile f(out);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QCOMPARE(f.readAll(), QByteArray("the old file"));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliEdits)
+#include "test_cli_edits.moc"
