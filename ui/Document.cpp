@@ -27,12 +27,51 @@ QString Document::saveAs(const QString& filePath) {
     return {};
 }
 
+bool sameObjects(const std::vector<SceneObject>& a, const std::vector<SceneObject>& b) {
+    if (a.size() != b.size()) {
+        return false;
+    }
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (a[i].id != b[i].id || a[i].kind() != b[i].kind()) {
+            return false;
+        }
+    }
+    return true;
+}
+
 void Document::replaceSceneForCommand(Scene scene) {
     const bool stepsDiffer = !(scene.steps == scene_.steps);
+    if (sameObjects(scene.objects, scene_.objects)) {
+        // The same objects: only those that differ change, each said as it is (the outliner keeps its
+        // selection, the view rebuilds what moved).
+        std::vector<std::size_t> indices;
+        std::vector<SceneObject> changed;
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            if (!(scene.objects[i] == scene_.objects[i])) {
+                indices.push_back(i);
+                changed.push_back(std::move(scene.objects[i]));
+            }
+        }
+        if (stepsDiffer) {
+            setStepsForCommand(std::move(scene.steps));
+        }
+        setObjectsForCommand(indices, std::move(changed));
+        return;
+    }
     scene_ = std::move(scene);
     Q_EMIT structureChanged();
     if (stepsDiffer) {
         Q_EMIT stepsChanged();
+    }
+}
+
+void Document::setObjectsForCommand(const std::vector<std::size_t>& indices,
+                                    std::vector<SceneObject> objects) {
+    for (std::size_t k = 0; k < indices.size() && k < objects.size(); ++k) {
+        SceneObject& old = scene_.objects[indices[k]];
+        const bool geometry = !(old.shape == objects[k].shape) || old.pinned != objects[k].pinned;
+        old = std::move(objects[k]);
+        Q_EMIT objectChanged(int(indices[k]), geometry);
     }
 }
 

@@ -11,6 +11,9 @@
 
 namespace ou::ui {
 
+/// Whether two object lists hold the same objects (ids and kinds, in order), whatever their state.
+bool sameObjects(const std::vector<SceneObject>& a, const std::vector<SceneObject>& b);
+
 class Document : public QObject {
     Q_OBJECT
 public:
@@ -30,7 +33,12 @@ public:
     QString saveAs(const QString& filePath);
 
     // For undo commands only.
+    /// Make the scene `scene`. When it holds the same objects (the same ids and kinds, in order), only the
+    /// objects that differ are replaced, each with objectChanged; otherwise everything, with
+    /// structureChanged.
     void replaceSceneForCommand(Scene scene);
+    /// Replace the objects at `indices` by `objects` (the same objects, changed), each with objectChanged.
+    void setObjectsForCommand(const std::vector<std::size_t>& indices, std::vector<SceneObject> objects);
     SceneObject& objectForCommand(std::size_t index) { return scene_.objects[index]; }
     void objectChangedByCommand(std::size_t index, bool geometry);
     void insertObjectForCommand(std::size_t index, SceneObject object);

@@ -782,8 +782,9 @@ void MainWindow::chooseColor(const std::string& id) {
         return;
     }
     const QColor current(QString::fromStdString(document_->scene().objects[*index].color));
-    const QColor color =
-        QColorDialog::getColor(current, this, tr("Colour of %1").arg(QString::fromStdString(id)));
+    const QColor color = QColorDialog::getColor(
+        current, this,
+        tr("Colour of %1").arg(QString::fromStdString(document_->scene().objects[*index].name)));
     if (color.isValid()) {
         outlinerModel_->setData(outlinerModel_->index(int(*index), OutlinerModel::NameColumn), color,
                                 OutlinerModel::ColorRole);

@@ -605,6 +605,30 @@ int orderOfFaces(const Simulator::State& s, int f, int g, const Vec2& at) {
 
 } // namespace
 
+namespace {
+
+/// The state back into the scene: the points of each object that moved, and the spacing a rope that moved
+/// rests at (what it is made of, for the next load). An object that did not move is left exactly as it was,
+/// so that an operation changes only what it moved.
+void writeBack(const Simulator::State& s, Scene& scene) {
+    std::vector<char> moved(scene.objects.size(), 0);
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        auto& pts = scene.objects[k].points();
+        const auto begin = s.x.begin() + s.objectBegin[k], end = s.x.begin() + s.objectBegin[k + 1];
+        if (!std::equal(begin, end, pts.begin())) {
+            std::copy(begin, end, pts.begin());
+            moved[k] = 1;
+        }
+    }
+    for (const RopeInfo& rope : s.ropes) {
+        if (moved[std::size_t(rope.object)]) {
+            scene.objects[std::size_t(rope.object)].rope().spacing = rope.spacing;
+        }
+    }
+}
+
+} // namespace
+
 void Simulator::setContactOrder(const ContactOrder* order) {
     state_->order = order;
     state_->contactsStale = true;
@@ -766,9 +790,6 @@ void Simulator::captureRestShape(const Scene* rest, bool keepLengths) {
         }
     }
     s.capture(scene_, options_, restPositions, keepLengths);
-    for (const RopeInfo& rope : s.ropes) {
-        scene_.objects[std::size_t(rope.object)].rope().spacing = rope.spacing;
-    }
     s.contactsStale = true;
 }
 
@@ -1584,10 +1605,7 @@ void Simulator::step() {
     }
     solveGroundAndHeld(s, drag);
     lastMotion_ = updateVelocities(s, options_, drag);
-    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
-        auto& pts = scene_.objects[k].points();
-        std::copy(s.x.begin() + s.objectBegin[k], s.x.begin() + s.objectBegin[k + 1], pts.begin());
-    }
+    writeBack(s, scene_);
     ++steps_;
 }
 
@@ -1659,10 +1677,7 @@ double Simulator::relaxBends(double fraction, int iterations) {
         }
     }
     std::fill(s.v.begin(), s.v.end(), Vec3::Zero());
-    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
-        auto& pts = scene_.objects[k].points();
-        std::copy(s.x.begin() + s.objectBegin[k], s.x.begin() + s.objectBegin[k + 1], pts.begin());
-    }
+    writeBack(s, scene_);
     s.contactsStale = true;
     return sharpestBend();
 }

@@ -10,6 +10,7 @@
 #include "NewKnotDialog.h"
 #include "ObjectCommands.h"
 #include "OutlinerModel.h"
+#include "SceneCommands.h"
 #include "SceneProbe.h"
 #include "StepsDock.h"
 #include "TestSupport.h"
@@ -774,6 +775,53 @@ private Q_SLOTS:
         leftDrag(window_->viewport(), circle);
         QCOMPARE(window_->document()->scene().objects.size(), std::size_t(3));
         QVERIFY(window_->document()->scene().objects[2].rope().closed);
+    }
+
+    void aDragKeepsTheSelectionAndItsEntryHoldsOnlyTheDraggedRope() {
+        // The change model: an edit replaces only the objects it changed, so the outliner keeps its
+        // selection and the Properties their object, and the undo entry holds the dragged rope alone.
+        Scene scene = twoRopes(6.0);
+        scene.objects[1] = straightRope("b", {-6, 30}, {6, 30}, 0.5, "#c0392b"); // far away: untouched
+        showScene(std::move(scene));
+        window_->viewport()->viewFit();
+        QCoreApplication::processEvents();
+        window_->outliner()->setCurrentIndex(window_->outlinerModel()->index(0, OutlinerModel::NameColumn));
+        auto selected = [this] {
+            const QModelIndexList rows =
+                window_->outliner()->selectionModel()->selectedRows(OutlinerModel::NameColumn);
+            return rows.size() == 1 ? rows.first().row() : -1;
+        };
+        QCOMPARE(selected(), 0);
+        const Scene before = window_->document()->scene().clone();
+        window_->setTool(window_->dragTool());
+        leftDrag(window_->viewport(), line(screenOf({0, 0, 0.5}), screenOf({0, 4, 0}), 30));
+        window_->tasks()->wait();
+        QCoreApplication::processEvents();
+        QUndoStack* stack = window_->document()->undoStack();
+        QCOMPARE(stack->count(), 1);
+        QVERIFY(!(window_->document()->scene().objects[0] == before.objects[0])); // dragged
+        QVERIFY(window_->document()->scene().objects[1] == before.objects[1]);    // left alone
+        QCOMPARE(selected(), 0);
+        const auto* entry = dynamic_cast<const ReplaceScene*>(stack->command(0));
+        QVERIFY(entry);
+        QCOMPARE(entry->heldObjects(), std::size_t(2)); // rope a before and after, nothing of b
+        QVERIFY(entry->bytes() < 2 * objectBytes(before.objects[0]) + 4096);
+        // Undo and redo restore the scene bit for bit, and the selection stays.
+        const Scene dragged = window_->document()->scene().clone();
+        stack->undo();
+        QVERIFY(window_->document()->scene() == before);
+        QCOMPARE(selected(), 0);
+        stack->redo();
+        QVERIFY(window_->document()->scene() == dragged);
+        QCOMPARE(selected(), 0);
+        // A rope drawn adds an object: that entry keeps both scenes' objects, and undo still restores.
+        window_->setTool(window_->drawRopeTool());
+        leftDrag(window_->viewport(), line(screenOf({-5, 15, 0}), screenOf({5, 15, 0})));
+        window_->tasks()->wait();
+        QCoreApplication::processEvents();
+        QCOMPARE(window_->document()->scene().objects.size(), std::size_t(3));
+        stack->undo();
+        QVERIFY(window_->document()->scene() == dragged);
     }
 
     void dragOverUnderAndEscapeByMouse() {
