@@ -228,6 +228,45 @@ TriangleMesh buildClothMesh(const Cloth& cloth) {
     return mesh;
 }
 
+TriangleMesh buildClothOutline(const Cloth& cloth) {
+    TriangleMesh mesh;
+    std::vector<Vec3> faceNormals;
+    for (const Face& f : cloth.faces) {
+        faceNormals.push_back(
+            (cloth.vertices[f[1]] - cloth.vertices[f[0]]).cross(cloth.vertices[f[2]] - cloth.vertices[f[0]]));
+    }
+    std::map<std::pair<int, int>, std::vector<int>> edgeFaces;
+    for (std::size_t k = 0; k < cloth.faces.size(); ++k) {
+        const Face& f = cloth.faces[k];
+        for (int e = 0; e < 3; ++e) {
+            const int a = f[std::size_t(e)], b = f[std::size_t((e + 1) % 3)];
+            edgeFaces[{std::min(a, b), std::max(a, b)}].push_back(int(k));
+        }
+    }
+    const double h = 0.5 * cloth.thickness;
+    std::map<int, std::uint32_t> used;
+    auto vertex = [&](int v) {
+        const auto [it, added] = used.try_emplace(v, std::uint32_t(mesh.vertices.size()));
+        if (added) {
+            // Straight up: at a fold the vertex normal lies sideways, and the top view is what the lines
+            // are for.
+            addVertex(mesh, cloth.vertices[std::size_t(v)] + Vec3(0, 0, 1.15 * h), Vec3::UnitZ(), -1.0);
+        }
+        return it->second;
+    };
+    for (const auto& [edge, faces] : edgeFaces) {
+        const bool border = faces.size() == 1;
+        const bool fold =
+            faces.size() == 2 &&
+            faceNormals[std::size_t(faces[0])].z() * faceNormals[std::size_t(faces[1])].z() < 0.0;
+        if (border || fold) {
+            mesh.indices.push_back(vertex(edge.first));
+            mesh.indices.push_back(vertex(edge.second));
+        }
+    }
+    return mesh;
+}
+
 TriangleMesh buildObjectMesh(const SceneObject& object, const TubeOptions& options) {
     return object.isRope() ? buildRopeMesh(object.rope(), options) : buildClothMesh(object.cloth());
 }

@@ -49,4 +49,10 @@ TriangleMesh buildClothMesh(const Cloth& cloth);
 
 TriangleMesh buildObjectMesh(const SceneObject& object, const TubeOptions& options = {});
 
+/// The outlines a person reads a cloth's layers by, as line segments (pairs of indices): its border edges and
+/// its folds (edges between a face turned up and one turned down, where the sheet turns over in the top
+/// view), each just above the slab's upper side (lifted along z by a little more than half the thickness),
+/// so that a layer's outline shows over itself and hides under the layers above it.
+TriangleMesh buildClothOutline(const Cloth& cloth);
+
 } // namespace ou::ui

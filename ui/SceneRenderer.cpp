@@ -243,6 +243,21 @@ void SceneRenderer::setScene(const Scene& scene) {
     upload(pins_, pins);
     pins_.color = pinColor();
     pins_.visible = !pins.indices.empty();
+    // Borders and folds of the cloths, so that layers of one colour read apart: darker than a light cloth,
+    // lighter than a dark one (a dark tie hid its layers).
+    for (GpuMesh& mesh : outlines_) {
+        destroy(mesh);
+    }
+    outlines_.clear();
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& object = scene.objects[i];
+        if (object.visible && object.isCloth()) {
+            GpuMesh& gpu = outlines_.emplace_back();
+            upload(gpu, buildClothOutline(object.cloth()));
+            const QColor c = meshes_[i].color;
+            gpu.color = c.lightnessF() < 0.4 ? c.lighter(260) : c.darker(260);
+        }
+    }
 
     bounds_ = scene.bounds();
     if (bounds_.empty()) {
@@ -552,6 +567,13 @@ void SceneRenderer::render(const Camera& camera, unsigned fbo, QSize pixelSize) 
     glDrawElements(GL_TRIANGLES, ground.indexCount, GL_UNSIGNED_INT, nullptr);
     glDisable(GL_POLYGON_OFFSET_FILL);
 
+    for (const GpuMesh& outline : outlines_) {
+        setColor(program, "baseColor", outline.color);
+        program.setUniformValue("hoverMode", 0);
+        glBindVertexArray(outline.vao);
+        glDrawElements(GL_LINES, outline.indexCount, GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(0);
+    }
     // Pins and the preview of a rope being drawn: plain meshes in one colour each.
     for (const GpuMesh* mesh : {&pins_, &preview_}) {
         if (mesh->visible && mesh->indexCount > 0) {
@@ -599,6 +621,10 @@ void SceneRenderer::release() {
     destroy(ground_);
     destroy(shadowedGround_);
     destroy(pins_);
+    for (GpuMesh& mesh : outlines_) {
+        destroy(mesh);
+    }
+    outlines_.clear();
     destroy(layerMapQuad_);
     glDeleteTextures(1, &layerMapTexture_);
     overlayProgram_.reset();

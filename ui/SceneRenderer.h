@@ -93,6 +93,8 @@ private:
     GpuMesh preview_;
     /// Markers on the pinned points of visible objects.
     GpuMesh pins_;
+    /// The borders and folds of each visible cloth, as lines in a colour that stands out from the cloth's.
+    std::vector<GpuMesh> outlines_;
     GpuMesh ground_;
     /// The parts of the ground its shadow texture darkens (built when the shadows are baked).
     GpuMesh shadowedGround_;

@@ -146,6 +146,43 @@ private Q_SLOTS:
         QCOMPARE(mesh.indices.size() / 3, std::size_t(2 * cloth.faces.size() + 2 * 16));
     }
 
+    void clothOutlinesAreItsBordersAndFolds() {
+        // A flat sheet: its 16 border edges. The napkin folded twice: its border, and its two folds, each
+        // where the sheet turns over; every line just above the slab's upper side, none inside the sheet.
+        Cloth flat;
+        flat.thickness = 0.1;
+        for (int j = 0; j <= 4; ++j) {
+            for (int i = 0; i <= 4; ++i) {
+                flat.vertices.emplace_back(i, j, 0.05);
+            }
+        }
+        for (int j = 0; j < 4; ++j) {
+            for (int i = 0; i < 4; ++i) {
+                const int a = j * 5 + i;
+                flat.faces.push_back({a, a + 1, a + 6});
+                flat.faces.push_back({a, a + 6, a + 5});
+            }
+        }
+        const TriangleMesh outline = buildClothOutline(flat);
+        QCOMPARE(outline.indices.size(), std::size_t(2 * 16));
+        for (const MeshVertex& v : outline.vertices) {
+            QVERIFY(v.position[0] == 0 || v.position[0] == 4 || v.position[1] == 0 || v.position[1] == 4);
+            QVERIFY(v.position[2] > 0.1f && v.position[2] < 0.12f);
+        }
+
+        const Cloth napkin = test::loadExample("napkin.ovu").objects[0].cloth();
+        const TriangleMesh lines = buildClothOutline(napkin);
+        int alongFoldY = 0, alongFoldX = 0;
+        for (std::size_t k = 0; k < lines.indices.size(); k += 2) {
+            const MeshVertex &a = lines.vertices[lines.indices[k]], &b = lines.vertices[lines.indices[k + 1]];
+            // The fold at y = 1 (the outer one, over everything) and at x = 1 (the inner one).
+            alongFoldY += a.position[1] > 0.99f && b.position[1] > 0.99f;
+            alongFoldX += a.position[0] > 0.99f && b.position[0] > 0.99f && a.position[1] < 0.9f;
+        }
+        QVERIFY2(alongFoldY >= 6 && alongFoldX >= 5,
+                 qPrintable(QString("%1 %2").arg(alongFoldY).arg(alongFoldX)));
+    }
+
     void pickFindsTheStrandOnTopAtEachTrefoilCrossing() {
         const Scene scene = loadExample("trefoil");
         const auto crossings = test::crossings(scene);
