@@ -410,9 +410,33 @@ void MainWindow::createDocks() {
         connect(tool, &Tool::operationFinished, steps_, &StepsDock::operationFinished);
     }
 
-    auto selectionChanged = [this] { properties_->setObject(selectedObjectId()); };
-    connect(outliner_->selectionModel(), &QItemSelectionModel::selectionChanged, this, selectionChanged);
-    connect(outlinerModel_, &QAbstractItemModel::modelReset, this, selectionChanged);
+    // The selection is kept by id: an edit that adds or removes objects resets the outliner's rows, and
+    // what was selected and is still there is selected again.
+    connect(outliner_->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
+        if (restoringSelection_) {
+            return;
+        }
+        selectedIds_.clear();
+        for (const QModelIndex& row : outliner_->selectionModel()->selectedRows(OutlinerModel::NameColumn)) {
+            if (row.row() < int(document_->scene().objects.size())) {
+                selectedIds_.push_back(document_->scene().objects[std::size_t(row.row())].id);
+            }
+        }
+        properties_->setObject(selectedObjectId());
+    });
+    connect(outlinerModel_, &QAbstractItemModel::modelReset, this, [this] {
+        restoringSelection_ = true;
+        QItemSelection selection;
+        for (const std::string& id : selectedIds_) {
+            if (const auto index = document_->scene().indexOf(id)) {
+                selection.select(outlinerModel_->index(int(*index), 0),
+                                 outlinerModel_->index(int(*index), OutlinerModel::ColumnCount - 1));
+            }
+        }
+        outliner_->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect);
+        restoringSelection_ = false;
+        properties_->setObject(selectedObjectId());
+    });
     connect(properties_, &PropertiesPanel::colorRequested, this, &MainWindow::chooseColor);
     connect(properties_, &PropertiesPanel::newRopeRadiusChanged, this,
             [this](double r) { drawRopeTool_->setRadius(r); });
@@ -572,6 +596,7 @@ void MainWindow::newScene() {
     if (!maybeSave()) {
         return;
     }
+    selectedIds_.clear(); // a new scene: nothing of the old one stays selected
     document_->reset(Scene{}, {});
     viewport_->viewTop();
 }
@@ -580,6 +605,7 @@ bool MainWindow::newSceneFrom(Scene scene) {
     if (!maybeSave()) {
         return false;
     }
+    selectedIds_.clear();
     document_->reset(std::move(scene), {});
     viewport_->viewTop();
     viewport_->viewFit();
@@ -604,6 +630,7 @@ void MainWindow::openFile(const QString& path) {
                 return;
             }
             lastError_.clear();
+            selectedIds_.clear();
             document_->reset(std::move(*result->scene), QFileInfo(path).absoluteFilePath());
             viewport_->viewTop();
             if (!document_->scene().steps.empty()) {

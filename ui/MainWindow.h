@@ -163,6 +163,9 @@ private:
     QPushButton* cancelButton_ = nullptr;
 
     bool under_ = false;
+    /// The objects selected in the outliner, by id (kept through edits that reset its rows).
+    std::vector<std::string> selectedIds_;
+    bool restoringSelection_ = false;
     QString lastError_;
     bool errorDialogs_ = true;
     std::function<QMessageBox::StandardButton()> unsavedChangesHandler_;

@@ -820,8 +820,13 @@ private Q_SLOTS:
         window_->tasks()->wait();
         QCoreApplication::processEvents();
         QCOMPARE(window_->document()->scene().objects.size(), std::size_t(3));
+        QCOMPARE(selected(), 0); // kept through an edit that adds an object
         stack->undo();
         QVERIFY(window_->document()->scene() == dragged);
+        QCOMPARE(selected(), 0);
+        // Opening another scene selects nothing of it.
+        openAndWait(trefoil);
+        QCOMPARE(selected(), -1);
     }
 
     void dragOverUnderAndEscapeByMouse() {
