@@ -6,9 +6,16 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace ou::cli {
 namespace {
+
+std::string formatSeconds(double s) {
+    std::ostringstream out;
+    out << s << " s";
+    return out.str();
+}
 
 nlohmann::json fractionJson(const Scene& scene, const std::optional<FractionRef>& f) {
     if (!f) {
@@ -34,6 +41,19 @@ int runDrag(const Args& args) {
     if (!target) {
         error("drag", "--to needs X,Y (two finite numbers), not '" + *to + "'");
         return BadInput;
+    }
+    if (std::abs(target->x()) > maxSceneCoordinate || std::abs(target->y()) > maxSceneCoordinate) {
+        error("drag", "--to " + *to + " lies beyond the " + std::to_string(int(maxSceneCoordinate)) +
+                          " scene units a scene may span");
+        return BadInput;
+    }
+    double timeLimit = 60.0;
+    if (const auto t = args.option("time-limit")) {
+        timeLimit = parseNumber(*t).value_or(-1.0);
+        if (!(timeLimit > 0)) {
+            error("drag", "--time-limit: expected a positive number of seconds, got \"" + *t + "\"");
+            return BadInput;
+        }
     }
     const auto index = parseWhole(*fraction);
     if (!index) {
@@ -68,8 +88,15 @@ int runDrag(const Args& args) {
     drag::LayerDragOptions options;
     options.mode = args.flag("under") ? drag::DragMode::Under : drag::DragMode::Over;
     options.intact = args.flag("intact");
-    const drag::DragReport report =
-        drag::dragAlong(*scene, static_cast<int>(*object), static_cast<int>(*index), *target, options, steps);
+    const drag::DragReport report = drag::dragAlong(
+        *scene, static_cast<int>(*object), static_cast<int>(*index), *target, options, steps, timeLimit);
+    if (report.cutShort) {
+        error("drag",
+              "the drag took longer than " + formatSeconds(timeLimit) + " and was stopped after " +
+                  std::to_string(report.dragSteps) + " of its " + std::to_string(report.plannedSteps) +
+                  " steps; nothing was written (a shorter path, fewer --steps or a longer --time-limit)");
+        return CannotDo;
+    }
     if (!report.problems.empty()) {
         error("drag", "the drag failed and nothing was written: the result would not be physically whole (" +
                           report.problems.front() + ")");
@@ -104,13 +131,16 @@ const Registrar dragCommand{
     {"drag",
      "Drag a fraction (sphere or vertex) along a straight path, passing over (or under) what it meets, then "
      "settle.",
-     "SCENE --object ID --fraction K --to X,Y [--under] [--intact] [--steps N] -o OUT [--json]",
+     "SCENE --object ID --fraction K --to X,Y [--under] [--intact] [--steps N] [--time-limit S] -o OUT "
+     "[--json]",
      {{"object", true, "id of the dragged object", "ID"},
       {"fraction", true, "sphere (rope) or vertex (cloth) index", "K"},
       {"to", true, "where the fraction goes, in the top view", "X,Y"},
       {"under", false, "pass under what it meets (default: over)"},
       {"intact", false, "move the whole object rigidly (default: the rest follows the fraction)"},
       {"steps", true, "drag steps (default: no step longer than a quarter radius or thickness)", "N"},
+      {"time-limit", true, "stop a drag that takes longer than this, changing nothing (default 60)",
+       "SECONDS"},
       {"output", true, "the result (also -o)", "OUT"},
       {"json", false, "print the drag and settle report as JSON"}},
      runDrag}};

@@ -29,7 +29,7 @@ int runIdentify(const Args& args) {
     }
     const knot::KnotIdentification id = knot::inConvention(knot::identify(*scene, options), *convention);
     for (const std::string& w : id.warnings) {
-        std::cerr << "warning: " << w << std::endl;
+        std::cerr << "warning: " << args.positional[0] << ": " << w << std::endl;
     }
     if (args.flag("json")) {
         nlohmann::json lk = nlohmann::json::array();

@@ -20,7 +20,9 @@ std::optional<std::pair<int, int>> parseGrid(const std::string& text) {
         std::size_t a = 0, b = 0;
         const int columns = std::stoi(text.substr(0, x), &a);
         const int rows = std::stoi(text.substr(x + 1), &b);
-        if (a != x || b != text.size() - x - 1 || columns < 1 || rows < 1 || columns * rows > 64) {
+        // Each factor before their product: 65536 × 65536 overflowed an int to 0.
+        if (a != x || b != text.size() - x - 1 || columns < 1 || rows < 1 || columns > 64 || rows > 64 ||
+            columns * rows > 64) {
             return std::nullopt;
         }
         return std::make_pair(columns, rows);

@@ -53,11 +53,7 @@ int runSwap(const Args& args) {
         }
     }
     if (const auto limit = args.option("time-limit")) {
-        try {
-            options.timeLimitSeconds = std::stod(*limit);
-        } catch (const std::exception&) {
-            options.timeLimitSeconds = -1;
-        }
+        options.timeLimitSeconds = parseNumber(*limit).value_or(-1.0);
         if (!(options.timeLimitSeconds > 0)) {
             error("swap", "--time-limit: expected a positive number of seconds, got \"" + *limit + "\"");
             return BadInput;

@@ -6,6 +6,7 @@
 #include "swap/LayerOrder.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -538,18 +539,32 @@ int defaultDragSteps(const Scene& scene, int object, int point, const Vec2& to) 
     if (!std::isfinite(distance)) {
         return 1;
     }
-    return std::clamp(static_cast<int>(std::ceil(distance / (0.25 * size))), 1, 1'000'000);
+    // Clamped before the cast: a path 1e15 long overflowed an int and dragged in one step.
+    return static_cast<int>(std::clamp(std::ceil(distance / (0.25 * size)), 1.0, 1'000'000.0));
 }
 
 DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to, const LayerDragOptions& options,
-                     int steps) {
+                     int steps, double timeLimitSeconds) {
     DragReport report;
     if (steps <= 0) {
         steps = defaultDragSteps(scene, object, point, to);
     }
+    report.plannedSteps = steps;
+    const auto started = std::chrono::steady_clock::now();
+    const auto late = [&] {
+        return timeLimitSeconds > 0 &&
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >
+                   timeLimitSeconds;
+    };
+    Scene before = timeLimitSeconds > 0 ? scene.clone() : Scene{};
     LayerDrag drag(scene, object, point, options);
     const Vec2 from = scene.objects[object].points()[point].head<2>();
     for (int k = 1; k <= steps; ++k) {
+        if ((k & 15) == 0 && late()) {
+            report.cutShort = true;
+            scene = std::move(before);
+            return report;
+        }
         const double t = static_cast<double>(k) / steps;
         const DepthDecision d = drag.moveTo(from + t * (to - from));
         if (d.lower) {

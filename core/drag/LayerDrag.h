@@ -138,14 +138,20 @@ struct DragReport {
     /// What makes the result not physically whole (check::checkScene: kinks, strands or cloth through each
     /// other, stretch against the scene before), when the scene before was whole; empty when it is.
     std::vector<std::string> problems;
+    /// The drag steps the path asked for, and whether the time limit stopped the drag before them (the
+    /// scene is then left as it was).
+    int plannedSteps = 0;
+    bool cutShort = false;
 };
 
 /// Drag `point` of object `object` along the straight path to `to` (x, y) in `steps` drag steps (0: enough
 /// that no step moves more than a quarter of the radius or thickness), then settle, and check the result.
+/// A drag that would take longer than `timeLimitSeconds` (> 0; wall clock) stops there, changes nothing and
+/// says so (`cutShort`).
 DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to,
-                     const LayerDragOptions& options = {}, int steps = 0);
+                     const LayerDragOptions& options = {}, int steps = 0, double timeLimitSeconds = 0.0);
 
-/// The number of steps `dragAlong` takes by default for that path.
+/// The number of steps `dragAlong` takes by default for that path (at most 1,000,000).
 int defaultDragSteps(const Scene& scene, int object, int point, const Vec2& to);
 
 } // namespace ou::drag

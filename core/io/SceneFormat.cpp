@@ -82,6 +82,10 @@ double positiveNumber(const Json& value, const std::string& path) {
     if (!(x > 0.0)) {
         fail(path, "must be greater than 0, got " + formatNumber(x));
     }
+    if (x > maxSceneCoordinate) {
+        fail(path, formatNumber(x) + " is more than the " + formatNumber(maxSceneCoordinate) +
+                       " scene units a scene may span");
+    }
     return x;
 }
 
@@ -92,8 +96,16 @@ Vec3 point(const Json& value, const std::string& path) {
     if (value.size() != 3) {
         fail(path, "expected a point of 3 coordinates, got " + std::to_string(value.size()));
     }
-    return Vec3(finiteNumber(value[0], index(path, 0)), finiteNumber(value[1], index(path, 1)),
-                finiteNumber(value[2], index(path, 2)));
+    const Vec3 p(finiteNumber(value[0], index(path, 0)), finiteNumber(value[1], index(path, 1)),
+                 finiteNumber(value[2], index(path, 2)));
+    for (int k = 0; k < 3; ++k) {
+        if (std::abs(p[k]) > maxSceneCoordinate) {
+            fail(index(path, std::size_t(k)), formatNumber(p[k]) + " lies beyond the " +
+                                                  formatNumber(maxSceneCoordinate) +
+                                                  " scene units a scene may span");
+        }
+    }
+    return p;
 }
 
 const Json& array(const Json& object, const std::string& key, const std::string& path) {
@@ -141,7 +153,7 @@ void normalizeRope(Rope& rope, const std::string& path, ElementBudget& budget,
     }
     const std::size_t minimum = rope.closed ? 3 : 2;
     if (merged.size() < minimum) {
-        fail(member(path, "points"), "a " + std::string(rope.closed ? "closed" : "open") +
+        fail(member(path, "points"), std::string(rope.closed ? "a closed" : "an open") +
                                          " rope needs at least " + std::to_string(minimum) +
                                          " distinct points");
     }
@@ -384,7 +396,7 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
         budget.take(points.size(), ppath);
         const std::size_t minimum = rope.closed ? 3 : 2;
         if (points.size() < minimum) {
-            fail(ppath, "a " + std::string(rope.closed ? "closed" : "open") + " rope needs at least " +
+            fail(ppath, std::string(rope.closed ? "a closed" : "an open") + " rope needs at least " +
                             std::to_string(minimum) + " points, got " + std::to_string(points.size()));
         }
         rope.points.reserve(points.size());
@@ -449,6 +461,68 @@ std::string lineColumn(std::string_view text, std::size_t offset) {
     return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
+/// The arrays of exactly three numbers in a JSON text (outside strings), in one pass: what the scene's
+/// points, vertices and faces are.
+std::size_t countNumberTriples(std::string_view text) {
+    struct Open {
+        int children = 0;
+        bool allNumbers = true;
+        bool empty = true;
+    };
+    std::vector<Open> stack;
+    std::size_t triples = 0;
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') {
+                ++i;
+            } else if (c == '"') {
+                inString = false;
+            }
+            continue;
+        }
+        switch (c) {
+        case '"':
+            inString = true;
+            if (!stack.empty()) {
+                stack.back().allNumbers = false;
+                stack.back().empty = false;
+            }
+            break;
+        case '[':
+        case '{':
+            if (!stack.empty()) {
+                stack.back().allNumbers = false;
+                stack.back().empty = false;
+            }
+            stack.push_back({0, c == '[', true});
+            break;
+        case ']':
+        case '}':
+            if (!stack.empty()) {
+                const Open open = stack.back();
+                stack.pop_back();
+                if (c == ']' && open.allNumbers && !open.empty && open.children + 1 == 3) {
+                    ++triples;
+                }
+            }
+            break;
+        case ',':
+            if (!stack.empty()) {
+                ++stack.back().children;
+            }
+            break;
+        default:
+            if (!stack.empty() && c != ' ' && c != '\n' && c != '\r' && c != '\t') {
+                stack.back().empty = false;
+            }
+            break;
+        }
+    }
+    return triples;
+}
+
 struct TooDeep {
     std::size_t offset;
 };
@@ -462,12 +536,25 @@ SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& f
     auto error = [&](const std::string& where, const std::string& what) {
         result.scene.reset();
         result.error = name + ": " + (where.empty() ? "" : where + ": ") + what;
+        // What was gathered before the refusal names the file as well.
+        for (std::string& w : result.warnings) {
+            if (w.rfind(name + ": ", 0) != 0) {
+                w = name + ": " + w;
+            }
+        }
         return std::move(result);
     };
     if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
         return error("", "the file is empty");
     }
 
+    // Too many elements, before anything is parsed: every point, vertex and face is an array of three
+    // numbers, counted in one pass over the bytes, about a tenth of the parse (a 10,000,001-point scene took
+    // 16 s and 1.6 GB to be refused after parsing).
+    if (const std::size_t triples = countNumberTriples(text); triples > options.maxElements) {
+        return error("", "the scene has more than " + std::to_string(options.maxElements) +
+                             " elements (points, vertices, faces): it holds " + std::to_string(triples));
+    }
     Json root;
     try {
         // Refuse deep nesting while parsing, before anything deep is built.
@@ -482,6 +569,7 @@ SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& f
         });
     } catch (const TooDeep&) {
         return error("", "the JSON is nested deeper than " + std::to_string(options.maxDepth) + " levels");
+
     } catch (const Json::parse_error& e) {
         const bool atEnd = e.byte >= text.size();
         std::string what = e.what();
@@ -695,6 +783,33 @@ std::string serializeScene(const Scene& scene) {
 }
 
 std::string saveScene(const Scene& scene, const std::filesystem::path& file) {
+    // Never a file the loader would refuse.
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        for (const Vec3& p : scene.objects[k].points()) {
+            if (!p.allFinite() || p.cwiseAbs().maxCoeff() > maxSceneCoordinate) {
+                return file.string() + ": not saved: objects[" + std::to_string(k) +
+                       "] has a point that is not finite or lies beyond " + formatNumber(maxSceneCoordinate) +
+                       " scene units";
+            }
+        }
+    }
+    // A device, a FIFO or anything else that is not a regular file is written to directly: the save through
+    // a temporary file and a rename would replace it by a regular file (-o /dev/null as root).
+    std::error_code ec;
+    const auto status = std::filesystem::status(file, ec);
+    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        if (std::filesystem::is_directory(status)) {
+            return file.string() + ": cannot write: it is a folder";
+        }
+        const std::string text = serializeScene(scene);
+        QFile out(QString::fromStdString(file.string()));
+        if (!out.open(QIODevice::WriteOnly) ||
+            out.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
+            !out.flush()) {
+            return file.string() + ": cannot write: " + out.errorString().toStdString();
+        }
+        return {};
+    }
     const std::string text = serializeScene(scene);
     QSaveFile out(QString::fromStdString(file.string()));
     if (!out.open(QIODevice::WriteOnly)) {

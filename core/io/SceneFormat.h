@@ -32,6 +32,11 @@ struct SceneLoadResult {
     bool ok() const { return scene.has_value(); }
 };
 
+/// No coordinate of a point or vertex may lie farther from the origin than this, in scene units: beyond it
+/// the geometry means nothing (lengths and products overflow, spacings vanish in rounding). The loader
+/// refuses such a file and saveScene never writes one.
+constexpr double maxSceneCoordinate = 1e6;
+
 /// A colour as the format writes it: "#rrggbb".
 bool isSceneColor(const std::string& text);
 

@@ -302,7 +302,12 @@ std::string writeStepImages(const Scene& scene, const std::filesystem::path& bas
     // The diagram's aspect, plus the title and caption band on top.
     const int height = std::clamp(int(std::lround(width * size.y() / size.x() / 0.8)), 16, 4 * width);
     for (std::size_t i = 0; i < sheet.steps.size(); ++i) {
-        const std::filesystem::path file = stepFileName(base, i, sheet.steps.size());
+        // A base name without a suffix takes the format's ("steps" gives "steps-01.png").
+        std::filesystem::path named = base;
+        if (!named.has_extension()) {
+            named += "." + format;
+        }
+        const std::filesystem::path file = stepFileName(named, i, sheet.steps.size());
         QSaveFile out(QString::fromStdString(file.string()));
         if (!out.open(QIODevice::WriteOnly)) {
             return file.string() + ": cannot write: " + out.errorString().toStdString();

@@ -22,9 +22,17 @@ struct Deadline {
     Clock::time_point end;
     const std::atomic<bool>* cancel;
     explicit Deadline(const SearchOptions& options)
-        : end(Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double>(options.timeLimitSeconds))),
-          cancel(options.cancel) {}
+        : end(endAfter(options.timeLimitSeconds)), cancel(options.cancel) {}
+    /// Now plus the limit, or never for a limit too long for the clock (inf or 1e300 seconds overflowed).
+    static Clock::time_point endAfter(double seconds) {
+        // A year: longer than any search is let run, and far inside the clock's range.
+        constexpr double longest = 365.0 * 24 * 3600;
+        if (!(seconds < longest)) {
+            return Clock::time_point::max();
+        }
+        return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                  std::chrono::duration<double>(std::max(0.0, seconds)));
+    }
     bool passed() const {
         return (cancel != nullptr && cancel->load(std::memory_order_relaxed)) || Clock::now() >= end;
     }

@@ -442,20 +442,52 @@ private Q_SLOTS:
                   R"({"kind": "rope", "id": "s", "radius": 1, "points": [[0,0,1],[1,0,1],[2,0,1]]})"),
             "big.ovu", options);
         QVERIFY(!result.ok());
-        QVERIFY2(
-            QString::fromStdString(result.error).contains("objects[1].points: the scene has more than 5"),
-            result.error.c_str());
+        // Refused before the JSON is parsed, counting its points, vertices and faces.
+        QVERIFY2(QString::fromStdString(result.error).contains("the scene has more than 5 elements") &&
+                     QString::fromStdString(result.error).contains("it holds 6"),
+                 result.error.c_str());
         // The default limit is ten million.
         QCOMPARE(SceneLoadOptions{}.maxElements, std::size_t(10'000'000));
-        // The spheres a rope is resampled into count too, before they are made: two points 1e15 apart (as a
-        // simulation that ran away once wrote) would ask for 2e15 spheres.
+        // The spheres a rope is resampled into count too, before they are made: two points 1e5 apart on a
+        // rope of radius 1e-4 would ask for a billion spheres (fuzzing: 4.2 GB and 30 s, or bad_alloc).
         const auto far = parseScene(
-            scene(R"({"kind": "rope", "id": "r", "radius": 0.5, "points": [[0,0,0.5],[1e15,0,0.5]]})"),
+            scene(R"({"kind": "rope", "id": "r", "radius": 1e-4, "points": [[0,0,0.5],[1e5,0,0.5]]})"),
             "far.ovu");
         QVERIFY(!far.ok());
         QVERIFY2(
             QString::fromStdString(far.error).contains("objects[0].points: the scene has more than 10000000"),
             far.error.c_str());
+        // Coordinates beyond a million scene units mean nothing (1.8e19 turned a rope into one point):
+        // refused, where they are.
+        const auto huge = parseScene(
+            scene(
+                R"({"kind": "rope", "id": "r", "radius": 0.5, "points": [[0,0,0.5],[1,0,0.5],[1.8e19,0,0.5]]})"),
+            "huge.ovu");
+        QVERIFY(!huge.ok());
+        QVERIFY2(QString::fromStdString(huge.error).contains("objects[0].points[2][0]: 1.8e+19 lies beyond"),
+                 huge.error.c_str());
+        const auto wide = parseScene(
+            scene(R"({"kind": "rope", "id": "r", "radius": 1e7, "points": [[0,0,0],[1,0,0]]})"), "wide.ovu");
+        QVERIFY(!wide.ok() && QString::fromStdString(wide.error).contains("objects[0].radius"));
+    }
+
+    void savingNeverReplacesADeviceAndNeverWritesWhatCannotBeRead() {
+        // -o /dev/null writes to the device (a save through a temporary file and a rename made it a
+        // regular file, as root); a scene with a point beyond the limit is not written at all.
+        Scene s = test::loadExample("trefoil.ovu");
+        QCOMPARE(QString::fromStdString(saveScene(s, "/dev/null")), QString());
+        QVERIFY(!std::filesystem::is_regular_file("/dev/null"));
+        QVERIFY(std::filesystem::is_character_file("/dev/null"));
+        QTemporaryDir dir;
+        const std::filesystem::path file = dir.filePath("t.ovu").toStdString();
+        QCOMPARE(QString::fromStdString(saveScene(s, file)), QString());
+        const auto before = std::filesystem::file_size(file);
+        s.objects[0].rope().points[3].x() = 2e6;
+        const std::string refused = saveScene(s, file);
+        QVERIFY2(QString::fromStdString(refused).contains("not saved"), refused.c_str());
+        QCOMPARE(std::filesystem::file_size(file), before);
+        QVERIFY(loadScene(file).ok());
+        QVERIFY(!saveScene(s, dir.path().toStdString()).empty()); // a folder
     }
 
     void missingFileAndFolder() {

@@ -1,0 +1,188 @@
+// What fuzzing overunder-cli broke (issue 18), each through the real executable and real files: a clear
+// message and an exit code, nothing written, never a crash, a hang or a damaged device.
+
+#include "TestSupport.h"
+#include "io/SceneFormat.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <filesystem>
+
+using namespace ou;
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QString err;
+    qint64 ms = 0;
+};
+
+Run cli(const QStringList& args, int timeoutMs = 60000) {
+    QProcess p;
+    QElapsedTimer clock;
+    clock.start();
+    p.start(QStringLiteral(OVERUNDER_CLI), args);
+    Run r;
+    if (p.waitForFinished(timeoutMs)) {
+        r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2; // -2: killed by a signal
+        r.err = QString::fromUtf8(p.readAllStandardError());
+    } else {
+        p.kill();
+        p.waitForFinished();
+    }
+    r.ms = clock.elapsed();
+    return r;
+}
+
+const QString trefoil = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/trefoil.ovu");
+const QString steps = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/overhand-steps.ovu");
+
+void write(const QString& file, const QByteArray& text) {
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(text);
+}
+
+} // namespace
+
+class TestCliHardening : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void gridFactorsAreCheckedBeforeTheirProduct() {
+        // 65536 × 65536 overflowed int to 0 and passed the check; the sheet then divided by zero (SIGFPE).
+        QTemporaryDir dir;
+        for (const char* grid : {"65536x65536", "46341x46341", "65x1", "0x3"}) {
+            const Run r =
+                cli({"steps", steps, "--format", "pdf", "--grid", grid, "-o", dir.filePath("s.pdf")});
+            QVERIFY2(r.code == 2 && r.err.contains("--grid needs"), qPrintable(QString(grid) + ": " + r.err));
+            QVERIFY(!QFile::exists(dir.filePath("s.pdf")));
+        }
+        QCOMPARE(cli({"steps", steps, "--format", "pdf", "--grid", "8x8", "-o", dir.filePath("s.pdf")}).code,
+                 0);
+    }
+
+    void stepImagesWithoutASuffixTakeTheFormats() {
+        QTemporaryDir dir;
+        const Run r = cli({"steps", steps, "--format", "png", "-o", dir.filePath("sheet")});
+        QCOMPARE(r.code, 0);
+        QVERIFY(QFileInfo(dir.filePath("sheet-01.png")).size() > 1000);
+        QVERIFY(!QFile::exists(dir.filePath("sheet-01")));
+    }
+
+    void hugeCoordinatesAndRadiiAreRefusedWhereTheyAre() {
+        // One coordinate of 1.8e19 turned a closed rope into one point, and settle wrote a file that did not
+        // load again.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("huge.ovu");
+        write(file, R"({"format": "overunder-scene", "version": 1, "objects": [{"kind": "rope", "id": "r",
+            "radius": 0.5, "closed": true, "points": [[0,0,0.5],[1,0,0.5],[1.8e19,1,0.5],[0,1,0.5]]}]})");
+        for (const QStringList& args :
+             {QStringList{"info", file}, QStringList{"settle", file, "-o", dir.filePath("o.ovu")},
+              QStringList{"identify", file},
+              QStringList{"export", file, "--format", "pd", "-o", dir.filePath("o.txt")}}) {
+            const Run r = cli(args);
+            QVERIFY2(r.code == 2 && r.err.contains("objects[0].points[2][0]: 1.8e+19 lies beyond the 1e+06"),
+                     qPrintable(args.first() + ": " + r.err));
+        }
+        QVERIFY(!QFile::exists(dir.filePath("o.ovu")) && !QFile::exists(dir.filePath("o.txt")));
+    }
+
+    void ropesResampledPastTheLimitAreRefusedBeforeTheyAreMade() {
+        // A two-point rope 1e5 long of radius 1e-4 asked for a billion spheres (4.2 GB, or bad_alloc).
+        QTemporaryDir dir;
+        const QString file = dir.filePath("long.ovu");
+        write(file, R"({"format": "overunder-scene", "version": 1, "objects": [{"kind": "rope", "id": "r",
+            "radius": 1e-4, "points": [[0,0,0.5],[1e5,0,0.5]]}]})");
+        const Run r = cli({"info", file});
+        QVERIFY2(r.code == 2 && r.err.contains("more than 10000000") && r.ms < 10000, qPrintable(r.err));
+    }
+
+    void aSceneOfTooManyPointsIsRefusedBeforeItIsParsed() {
+        // 10,000,001 points: refused after 16 s and 1.6 GB before; counted before parsing now.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("many.ovu");
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(R"({"format": "overunder-scene", "version": 1, "objects": [{"kind": "rope", "id": "r",
+                "radius": 0.5, "points": [)");
+            QByteArray chunk;
+            for (int i = 0; i < 100000; ++i) {
+                chunk += "[1,2,0.5],";
+            }
+            for (int k = 0; k < 100; ++k) {
+                f.write(chunk);
+            }
+            f.write("[1,2,0.5]]}]}");
+        }
+        const Run r = cli({"info", file});
+        QVERIFY2(r.code == 2 && r.err.contains("more than 10000000 elements") &&
+                     r.err.contains("it holds 10000001"),
+                 qPrintable(r.err));
+        QVERIFY2(r.ms < 8000, qPrintable(QString("%1 ms").arg(r.ms)));
+    }
+
+    void savingToADeviceWritesToItAndNeverReplacesIt() {
+        // As root, -o /dev/null turned the device into a regular file (the save renames a temporary file).
+        const Run r = cli({"settle", trefoil, "-o", "/dev/null"});
+        QCOMPARE(r.code, 0);
+        QVERIFY(std::filesystem::is_character_file("/dev/null"));
+        const Run full = cli({"settle", trefoil, "-o", "/dev/full"});
+        QVERIFY2(full.code != 0 && full.code != -2 && full.err.contains("/dev/full"), qPrintable(full.err));
+        QVERIFY(std::filesystem::is_character_file("/dev/full"));
+    }
+
+    void warningsNameTheFileEvenWhenTheLoadIsRefused() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("bad.ovu");
+        write(file, R"({"format": "overunder-scene", "version": 1, "objects": [
+            {"kind": "rope", "id": "r", "radius": 0.5, "points": [[0,0,0.5],[0,0,0.5],[0.4,0,0.5]]},
+            {"kind": "rope", "id": "s", "radius": -1, "points": [[0,0,0.5],[0.4,0,0.5]]}]})");
+        const Run r = cli({"info", file});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("warning: " + file + ": objects[0]: merged 1 coincident point(s)"),
+                 qPrintable(r.err));
+        write(file, R"({"format": "overunder-scene", "version": 1, "objects": [
+            {"kind": "rope", "id": "r", "radius": 0.5, "points": [[0,0,0.5],[0,0,0.5]]}]})");
+        const Run open = cli({"info", file});
+        QVERIFY2(open.code == 2 && open.err.contains("an open rope needs at least 2"), qPrintable(open.err));
+    }
+
+    void dragsAreBounded() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("d.ovu");
+        // --to 1e15 overflowed an int cast and dragged in one step: beyond the scene's span, refused.
+        Run r = cli({"drag", trefoil, "--object", "rope-1", "--fraction", "0", "--to", "1e15,0", "-o", out});
+        QVERIFY2(r.code == 2 && r.err.contains("lies beyond"), qPrintable(r.err));
+        // A path that would run for minutes stops at the time limit, writes nothing and says so.
+        r = cli({"drag", trefoil, "--object", "rope-1", "--fraction", "0", "--to", "1e5,0", "--time-limit",
+                 "1", "-o", out});
+        QVERIFY2(r.code == 1 && r.err.contains("was stopped after") && r.ms < 20000, qPrintable(r.err));
+        r = cli({"drag", trefoil, "--object", "rope-1", "--fraction", "0", "--to", "3,0", "--steps",
+                 "1000000", "--time-limit", "1", "-o", out});
+        QVERIFY2(r.code == 1 && r.err.contains("of its 1000000 steps"), qPrintable(r.err));
+        QVERIFY(!QFile::exists(out));
+        r = cli({"drag", trefoil, "--object", "rope-1", "--fraction", "0", "--to", "3,0", "--time-limit", "0",
+                 "-o", out});
+        QVERIFY2(r.code == 2 && r.err.contains("--time-limit"), qPrintable(r.err));
+    }
+
+    void aSwapTimeLimitTooLongForTheClockIsNoLimit() {
+        // inf or 1e300 seconds overflowed the deadline, which then lay in the past.
+        QTemporaryDir dir;
+        Run r = cli(
+            {"swap", trefoil, "--at", "-3.88,-2.17", "--time-limit", "1e300", "-o", dir.filePath("s.ovu")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        r = cli({"swap", trefoil, "--at", "-3.88,-2.17", "--time-limit", "inf", "-o", dir.filePath("s.ovu")});
+        QVERIFY2(r.code == 2 && r.err.contains("--time-limit"), qPrintable(r.err));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliHardening)
+#include "test_cli_hardening.moc"
