@@ -23,7 +23,6 @@ endif()
 
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Svg)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(OpenMesh REQUIRED) # Debian's config has no version file: no version here.
 find_package(nlohmann_json REQUIRED)
 find_package(CGAL REQUIRED)
 

@@ -11,7 +11,7 @@ add_library(overunder::core ALIAS overunder_core)
 target_include_directories(overunder_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(overunder_core
     PUBLIC Qt6::Core Qt6::Gui Qt6::Svg Eigen3::Eigen nlohmann_json::nlohmann_json
-    PRIVATE OpenMeshCore regina::engine)
+    PRIVATE regina::engine)
 target_compile_definitions(overunder_core PUBLIC QT_NO_KEYWORDS
     PRIVATE OVERUNDER_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 overunder_target_defaults(overunder_core)

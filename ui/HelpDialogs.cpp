@@ -38,8 +38,7 @@ QString aboutText() {
                "physically whole.</p>"
                "<p>After the paper <i>Apparent Layer Operations for the Manipulation of Deformable "
                "Objects</i>.</p>"
-               "<p>Built with Qt %2, CGAL (planar maps), Regina (knot invariants), Eigen %3 and "
-               "OpenMesh.</p>")
+               "<p>Built with Qt %2, CGAL (planar maps), Regina (knot invariants) and Eigen %3.</p>")
         .arg(QStringLiteral(OVERUNDER_VERSION), QString::fromLatin1(qVersion()),
              QStringLiteral("%1.%2.%3")
                  .arg(EIGEN_WORLD_VERSION)

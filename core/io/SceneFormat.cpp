@@ -207,7 +207,7 @@ void readCloth(const Json& object, const std::string& path, const std::filesyste
         if (ec || !isInside(folder, target)) {
             fail(member(path, "mesh"), "the mesh file '" + name + "' is outside the scene's folder");
         }
-        ImportedMesh imported = importMesh(target);
+        ImportedMesh imported = importMesh(target, budget.limit - std::min(budget.limit, budget.used));
         if (!imported.error.empty()) {
             fail(member(path, "mesh"), "'" + name + "': " + imported.error);
         }
