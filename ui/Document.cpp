@@ -6,7 +6,13 @@ namespace ou::ui {
 
 Document::Document(QObject* parent) : QObject(parent) {}
 
+void Document::restore(Scene scene, const QString& filePath) {
+    reset(std::move(scene), filePath);
+    recovered_ = true;
+}
+
 void Document::reset(Scene scene, const QString& filePath) {
+    recovered_ = false;
     undoStack_.clear();
     scene_ = std::move(scene);
     filePath_ = filePath;
@@ -22,6 +28,7 @@ QString Document::saveAs(const QString& filePath) {
         return QString::fromStdString(error);
     }
     filePath_ = filePath;
+    recovered_ = false;
     undoStack_.setClean();
     Q_EMIT filePathChanged(filePath_);
     return {};

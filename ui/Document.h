@@ -25,10 +25,12 @@ public:
     /// The file the scene was loaded from or saved to; empty for a new scene.
     QString filePath() const { return filePath_; }
     /// True when the scene differs from the file (the undo stack is not at its clean index).
-    bool isModified() const { return !undoStack_.isClean(); }
+    bool isModified() const { return recovered_ || !undoStack_.isClean(); }
 
     /// Start over with `scene` from `filePath` (empty: untitled); clears the undo history.
     void reset(Scene scene, const QString& filePath);
+    /// As reset, for a scene recovered after a crash: it stays modified until it is saved.
+    void restore(Scene scene, const QString& filePath);
     /// Save through ou::saveScene (temporary file and rename). Returns an empty string or the message.
     QString saveAs(const QString& filePath);
 
@@ -58,6 +60,7 @@ private:
     Scene scene_;
     QString filePath_;
     QUndoStack undoStack_;
+    bool recovered_ = false;
 };
 
 } // namespace ou::ui

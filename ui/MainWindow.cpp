@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "Autosave.h"
 #include "ExportDialogs.h"
 #include "HelpDialogs.h"
 #include "KnotStatus.h"
@@ -34,6 +35,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QTreeView>
@@ -95,6 +97,9 @@ MainWindow::MainWindow(QWidget* parent)
     qApp->installEventFilter(this);
     setTool(swapTool_);
     updateTitle();
+    autosave_ =
+        new Autosave(document_, QStandardPaths::writableLocation(QStandardPaths::AppDataLocation), this);
+    connect(document_->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateTitle);
     // The window's size and its docks as the user left them.
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -664,6 +669,8 @@ bool MainWindow::saveAs(const QString& path) {
         return false;
     }
     addRecentFile(QFileInfo(path).absoluteFilePath());
+    autosave_->discard();
+    updateTitle();
     statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
     return true;
 }
@@ -702,8 +709,36 @@ void MainWindow::updateRecentMenu() {
     recentMenu_->setEnabled(!files.isEmpty());
 }
 
+bool MainWindow::offerRecovery() {
+    std::optional<Autosave::Recovered> recovered = autosave_->pending();
+    if (!recovered) {
+        return false;
+    }
+    const QString name = recovered->originalPath.isEmpty() ? tr("an untitled scene")
+                                                           : QFileInfo(recovered->originalPath).fileName();
+    const QString question = tr("Overunder did not close properly. Restore the unsaved changes to %1, "
+                                "autosaved at %2?")
+                                 .arg(name, recovered->savedAt);
+    const QMessageBox::StandardButton answer =
+        recoveryHandler_ ? recoveryHandler_(question)
+                         : QMessageBox::question(this, tr("Restore unsaved changes"), question,
+                                                 QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer != QMessageBox::Yes) {
+        autosave_->discard();
+        return false;
+    }
+    selectedIds_.clear();
+    document_->restore(std::move(recovered->scene), recovered->originalPath);
+    viewport_->viewTop();
+    updateTitle();
+    statusBar()->showMessage(tr("Restored the unsaved changes to %1; save them to keep them").arg(name),
+                             8000);
+    return true;
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (maybeSave()) {
+        autosave_->discard(); // a clean exit leaves nothing to recover
         QSettings settings;
         settings.setValue("window/geometry", saveGeometry());
         settings.setValue("window/state", saveState());

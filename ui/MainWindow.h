@@ -24,6 +24,7 @@ class QUndoView;
 
 namespace ou::ui {
 
+class Autosave;
 class DragTool;
 class DrawRopeTool;
 class KnotStatus;
@@ -89,6 +90,13 @@ public:
     void setUnsavedChangesHandler(std::function<QMessageBox::StandardButton()> handler) {
         unsavedChangesHandler_ = std::move(handler);
     }
+    /// After a session that did not end cleanly: offer the scene its autosave kept (Restore or Discard, or
+    /// what the recovery handler answers: Yes restores). Returns true when it was restored.
+    bool offerRecovery();
+    void setRecoveryHandler(std::function<QMessageBox::StandardButton(const QString& question)> handler) {
+        recoveryHandler_ = std::move(handler);
+    }
+    Autosave* autosave() { return autosave_; }
     /// When false, errors are not shown in a message box, only emitted and written to the status bar.
     void setErrorDialogsEnabled(bool enabled) { errorDialogs_ = enabled; }
 
@@ -169,6 +177,8 @@ private:
     QString lastError_;
     bool errorDialogs_ = true;
     std::function<QMessageBox::StandardButton()> unsavedChangesHandler_;
+    std::function<QMessageBox::StandardButton(const QString&)> recoveryHandler_;
+    Autosave* autosave_ = nullptr;
 };
 
 } // namespace ou::ui

@@ -21,7 +21,8 @@ int main(int argc, char* argv[]) {
 
     ou::ui::MainWindow window;
     window.show();
-    if (!parser.positionalArguments().isEmpty()) {
+    // What a crash or a kill left unsaved comes first.
+    if (!window.offerRecovery() && !parser.positionalArguments().isEmpty()) {
         window.openFile(parser.positionalArguments().first());
     }
     return QApplication::exec();

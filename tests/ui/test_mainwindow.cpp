@@ -2,6 +2,7 @@
 // shows the loader's message and keeps the scene, the view draws, and mouse drags on the view draw and drag
 // ropes over and under, with undo and Escape restoring the scene exactly.
 
+#include "Autosave.h"
 #include "ExportDialogs.h"
 #include "HelpDialogs.h"
 #include "KnotStatus.h"
@@ -775,6 +776,55 @@ private Q_SLOTS:
         leftDrag(window_->viewport(), circle);
         QCOMPARE(window_->document()->scene().objects.size(), std::size_t(3));
         QVERIFY(window_->document()->scene().objects[2].rope().closed);
+    }
+
+    void autosaveKeepsWhatACrashWouldLose() {
+        // The window is destroyed without closing, as a kill leaves it: its autosave is found by the next.
+        window_->autosave()->discard();
+        window_->autosave()->setInterval(50);
+        openAndWait(trefoil);
+        QVERIFY(window_->offerRecovery() == false); // nothing to recover
+        window_->document()->undoStack()->push(renameCommand(window_->document(), 0, "Knot to keep"));
+        const Scene edited = window_->document()->scene().clone();
+        const QString recovery = window_->autosave()->recoveryFile();
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(recovery), 5000);
+        window_->autosave()->saveNow();
+        {
+            const SceneLoadResult kept = loadScene(recovery.toStdString());
+            QVERIFY(kept.ok() && *kept.scene == edited);
+        }
+        window_.reset(); // no close event: what a crash does
+        QVERIFY(QFileInfo::exists(recovery));
+
+        init();
+        QString asked;
+        window_->setRecoveryHandler([&](const QString& question) {
+            asked = question;
+            return QMessageBox::Yes;
+        });
+        QVERIFY(window_->offerRecovery());
+        QVERIFY2(asked.contains("trefoil.ovu"), qPrintable(asked));
+        QVERIFY(window_->document()->scene() == edited);
+        QVERIFY(window_->document()->isModified()); // recovered, not saved
+        QVERIFY(window_->windowTitle().startsWith("trefoil.ovu"));
+        QCOMPARE(window_->document()->filePath(), QFileInfo(trefoil).absoluteFilePath());
+        // Saving it keeps it and leaves nothing to recover.
+        QTemporaryDir dir;
+        QVERIFY(window_->saveAs(dir.filePath("kept.ovu")));
+        QVERIFY(!window_->document()->isModified());
+        QVERIFY(!QFileInfo::exists(recovery));
+
+        // Declined, it is gone; a clean exit leaves none either.
+        window_->autosave()->setInterval(50);
+        window_->document()->undoStack()->push(renameCommand(window_->document(), 0, "Again"));
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(recovery), 5000);
+        window_->setRecoveryHandler([](const QString&) { return QMessageBox::No; });
+        QVERIFY(!window_->offerRecovery());
+        QVERIFY(!QFileInfo::exists(recovery));
+        window_->document()->undoStack()->push(renameCommand(window_->document(), 0, "Once more"));
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(recovery), 5000);
+        QVERIFY(window_->close());
+        QVERIFY(!QFileInfo::exists(recovery));
     }
 
     void aDragKeepsTheSelectionAndItsEntryHoldsOnlyTheDraggedRope() {

@@ -1,0 +1,91 @@
+// Determinism (issue 18, as Box2D's test_determinism keeps): settling each example gives the same bytes on
+// every run and every commit. The hashes below are of the settled scenes as saveScene writes them; a change
+// to the physics that moves anything changes them, and they are then updated on purpose, in the same commit,
+// with the reason.
+//
+// To print the current hashes: OVERUNDER_PRINT_HASHES=1 test_determinism
+
+#include "TestSupport.h"
+#include "io/SceneFormat.h"
+#include "physics/Simulator.h"
+
+#include <QtTest>
+#include <cinttypes>
+#include <cstdio>
+
+using namespace ou;
+
+namespace {
+
+/// FNV-1a, 64 bits: the same on every machine and compiler, unlike std::hash.
+std::uint64_t fnv1a(const std::string& bytes) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (const unsigned char c : bytes) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+struct Expected {
+    const char* example;
+    std::uint64_t hash;
+    int steps;
+};
+
+// Session 16, after the simulation writes back only the objects that move.
+const Expected expected[] = {
+    {"bowline-steps.ovu", 0xaac6e1f04bd76894ull, 66},
+    {"cards.ovu", 0x6f06c393aa41d6c7ull, 30},
+    {"cinquefoil.ovu", 0x5673da275068afa4ull, 97},
+    {"figure-eight.ovu", 0x614f1c456d017aa6ull, 72},
+    {"hopf-link.ovu", 0x79af9805da4b5e31ull, 95},
+    {"napkin-half.ovu", 0xb00f5f96e79ba98cull, 37},
+    {"napkin.ovu", 0x6d4db873d88570d7ull, 274},
+    {"overhand-steps.ovu", 0xba96ae9f87a6e26bull, 10},
+    {"overhand.ovu", 0x763f6e63ad3b6d31ull, 97},
+    {"ribbon.ovu", 0xe1dde1274932a465ull, 70},
+    {"scarf.ovu", 0x4ebf871b50dd09ebull, 79},
+    {"spiral.ovu", 0xede8bf2251614956ull, 25},
+    {"square-knot-steps.ovu", 0x538a1082c3a51197ull, 43},
+    {"square-knot.ovu", 0x207e56bef44b0a36ull, 74},
+    {"tie.ovu", 0x2ce5769346680c44ull, 83},
+    {"trefoil.ovu", 0x897db7efd6b7d38dull, 96},
+};
+
+} // namespace
+
+class TestDeterminism : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void settlingEachExampleGivesTheSameBytes() {
+        const bool print = qEnvironmentVariableIsSet("OVERUNDER_PRINT_HASHES");
+        for (const Expected& e : expected) {
+            Scene scene = test::loadExample(e.example);
+            const physics::SettleReport report = physics::settle(scene);
+            const std::string bytes = serializeScene(scene);
+            const std::uint64_t hash = fnv1a(bytes);
+            if (print) {
+                std::printf("    {\"%s\", 0x%016" PRIx64 "ull, %d},\n", e.example, hash, report.steps);
+                continue;
+            }
+            // Twice in one process too: nothing carried over from one settle to the next.
+            Scene again = test::loadExample(e.example);
+            physics::settle(again);
+            QCOMPARE(fnv1a(serializeScene(again)), hash);
+            QVERIFY2(
+                hash == e.hash && report.steps == e.steps,
+                qPrintable(QString("%1: hash %2 in %3 steps, expected %4 in %5 (if the physics changed on "
+                                   "purpose, update the table)")
+                               .arg(e.example)
+                               .arg(hash, 16, 16, QChar('0'))
+                               .arg(report.steps)
+                               .arg(e.hash, 16, 16, QChar('0'))
+                               .arg(e.steps)));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestDeterminism)
+#include "test_determinism.moc"
