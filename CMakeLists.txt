@@ -12,6 +12,7 @@ endif()
 
 option(OVERUNDER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(OVERUNDER_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OVERUNDER_FUZZ "Build the libFuzzer target overunder-fuzz (clang; see scripts/fuzz)" OFF)
 
 # Every executable lands in <build>/bin/.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -43,14 +44,31 @@ function(overunder_target_defaults target)
     if(OVERUNDER_WARNINGS_AS_ERRORS)
         target_compile_options(${target} PRIVATE -Werror)
     endif()
+    # float-cast-overflow is not part of GCC's -fsanitize=undefined; it caught an unchecked cast of
+    # ceil(total / spacing) and of a drag's step count.
     if(OVERUNDER_SANITIZERS)
-        target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
-        target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+        target_compile_options(${target} PRIVATE -fsanitize=address,undefined,float-cast-overflow
+                                                 -fno-omit-frame-pointer)
+        target_link_options(${target} PRIVATE -fsanitize=address,undefined,float-cast-overflow)
+    endif()
+    if(OVERUNDER_FUZZ)
+        target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                                                 -fno-omit-frame-pointer)
+        target_link_options(${target} PRIVATE -fsanitize=address,undefined,float-cast-overflow)
     endif()
 endfunction()
 
 add_subdirectory(resources)
 add_subdirectory(core)
+if(OVERUNDER_FUZZ)
+    # The readers alone, instrumented for libFuzzer.
+    add_executable(overunder-fuzz tests/fuzz/fuzz_inputs.cpp)
+    target_link_libraries(overunder-fuzz PRIVATE overunder::core)
+    target_compile_definitions(overunder-fuzz PRIVATE OVERUNDER_FUZZING)
+    target_compile_options(overunder-fuzz PRIVATE -fsanitize=fuzzer,address,undefined,float-cast-overflow)
+    target_link_options(overunder-fuzz PRIVATE -fsanitize=fuzzer,address,undefined,float-cast-overflow)
+    return()
+endif()
 add_subdirectory(ui)
 add_subdirectory(app)
 

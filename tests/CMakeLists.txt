@@ -33,6 +33,16 @@ if(TARGET overunder_ui)
     endforeach()
 endif()
 
+# The fuzz target's inputs as an ordinary test: every file in data/fuzz (each input that ever broke a reader)
+# through the scene loader, the mesh readers and the knot code readers (fuzz/fuzz_inputs.cpp).
+add_executable(fuzz_regressions fuzz/fuzz_inputs.cpp)
+target_link_libraries(fuzz_regressions PRIVATE overunder::core)
+target_compile_definitions(fuzz_regressions PRIVATE
+    OVERUNDER_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz")
+set_target_properties(fuzz_regressions PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin/tests)
+overunder_target_defaults(fuzz_regressions)
+add_test(NAME fuzz_regressions COMMAND fuzz_regressions)
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
     add_subdirectory(benchmarks)

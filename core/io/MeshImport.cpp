@@ -576,10 +576,19 @@ ImportedMesh importMesh(const std::filesystem::path& file, std::size_t maxElemen
         result.error = "cannot read the mesh file";
         return result;
     }
+    return importMeshText(text, ext.substr(1), maxElements);
+}
+
+ImportedMesh importMeshText(std::string_view text, const std::string& format, std::size_t maxElements) {
+    ImportedMesh result;
+    if (format != "obj" && format != "off" && format != "ply") {
+        result.error = "unsupported mesh format '" + format + "' (use obj, ply or off)";
+        return result;
+    }
     try {
-        ImportedMesh mesh = ext == ".obj"   ? readObj(text, maxElements)
-                            : ext == ".off" ? readOff(text, maxElements)
-                                            : readPly(text, maxElements);
+        ImportedMesh mesh = format == "obj"   ? readObj(text, maxElements)
+                            : format == "off" ? readOff(text, maxElements)
+                                              : readPly(text, maxElements);
         if (mesh.faces.empty()) {
             result.error = "the mesh file has no faces";
             return result;

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace ou {
 
@@ -23,5 +24,9 @@ struct ImportedMesh {
 /// Read a mesh file (polygons are triangulated as fans). `maxElements`: the most vertices and faces it may
 /// hold. Never throws.
 ImportedMesh importMesh(const std::filesystem::path& file, std::size_t maxElements = 10'000'000);
+
+/// The same for a mesh file's contents: `format` is "obj", "off" or "ply".
+ImportedMesh importMeshText(std::string_view text, const std::string& format,
+                            std::size_t maxElements = 10'000'000);
 
 } // namespace ou
