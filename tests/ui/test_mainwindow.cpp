@@ -778,6 +778,29 @@ private Q_SLOTS:
         QVERIFY(window_->document()->scene().objects[2].rope().closed);
     }
 
+    void aFailedSaveSaysSoAndKeepsTheSceneUnsaved() {
+        // Disk full (/dev/full, written directly as every device is) or a folder that does not exist: the
+        // message names the file, the document stays modified, the old file is as it was.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("mine.ovu");
+        QVERIFY(QFile::copy(trefoil, file));
+        openAndWait(file);
+        window_->document()->undoStack()->push(renameCommand(window_->document(), 0, "Changed"));
+        QFile original(file);
+        QVERIFY(original.open(QIODevice::ReadOnly));
+        const QByteArray before = original.readAll();
+        original.close();
+        for (const QString& target : {QStringLiteral("/dev/full"), dir.filePath("no/such/folder.ovu")}) {
+            QVERIFY(!window_->saveAs(target));
+            QVERIFY2(window_->lastError().contains(target), qPrintable(window_->lastError()));
+            QVERIFY(window_->document()->isModified());
+            QVERIFY(window_->isWindowModified());
+        }
+        QCOMPARE(window_->document()->filePath(), QFileInfo(file).absoluteFilePath());
+        QVERIFY(original.open(QIODevice::ReadOnly));
+        QCOMPARE(original.readAll(), before);
+    }
+
     void autosaveKeepsWhatACrashWouldLose() {
         // The window is destroyed without closing, as a kill leaves it: its autosave is found by the next.
         window_->autosave()->discard();
