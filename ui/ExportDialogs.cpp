@@ -27,12 +27,17 @@ bool isPicture(const std::string& format) {
     return format == "svg" || format == "pdf" || format == "png" || format == "tikz";
 }
 
-QDialogButtonBox* okCancel(QDialog* dialog, const QString& ok) {
+/// The end of both dialogs: the width and file rows under the format's options, then Export and Cancel.
+void finishForm(QDialog* dialog, QFormLayout* form, QSpinBox* width, FileField* file) {
+    form->addRow(QObject::tr("&Width:"), width);
+    form->addRow(QObject::tr("F&ile:"), file);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, dialog);
-    buttons->button(QDialogButtonBox::Ok)->setText(ok);
+    buttons->button(QDialogButtonBox::Ok)->setText(QObject::tr("Export"));
     QObject::connect(buttons, &QDialogButtonBox::accepted, dialog, &QDialog::accept);
     QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
-    return buttons;
+    auto* layout = new QVBoxLayout(dialog);
+    layout->addLayout(form);
+    layout->addWidget(buttons);
 }
 
 } // namespace
@@ -109,11 +114,7 @@ ExportDiagramDialog::ExportDiagramDialog(const QString& defaultPath, QWidget* pa
     form->addRow(tr("&Title:"), convention_);
     form->addRow(QString(), numbers_);
     form->addRow(QString(), arrows_);
-    form->addRow(tr("&Width:"), width_);
-    form->addRow(tr("F&ile:"), file_);
-    auto* layout = new QVBoxLayout(this);
-    layout->addLayout(form);
-    layout->addWidget(okCancel(this, tr("Export")));
+    finishForm(this, form, width_, file_);
     connect(format_, &QComboBox::currentIndexChanged, this, &ExportDiagramDialog::formatChanged);
     formatChanged();
 }
@@ -178,11 +179,7 @@ ExportStepsDialog::ExportStepsDialog(const QString& defaultPath, QWidget* parent
     form->addRow(QString(), grid_);
     form->addRow(tr("Columns × rows:"), gridSize);
     form->addRow(QString(), arrows_);
-    form->addRow(tr("&Width:"), width_);
-    form->addRow(tr("F&ile:"), file_);
-    auto* layout = new QVBoxLayout(this);
-    layout->addLayout(form);
-    layout->addWidget(okCancel(this, tr("Export")));
+    finishForm(this, form, width_, file_);
     connect(format_, &QComboBox::currentIndexChanged, this, &ExportStepsDialog::formatChanged);
     connect(grid_, &QCheckBox::toggled, this, &ExportStepsDialog::formatChanged);
     formatChanged();

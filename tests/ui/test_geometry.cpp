@@ -16,6 +16,25 @@ using namespace ou::ui;
 
 namespace {
 
+/// A flat sheet 4 × 4 units of 0.1 thickness lying on the ground, two triangles a unit square.
+Cloth flatSheet() {
+    Cloth cloth;
+    cloth.thickness = 0.1;
+    for (int j = 0; j <= 4; ++j) {
+        for (int i = 0; i <= 4; ++i) {
+            cloth.vertices.emplace_back(i, j, 0.05);
+        }
+    }
+    for (int j = 0; j < 4; ++j) {
+        for (int i = 0; i < 4; ++i) {
+            const int a = j * 5 + i;
+            cloth.faces.push_back({a, a + 1, a + 6});
+            cloth.faces.push_back({a, a + 6, a + 5});
+        }
+    }
+    return cloth;
+}
+
 Scene loadExample(const QString& name) {
     return test::loadExample(name.toStdString());
 }
@@ -120,20 +139,7 @@ private Q_SLOTS:
     }
 
     void clothSlabIsClosedAndAsThickAsTheCloth() {
-        Cloth cloth;
-        cloth.thickness = 0.1;
-        for (int j = 0; j <= 4; ++j) {
-            for (int i = 0; i <= 4; ++i) {
-                cloth.vertices.emplace_back(i, j, 0.05);
-            }
-        }
-        for (int j = 0; j < 4; ++j) {
-            for (int i = 0; i < 4; ++i) {
-                const int a = j * 5 + i;
-                cloth.faces.push_back({a, a + 1, a + 6});
-                cloth.faces.push_back({a, a + 6, a + 5});
-            }
-        }
+        const Cloth cloth = flatSheet();
         const TriangleMesh mesh = buildClothMesh(cloth);
         double lo = 1e9, hi = -1e9;
         for (const MeshVertex& v : mesh.vertices) {
@@ -149,20 +155,7 @@ private Q_SLOTS:
     void clothOutlinesAreItsBordersAndFolds() {
         // A flat sheet: its 16 border edges. The napkin folded twice: its border, and its two folds, each
         // where the sheet turns over; every line just above the slab's upper side, none inside the sheet.
-        Cloth flat;
-        flat.thickness = 0.1;
-        for (int j = 0; j <= 4; ++j) {
-            for (int i = 0; i <= 4; ++i) {
-                flat.vertices.emplace_back(i, j, 0.05);
-            }
-        }
-        for (int j = 0; j < 4; ++j) {
-            for (int i = 0; i < 4; ++i) {
-                const int a = j * 5 + i;
-                flat.faces.push_back({a, a + 1, a + 6});
-                flat.faces.push_back({a, a + 6, a + 5});
-            }
-        }
+        const Cloth flat = flatSheet();
         const TriangleMesh outline = buildClothOutline(flat);
         QCOMPARE(outline.indices.size(), std::size_t(2 * 16));
         for (const MeshVertex& v : outline.vertices) {
