@@ -161,7 +161,7 @@ void MainWindow::createActions() {
     exportDiagramAction->setToolTip(tr("The knot diagram of the scene as it is: a picture (SVG, PDF, PNG, "
                                        "TikZ) or its codes (PD, Gauss, DT)"));
     exportStepsAction_ = file->addAction(tr("Export S&teps…"), this, [this] {
-        ExportStepsDialog dialog(defaultExportPath(QStringLiteral("pdf"), tr("-steps")), this);
+        ExportStepsDialog dialog(defaultExportPath(QStringLiteral("pdf"), tr("-sheet")), this);
         if (dialog.exec() == QDialog::Accepted) {
             exportSteps(dialog.choice());
         }
