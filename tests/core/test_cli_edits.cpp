@@ -11,7 +11,6 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -26,15 +25,8 @@ struct Run {
 };
 
 Run cli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(OVERUNDER_CLI), args);
-    Run r;
-    if (p.waitForFinished(120000)) {
-        r.code = p.exitCode();
-        r.out = QString::fromUtf8(p.readAllStandardOutput());
-        r.err = QString::fromUtf8(p.readAllStandardError());
-    }
-    return r;
+    const test::CliRun r = test::runCli(args, 120000);
+    return {r.code, QString::fromUtf8(r.out), QString::fromUtf8(r.err)};
 }
 
 const QString hopf = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/hopf-link.ovu");

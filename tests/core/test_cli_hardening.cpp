@@ -7,7 +7,6 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <filesystem>
@@ -22,21 +21,12 @@ struct Run {
     qint64 ms = 0;
 };
 
+/// test::runCli, timed.
 Run cli(const QStringList& args, int timeoutMs = 60000) {
-    QProcess p;
     QElapsedTimer clock;
     clock.start();
-    p.start(QStringLiteral(OVERUNDER_CLI), args);
-    Run r;
-    if (p.waitForFinished(timeoutMs)) {
-        r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2; // -2: killed by a signal
-        r.err = QString::fromUtf8(p.readAllStandardError());
-    } else {
-        p.kill();
-        p.waitForFinished();
-    }
-    r.ms = clock.elapsed();
-    return r;
+    const test::CliRun r = test::runCli(args, timeoutMs);
+    return {r.code, QString::fromUtf8(r.err), clock.elapsed()};
 }
 
 const QString trefoil = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/trefoil.ovu");
