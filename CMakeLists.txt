@@ -71,6 +71,27 @@ if(OVERUNDER_FUZZ)
 endif()
 add_subdirectory(ui)
 add_subdirectory(app)
+install(TARGETS overunder-cli RUNTIME DESTINATION bin)
+if(TARGET overunder)
+    install(TARGETS overunder RUNTIME DESTINATION bin)
+endif()
+
+# The Python module (python/): built where pybind11 is found (scripts/setup installs it), not under the
+# sanitizers (Python would need the sanitizer runtime preloaded). Debian's interpreter by default: its
+# NumPy and Regina modules are the ones the tests use.
+option(OVERUNDER_PYTHON "Build the Python module overunder (pybind11)" ON)
+if(OVERUNDER_PYTHON AND NOT OVERUNDER_SANITIZERS)
+    if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+        set(Python_EXECUTABLE /usr/bin/python3)
+    endif()
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 CONFIG QUIET)
+    if(pybind11_FOUND)
+        add_subdirectory(python)
+    else()
+        message(STATUS "pybind11 not found: the Python module is not built")
+    endif()
+endif()
 
 # Tests and benchmarks only when Overunder is the top-level project. (Our own option: a dependency's
 # config files can leave BUILD_TESTING off.)

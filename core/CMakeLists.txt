@@ -22,5 +22,10 @@ if(OVERUNDER_CGAL_SOURCES)
     target_link_libraries(overunder_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
     set_target_properties(overunder_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
     overunder_target_defaults(overunder_cgal)
+    # CGAL's arrangement iterators cast a base halfedge to the derived type it is not (Arrangement_2_iterators.h),
+    # which UBSan's vptr check reports on every traversal; the other checks stay on for this unit.
+    if(OVERUNDER_SANITIZERS OR OVERUNDER_FUZZ)
+        target_compile_options(overunder_cgal PRIVATE -fno-sanitize=vptr)
+    endif()
     target_link_libraries(overunder_core PRIVATE overunder_cgal)
 endif()

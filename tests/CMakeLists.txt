@@ -43,6 +43,14 @@ set_target_properties(fuzz_regressions PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 overunder_target_defaults(fuzz_regressions)
 add_test(NAME fuzz_regressions COMMAND fuzz_regressions)
 
+# The Python module's suite (pytest), with the module from this build and Debian's NumPy and Regina.
+if(TARGET overunder_python)
+    add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python PROPERTIES ENVIRONMENT
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OVERUNDER_SOURCE_DIR=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=offscreen")
+endif()
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
     add_subdirectory(benchmarks)

@@ -52,6 +52,18 @@ inline void compareGolden(const std::string& actual, const QString& folder, cons
     QCOMPARE(QString::fromStdString(actual), expected);
 }
 
+/// How far apart the items of a whole-table walk are taken: every one in the Release suite, every tenth under
+/// scripts/sanitize (OVERUNDER_SANITIZED=1), where the instrumented code runs ten to twenty times slower and
+/// the same code paths are reached by the sample.
+inline int tableStride() {
+    return qEnvironmentVariableIsSet("OVERUNDER_SANITIZED") ? 10 : 1;
+}
+
+/// How long a test waits for a process before calling it hung: long, as it is there to catch a hang, not to
+/// time a run (speed is measured in overunder-bench), and the sanitizer build runs ten to twenty times
+/// slower.
+constexpr int processTimeoutMs = 900'000;
+
 /// What overunder-cli printed and returned (code -1: it did not finish in time, -2: it crashed).
 struct CliRun {
     int code = -1;
@@ -59,7 +71,7 @@ struct CliRun {
 };
 
 /// Run overunder-cli with these arguments and wait for it.
-inline CliRun runCli(const QStringList& arguments, int timeoutMs = 60000) {
+inline CliRun runCli(const QStringList& arguments, int timeoutMs = processTimeoutMs) {
     QProcess process;
     process.start(QStringLiteral(OVERUNDER_CLI), arguments);
     if (!process.waitForFinished(timeoutMs)) {

@@ -3,57 +3,12 @@
 
 #include "Cli.h"
 #include "check/SceneCheck.h"
+#include "report/JsonReports.h"
 
 #include <iostream>
 
 namespace ou::cli {
 namespace {
-
-nlohmann::json toJson(const Scene& scene, const check::CheckReport& report) {
-    const auto id = [&](int k) { return scene.objects[std::size_t(k)].id; };
-    nlohmann::json ropes = nlohmann::json::array(), cloths = nlohmann::json::array();
-    for (const check::RopeReport& r : report.ropes) {
-        nlohmann::json j = {{"id", id(r.object)}, {"largest_kr", r.largestCurvature}, {"at", r.at}};
-        if (r.stretch) {
-            j["stretch"] = *r.stretch;
-        }
-        ropes.push_back(j);
-    }
-    for (const check::ClothReport& c : report.cloths) {
-        nlohmann::json j = {{"id", id(c.object)}};
-        if (c.stretch) {
-            j["stretch"] = *c.stretch;
-            j["stretch_edge"] = {c.edgeA, c.edgeB};
-        }
-        cloths.push_back(j);
-    }
-    nlohmann::json spheres = nlohmann::json::array(), sphereFaces = nlohmann::json::array(),
-                   faces = nlohmann::json::array();
-    for (const check::SpherePair& p : report.spherePairs) {
-        spheres.push_back(
-            {{"a", {id(p.objectA), p.sphereA}}, {"b", {id(p.objectB), p.sphereB}}, {"depth", p.depth}});
-    }
-    for (const check::SphereFace& p : report.sphereFaces) {
-        sphereFaces.push_back(
-            {{"sphere", {id(p.rope), p.sphere}}, {"face", {id(p.cloth), p.face}}, {"depth", p.depth}});
-    }
-    for (const check::FacePair& p : report.facePairs) {
-        faces.push_back({{"a", {id(p.objectA), p.faceA}},
-                         {"b", {id(p.objectB), p.faceB}},
-                         {"at", {p.at.x(), p.at.y(), p.at.z()}}});
-    }
-    return {{"whole", report.whole()},
-            {"problems", report.problems(scene)},
-            {"ropes", ropes},
-            {"cloths", cloths},
-            {"interpenetrating_spheres", spheres},
-            {"spheres_in_cloth", sphereFaces},
-            {"crossing_faces", faces},
-            {"limits",
-             {{"max_kr", report.options.maxCurvature},
-              {"max_stretch", report.options.maxStretch},
-              {"penetration_tolerance", report.options.penetrationTolerance}}}};
-}
 
 int runCheck(const Args& args) {
     if (args.positional.size() != 1) {
@@ -97,7 +52,7 @@ int runCheck(const Args& args) {
     }
     const check::CheckReport report = check::checkScene(*scene, options, rest ? &*rest : nullptr);
     if (args.flag("json")) {
-        nlohmann::json j = toJson(*scene, report);
+        nlohmann::json j = report::checkJson(*scene, report);
         j["file"] = args.positional[0];
         printJson(j);
     } else {

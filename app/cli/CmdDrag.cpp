@@ -3,6 +3,7 @@
 #include "Cli.h"
 #include "drag/LayerDrag.h"
 #include "io/Text.h"
+#include "report/JsonReports.h"
 
 #include <cmath>
 #include <iostream>
@@ -15,13 +16,6 @@ std::string formatSeconds(double s) {
     std::ostringstream out;
     out << s << " s";
     return out.str();
-}
-
-nlohmann::json fractionJson(const Scene& scene, const std::optional<FractionRef>& f) {
-    if (!f) {
-        return nullptr;
-    }
-    return {{"object", scene.objects[f->object].id}, {"fraction", f->index}};
 }
 
 int runDrag(const Args& args) {
@@ -106,18 +100,10 @@ int runDrag(const Args& args) {
         return code;
     }
     if (args.flag("json")) {
-        printJson({{"file", args.positional[0]},
-                   {"output", *output},
-                   {"mode", options.mode == drag::DragMode::Under ? "under" : "over"},
-                   {"intact", options.intact},
-                   {"dragSteps", report.dragSteps},
-                   {"lastLower", fractionJson(*scene, report.lastLower)},
-                   {"lastUpper", fractionJson(*scene, report.lastUpper)},
-                   {"settle",
-                    {{"converged", report.settle.converged},
-                     {"steps", report.settle.steps},
-                     {"finalMotion", report.settle.finalMotion},
-                     {"milliseconds", report.settle.milliseconds}}}});
+        nlohmann::json j = report::dragJson(*scene, report, options.mode, options.intact);
+        j["file"] = args.positional[0];
+        j["output"] = *output;
+        printJson(j);
     } else {
         std::cout << "dragged " << *id << " fraction " << *index << " in " << report.dragSteps << " steps ("
                   << (options.mode == drag::DragMode::Under ? "under" : "over") << "), then "

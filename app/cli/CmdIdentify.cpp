@@ -2,6 +2,7 @@
 
 #include "Cli.h"
 #include "knot/Identify.h"
+#include "report/JsonReports.h"
 
 #include <iostream>
 
@@ -32,25 +33,7 @@ int runIdentify(const Args& args) {
         std::cerr << "warning: " << args.positional[0] << ": " << w << std::endl;
     }
     if (args.flag("json")) {
-        nlohmann::json lk = nlohmann::json::array();
-        for (const knot::LinkingNumber& l : id.linkingNumbers) {
-            lk.push_back({{"components", {l.a + 1, l.b + 1}}, {"value", l.value}});
-        }
-        nlohmann::json j = {{"components", id.components},
-                            {"crossings", id.crossings},
-                            {"simplified_crossings", id.simplifiedCrossings},
-                            {"writhe", id.writhe},
-                            {"linking_numbers", lk},
-                            {"jones", id.jones},
-                            {"homfly", id.homfly},
-                            {"knot", id.knot.empty() ? nlohmann::json(nullptr) : nlohmann::json(id.knot)},
-                            {"name", id.name.empty() ? nlohmann::json(nullptr) : nlohmann::json(id.name)},
-                            {"mirror", id.mirror},
-                            {"chirality_known", id.chiralityKnown},
-                            {"in_table", id.inTable},
-                            {"candidates", id.candidates},
-                            {"note", id.note}};
-        printJson(j);
+        printJson(report::identifyJson(id));
         return Success;
     }
     std::cout << id.summary() << "\n";

@@ -2,18 +2,12 @@
 
 #include "Cli.h"
 #include "io/Text.h"
+#include "report/JsonReports.h"
 
 #include <iostream>
 
 namespace ou::cli {
 namespace {
-
-nlohmann::json boundsJson(const Bounds& b) {
-    if (b.empty()) {
-        return nullptr;
-    }
-    return {{"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}}};
-}
 
 int runInfo(const Args& args) {
     if (args.positional.size() != 1) {
@@ -26,29 +20,9 @@ int runInfo(const Args& args) {
         return BadInput;
     }
     if (args.flag("json")) {
-        nlohmann::json objects = nlohmann::json::array();
-        for (const SceneObject& o : scene->objects) {
-            nlohmann::json j = {{"id", o.id},
-                                {"name", o.name},
-                                {"kind", o.isRope() ? "rope" : "cloth"},
-                                {"color", o.color},
-                                {"visible", o.visible},
-                                {"active", o.active},
-                                {"pinned", o.pinned},
-                                {"bounds", boundsJson(objectBounds(o))}};
-            if (o.isRope()) {
-                j["spheres"] = o.rope().points.size();
-                j["radius"] = o.rope().radius;
-                j["closed"] = o.rope().closed;
-                j["length"] = o.rope().length();
-            } else {
-                j["vertices"] = o.cloth().vertices.size();
-                j["faces"] = o.cloth().faces.size();
-                j["thickness"] = o.cloth().thickness;
-            }
-            objects.push_back(std::move(j));
-        }
-        printJson({{"file", file}, {"objects", objects}, {"bounds", boundsJson(scene->bounds())}});
+        nlohmann::json j = report::infoJson(*scene);
+        j["file"] = file;
+        printJson(j);
         return Success;
     }
     std::cout << file << ": " << scene->objects.size() << " object(s)\n";

@@ -2,6 +2,7 @@
 
 #include "Cli.h"
 #include "layers/ApparentLayers.h"
+#include "report/JsonReports.h"
 
 #include <iostream>
 
@@ -20,27 +21,7 @@ int runLayers(const Args& args) {
     const layers::ApparentLayers apparent(*scene);
     const auto& regions = apparent.regions();
     if (args.flag("json")) {
-        nlohmann::json out = nlohmann::json::array();
-        for (const layers::Region& region : regions) {
-            nlohmann::json layerList = nlohmann::json::array();
-            for (const layers::Layer& layer : region.layers) {
-                layerList.push_back(
-                    {{"object", layer.object}, {"fractions", layer.fractions}, {"depth", layer.depth}});
-            }
-            out.push_back({{"id", region.id},
-                           {"area", region.area},
-                           {"sample", {region.sample.x(), region.sample.y()}},
-                           {"layers", layerList}});
-        }
-        nlohmann::json edges = nlohmann::json::array();
-        for (const auto& [a, b] : apparent.listGraph()) {
-            edges.push_back({a, b});
-        }
-        printJson({{"regions", out},
-                   {"edges", edges},
-                   {"timing_ms",
-                    {{"planar_map", apparent.timing().planarMapMs},
-                     {"list_graph", apparent.timing().listGraphMs}}}});
+        printJson(report::layersJson(apparent));
         return Success;
     }
     int multi = 0;

@@ -3,6 +3,7 @@
 #include "Cli.h"
 #include "io/Text.h"
 #include "physics/Simulator.h"
+#include "report/JsonReports.h"
 
 #include <cmath>
 #include <iostream>
@@ -46,12 +47,10 @@ int runSettle(const Args& args) {
         return code;
     }
     if (args.flag("json")) {
-        printJson({{"file", args.positional[0]},
-                   {"output", *output},
-                   {"converged", report.converged},
-                   {"steps", report.steps},
-                   {"finalMotion", report.finalMotion},
-                   {"milliseconds", report.milliseconds}});
+        nlohmann::json j = report::settleJson(report);
+        j["file"] = args.positional[0];
+        j["output"] = *output;
+        printJson(j);
     } else {
         std::cout << (report.converged ? "settled" : "step limit reached") << " after " << report.steps
                   << " steps (final motion " << formatNumber(report.finalMotion) << ", "

@@ -1,6 +1,7 @@
 // overunder-cli swap: the layer swap at a point (sections 3.1 and 4.1).
 
 #include "Cli.h"
+#include "report/JsonReports.h"
 #include "swap/LayerSwap.h"
 
 #include <iostream>
@@ -79,21 +80,7 @@ int runSwap(const Args& args) {
         }
     }
     if (json) {
-        nlohmann::json j = {{"score", result.score},
-                            {"flipped_pairs", result.flippedPairs},
-                            {"regions", result.regions},
-                            {"layers", result.layers},
-                            {"timing_ms",
-                             {{"planar_map", result.timing.planarMapMs},
-                              {"search", result.timing.searchMs},
-                              {"depth", result.timing.depthMs},
-                              {"settle", result.timing.settleMs}}},
-                            {"settle_steps", result.settle.steps},
-                            {"settle_converged", result.settle.converged}};
-        if (options.countCombinations) {
-            j["valid_combinations"] = result.validCombinations;
-        }
-        printJson(j);
+        printJson(report::swapJson(result, options.countCombinations));
     } else {
         std::cout << "swapped: " << result.flippedPairs << " pair(s) of layers reversed in " << result.regions
                   << " region(s), score " << result.score;

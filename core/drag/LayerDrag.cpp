@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 namespace ou::drag {
@@ -357,7 +359,12 @@ DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected,
     }
     const double lo = lower >= 0 ? fr[lower].depth + half + fr[lower].halfThickness : -1e300;
     const double hi = upper >= 0 ? fr[upper].depth - half - fr[upper].halfThickness : 1e300;
-    if (lower >= 0 && upper >= 0 && hi < lo) {
+    if (lower >= 0 && upper >= 0 && fr[lower].depth > fr[upper].depth) {
+        const bool over = mode == DragMode::Over;
+        z = over ? lo : hi;
+        decision.gaveWay = fr[over ? upper : lower].ref;
+        (over ? upper : lower) = -1;
+    } else if (lower >= 0 && upper >= 0 && hi < lo) {
         z = 0.5 * (fr[lower].depth + fr[upper].depth);
         decision.squeezed = true;
     } else {
@@ -388,21 +395,120 @@ public:
     void setMode(DragMode mode) { mode_ = mode; }
 
     int above(const Vec2& at, int objectA, int a, int objectB, int b) const override {
+        const bool draggedA = objectA == dragged_, draggedB = objectB == dragged_;
+        const int over = mode_ == DragMode::Over ? 1 : -1;
+        if (draggedA != draggedB) {
+            const auto it = gaveWay_.find(draggedA ? objectB : objectA);
+            if (it != gaveWay_.end() && it->second.count(draggedA ? a : b)) {
+                return draggedA ? over : -over;
+            }
+        }
         if (const int o = order_.above(at, objectA, a, objectB, b); o != 0) {
             return o;
         }
-        if ((objectA == dragged_) == (objectB == dragged_)) {
+        if (draggedA == draggedB) {
             return 0;
         }
-        const int over = mode_ == DragMode::Over ? 1 : -1;
-        return objectA == dragged_ ? over : -over;
+        return draggedA ? over : -over;
+    }
+
+    /// Where a drag step's bounds were the wrong way up (DepthDecision::gaveWay), the object that gave way
+    /// (`seeds`: that object and the dragged point) takes the mode's order against the dragged object over
+    /// the whole of the overlap of the two that holds the point, the overlap as the scene now projects, and
+    /// keeps it as the overlap grows. Elsewhere the two keep the order they had. True when anything changed.
+    bool giveWay(const Scene& scene, const ProjectedFractions& projected,
+                 const std::vector<std::pair<int, int>>& seeds) {
+        const SceneObject& dragged = scene.objects[std::size_t(dragged_)];
+        std::map<int, std::vector<int>> start; // the object that gives way -> dragged fractions to grow from
+        for (const auto& [object, point] : seeds) {
+            if (object != dragged_) {
+                std::vector<int>& from = start[object];
+                if (dragged.isRope()) {
+                    from.push_back(point);
+                } else {
+                    const auto& faces = dragged.cloth().faces;
+                    for (std::size_t f = 0; f < faces.size(); ++f) {
+                        if (faces[f][0] == point || faces[f][1] == point || faces[f][2] == point) {
+                            from.push_back(int(f));
+                        }
+                    }
+                }
+            }
+        }
+        for (const auto& [object, fractions] : gaveWay_) {
+            start[object].insert(start[object].end(), fractions.begin(), fractions.end());
+        }
+        bool changed = false;
+        for (const auto& [object, from] : start) {
+            std::set<int> grown = overlapHolding(scene, projected, object, from);
+            std::set<int>& kept = gaveWay_[object];
+            changed = changed || grown != kept;
+            kept = std::move(grown);
+        }
+        return changed;
     }
 
 private:
+    /// The fractions of the dragged object whose projection overlaps one of `object`, connected (neighbouring
+    /// spheres, faces sharing a vertex) through such fractions to one of `from`.
+    std::set<int> overlapHolding(const Scene& scene, const ProjectedFractions& projected, int object,
+                                 const std::vector<int>& from) const {
+        const SceneObject& dragged = scene.objects[std::size_t(dragged_)];
+        const auto& fr = projected.fractions();
+        auto meets = [&](int index) {
+            std::vector<int> found;
+            if (dragged.isRope()) {
+                found = projected.overlappingDisc(dragged.points()[std::size_t(index)].head<2>(),
+                                                  dragged.rope().radius);
+            } else {
+                const Face& f = dragged.cloth().faces[std::size_t(index)];
+                const auto& v = dragged.cloth().vertices;
+                found =
+                    projected.overlappingTriangle(v[f[0]].head<2>(), v[f[1]].head<2>(), v[f[2]].head<2>());
+            }
+            return std::any_of(found.begin(), found.end(), [&](int i) { return fr[i].ref.object == object; });
+        };
+        std::vector<std::vector<int>> pointFaces;
+        if (dragged.isCloth()) {
+            pointFaces.resize(dragged.pointCount());
+            const auto& faces = dragged.cloth().faces;
+            for (std::size_t f = 0; f < faces.size(); ++f) {
+                for (int v : faces[f]) {
+                    pointFaces[std::size_t(v)].push_back(int(f));
+                }
+            }
+        }
+        std::set<int> seen, held;
+        std::vector<int> todo(from.begin(), from.end());
+        while (!todo.empty()) {
+            const int i = todo.back();
+            todo.pop_back();
+            if (!seen.insert(i).second || !meets(i)) {
+                continue;
+            }
+            held.insert(i);
+            if (dragged.isRope()) {
+                const int n = int(dragged.pointCount());
+                for (int j : {i - 1, i + 1}) {
+                    if (dragged.rope().closed || (j >= 0 && j < n)) {
+                        todo.push_back((j + n) % n);
+                    }
+                }
+            } else {
+                for (int v : dragged.cloth().faces[std::size_t(i)]) {
+                    todo.insert(todo.end(), pointFaces[std::size_t(v)].begin(),
+                                pointFaces[std::size_t(v)].end());
+                }
+            }
+        }
+        return held;
+    }
+
     layers::ApparentLayers layers_;
     swap::LayerOrder order_;
     int dragged_;
     DragMode mode_;
+    std::map<int, std::set<int>> gaveWay_; // object that gave way -> fractions of the dragged object
 };
 
 LayerDrag::LayerDrag(Scene& scene, int object, int point, const LayerDragOptions& options)
@@ -434,7 +540,7 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
     const SceneObject& o = scene_.objects[object_];
     const Vec3 at = o.points()[point_];
     if (!target.allFinite()) {
-        return {at.z(), {}, {}, false};
+        return {at.z(), {}, {}, false, {}};
     }
     projected_.update(scene_);
     const ProjectedFractions& projected = projected_;
@@ -446,6 +552,7 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
     drag.target = Vec3(target.x(), target.y(), decision.depth);
     drag.intact = options_.intact;
     drag.passUnder = options_.mode == DragMode::Under;
+    std::vector<std::pair<int, int>> heldGaveWay; // (point, the object that gave way to it)
     if (options_.intact) {
         // The advancing front: points whose motion leads out of the object's own footprint.
         const Vec2 motion = target - at.head<2>();
@@ -467,6 +574,9 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
                             dragDepth(scene_, projected, object_, i, pts[i].head<2>(), pts[i].z(),
                                       pts[i].head<2>() + motion, options_.mode);
                         drag.heldDepths.emplace_back(i, d.depth);
+                        if (d.gaveWay) {
+                            heldGaveWay.emplace_back(i, d.gaveWay->object);
+                        }
                     }
                 }
             } else {
@@ -506,9 +616,24 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
                             dragDepth(scene_, projected, object_, i, pts[i].head<2>(), pts[i].z(),
                                       pts[i].head<2>() + motion, options_.mode);
                         drag.heldDepths.emplace_back(i, d.depth);
+                        if (d.gaveWay) {
+                            heldGaveWay.emplace_back(i, d.gaveWay->object);
+                        }
                     }
                 }
             }
+        }
+    }
+    if (order_) {
+        std::vector<std::pair<int, int>> gaveWay;
+        if (decision.gaveWay) {
+            gaveWay.emplace_back(decision.gaveWay->object, point_);
+        }
+        for (const auto& [i, held] : heldGaveWay) {
+            gaveWay.emplace_back(held, i);
+        }
+        if (order_->giveWay(scene_, projected, gaveWay)) {
+            simulator_->setContactOrder(order_.get());
         }
     }
     simulator_->setDrag(drag);

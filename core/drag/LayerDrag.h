@@ -69,6 +69,11 @@ struct DepthDecision {
     /// The bounds were closer than the thickness offsets allow: the depth is their middle, and the simulation
     /// pushes the fractions apart.
     bool squeezed = false;
+    /// The bounds were the wrong way up: what the dragged fraction lay above is, at the target, above what it
+    /// lay under (three pieces whose pairwise orders make a cycle, as three cards each over the next). No
+    /// depth keeps both orders, so the mode chooses the one that gives way: a drag over passes over the upper
+    /// bound as well (the depth is above the lower), a drag under passes under the lower. This is that bound.
+    std::optional<FractionRef> gaveWay;
 };
 
 /// Section 4.2: the depth of the dragged fraction (around `point` of object `object`) when it moves from its

@@ -345,7 +345,7 @@ private Q_SLOTS:
                                                  .arg(c.file, sphere, to, under ? " under" : " over");
                         QProcess p;
                         p.start(QStringLiteral(OVERUNDER_CLI), args);
-                        QVERIFY(p.waitForFinished(120000));
+                        QVERIFY(p.waitForFinished(test::processTimeoutMs));
                         const QString said = QString::fromUtf8(p.readAllStandardError());
                         QVERIFY2(p.exitCode() == 0, qPrintable(what + ": " + said));
                         const auto json = nlohmann::json::parse(p.readAllStandardOutput().toStdString());
@@ -381,7 +381,7 @@ private Q_SLOTS:
                  QStringLiteral("--object"), QStringLiteral("card-a"), QStringLiteral("--fraction"),
                  QStringLiteral("10"), QStringLiteral("--to"), QStringLiteral("0.5,-0.3"),
                  QStringLiteral("-o"), out});
-        QVERIFY(p.waitForFinished(120000));
+        QVERIFY(p.waitForFinished(test::processTimeoutMs));
         const QString said = QString::fromUtf8(p.readAllStandardError());
         QCOMPARE(p.exitCode(), 1);
         QVERIFY2(said.contains("not be physically whole") && said.contains("cloth faces pass through"),
@@ -515,7 +515,7 @@ private Q_SLOTS:
         const auto run = [](const QStringList& args) {
             QProcess p;
             p.start(QStringLiteral(OVERUNDER_CLI), QStringList{QStringLiteral("check")} + args);
-            p.waitForFinished(60000);
+            p.waitForFinished(test::processTimeoutMs);
             return std::make_pair(p.exitCode(),
                                   QString::fromUtf8(p.readAllStandardOutput() + p.readAllStandardError()));
         };

@@ -25,7 +25,7 @@ struct Run {
 };
 
 Run cli(const QStringList& args) {
-    const test::CliRun r = test::runCli(args, 120000);
+    const test::CliRun r = test::runCli(args);
     return {r.code, QString::fromUtf8(r.out), QString::fromUtf8(r.err)};
 }
 

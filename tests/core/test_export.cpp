@@ -232,7 +232,7 @@ private Q_SLOTS:
             QProcess cli;
             cli.start(QStringLiteral(OVERUNDER_CLI),
                       QStringList{"export", trefoil, "--format", format, "-o", file} + extra);
-            cli.waitForFinished(30000);
+            cli.waitForFinished(test::processTimeoutMs);
             QFile f(file);
             out = f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
             return cli.exitCode();
@@ -268,14 +268,14 @@ private Q_SLOTS:
             QProcess cli;
             cli.start(QStringLiteral(OVERUNDER_CLI),
                       {"export", scene, "--format", QString::fromStdString(format), "-o", out, "--numbers"});
-            QVERIFY(cli.waitForFinished(30000));
+            QVERIFY(cli.waitForFinished(test::processTimeoutMs));
             QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
             QVERIFY2(QFile(out).size() > 0, format.c_str());
         }
         QProcess bad;
         bad.start(QStringLiteral(OVERUNDER_CLI),
                   {"export", scene, "--format", "bmp", "-o", dir.filePath("x")});
-        QVERIFY(bad.waitForFinished(30000));
+        QVERIFY(bad.waitForFinished(test::processTimeoutMs));
         QCOMPARE(bad.exitCode(), 2);
         QVERIFY(bad.readAllStandardError().contains("unknown format"));
     }

@@ -454,7 +454,7 @@ private Q_SLOTS:
         QVERIFY(saveScene(torusKnotScene(3, false), file.toStdString()).empty());
         QProcess cli;
         cli.start(QStringLiteral(OVERUNDER_CLI), {"identify", file, "--json"});
-        QVERIFY(cli.waitForFinished(30000));
+        QVERIFY(cli.waitForFinished(test::processTimeoutMs));
         QCOMPARE(cli.exitCode(), 0);
         const QJsonObject j = QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
         QCOMPARE(j["components"].toInt(), 1);
@@ -468,7 +468,7 @@ private Q_SLOTS:
 
         QProcess bad;
         bad.start(QStringLiteral(OVERUNDER_CLI), {"identify", dir.filePath("missing.ovu")});
-        QVERIFY(bad.waitForFinished(30000));
+        QVERIFY(bad.waitForFinished(test::processTimeoutMs));
         QCOMPARE(bad.exitCode(), 2);
         QVERIFY(bad.readAllStandardError().contains("missing.ovu"));
     }

@@ -1,6 +1,7 @@
 // Apparent layers (section 4.1.1): regions, layers top first, boundary classification, list graph.
 
 #include "LayerTestScenes.h"
+#include "TestSupport.h"
 #include "layers/ApparentLayers.h"
 
 #include <QProcess>
@@ -440,7 +441,7 @@ private Q_SLOTS:
     void cliPrintsTheJson() {
         QProcess cli;
         cli.start(OVERUNDER_CLI, {"layers", QString(OVERUNDER_EXAMPLES_DIR) + "/scarf.ovu", "--json"});
-        QVERIFY(cli.waitForFinished(20000));
+        QVERIFY(cli.waitForFinished(test::processTimeoutMs));
         QCOMPARE(cli.exitCode(), 0);
         const auto j = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
         const Scene scene = loadExample("scarf.ovu");
@@ -459,7 +460,7 @@ private Q_SLOTS:
         // Bad input: a clear message and exit code 2.
         QProcess bad;
         bad.start(OVERUNDER_CLI, {"layers", "/nonexistent/scene.ovu"});
-        QVERIFY(bad.waitForFinished(20000));
+        QVERIFY(bad.waitForFinished(test::processTimeoutMs));
         QCOMPARE(bad.exitCode(), 2);
         QVERIFY(!bad.readAllStandardError().isEmpty());
     }

@@ -79,9 +79,12 @@ private Q_SLOTS:
         // 10_13 was 1,096 r wide and 10_58 560 r: a clasp on the far side squeezed to nothing).
         knot::IdentifyOptions options;
         options.useCensus = false;
-        int made = 0, chiral = 0;
+        int made = 0, chiral = 0, index = 0;
         std::vector<double> widths;
         for (const knot::TableKnot& t : knot::rolfsenTable()) {
+            if (index++ % test::tableStride() != 0) {
+                continue;
+            }
             std::vector<std::string> names = {t.name};
             if (!t.amphichiral && t.crossingNumber > 0 && chiral++ % 10 == 0) {
                 names.push_back(t.name + "*");
@@ -103,7 +106,7 @@ private Q_SLOTS:
                 ++made;
             }
         }
-        QVERIFY(made > 270);
+        QVERIFY(made > 270 / test::tableStride());
         std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
         QVERIFY2(widths[widths.size() / 2] <= 70, qPrintable(QString::number(widths[widths.size() / 2])));
     }
@@ -439,7 +442,7 @@ private Q_SLOTS:
             env.insert("XDG_CACHE_HOME", cache.path());
             process.setProcessEnvironment(env);
             process.start(QStringLiteral(OVERUNDER_CLI), arguments);
-            process.waitForFinished(120000);
+            process.waitForFinished(test::processTimeoutMs);
             return QJsonDocument::fromJson(process.readAllStandardOutput()).object();
         };
         const QString knot = dir.filePath("12n_242.ovu");

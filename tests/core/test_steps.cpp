@@ -40,7 +40,7 @@ Scene overhandSteps() {
 QString pdfText(const QString& pdf) {
     QProcess p;
     p.start("pdftotext", {"-layout", pdf, "-"});
-    p.waitForFinished(30000);
+    p.waitForFinished(test::processTimeoutMs);
     // Captions may wrap: compare with single spaces.
     return QString::fromUtf8(p.readAllStandardOutput()).simplified();
 }
@@ -48,7 +48,7 @@ QString pdfText(const QString& pdf) {
 int pdfPages(const QString& pdf) {
     QProcess p;
     p.start("pdfinfo", {pdf});
-    p.waitForFinished(30000);
+    p.waitForFinished(test::processTimeoutMs);
     const QString info = QString::fromUtf8(p.readAllStandardOutput());
     for (const QString& line : info.split('\n')) {
         if (line.startsWith("Pages:")) {
@@ -62,7 +62,7 @@ int pdfPages(const QString& pdf) {
 bool pdfLandscape(const QString& pdf) {
     QProcess p;
     p.start("pdfinfo", {pdf});
-    p.waitForFinished(30000);
+    p.waitForFinished(test::processTimeoutMs);
     const QString info = QString::fromUtf8(p.readAllStandardOutput());
     for (const QString& line : info.split('\n')) {
         if (line.startsWith("Page size:")) {
@@ -400,23 +400,23 @@ private Q_SLOTS:
         QProcess p;
         p.start(OVERUNDER_CLI,
                 {"steps", scene, "--format", "pdf", "--grid", "2x2", "-o", dir.filePath("s.pdf")});
-        QVERIFY(p.waitForFinished(60000));
+        QVERIFY(p.waitForFinished(test::processTimeoutMs));
         QCOMPARE(p.exitCode(), 0);
         QCOMPARE(pdfPages(dir.filePath("s.pdf")), 1);
         p.start(OVERUNDER_CLI,
                 {"steps", scene, "--format", "pdf", "--grid", "0x3", "-o", dir.filePath("t.pdf")});
-        QVERIFY(p.waitForFinished(60000));
+        QVERIFY(p.waitForFinished(test::processTimeoutMs));
         QCOMPARE(p.exitCode(), 2);
         p.start(OVERUNDER_CLI, {"steps", QString(OVERUNDER_EXAMPLES_DIR) + "/trefoil.ovu", "--format", "png",
                                 "-o", dir.filePath("u.png")});
-        QVERIFY(p.waitForFinished(60000));
+        QVERIFY(p.waitForFinished(test::processTimeoutMs));
         QCOMPARE(p.exitCode(), 1);
         QVERIFY(QString::fromUtf8(p.readAllStandardError()).contains("no tying steps"));
         // --add appends the scene as a step, for scripts that record a tying sequence.
         const QString added = dir.filePath("added.ovu");
         p.start(OVERUNDER_CLI,
                 {"steps", QString(OVERUNDER_EXAMPLES_DIR) + "/trefoil.ovu", "--add", "Tied", "-o", added});
-        QVERIFY(p.waitForFinished(60000));
+        QVERIFY(p.waitForFinished(test::processTimeoutMs));
         QCOMPARE(p.exitCode(), 0);
         const auto back = loadScene(added.toStdString());
         QVERIFY(back.ok());

@@ -3,6 +3,7 @@
 
 #include "LayerTestScenes.h"
 #include "SwapTestProblems.h"
+#include "TestSupport.h"
 #include "layers/ApparentLayers.h"
 #include "physics/Simulator.h"
 #include "swap/LayerSwap.h"
@@ -537,7 +538,7 @@ private Q_SLOTS:
         QProcess p;
         p.start(OVERUNDER_CLI, {"swap", QString(OVERUNDER_EXAMPLES_DIR) + "/napkin.ovu", "--at", "0.5,0.5",
                                 "-o", out, "--count", "--json"});
-        QVERIFY(p.waitForFinished(30000));
+        QVERIFY(p.waitForFinished(test::processTimeoutMs));
         QCOMPARE(p.exitCode(), 0);
         const auto j = nlohmann::json::parse(p.readAllStandardOutput().toStdString());
         QCOMPARE(j["valid_combinations"].get<int>(), 1);
@@ -553,7 +554,7 @@ private Q_SLOTS:
         QProcess q;
         q.start(OVERUNDER_CLI, {"swap", QString(OVERUNDER_EXAMPLES_DIR) + "/napkin.ovu", "--at", "0.5,0.5",
                                 "-o", out, "--solver", "exhaustive", "--json"});
-        QVERIFY(q.waitForFinished(30000));
+        QVERIFY(q.waitForFinished(test::processTimeoutMs));
         QCOMPARE(q.exitCode(), 0);
         QCOMPARE(nlohmann::json::parse(q.readAllStandardOutput().toStdString())["score"].get<double>(),
                  j["score"].get<double>());
@@ -564,13 +565,13 @@ private Q_SLOTS:
                           out, "--solver", "beam"}}) {
             QProcess bad;
             bad.start(OVERUNDER_CLI, args);
-            QVERIFY(bad.waitForFinished(30000));
+            QVERIFY(bad.waitForFinished(test::processTimeoutMs));
             QCOMPARE(bad.exitCode(), 2);
         }
         QProcess none;
         none.start(OVERUNDER_CLI,
                    {"swap", QString(OVERUNDER_EXAMPLES_DIR) + "/napkin.ovu", "--at", "9,9", "-o", out});
-        QVERIFY(none.waitForFinished(30000));
+        QVERIFY(none.waitForFinished(test::processTimeoutMs));
         QCOMPARE(none.exitCode(), 1);
         QVERIFY(none.readAllStandardError().contains("nothing to swap"));
     }

@@ -1,0 +1,514 @@
+// overunder.Scene: a scene with its objects, file and JSON round trips, and the operations of the CLI, each
+// returning the report `overunder-cli ... --json` prints. Long operations release the GIL.
+
+#include "Bindings.h"
+#include "io/SceneFormat.h"
+#include "io/export/Exporter.h"
+#include "knot/Codes.h"
+#include "report/JsonReports.h"
+
+#include <QtGui/QGuiApplication>
+#include <cmath>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+#include <sstream>
+
+namespace ou::python {
+namespace {
+
+struct PyScene {
+    SceneRef handle;
+};
+
+/// Run `operation` on a copy of the scene with the GIL released and the scene locked, then take the copy
+/// back as the scene (SceneHandle::adopt) unless the operation says no (returns false).
+template <class Operation>
+void changeScene(SceneHandle& h, Operation operation) {
+    py::gil_scoped_release release;
+    std::lock_guard lock(h.mutex);
+    Scene copy = h.scene.clone();
+    if (operation(copy)) {
+        h.adopt(std::move(copy));
+    }
+}
+
+/// Run `f` on the scene (read only) with the GIL released and the scene locked.
+template <class F>
+auto readScene(SceneHandle& h, F f) {
+    py::gil_scoped_release release;
+    std::lock_guard lock(h.mutex);
+    return f(static_cast<const Scene&>(h.scene));
+}
+
+knot::NameConvention conventionNamed(const std::string& name) {
+    const auto convention = knot::nameConventionNamed(name);
+    if (!convention) {
+        throw FormatError("convention is \"knotatlas\" or \"knotinfo\", not \"" + name + "\"");
+    }
+    return *convention;
+}
+
+knot::DiagramOptions diagramOptions(bool eachRope) {
+    knot::DiagramOptions options;
+    if (eachRope) {
+        options.closure = knot::Closure::EachRope;
+    }
+    return options;
+}
+
+std::string describe(const Scene& scene) {
+    std::ostringstream s;
+    s << "<overunder.Scene: ";
+    if (scene.objects.empty()) {
+        s << "empty";
+    }
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        if (i == 4) {
+            s << ", ... (" << scene.objects.size() << " objects)";
+            break;
+        }
+        s << (i ? ", " : "") << (scene.objects[i].isRope() ? "rope '" : "cloth '") << scene.objects[i].id
+          << "'";
+    }
+    if (!scene.steps.empty()) {
+        s << "; " << scene.steps.size() << " tying steps";
+    }
+    s << ">";
+    return s.str();
+}
+
+py::object swapAt(PyScene& s, double x, double y, int alternative, const std::string& solver, bool count,
+                  bool settle, double timeLimit) {
+    swap::SwapOptions options;
+    if (solver == "exhaustive") {
+        options.solver = swap::Solver::Exhaustive;
+    } else if (solver != "exact") {
+        throw FormatError("solver is \"exact\" or \"exhaustive\", not \"" + solver + "\"");
+    }
+    if (alternative < 0) {
+        throw FormatError("alternative is a whole number >= 0");
+    }
+    if (!(timeLimit > 0) || !std::isfinite(x) || !std::isfinite(y)) {
+        throw FormatError("the point must be finite and the time limit a positive number of seconds");
+    }
+    options.alternative = alternative;
+    options.countCombinations = count;
+    options.settle = settle;
+    options.timeLimitSeconds = timeLimit;
+    swap::SwapResult result;
+    changeScene(*s.handle, [&](Scene& scene) {
+        result = swap::layerSwap(scene, Vec2(x, y), options);
+        return result.ok;
+    });
+    if (!result.ok) {
+        throw OperationError(result.message);
+    }
+    if (!result.message.empty()) {
+        warnAll({result.message});
+    }
+    return toPython(report::swapJson(result, count));
+}
+
+py::object dragFraction(PyScene& s, const std::string& id, long long fraction, std::pair<double, double> to,
+                        bool under, bool intact, int steps, double timeLimit) {
+    const Vec2 target(to.first, to.second);
+    if (!target.allFinite() || target.cwiseAbs().maxCoeff() > maxSceneCoordinate) {
+        throw FormatError("to must be two finite numbers within 1e6 of the origin");
+    }
+    if (steps < 0 || steps > 1'000'000 || !(timeLimit > 0)) {
+        throw FormatError("steps is 0 (as many as the path needs) to 1000000, time_limit a positive number");
+    }
+    drag::LayerDragOptions options;
+    options.mode = under ? drag::DragMode::Under : drag::DragMode::Over;
+    options.intact = intact;
+    drag::DragReport result;
+    std::string refused;
+    nlohmann::json json;
+    changeScene(*s.handle, [&](Scene& scene) {
+        const auto object = scene.indexOf(id);
+        if (!object) {
+            refused = "no object with id '" + id + "' in the scene";
+            return false;
+        }
+        const std::size_t points = scene.objects[*object].pointCount();
+        if (fraction < 0 || std::size_t(fraction) >= points) {
+            refused = "object '" + id + "' has " + std::to_string(points) + " points; fraction " +
+                      std::to_string(fraction) + " is out of range";
+            return false;
+        }
+        result = drag::dragAlong(scene, int(*object), int(fraction), target, options, steps, timeLimit);
+        if (result.cutShort) {
+            refused = "the drag took longer than the time limit and was stopped after " +
+                      std::to_string(result.dragSteps) + " of its " + std::to_string(result.plannedSteps) +
+                      " steps; the scene is unchanged";
+        } else if (!result.problems.empty()) {
+            refused = "the result would not be physically whole (" + result.problems.front() +
+                      "); the scene is unchanged";
+        }
+        json = report::dragJson(scene, result, options.mode, intact);
+        return refused.empty();
+    });
+    if (!refused.empty()) {
+        if (json.is_null()) {
+            throw FormatError(refused);
+        }
+        throw OperationError(refused);
+    }
+    return toPython(json);
+}
+
+py::object checkScene(PyScene& s, const py::object& rest, double maxKr, double maxStretch, double tolerance) {
+    check::CheckOptions options;
+    if (!(maxKr >= 0 && maxKr <= 100) || !(maxStretch >= 0 && maxStretch <= 10) ||
+        !(tolerance >= 0 && tolerance <= 1)) {
+        throw FormatError("max_kr is 0 to 100, max_stretch 0 to 10, tolerance 0 to 1");
+    }
+    options.maxCurvature = maxKr;
+    options.maxStretch = maxStretch;
+    options.penetrationTolerance = tolerance;
+    std::optional<Scene> restScene;
+    if (!rest.is_none()) {
+        const PyScene& r = rest.cast<const PyScene&>();
+        std::lock_guard lock(r.handle->mutex);
+        restScene = r.handle->scene.clone();
+    }
+    const nlohmann::json json = readScene(*s.handle, [&](const Scene& scene) {
+        if (restScene) {
+            if (const std::string differs = check::sameShape(scene, *restScene); !differs.empty()) {
+                throw FormatError("rest is not the rest scene of this scene: " + differs);
+            }
+        }
+        return report::checkJson(scene, check::checkScene(scene, options, restScene ? &*restScene : nullptr));
+    });
+    return toPython(json);
+}
+
+void exportScene(PyScene& s, const std::filesystem::path& path, std::optional<std::string> format,
+                 bool numbers, bool arrows, int width, const std::string& layout, bool eachRope,
+                 const std::optional<std::string>& convention) {
+    if (!format) {
+        format = path.extension().string();
+        if (!format->empty()) {
+            format->erase(0, 1);
+        }
+    }
+    std::unique_ptr<io::Exporter> exporter = io::createExporter(*format);
+    if (!exporter) {
+        std::string names;
+        for (const std::string& n : io::exporterNames()) {
+            names += (names.empty() ? "" : ", ") + n;
+        }
+        throw FormatError("unknown format \"" + *format + "\" (one of " + names + ")");
+    }
+    if (width < 16 || width > 20000) {
+        throw FormatError("width is a whole number of pixels from 16 to 20000");
+    }
+    if (layout != "rope" && layout != "tidy") {
+        throw FormatError("layout is \"rope\" or \"tidy\", not \"" + layout + "\"");
+    }
+    io::ExportOptions options;
+    options.crossingNumbers = numbers;
+    options.orientationArrows = arrows;
+    options.imageWidth = width;
+    options.diagram = diagramOptions(eachRope);
+    if (convention) {
+        options.nameConvention = conventionNamed(*convention);
+    }
+    if ((*format == "png" || *format == "pdf") && !QCoreApplication::instance()) {
+        // Text in PDF and PNG is painted with Qt's fonts, which need an application (offscreen: no window).
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        }
+        static int argc = 1;
+        static char name[] = "overunder";
+        static char* argv[] = {name, nullptr};
+        new QGuiApplication(argc, argv); // for the life of the process, as Qt's own plugins expect
+    }
+    const std::string failed = readScene(*s.handle, [&](const Scene& scene) {
+        return io::writeDiagram(*exporter, scene, path, options,
+                                layout == "tidy" ? io::DiagramLayout::Tidy : io::DiagramLayout::Rope);
+    });
+    if (!failed.empty()) {
+        throw OperationError(failed);
+    }
+}
+
+void bindOperations(py::class_<PyScene>& c) {
+    c.def(
+         "layers",
+         [](PyScene& s) {
+             return toPython(readScene(*s.handle, [](const Scene& scene) {
+                 return report::layersJson(layers::ApparentLayers(scene));
+             }));
+         },
+         R"(The apparent layers seen from above, as `overunder-cli layers --json` prints them: "regions" (id,
+area, a sample point inside, and its layers top first: object index, fractions, depth), the list graph's
+"edges" and "timing_ms".)")
+        .def("swap", &swapAt, py::arg("x"), py::arg("y"), py::arg("alternative") = 0,
+             py::arg("solver") = "exact", py::arg("count") = false, py::arg("settle") = true,
+             py::arg("time_limit") = 2.0,
+             R"(Swap the two top layers at (x, y) with the least change elsewhere, then settle, as
+`overunder-cli swap` does. Returns its report (score, flipped_pairs, regions, layers, timing_ms, settle_steps,
+settle_converged; valid_combinations with count=True). Raises OperationError, leaving the scene as it was,
+where fewer than two layers lie or no physically whole result is found.)")
+        .def("drag", &dragFraction, py::arg("object_id"), py::arg("fraction"), py::kw_only(), py::arg("to"),
+             py::arg("under") = false, py::arg("intact") = false, py::arg("steps") = 0,
+             py::arg("time_limit") = 60.0,
+             R"(Drag point `fraction` (a sphere or vertex index) of the object `object_id` in a straight line
+to `to` = (x, y), passing over what it meets (under with under=True), the whole object with intact=True,
+then settle, as `overunder-cli drag` does. Returns its report. Raises OperationError, leaving the scene as it
+was, when the result would not be physically whole or the time limit stops the drag.)")
+        .def(
+            "settle",
+            [](PyScene& s, int maxSteps, double tolerance) {
+                if (maxSteps < 1 || maxSteps > 10'000'000 || !(tolerance > 0)) {
+                    throw FormatError("max_steps is 1 to 10000000 and tolerance a positive number");
+                }
+                physics::SettleOptions options;
+                options.maxSteps = maxSteps;
+                options.tolerance = tolerance;
+                physics::SettleReport result;
+                changeScene(*s.handle, [&](Scene& scene) {
+                    result = physics::settle(scene, options);
+                    return true;
+                });
+                return toPython(report::settleJson(result));
+            },
+            py::arg("max_steps") = 2000, py::arg("tolerance") = 1e-3,
+            R"(Let the simulation bring the scene to rest. Returns converged, steps, finalMotion, milliseconds.)")
+        .def("check", &checkScene, py::arg("rest") = py::none(), py::arg("max_kr") = 0.6,
+             py::arg("max_stretch") = 0.04, py::arg("tolerance") = 0.02,
+             R"(Whether the scene is physically whole, as `overunder-cli check --json` reports it: "whole",
+"problems" in words, per rope and cloth figures, each kind of intersection, the limits. With `rest` (the
+scene before), each object's stretch against it too.)")
+        .def(
+            "identify",
+            [](PyScene& s, bool eachRope, bool census, const std::string& convention) {
+                knot::IdentifyOptions options;
+                options.diagram = diagramOptions(eachRope);
+                options.useCensus = census;
+                const knot::NameConvention named = conventionNamed(convention);
+                const knot::KnotIdentification id = readScene(*s.handle, [&](const Scene& scene) {
+                    return knot::inConvention(knot::identify(scene, options), named);
+                });
+                warnAll(id.warnings);
+                return toPython(report::identifyJson(id));
+            },
+            py::kw_only(), py::arg("each_rope") = false, py::arg("census") = true,
+            py::arg("convention") = "knotatlas",
+            R"(Which knot or link the ropes form, as `overunder-cli identify --json` reports it: "knot" (the
+table name, e.g. "3_1*"), "name", "jones", "homfly", "crossings", "components", "candidates", "note"...)")
+        .def(
+            "pd",
+            [](PyScene& s, bool eachRope) {
+                return readScene(*s.handle, [&](const Scene& scene) {
+                    const knot::PdCode code =
+                        knot::pdCode(knot::buildDiagram(scene, diagramOptions(eachRope)));
+                    return std::vector<std::array<int, 4>>(code.begin(), code.end());
+                });
+            },
+            py::kw_only(), py::arg("each_rope") = false,
+            R"(The planar diagram code as a list of [a, b, c, d] per crossing, in the Knot Atlas's and
+Regina's convention (regina.Link.fromPD takes it as it is).)")
+        .def(
+            "gauss",
+            [](PyScene& s, bool eachRope) {
+                return readScene(*s.handle, [&](const Scene& scene) {
+                    return knot::gaussCode(knot::buildDiagram(scene, diagramOptions(eachRope)));
+                });
+            },
+            py::kw_only(), py::arg("each_rope") = false,
+            R"(The Gauss code: per component, the crossings met in order, +k passing over crossing k, -k under.)")
+        .def(
+            "dt",
+            [](PyScene& s) {
+                const std::optional<std::string> code = readScene(
+                    *s.handle, [](const Scene& scene) { return knot::dtCode(knot::buildDiagram(scene)); });
+                if (!code) {
+                    throw OperationError("a DT code is of a knot with at least one crossing; the ropes form "
+                                         "a link or no crossing");
+                }
+                std::vector<int> numbers;
+                std::istringstream in(*code);
+                for (int n = 0; in >> n;) {
+                    numbers.push_back(n);
+                }
+                return numbers;
+            },
+            R"(The Dowker-Thistlethwaite code of a knot, as Regina computes it ([4, 6, 2] for a trefoil).)")
+        .def("export", &exportScene, py::arg("path"), py::kw_only(), py::arg("format") = py::none(),
+             py::arg("numbers") = false, py::arg("arrows") = false, py::arg("width") = 800,
+             py::arg("layout") = "rope", py::arg("each_rope") = false, py::arg("convention") = py::none(),
+             R"(Write the knot diagram (svg, pdf, png, tikz), a code (pd, gauss, dt) or the 3D tubes (obj) to
+`path`, as `overunder-cli export` does; the format follows the suffix unless given. layout="tidy" draws the
+knot's simplified diagram laid out anew. The old file is untouched when writing fails.)");
+}
+
+} // namespace
+
+py::object wrapScene(SceneRef handle) {
+    return py::cast(PyScene{std::move(handle)});
+}
+
+void bindScene(py::module_& m) {
+    auto c = py::class_<PyScene>(m, "Scene", R"(A scene: ropes and cloths resting on the ground (z = 0, z up).
+
+Load one with overunder.load, make one with overunder.new or Scene(), and add objects with Scene.add. The
+operations (swap, drag, settle) change the scene in place and return their reports as dicts; the queries
+(layers, check, identify, pd, gauss, dt) leave it as it is.)");
+    c.def(py::init([] { return PyScene{std::make_shared<SceneHandle>()}; }), "An empty scene.")
+        .def_static(
+            "from_json",
+            [](const std::string& text, const std::string& name) {
+                SceneLoadResult read = parseScene(text, name);
+                if (!read.ok()) {
+                    throw FormatError(read.error);
+                }
+                warnAll(read.warnings);
+                auto handle = std::make_shared<SceneHandle>();
+                handle->scene = std::move(*read.scene);
+                return PyScene{handle};
+            },
+            py::arg("text"), py::arg("name") = "<json>",
+            R"(A scene from the text of a scene file; `name` stands for the file in messages. Raises FormatError.)")
+        .def(
+            "to_json",
+            [](PyScene& s) {
+                return readScene(*s.handle, [](const Scene& scene) { return serializeScene(scene); });
+            },
+            R"(The scene as the text of a scene file (format v1).)")
+        .def(
+            "save",
+            [](PyScene& s, const std::filesystem::path& path) {
+                const std::string failed =
+                    readScene(*s.handle, [&](const Scene& scene) { return saveScene(scene, path); });
+                if (!failed.empty()) {
+                    throw OperationError(failed);
+                }
+            },
+            py::arg("path"),
+            R"(Write the scene file. Written whole or not at all: a failed save leaves the old file as it was.)")
+        .def(
+            "copy",
+            [](PyScene& s) {
+                auto handle = std::make_shared<SceneHandle>();
+                handle->scene = readScene(*s.handle, [](const Scene& scene) { return scene.clone(); });
+                return PyScene{handle};
+            },
+            "An independent copy of the scene.")
+        .def_property_readonly(
+            "objects",
+            [](PyScene& s) {
+                std::lock_guard lock(s.handle->mutex);
+                py::list out;
+                for (const SceneObject& o : s.handle->scene.objects) {
+                    out.append(objectHandle(s.handle, o));
+                }
+                return out;
+            },
+            "The objects (Rope and Cloth), in the scene's order.")
+        .def(
+            "__getitem__",
+            [](PyScene& s, const py::object& key) {
+                std::lock_guard lock(s.handle->mutex);
+                const auto& objects = s.handle->scene.objects;
+                if (py::isinstance<py::int_>(key)) {
+                    long long i = key.cast<long long>();
+                    i += i < 0 ? static_cast<long long>(objects.size()) : 0;
+                    if (i < 0 || i >= static_cast<long long>(objects.size())) {
+                        throw py::index_error("the scene has " + std::to_string(objects.size()) + " objects");
+                    }
+                    return objectHandle(s.handle, objects[std::size_t(i)]);
+                }
+                const std::string id = key.cast<std::string>();
+                const SceneObject* o = s.handle->scene.find(id);
+                if (!o) {
+                    throw py::key_error("no object with id '" + id + "'");
+                }
+                return objectHandle(s.handle, *o);
+            },
+            py::arg("key"), "The object at an index, or with an id.")
+        .def(
+            "__contains__",
+            [](PyScene& s, const std::string& id) {
+                std::lock_guard lock(s.handle->mutex);
+                return s.handle->scene.find(id) != nullptr;
+            },
+            "Whether an object has this id.")
+        .def(
+            "__len__",
+            [](PyScene& s) {
+                std::lock_guard lock(s.handle->mutex);
+                return s.handle->scene.objects.size();
+            },
+            "The number of objects.")
+        .def(
+            "add",
+            [](PyScene& s, const py::object& object) {
+                SceneObject copy = copyOfObject(object);
+                std::lock_guard lock(s.handle->mutex);
+                Scene& scene = s.handle->scene;
+                if (scene.find(copy.id)) {
+                    copy.id = scene.uniqueId(copy.id);
+                }
+                scene.objects.push_back(std::move(copy));
+                return objectHandle(s.handle, scene.objects.back());
+            },
+            py::arg("object"),
+            R"(Add a copy of a Rope or Cloth (made by its constructor, or of another scene) and return it as an
+object of this scene. An id already in use gets a number: "rope" becomes "rope-1".)")
+        .def(
+            "remove",
+            [](PyScene& s, const py::object& object) {
+                const std::string id = py::isinstance<py::str>(object)
+                                           ? object.cast<std::string>()
+                                           : object.attr("id").cast<std::string>();
+                std::lock_guard lock(s.handle->mutex);
+                Scene& scene = s.handle->scene;
+                const auto index = scene.indexOf(id);
+                if (!index) {
+                    throw py::key_error("no object with id '" + id + "'");
+                }
+                std::vector<SceneObject> gone;
+                gone.push_back(std::move(scene.objects[*index]));
+                scene.objects.erase(scene.objects.begin() + static_cast<std::ptrdiff_t>(*index));
+                s.handle->retire(gone);
+            },
+            py::arg("object"), "Remove an object (a Rope or Cloth of this scene, or its id).")
+        .def_property_readonly(
+            "bounds",
+            [](PyScene& s) -> py::object {
+                std::lock_guard lock(s.handle->mutex);
+                const Bounds b = s.handle->scene.bounds();
+                if (b.empty()) {
+                    return py::none();
+                }
+                return py::make_tuple(py::make_tuple(b.min.x(), b.min.y(), b.min.z()),
+                                      py::make_tuple(b.max.x(), b.max.y(), b.max.z()));
+            },
+            "((xmin, ymin, zmin), (xmax, ymax, zmax)) including the thickness of everything, or None.")
+        .def(
+            "info",
+            [](PyScene& s) {
+                return toPython(
+                    readScene(*s.handle, [](const Scene& scene) { return report::infoJson(scene); }));
+            },
+            R"(What the scene holds, as `overunder-cli info --json` prints it.)")
+        .def(
+            "__eq__",
+            [](PyScene& a, PyScene& b) {
+                if (a.handle == b.handle) {
+                    return true;
+                }
+                std::scoped_lock lock(a.handle->mutex, b.handle->mutex);
+                return a.handle->scene == b.handle->scene;
+            },
+            "The same objects with the same points, bit for bit, and the same tying steps.")
+        .def("__repr__", [](PyScene& s) {
+            std::lock_guard lock(s.handle->mutex);
+            return describe(s.handle->scene);
+        });
+    bindOperations(c);
+}
+
+} // namespace ou::python
