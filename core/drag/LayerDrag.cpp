@@ -12,6 +12,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 namespace ou::drag {
 namespace {
@@ -103,6 +104,21 @@ bool connected(const Scene& scene, const FractionRef& a, const FractionRef& b) {
 }
 
 } // namespace
+
+/// The fractions of an object at one of its points: the sphere, or the faces round the vertex.
+std::vector<int> fractionsAround(const SceneObject& object, int point) {
+    if (object.isRope()) {
+        return {point};
+    }
+    std::vector<int> faces;
+    const auto& all = object.cloth().faces;
+    for (std::size_t f = 0; f < all.size(); ++f) {
+        if (all[f][0] == point || all[f][1] == point || all[f][2] == point) {
+            faces.push_back(int(f));
+        }
+    }
+    return faces;
+}
 
 // --- ProjectedFractions
 // --------------------------------------------------------------------------------------
@@ -362,7 +378,6 @@ DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected,
     if (lower >= 0 && upper >= 0 && fr[lower].depth > fr[upper].depth) {
         const bool over = mode == DragMode::Over;
         z = over ? lo : hi;
-        decision.gaveWay = fr[over ? upper : lower].ref;
         (over ? upper : lower) = -1;
     } else if (lower >= 0 && upper >= 0 && hi < lo) {
         z = 0.5 * (fr[lower].depth + fr[upper].depth);
@@ -371,6 +386,13 @@ DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected,
         z = std::clamp(z, lo, hi);
     }
     decision.depth = std::max(z, half);
+    for (int i : there) {
+        if (lower >= 0 && fr[i].depth <= fr[lower].depth) {
+            decision.passesOver.push_back(fr[i].ref);
+        } else if (upper >= 0 && fr[i].depth >= fr[upper].depth) {
+            decision.passesUnder.push_back(fr[i].ref);
+        }
+    }
     if (lower >= 0) {
         decision.lower = fr[lower].ref;
     }
@@ -394,13 +416,18 @@ public:
 
     void setMode(DragMode mode) { mode_ = mode; }
 
+    /// A pair that gave way: the dragged object's order against the other (+1 above), and where.
+    struct GiveWay {
+        int above = 1;
+        std::set<int> fractions; ///< of the dragged object
+    };
+
     int above(const Vec2& at, int objectA, int a, int objectB, int b) const override {
         const bool draggedA = objectA == dragged_, draggedB = objectB == dragged_;
-        const int over = mode_ == DragMode::Over ? 1 : -1;
         if (draggedA != draggedB) {
             const auto it = gaveWay_.find(draggedA ? objectB : objectA);
-            if (it != gaveWay_.end() && it->second.count(draggedA ? a : b)) {
-                return draggedA ? over : -over;
+            if (it != gaveWay_.end() && it->second.fractions.count(draggedA ? a : b)) {
+                return draggedA ? it->second.above : -it->second.above;
             }
         }
         if (const int o = order_.above(at, objectA, a, objectB, b); o != 0) {
@@ -409,50 +436,144 @@ public:
         if (draggedA == draggedB) {
             return 0;
         }
+        const int over = mode_ == DragMode::Over ? 1 : -1;
         return draggedA ? over : -over;
     }
 
-    /// Where a drag step's bounds were the wrong way up (DepthDecision::gaveWay), the object that gave way
-    /// (`seeds`: that object and the dragged point) takes the mode's order against the dragged object over
-    /// the whole of the overlap of the two that holds the point, the overlap as the scene now projects, and
-    /// keeps it as the overlap grows. Elsewhere the two keep the order they had. True when anything changed.
-    bool giveWay(const Scene& scene, const ProjectedFractions& projected,
-                 const std::vector<std::pair<int, int>>& seeds) {
+    /// A drag step's decision for the dragged `point` at `target`: what it passes over and under there.
+    struct Step {
+        int point;
+        Vec2 target;
+        const DepthDecision* decision;
+    };
+
+    /// Where a step puts the dragged object over an object it lay under when the drag began, or under one it
+    /// lay over (DepthDecision::passesOver and passesUnder against the scene's order then), that pair gives
+    /// way: the two take the step's order over the whole of their overlap that holds the point (the overlap
+    /// as the scene now projects), and keep it as the overlap grows. Elsewhere pairs keep the order they had.
+    /// True when anything changed.
+    bool giveWay(const Scene& scene, const ProjectedFractions& projected, const std::vector<Step>& steps) {
         const SceneObject& dragged = scene.objects[std::size_t(dragged_)];
-        std::map<int, std::vector<int>> start; // the object that gives way -> dragged fractions to grow from
-        for (const auto& [object, point] : seeds) {
-            if (object != dragged_) {
-                std::vector<int>& from = start[object];
-                if (dragged.isRope()) {
-                    from.push_back(point);
-                } else {
-                    const auto& faces = dragged.cloth().faces;
-                    for (std::size_t f = 0; f < faces.size(); ++f) {
-                        if (faces[f][0] == point || faces[f][1] == point || faces[f][2] == point) {
-                            from.push_back(int(f));
+        std::map<int, GiveWay> start;   // the object that gives way -> the order and fractions to grow from
+        std::map<int, GiveWay> decided; // what the steps put the dragged object over or under, and where
+        for (const auto& [object, way] : gaveWay_) {
+            start[object] = {way.above, way.fractions};
+        }
+        for (const Step& step : steps) {
+            const std::vector<int> own = fractionsAround(dragged, step.point);
+            if (own.empty()) {
+                continue;
+            }
+            auto contradicts = [&](const std::vector<FractionRef>& refs, int sign) {
+                for (const FractionRef& f : refs) {
+                    if (f.object == dragged_) {
+                        continue;
+                    }
+                    // Only the mode's way: a drag over never takes the dragged object under what it lay over.
+                    const bool against =
+                        sign == (mode_ == DragMode::Over ? 1 : -1) &&
+                        order_.above(step.target, dragged_, own.front(), f.object, f.index) == -sign;
+                    for (auto* ways : {&decided, against ? &start : nullptr}) {
+                        if (ways) {
+                            GiveWay& way = (*ways)[f.object];
+                            if (way.above != sign) {
+                                way = {sign, {}};
+                            }
+                            way.fractions.insert(own.begin(), own.end());
                         }
                     }
                 }
-            }
+            };
+            contradicts(step.decision->passesOver, 1);
+            contradicts(step.decision->passesUnder, -1);
         }
-        for (const auto& [object, fractions] : gaveWay_) {
-            start[object].insert(start[object].end(), fractions.begin(), fractions.end());
+        for (auto& [object, way] : start) {
+            const std::set<int> grown = overlapHolding(scene, projected, object, way.fractions);
+            way.fractions.insert(grown.begin(), grown.end());
         }
-        bool changed = false;
-        for (const auto& [object, from] : start) {
-            std::set<int> grown = overlapHolding(scene, projected, object, from);
-            std::set<int>& kept = gaveWay_[object];
-            changed = changed || grown != kept;
-            kept = std::move(grown);
+        // Passing under X where X lies under Y is passing under Y there (and over likewise): what the steps
+        // decided and what gave way, through the objects they lie on.
+        for (auto& [object, way] : start) {
+            decided[object] = way;
         }
+        for (auto& [object, way] : decided) {
+            const std::set<int> grown = overlapHolding(scene, projected, object, way.fractions);
+            way.fractions.insert(grown.begin(), grown.end());
+        }
+        for (std::size_t round = 0; round < scene.objects.size() && implied(scene, projected, decided, start);
+             ++round) {
+        }
+        bool changed = start.size() != gaveWay_.size();
+        for (auto& [object, way] : start) {
+            const auto kept = gaveWay_.find(object);
+            changed = changed || kept == gaveWay_.end() || kept->second.fractions != way.fractions ||
+                      kept->second.above != way.above;
+        }
+        gaveWay_ = std::move(start);
         return changed;
     }
 
 private:
+    /// One round of what the pairs that gave way imply (see giveWay): where a fraction of the dragged object
+    /// lies on X and Y, the dragged object takes its new order against X, X lies on the same side of Y, and
+    /// the dragged object was on the other side of Y, Y gives way too from that fraction on. True when
+    /// anything was added.
+    bool implied(const Scene& scene, const ProjectedFractions& projected, std::map<int, GiveWay>& decided,
+                 std::map<int, GiveWay>& ways) const {
+        const SceneObject& dragged = scene.objects[std::size_t(dragged_)];
+        const auto& fr = projected.fractions();
+        std::vector<std::tuple<int, int, int>> found; // (Y, its order against the dragged, fraction)
+        for (const auto& [x, way] : decided) {
+            for (const int f : way.fractions) {
+                std::vector<int> under;
+                Vec2 at;
+                if (dragged.isRope()) {
+                    at = dragged.points()[std::size_t(f)].head<2>();
+                    under = projected.overlappingDisc(at, dragged.rope().radius);
+                } else {
+                    const Face& face = dragged.cloth().faces[std::size_t(f)];
+                    const auto& v = dragged.cloth().vertices;
+                    at = (v[face[0]] + v[face[1]] + v[face[2]]).head<2>() / 3.0;
+                    under = projected.overlappingTriangle(v[face[0]].head<2>(), v[face[1]].head<2>(),
+                                                          v[face[2]].head<2>());
+                }
+                for (const int i : under) {
+                    for (const int j : under) {
+                        const FractionRef &xi = fr[i].ref, &yj = fr[j].ref;
+                        if (xi.object != x || yj.object == x || yj.object == dragged_) {
+                            continue;
+                        }
+                        const auto known = decided.find(yj.object);
+                        if ((known != decided.end() && known->second.fractions.count(f)) ||
+                            order_.above(at, xi.object, xi.index, yj.object, yj.index) != way.above ||
+                            order_.above(at, dragged_, f, yj.object, yj.index) != -way.above) {
+                            continue;
+                        }
+                        found.emplace_back(yj.object, way.above, f);
+                    }
+                }
+            }
+        }
+        for (auto* map : {&ways, &decided}) {
+            for (const auto& [y, above, f] : found) {
+                GiveWay& way = (*map)[y];
+                if (way.above != above) {
+                    way = {above, {}};
+                }
+                way.fractions.insert(f);
+            }
+            for (const auto& [y, above, f] : found) {
+                const std::set<int> grown = overlapHolding(scene, projected, y, (*map)[y].fractions);
+                (*map)[y].fractions.insert(grown.begin(), grown.end());
+            }
+        }
+        return !found.empty();
+    }
+
     /// The fractions of the dragged object whose projection overlaps one of `object`, connected (neighbouring
     /// spheres, faces sharing a vertex) through such fractions to one of `from`.
     std::set<int> overlapHolding(const Scene& scene, const ProjectedFractions& projected, int object,
-                                 const std::vector<int>& from) const {
+                                 const std::set<int>& from) const {
         const SceneObject& dragged = scene.objects[std::size_t(dragged_)];
         const auto& fr = projected.fractions();
         auto meets = [&](int index) {
@@ -508,7 +629,7 @@ private:
     swap::LayerOrder order_;
     int dragged_;
     DragMode mode_;
-    std::map<int, std::set<int>> gaveWay_; // object that gave way -> fractions of the dragged object
+    std::map<int, GiveWay> gaveWay_; // by the other object
 };
 
 LayerDrag::LayerDrag(Scene& scene, int object, int point, const LayerDragOptions& options)
@@ -540,7 +661,7 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
     const SceneObject& o = scene_.objects[object_];
     const Vec3 at = o.points()[point_];
     if (!target.allFinite()) {
-        return {at.z(), {}, {}, false, {}};
+        return {at.z(), {}, {}, false, {}, {}};
     }
     projected_.update(scene_);
     const ProjectedFractions& projected = projected_;
@@ -552,7 +673,7 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
     drag.target = Vec3(target.x(), target.y(), decision.depth);
     drag.intact = options_.intact;
     drag.passUnder = options_.mode == DragMode::Under;
-    std::vector<std::pair<int, int>> heldGaveWay; // (point, the object that gave way to it)
+    std::vector<std::pair<int, DepthDecision>> heldDecisions; // of the advancing front
     if (options_.intact) {
         // The advancing front: points whose motion leads out of the object's own footprint.
         const Vec2 motion = target - at.head<2>();
@@ -574,9 +695,7 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
                             dragDepth(scene_, projected, object_, i, pts[i].head<2>(), pts[i].z(),
                                       pts[i].head<2>() + motion, options_.mode);
                         drag.heldDepths.emplace_back(i, d.depth);
-                        if (d.gaveWay) {
-                            heldGaveWay.emplace_back(i, d.gaveWay->object);
-                        }
+                        heldDecisions.emplace_back(i, d);
                     }
                 }
             } else {
@@ -616,24 +735,19 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
                             dragDepth(scene_, projected, object_, i, pts[i].head<2>(), pts[i].z(),
                                       pts[i].head<2>() + motion, options_.mode);
                         drag.heldDepths.emplace_back(i, d.depth);
-                        if (d.gaveWay) {
-                            heldGaveWay.emplace_back(i, d.gaveWay->object);
-                        }
+                        heldDecisions.emplace_back(i, d);
                     }
                 }
             }
         }
     }
     if (order_) {
-        std::vector<std::pair<int, int>> gaveWay;
-        if (decision.gaveWay) {
-            gaveWay.emplace_back(decision.gaveWay->object, point_);
+        std::vector<Order::Step> steps{{point_, target, &decision}};
+        for (const auto& [i, held] : heldDecisions) {
+            steps.push_back({i, o.points()[std::size_t(i)].head<2>() + (target - at.head<2>()), &held});
         }
-        for (const auto& [i, held] : heldGaveWay) {
-            gaveWay.emplace_back(held, i);
-        }
-        if (order_->giveWay(scene_, projected, gaveWay)) {
-            simulator_->setContactOrder(order_.get());
+        if (order_->giveWay(scene_, projected, steps)) {
+            simulator_->setContactOrder(order_.get()); // the contacts take the new order
         }
     }
     simulator_->setDrag(drag);
@@ -651,7 +765,10 @@ physics::SettleReport LayerDrag::finish(const physics::SettleOptions& options) {
     if (order_ && !settleOptions.order) {
         settleOptions.order = order_.get();
     }
-    const physics::SettleReport report = physics::settle(scene_, settleOptions);
+    // A dragged cloth comes to rest in its own shape as it was before the drag (its edge lengths), not in
+    // the one the drag pulled it into; a rope's shape is what the drag made of it.
+    const bool cloth = scene_.objects[std::size_t(object_)].isCloth();
+    const physics::SettleReport report = physics::settle(scene_, settleOptions, cloth ? &start_ : nullptr);
     // As the swap does: the scene as a person sees it.
     problems_ = check::problemsIntroduced(scene_, start_);
     return report;

@@ -69,11 +69,12 @@ struct DepthDecision {
     /// The bounds were closer than the thickness offsets allow: the depth is their middle, and the simulation
     /// pushes the fractions apart.
     bool squeezed = false;
-    /// The bounds were the wrong way up: what the dragged fraction lay above is, at the target, above what it
-    /// lay under (three pieces whose pairwise orders make a cycle, as three cards each over the next). No
-    /// depth keeps both orders, so the mode chooses the one that gives way: a drag over passes over the upper
-    /// bound as well (the depth is above the lower), a drag under passes under the lower. This is that bound.
-    std::optional<FractionRef> gaveWay;
+    /// The fractions at the target the dragged fraction is to lie above (the lower bound and all below it)
+    /// and under (the upper bound and all above it). Where the bounds are the wrong way up (what it lay
+    /// above is, at the target, above what it lay under: three cards each over the next), no depth keeps
+    /// both orders and the mode chooses: a drag over passes over the upper bound too, a drag under under the
+    /// lower.
+    std::vector<FractionRef> passesOver, passesUnder;
 };
 
 /// Section 4.2: the depth of the dragged fraction (around `point` of object `object`) when it moves from its

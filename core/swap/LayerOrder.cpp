@@ -158,8 +158,8 @@ private:
     }
 
     /// The depth of a face's plane (in the scene before) over a ground point, and whether the point lies
-    /// in the face.
-    std::pair<double, bool> depthOf(int object, int face, const Vec2& at) const {
+    /// in the face (with `margin`: within that many of the face's own sizes beside it, in barycentric terms).
+    std::pair<double, bool> depthOf(int object, int face, const Vec2& at, double margin = 0.0) const {
         const Cloth& cloth = before_.objects[std::size_t(object)].cloth();
         const Face& F = cloth.faces[std::size_t(face)];
         const Vec3 &p = cloth.vertices[F[0]], &q = cloth.vertices[F[1]], &r = cloth.vertices[F[2]];
@@ -169,7 +169,8 @@ private:
             return {0.5 * (p.z() + r.z()), false};
         }
         const double s = (w.x() * v.y() - w.y() * v.x()) / det, t = (u.x() * w.y() - u.y() * w.x()) / det;
-        return {p.z() + s * (q.z() - p.z()) + t * (r.z() - p.z()), s >= 0 && t >= 0 && s + t <= 1};
+        return {p.z() + s * (q.z() - p.z()) + t * (r.z() - p.z()),
+                s >= -margin && t >= -margin && s + t <= 1 + margin};
     }
 
     int atPoint(const Vec2& at, int objectA, int a, int objectB, int b) const {
@@ -192,6 +193,12 @@ private:
             laps.end());
         const std::vector<int>& position = position_[std::size_t(region)];
         if (laps.size() != position.size() || laps.size() < 2) {
+            return 0;
+        }
+        // Each face is one of the laps only where it lay over the point or just beside it: a face that lay
+        // elsewhere (a card dragged here) says nothing by its plane.
+        const auto beside = [&](int object, int face) { return depthOf(object, face, at, 0.5).second; };
+        if (!beside(objectA, a) || !beside(objectB, b)) {
             return 0;
         }
         const auto lapOf = [&](int object, int face) {

@@ -321,12 +321,15 @@ private Q_SLOTS:
         };
         const Case cases[] = {{"overhand.ovu", {"0", "101", "202"}, {"0,-7.12", "4,-10.12"}},
                               {"square-knot.ovu", {"0", "86", "173"}, {"-5.6,0", "-1.6,-3"}}};
-        int written = 0;
+        int written = 0, index = 0;
         for (const Case& c : cases) {
             const QString file = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/") + c.file;
             for (const char* sphere : c.spheres) {
                 for (const char* to : c.targets) {
                     for (const bool under : {false, true}) {
+                        if (index++ % test::tableStride() != 0) {
+                            continue;
+                        }
                         const QString out = dir.filePath(QStringLiteral("%1-dragged-%2-%3-%4.ovu")
                                                              .arg(QString(c.file).remove(".ovu"))
                                                              .arg(sphere)
@@ -361,30 +364,34 @@ private Q_SLOTS:
                 }
             }
         }
-        QCOMPARE(written, 24);
+        QCOMPARE(written, (24 + test::tableStride() - 1) / test::tableStride());
     }
 
     void cliDragRefusesABrokenResult() {
         // What the drag cannot make whole it refuses: exit 1, a message that says why, and the output file
-        // left as it was. A card dragged onto the place where the other two overlap is such a drag today
-        // (see cardDragsStayWhole and the README's known gaps).
+        // left as it was. A card held by pins along one edge, its far corner dragged four units away, would
+        // have to stretch.
         QTemporaryDir dir;
-        const QString out = dir.filePath(QStringLiteral("out.ovu"));
+        const QString out = dir.filePath(QStringLiteral("out.ovu")),
+                      held = dir.filePath(QStringLiteral("held.ovu"));
         {
+            Scene scene;
+            scene.objects.push_back(loadExample("cards.ovu").objects[0]);
+            for (int v = 0; v < 9; ++v) {
+                scene.objects[0].setPinned(v, true);
+            }
+            QCOMPARE(saveScene(scene, held.toStdString()), std::string());
             QFile f(out);
             QVERIFY(f.open(QIODevice::WriteOnly));
             f.write("the old file");
         }
-        QProcess p;
-        p.start(QStringLiteral(OVERUNDER_CLI),
-                {QStringLiteral("drag"), QStringLiteral(OVERUNDER_EXAMPLES_DIR "/cards.ovu"),
-                 QStringLiteral("--object"), QStringLiteral("card-a"), QStringLiteral("--fraction"),
-                 QStringLiteral("10"), QStringLiteral("--to"), QStringLiteral("0.5,-0.3"),
-                 QStringLiteral("-o"), out});
-        QVERIFY(p.waitForFinished(test::processTimeoutMs));
-        const QString said = QString::fromUtf8(p.readAllStandardError());
-        QCOMPARE(p.exitCode(), 1);
-        QVERIFY2(said.contains("not be physically whole") && said.contains("cloth faces pass through"),
+        const test::CliRun run =
+            test::runCli({QStringLiteral("drag"), held, QStringLiteral("--object"), QStringLiteral("card-a"),
+                          QStringLiteral("--fraction"), QStringLiteral("20"), QStringLiteral("--to"),
+                          QStringLiteral("3,3"), QStringLiteral("-o"), out});
+        const QString said = QString::fromUtf8(run.err);
+        QCOMPARE(run.code, 1);
+        QVERIFY2(said.contains("not be physically whole") && said.contains("card-a is stretched"),
                  qPrintable(said));
         QFile f(out);
         QVERIFY(f.open(QIODevice::ReadOnly));
@@ -420,10 +427,10 @@ private Q_SLOTS:
             QVERIFY2(whole.whole(), qPrintable("settle: " + problemsOf(settled, whole)));
         }
         const layers::ApparentLayers apparent(original);
-        int clicks = 0, swapped = 0;
+        int clicks = 0, swapped = 0, index = 0;
         QStringList refused;
         for (const auto& region : apparent.regions()) {
-            if (region.layers.size() < 2) {
+            if (region.layers.size() < 2 || index++ % test::tableStride() != 0) {
                 continue;
             }
             ++clicks;
@@ -449,7 +456,9 @@ private Q_SLOTS:
             ++swapped;
         }
         QVERIFY(clicks >= 1);
-        QVERIFY2(swapped * 100 >= mustSwap * clicks,
+        // The share of clicks that swap is the Release suite's to check: a tenth of the clicks (under the
+        // sanitizers) says nothing of it.
+        QVERIFY2(test::tableStride() > 1 || swapped * 100 >= mustSwap * clicks,
                  qPrintable(QStringLiteral("%1 of %2 clicks swapped; refused: %3")
                                 .arg(swapped)
                                 .arg(clicks)
@@ -458,15 +467,16 @@ private Q_SLOTS:
 
     void cardDragsStayWhole() {
         // Each card dragged by its middle, over and under, whole or by its edge, to the middle of the three
-        // and off to either side: the cards never end through each other. A card dragged onto the place where
-        // the other two overlap each other (card A onto B over C, B onto C over A) is refused instead, saying
-        // why: the drag's depths squeeze it between the two there (README, known gaps). Either way nothing
-        // broken is left.
+        // and off to either side: every drag ends whole, with the cards through nothing and stretched by no
+        // more than 4%. That includes a card dragged onto the place where the other two overlap each other
+        // (card A onto B over C, B onto C over A): the three cards' orders are a cycle (A over B, B over C, C
+        // over A), no depth there keeps them all, and the drag chooses the pair that gives way (a drag over
+        // passes over the card it lay under, a drag under under the one it lay over).
         const Scene original = loadExample("cards.ovu");
         const Vec2 targets[3][3] = {{{0, 0}, {-0.5, 0.4}, {0.5, -0.3}},
                                     {{0, 0}, {0.5, -0.3}, {-0.5, 0.4}},
                                     {{0, 0}, {0.5, -0.3}, {-0.5, 0.4}}};
-        int refused = 0;
+        int allThree = 0; // drags onto the other two that end with all three lying over one place
         for (int card = 0; card < 3; ++card) {
             for (int t = 0; t < 3; ++t) {
                 const Vec2& to = targets[card][t];
@@ -485,18 +495,30 @@ private Q_SLOTS:
                                                  .arg(under ? " under" : " over")
                                                  .arg(intact ? ", whole" : "");
                         if (!report.problems.empty()) {
-                            QVERIFY2(ontoTheOthers,
-                                     qPrintable(what + ": " + report.problems.front().c_str()));
-                            ++refused;
-                            continue;
+                            QFAIL(qPrintable(what + ": " + report.problems.front().c_str()));
                         }
                         const check::CheckReport whole = check::checkScene(scene, {}, &original);
                         QVERIFY2(whole.whole(), qPrintable(what + ": " + problemsOf(scene, whole)));
+                        if (ontoTheOthers) {
+                            // Where all three now lie, the dragged card is on top (over) or at the bottom
+                            // (under).
+                            const layers::ApparentLayers apparent(scene);
+                            bool three = false;
+                            for (const layers::Region& region : apparent.regions()) {
+                                if (region.layers.size() == 3) {
+                                    three = true;
+                                    const int outer =
+                                        (under ? region.layers.back() : region.layers.front()).object;
+                                    QVERIFY2(outer == card, qPrintable(what));
+                                }
+                            }
+                            allThree += three ? 1 : 0;
+                        }
                     }
                 }
             }
         }
-        qInfo("%d of 36 card drags refused", refused);
+        QVERIFY2(allThree >= 6, qPrintable(QString::number(allThree)));
     }
 
     void nearlyCoplanarFacesApart() {

@@ -470,10 +470,10 @@ private Q_SLOTS:
             physics::settle(tie);
         }
         const auto al = layersOf(tie);
-        int clicks = 0;
+        int clicks = 0, index = 0;
         QStringList refused;
         for (const auto& reg : al.regions()) {
-            if (reg.layers.size() < 2) {
+            if (reg.layers.size() < 2 || index++ % test::tableStride() != 0) {
                 continue;
             }
             ++clicks;
@@ -489,8 +489,9 @@ private Q_SLOTS:
         // At least 90% of the clicks swap. The others are refused, saying why: parts of the tie float
         // several thicknesses above what they cover and drop in the settle, and a sliver of overlap there
         // can slide apart (no longer overlapping at the point) or a fold land through another.
-        QVERIFY(clicks >= 30);
-        QVERIFY2(refused.size() * 10 <= clicks, qPrintable(refused.join("\n")));
+        QVERIFY(clicks >= 30 / test::tableStride());
+        // The share refused is the Release suite's to check (a tenth of the clicks says nothing of it).
+        QVERIFY2(test::tableStride() > 1 || refused.size() * 10 <= clicks, qPrintable(refused.join("\n")));
     }
 
     void deterministic() {

@@ -66,33 +66,37 @@ class TestGeometry : public QObject {
     Q_OBJECT
 private Q_SLOTS:
     void dragSessionSaysWhenTheResultIsNotWhole() {
-        // The app's drag never leaves a broken scene in silence: a card dragged by its middle onto the place
-        // where the other two cards overlap each other ends with cards through each other (a known gap) and
-        // the session says so; dragged away from them it ends whole and says nothing.
+        // The app's drag never leaves a broken scene in silence: a card held by pins along one edge, its far
+        // corner dragged four units away, would have to stretch, and the session says so; a card dragged by
+        // its middle onto the place where the other two overlap each other (three cards each over the next:
+        // the drag chooses which pair gives way) ends whole and says nothing.
         const Scene cards = loadExample("cards.ovu");
-        const Cloth& card = cards.objects[0].cloth();
-        PickHit grab;
-        grab.object = 0;
-        for (std::size_t f = 0; f < card.faces.size() && grab.fraction < 0; ++f) {
-            if (std::find(card.faces[f].begin(), card.faces[f].end(), 10) != card.faces[f].end()) {
-                grab.fraction = int(f);
+        const auto dragTo = [&](const Scene& scene, int vertex, const Vec2& to) {
+            const Cloth& card = scene.objects[0].cloth();
+            PickHit grab;
+            grab.object = 0;
+            for (std::size_t f = 0; f < card.faces.size() && grab.fraction < 0; ++f) {
+                if (std::find(card.faces[f].begin(), card.faces[f].end(), vertex) != card.faces[f].end()) {
+                    grab.fraction = int(f);
+                }
             }
-        }
-        grab.point = card.vertices[10];
-        const auto dragTo = [&](const Vec2& to) {
-            std::unique_ptr<DragSession> session = beginDrag(cards, grab, false);
-            const Vec2 from = card.vertices[10].head<2>();
+            grab.point = card.vertices[std::size_t(vertex)];
+            std::unique_ptr<DragSession> session = beginDrag(scene, grab, false);
+            const Vec2 from = card.vertices[std::size_t(vertex)].head<2>();
             for (int k = 1; k <= 20; ++k) {
                 session->moveTo(from + (to - from) * (k / 20.0), false);
             }
             session->finish();
             return session->problem();
         };
-        const std::string broken = dragTo(Vec2(0.5, -0.3));
-        QVERIFY2(broken.find("pass through each other") != std::string::npos ||
-                     broken.find("stretched") != std::string::npos,
-                 broken.c_str());
-        const std::string whole = dragTo(Vec2(-0.5, 0.4));
+        Scene held;
+        held.objects.push_back(cards.objects[0]);
+        for (int v = 0; v < 9; ++v) {
+            held.objects[0].setPinned(v, true);
+        }
+        const std::string broken = dragTo(held, 20, Vec2(3, 3));
+        QVERIFY2(broken.find("stretched") != std::string::npos, broken.c_str());
+        const std::string whole = dragTo(cards, 10, Vec2(0.5, -0.3));
         QVERIFY2(whole.empty(), whole.c_str());
     }
 
