@@ -214,15 +214,10 @@ void exportScene(PyScene& s, const std::filesystem::path& path, std::optional<st
     if (convention) {
         options.nameConvention = conventionNamed(*convention);
     }
-    if ((*format == "png" || *format == "pdf") && !QCoreApplication::instance()) {
-        // Text in PDF and PNG is painted with Qt's fonts, which need an application (offscreen: no window).
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-            qputenv("QT_QPA_PLATFORM", "offscreen");
-        }
-        static int argc = 1;
-        static char name[] = "overunder";
-        static char* argv[] = {name, nullptr};
-        new QGuiApplication(argc, argv); // for the life of the process, as Qt's own plugins expect
+    if (*format == "png" || *format == "pdf") {
+        // Made once, for the life of the process (the interpreter may outlive any owner we could give it).
+        static const QGuiApplication* const painting = io::applicationForPainting("overunder").release();
+        (void)painting;
     }
     const std::string failed = readScene(*s.handle, [&](const Scene& scene) {
         return io::writeDiagram(*exporter, scene, path, options,

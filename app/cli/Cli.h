@@ -72,10 +72,6 @@ std::optional<long long> parseWhole(const std::string& text);
 /// Print one JSON object on stdout.
 void printJson(const nlohmann::json& value);
 
-/// A QGuiApplication for painting text (PDF, PNG) when none exists yet; offscreen, no window is shown.
-/// Keep the returned pointer alive while painting.
-std::unique_ptr<QGuiApplication> guiForPainting();
-
 /// Save or report the error; returns the exit code.
 int saveOrReport(const std::string& command, const Scene& scene, const std::string& file);
 

@@ -77,14 +77,8 @@ int runExport(const Args& args) {
     }
     // PNG and PDF paint text with Qt's fonts, which need a QGuiApplication; no window is shown.
     std::unique_ptr<QGuiApplication> app;
-    if ((*format == "png" || *format == "pdf") && !QCoreApplication::instance()) {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-            qputenv("QT_QPA_PLATFORM", "offscreen");
-        }
-        static int argc = 1;
-        static char name[] = "overunder-cli";
-        static char* argv[] = {name, nullptr};
-        app = std::make_unique<QGuiApplication>(argc, argv);
+    if (*format == "png" || *format == "pdf") {
+        app = io::applicationForPainting("overunder-cli");
     }
     const std::string failed =
         io::writeDiagram(*exporter, *scene, *output, options,

@@ -1,6 +1,7 @@
 // overunder-cli steps: the step sheet of a knot-tying sequence, as a PDF or one PNG or SVG per step.
 
 #include "Cli.h"
+#include "io/export/Exporter.h"
 #include "steps/StepSheet.h"
 #include "steps/TyingSteps.h"
 
@@ -93,7 +94,7 @@ int runSteps(const Args& args) {
         error("steps", args.positional[0] + ": the scene has no tying steps");
         return CannotDo;
     }
-    const auto app = guiForPainting();
+    const auto app = io::applicationForPainting("overunder-cli");
     std::vector<std::filesystem::path> written;
     const std::string message = *format == "pdf"
                                     ? steps::writeStepSheetPdf(*scene, *output, options)

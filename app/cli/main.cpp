@@ -120,19 +120,6 @@ void printJson(const nlohmann::json& value) {
     std::cout << value.dump(2) << std::endl;
 }
 
-std::unique_ptr<QGuiApplication> guiForPainting() {
-    if (QCoreApplication::instance()) {
-        return nullptr;
-    }
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    }
-    static int argc = 1;
-    static char name[] = "overunder-cli";
-    static char* argv[] = {name, nullptr};
-    return std::make_unique<QGuiApplication>(argc, argv);
-}
-
 int saveOrReport(const std::string& command, const Scene& scene, const std::string& file) {
     const std::string message = saveScene(scene, file);
     if (!message.empty()) {

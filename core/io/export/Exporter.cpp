@@ -182,6 +182,19 @@ std::string pictureTitle(const Scene& scene, const ExportOptions& options) {
     return title;
 }
 
+std::unique_ptr<QGuiApplication> applicationForPainting(const char* name) {
+    if (QCoreApplication::instance()) {
+        return nullptr;
+    }
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    static int argc = 1;
+    static std::string program = name; // argv must outlive the application
+    static char* argv[] = {program.data(), nullptr};
+    return std::make_unique<QGuiApplication>(argc, argv);
+}
+
 std::unique_ptr<Exporter> createExporter(const std::string& name) {
     if (name == "svg") {
         return std::make_unique<TextExporter>("svg", "SVG knot diagram (*.svg)", "svg");

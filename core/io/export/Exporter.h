@@ -8,6 +8,7 @@
 #include "knot/Identify.h"
 #include "model/Scene.h"
 
+#include <QtGui/QGuiApplication>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -66,6 +67,11 @@ enum class DiagramLayout { Rope, Tidy };
 /// errorString()); the old file is then untouched.
 std::string writeDiagram(Exporter& exporter, const Scene& scene, const std::filesystem::path& file,
                          const ExportOptions& options, DiagramLayout layout = DiagramLayout::Rope);
+
+/// Text in PDF and PNG pictures is painted with Qt's fonts, which need a QGuiApplication: when the process
+/// has no application yet, a new one (offscreen unless QT_QPA_PLATFORM says otherwise; no window is shown),
+/// to keep alive while painting; otherwise nullptr. `name` is the program's name.
+std::unique_ptr<QGuiApplication> applicationForPainting(const char* name);
 
 /// A new exporter for a format name, or nullptr.
 std::unique_ptr<Exporter> createExporter(const std::string& name);
