@@ -1,6 +1,6 @@
 #pragma once
 
-// Undo commands for the tying steps (issue 9): add, remove, move, rename and replace. Each keeps the whole
+// Undo commands for the tying steps: add, remove, move, rename and replace. Each keeps the whole
 // list of steps from before and after, so undo restores it exactly.
 
 #include "CommandIds.h"

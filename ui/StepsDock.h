@@ -1,6 +1,6 @@
 #pragma once
 
-// The Steps dock (issue 9): the scene's tying steps as a numbered list with editable captions; add, replace,
+// The Steps dock: the scene's tying steps as a numbered list with editable captions; add, replace,
 // delete and reorder steps (all through the undo stack); record a step after every completed operation; and
 // replay the steps as an animation with play/pause, speed and a slider. Selecting a step, or replaying, shows
 // it in the view as a preview: the scene itself is not changed.

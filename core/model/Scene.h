@@ -129,7 +129,7 @@ struct FractionRef {
     auto operator<=>(const FractionRef&) const = default;
 };
 
-/// One step of a knot-tying sequence (issue 9): a caption and the state of every object at that step.
+/// One step of a knot-tying sequence: a caption and the state of every object at that step.
 struct TyingStep {
     std::string caption;
     std::vector<SceneObject> objects;

@@ -1,6 +1,6 @@
 #pragma once
 
-// The step sheet of a knot-tying sequence (issue 9): every step drawn as a knot diagram with its number and
+// The step sheet of a knot-tying sequence: every step drawn as a knot diagram with its number and
 // caption, and an arrow where the moving strand goes next. As a PDF (one page per step, or a grid of steps
 // per page), or one PNG or SVG per step. Painting uses Qt (PDF and PNG need a QGuiApplication for the
 // captions).

@@ -1,6 +1,6 @@
 #pragma once
 
-// Tying steps (issue 9): a knot-tying sequence made of snapshots of the scene, replayed as an animation and
+// Tying steps: a knot-tying sequence made of snapshots of the scene, replayed as an animation and
 // exported as a step sheet. The steps live in Scene::steps; this module captures, interpolates and compares
 // them.
 

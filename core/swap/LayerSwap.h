@@ -34,7 +34,7 @@ struct SwapOptions {
     double timeLimitSeconds = 2.0;
     /// When set and it becomes true, the search stops and nothing changes (the app's Cancel button).
     const std::atomic<bool>* cancel = nullptr;
-    /// Let the simulation settle the result (when the physics module is built in).
+    /// Let the simulation settle the result.
     bool settle = true;
     layers::LayerOptions layerOptions;
 };
@@ -49,7 +49,7 @@ struct SwapTiming {
 struct SwapResult {
     /// True when the scene was changed.
     bool ok = false;
-    /// Why not, or a note (for example that the physics module is not built in).
+    /// Why not, in words for the user (empty when the swap was done).
     std::string message;
     double score = 0.0;
     int flippedPairs = 0;
