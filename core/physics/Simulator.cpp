@@ -1203,8 +1203,9 @@ void solveEdgeContacts(Simulator::State& s, const SimulationOptions& options) {
         const Vec3 diff = pa - pb;
         Vec3 normal;
         double distance;
-        if (meant != 0) {
-            // Layers the order stacks: apart along z, the first on the side meant, wherever they are now.
+        if (meant != 0 && diff.z() * meant <= 0) {
+            // Layers the order stacks, on the wrong side of each other: apart along z, the first on the side
+            // meant. On the right side they are an ordinary contact (below), along the line between them.
             if (diff.head<2>().squaredNorm() >= minD * minD) {
                 continue;
             }

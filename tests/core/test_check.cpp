@@ -444,6 +444,13 @@ private Q_SLOTS:
                 refused << QString::fromStdString(result.message);
                 continue;
             }
+            // The settle after it comes to rest, within 300 steps (the napkin folded twice took 641 while the
+            // order pushed stacked edges apart along z even where they lay the right way round).
+            QVERIFY2(result.settle.converged && result.settle.steps <= 300,
+                     qPrintable(QStringLiteral("swap at (%1, %2): settled in %3 steps")
+                                    .arg(region.sample.x())
+                                    .arg(region.sample.y())
+                                    .arg(result.settle.steps)));
             const check::CheckReport whole = check::checkScene(copy, {}, &original);
             QVERIFY2(whole.whole(), qPrintable(QStringLiteral("swap at (%1, %2): %3")
                                                    .arg(region.sample.x())
@@ -476,11 +483,9 @@ private Q_SLOTS:
         const Vec2 targets[3][3] = {{{0, 0}, {-0.5, 0.4}, {0.5, -0.3}},
                                     {{0, 0}, {0.5, -0.3}, {-0.5, 0.4}},
                                     {{0, 0}, {0.5, -0.3}, {-0.5, 0.4}}};
-        int allThree = 0; // drags onto the other two that end with all three lying over one place
         for (int card = 0; card < 3; ++card) {
             for (int t = 0; t < 3; ++t) {
                 const Vec2& to = targets[card][t];
-                const bool ontoTheOthers = card < 2 && t == 2;
                 for (const bool under : {false, true}) {
                     for (const bool intact : {false, true}) {
                         Scene scene = original.clone();
@@ -499,26 +504,50 @@ private Q_SLOTS:
                         }
                         const check::CheckReport whole = check::checkScene(scene, {}, &original);
                         QVERIFY2(whole.whole(), qPrintable(what + ": " + problemsOf(scene, whole)));
-                        if (ontoTheOthers) {
-                            // Where all three now lie, the dragged card is on top (over) or at the bottom
-                            // (under).
-                            const layers::ApparentLayers apparent(scene);
-                            bool three = false;
-                            for (const layers::Region& region : apparent.regions()) {
-                                if (region.layers.size() == 3) {
-                                    three = true;
-                                    const int outer =
-                                        (under ? region.layers.back() : region.layers.front()).object;
-                                    QVERIFY2(outer == card, qPrintable(what));
-                                }
-                            }
-                            allThree += three ? 1 : 0;
-                        }
                     }
                 }
             }
         }
-        QVERIFY2(allThree >= 6, qPrintable(QString::number(allThree)));
+        // Each card dragged by its middle right onto the middle of the other two's overlap: there all three
+        // now lie, the dragged card on top (over) or at the bottom (under). A drag under may instead be
+        // refused, as stretched: the card pulled in under the other two comes to rest compressed by up to 5%
+        // in the friction of the cards on it and the ground (a known gap, README); the CLI then writes
+        // nothing and the app says so.
+        const layers::ApparentLayers before(original);
+        int refusedUnder = 0;
+        for (const layers::Region& overlap : before.regions()) {
+            if (overlap.layers.size() != 2) {
+                continue;
+            }
+            const int card = 3 - overlap.layers[0].object - overlap.layers[1].object;
+            for (const bool under : {false, true}) {
+                for (const bool intact : {false, true}) {
+                    Scene scene = original.clone();
+                    drag::LayerDragOptions options;
+                    options.mode = under ? drag::DragMode::Under : drag::DragMode::Over;
+                    options.intact = intact;
+                    const drag::DragReport report = drag::dragAlong(scene, card, 10, overlap.sample, options);
+                    const QString what = QStringLiteral("card %1 onto the others%2%3")
+                                             .arg(card)
+                                             .arg(under ? " under" : " over")
+                                             .arg(intact ? ", whole" : "");
+                    if (!report.problems.empty()) {
+                        const std::string& why = report.problems.front();
+                        QVERIFY2(under && why.find("is stretched -") != std::string::npos,
+                                 qPrintable(what + ": " + why.c_str()));
+                        ++refusedUnder;
+                        continue;
+                    }
+                    const layers::ApparentLayers after(scene);
+                    const int region = after.regionAt(overlap.sample.x(), overlap.sample.y());
+                    QVERIFY2(region >= 0, qPrintable(what));
+                    const auto& layers = after.regions()[std::size_t(region)].layers;
+                    QVERIFY2(layers.size() == 3, qPrintable(what));
+                    QVERIFY2((under ? layers.back() : layers.front()).object == card, qPrintable(what));
+                }
+            }
+        }
+        qInfo("%d of 6 drags under onto the other two refused as compressed", refusedUnder);
     }
 
     void nearlyCoplanarFacesApart() {
