@@ -38,7 +38,7 @@ public:
         options.intact = intact;
         drag_ = std::make_unique<drag::LayerDrag>(working_, object, point, options);
         const SceneObject& o = working_.objects[std::size_t(object)];
-        size_ = o.isRope() ? o.rope().radius : 0.5 * o.cloth().thickness;
+        size_ = o.halfThickness();
         last_ = o.points()[std::size_t(point)].head<2>();
     }
 

@@ -269,7 +269,7 @@ DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected,
                         const Vec2& from, double depth, const Vec2& target, DragMode mode) {
     const SceneObject& dragged = scene.objects[object];
     const bool rope = dragged.isRope();
-    const double half = rope ? dragged.rope().radius : 0.5 * dragged.cloth().thickness;
+    const double half = dragged.halfThickness();
     const auto& fr = projected.fractions();
 
     // The dragged fraction: the sphere, or the faces around the vertex; and the fractions of the same object

@@ -52,7 +52,7 @@ const std::vector<Vec3>& SceneObject::points() const {
 
 Bounds objectBounds(const SceneObject& object) {
     Bounds bounds;
-    const double pad = object.isRope() ? object.rope().radius : 0.5 * object.cloth().thickness;
+    const double pad = object.halfThickness();
     for (const Vec3& p : object.points()) {
         bounds.add(p - Vec3::Constant(pad));
         bounds.add(p + Vec3::Constant(pad));

@@ -88,6 +88,11 @@ struct SceneObject {
     Cloth& cloth() { return std::get<Cloth>(shape); }
     const Cloth& cloth() const { return std::get<Cloth>(shape); }
 
+    /// The thickness for layering: a rope's diameter 2r, a cloth's thickness t.
+    double thickness() const { return isRope() ? 2.0 * rope().radius : cloth().thickness; }
+    /// Half of it: how far a sphere centre or a cloth's mid-surface rests above the ground (r, or t/2).
+    double halfThickness() const { return isRope() ? rope().radius : 0.5 * cloth().thickness; }
+
     /// Number of fractions (spheres of a rope, faces of a cloth).
     std::size_t fractionCount() const;
     /// Number of simulated points (spheres of a rope, vertices of a cloth).

@@ -1689,7 +1689,7 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
     double smallest = std::numeric_limits<double>::infinity();
     std::size_t points = 0;
     for (const SceneObject& o : scene.objects) {
-        smallest = std::min(smallest, o.isRope() ? o.rope().radius : 0.5 * o.cloth().thickness);
+        smallest = std::min(smallest, o.halfThickness());
         points += o.pointCount();
     }
     if (points == 0) {

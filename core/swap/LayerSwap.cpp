@@ -24,7 +24,7 @@ double msSince(Clock::time_point t) {
 
 double thicknessOf(const Scene& scene, int object) {
     const SceneObject& o = scene.objects[object];
-    return o.isRope() ? 2.0 * o.rope().radius : o.cloth().thickness;
+    return o.thickness();
 }
 
 /// The one place where the simulation is called after a swap: the scene as it was before is the rest shape,
@@ -422,7 +422,7 @@ void applyLayerDepths(Scene& scene, const layers::ApparentLayers& apparent, cons
         if (solver.info() != Eigen::Success || !z.allFinite()) {
             continue;
         }
-        const double ground = o.isRope() ? o.rope().radius : 0.5 * o.cloth().thickness;
+        const double ground = o.halfThickness();
         for (int p = 0; p < n; ++p) {
             points[p].z() = std::max(z[p], ground);
         }
