@@ -480,6 +480,13 @@ private Q_SLOTS:
         // over A), no depth there keeps them all, and the drag chooses the pair that gives way (a drag over
         // passes over the card it lay under, a drag under under the one it lay over).
         const Scene original = loadExample("cards.ovu");
+        // The card by its middle (vertex 10), over or under, by its edge or whole.
+        const auto dragCard = [](Scene& scene, int card, const Vec2& to, bool under, bool intact) {
+            drag::LayerDragOptions options;
+            options.mode = under ? drag::DragMode::Under : drag::DragMode::Over;
+            options.intact = intact;
+            return drag::dragAlong(scene, card, 10, to, options);
+        };
         const Vec2 targets[3][3] = {{{0, 0}, {-0.5, 0.4}, {0.5, -0.3}},
                                     {{0, 0}, {0.5, -0.3}, {-0.5, 0.4}},
                                     {{0, 0}, {0.5, -0.3}, {-0.5, 0.4}}};
@@ -489,10 +496,7 @@ private Q_SLOTS:
                 for (const bool under : {false, true}) {
                     for (const bool intact : {false, true}) {
                         Scene scene = original.clone();
-                        drag::LayerDragOptions options;
-                        options.mode = under ? drag::DragMode::Under : drag::DragMode::Over;
-                        options.intact = intact;
-                        const drag::DragReport report = drag::dragAlong(scene, card, 10, to, options);
+                        const drag::DragReport report = dragCard(scene, card, to, under, intact);
                         const QString what = QStringLiteral("card %1 to (%2, %3)%4%5")
                                                  .arg(card)
                                                  .arg(to.x())
@@ -523,10 +527,7 @@ private Q_SLOTS:
             for (const bool under : {false, true}) {
                 for (const bool intact : {false, true}) {
                     Scene scene = original.clone();
-                    drag::LayerDragOptions options;
-                    options.mode = under ? drag::DragMode::Under : drag::DragMode::Over;
-                    options.intact = intact;
-                    const drag::DragReport report = drag::dragAlong(scene, card, 10, overlap.sample, options);
+                    const drag::DragReport report = dragCard(scene, card, overlap.sample, under, intact);
                     const QString what = QStringLiteral("card %1 onto the others%2%3")
                                              .arg(card)
                                              .arg(under ? " under" : " over")
