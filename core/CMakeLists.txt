@@ -5,12 +5,13 @@ add_library(overunder_core STATIC
     check/SceneCheck.cpp check/SceneCheck.h
     drag/DrawRope.cpp drag/DrawRope.h
     drag/LayerDrag.cpp drag/LayerDrag.h
+    export/DiagramExporters.cpp export/Exporter.h
+    export/Picture.cpp export/Picture.h
+    export/StepSheet.cpp
+    export/TextFormats.cpp export/TextFormats.h
     io/MeshImport.cpp io/MeshImport.h
     io/SceneFormat.cpp io/SceneFormat.h
     io/Text.cpp io/Text.h
-    io/export/Exporter.cpp io/export/Exporter.h
-    io/export/Picture.cpp io/export/Picture.h
-    io/export/TextFormats.cpp io/export/TextFormats.h
     knot/Codes.cpp knot/Codes.h
     knot/Diagram.cpp knot/Diagram.h
     knot/Drawing.cpp knot/Drawing.h
@@ -30,7 +31,6 @@ add_library(overunder_core STATIC
     physics/Closest.h
     physics/Simulator.cpp physics/Simulator.h
     report/JsonReports.cpp report/JsonReports.h
-    steps/StepSheet.cpp steps/StepSheet.h
     steps/TyingSteps.cpp steps/TyingSteps.h
     swap/LayerOrder.cpp swap/LayerOrder.h
     swap/LayerProblem.cpp swap/LayerProblem.h

@@ -2,8 +2,8 @@
 // returning the report `overunder-cli ... --json` prints. Long operations release the GIL.
 
 #include "Bindings.h"
+#include "export/Exporter.h"
 #include "io/SceneFormat.h"
-#include "io/export/Exporter.h"
 #include "knot/Codes.h"
 #include "report/JsonReports.h"
 
@@ -192,10 +192,10 @@ void exportScene(PyScene& s, const std::filesystem::path& path, std::optional<st
             format->erase(0, 1);
         }
     }
-    std::unique_ptr<io::Exporter> exporter = io::createExporter(*format);
+    std::unique_ptr<exporters::DiagramExporter> exporter = exporters::createDiagramExporter(*format);
     if (!exporter) {
         std::string names;
-        for (const std::string& n : io::exporterNames()) {
+        for (const std::string& n : exporters::diagramExporterNames()) {
             names += (names.empty() ? "" : ", ") + n;
         }
         throw FormatError("unknown format \"" + *format + "\" (one of " + names + ")");
@@ -206,7 +206,7 @@ void exportScene(PyScene& s, const std::filesystem::path& path, std::optional<st
     if (layout != "rope" && layout != "tidy") {
         throw FormatError("layout is \"rope\" or \"tidy\", not \"" + layout + "\"");
     }
-    io::ExportOptions options;
+    exporters::ExportOptions options;
     options.crossingNumbers = numbers;
     options.orientationArrows = arrows;
     options.imageWidth = width;
@@ -216,12 +216,13 @@ void exportScene(PyScene& s, const std::filesystem::path& path, std::optional<st
     }
     if (*format == "png" || *format == "pdf") {
         // Made once, for the life of the process (the interpreter may outlive any owner we could give it).
-        static const QGuiApplication* const painting = io::applicationForPainting("overunder").release();
+        static const QGuiApplication* const painting =
+            exporters::applicationForPainting("overunder").release();
         (void)painting;
     }
+    options.layout = layout == "tidy" ? exporters::DiagramLayout::Tidy : exporters::DiagramLayout::Rope;
     const std::string failed = readScene(*s.handle, [&](const Scene& scene) {
-        return io::writeDiagram(*exporter, scene, path, options,
-                                layout == "tidy" ? io::DiagramLayout::Tidy : io::DiagramLayout::Rope);
+        return exporter->write(scene, path, options) ? std::string() : exporter->errorString();
     });
     if (!failed.empty()) {
         throw OperationError(failed);

@@ -83,7 +83,7 @@ void FileField::setSuffix(const QString& suffix, const QString& filter) {
 // --- Export Diagram ---------------------------------------------------------------------------------------
 
 std::vector<std::string> ExportDiagramDialog::formats() {
-    std::vector<std::string> names = io::exporterNames();
+    std::vector<std::string> names = exporters::diagramExporterNames();
     std::erase(names, std::string("obj"));
     return names;
 }
@@ -95,17 +95,18 @@ ExportDiagramDialog::ExportDiagramDialog(const QString& defaultPath, QWidget* pa
       file_(new FileField(defaultPath, this)) {
     setWindowTitle(tr("Export Diagram"));
     for (const std::string& name : formats()) {
-        format_->addItem(labelOf(io::createExporter(name)->fileFilter()), QString::fromStdString(name));
+        format_->addItem(labelOf(exporters::createDiagramExporter(name)->fileFilter()),
+                         QString::fromStdString(name));
     }
-    layout_->addItem(tr("As the ropes lie"), int(io::DiagramLayout::Rope));
-    layout_->addItem(tr("Tidy: the simplified diagram, laid out anew"), int(io::DiagramLayout::Tidy));
+    layout_->addItem(tr("As the ropes lie"), int(exporters::DiagramLayout::Rope));
+    layout_->addItem(tr("Tidy: the simplified diagram, laid out anew"), int(exporters::DiagramLayout::Tidy));
     convention_->addItem(tr("None (\"Knot diagram\")"), -1);
     convention_->addItem(tr("Knot Atlas names"), int(knot::NameConvention::KnotAtlas));
     convention_->addItem(tr("KnotInfo names"), int(knot::NameConvention::KnotInfo));
     numbers_->setToolTip(tr("Print the crossing numbers of the codes beside the crossings"));
     arrows_->setToolTip(tr("One arrow per component, in the orientation the codes use"));
     width_->setRange(16, 20000);
-    width_->setValue(io::ExportOptions{}.imageWidth);
+    width_->setValue(exporters::ExportOptions{}.imageWidth);
     width_->setSuffix(tr(" px"));
 
     auto* form = new QFormLayout;
@@ -121,7 +122,7 @@ ExportDiagramDialog::ExportDiagramDialog(const QString& defaultPath, QWidget* pa
 
 void ExportDiagramDialog::formatChanged() {
     const std::string name = format_->currentData().toString().toStdString();
-    const auto exporter = io::createExporter(name);
+    const auto exporter = exporters::createDiagramExporter(name);
     file_->setSuffix(QString::fromStdString(exporter->suffix()),
                      QString::fromStdString(exporter->fileFilter()));
     // What the format has no place for is greyed out.
@@ -136,7 +137,7 @@ DiagramExport ExportDiagramDialog::choice() const {
     DiagramExport e;
     e.path = file_->path();
     e.format = format_->currentData().toString().toStdString();
-    e.layout = io::DiagramLayout(layout_->currentData().toInt());
+    e.options.layout = exporters::DiagramLayout(layout_->currentData().toInt());
     const bool picture = isPicture(e.format);
     e.options.crossingNumbers = picture && numbers_->isChecked();
     e.options.orientationArrows = picture && arrows_->isChecked();
@@ -155,10 +156,11 @@ ExportStepsDialog::ExportStepsDialog(const QString& defaultPath, QWidget* parent
       rows_(new QSpinBox(this)), arrows_(new QCheckBox(tr("Arrows where the strand goes next"), this)),
       width_(new QSpinBox(this)), file_(new FileField(defaultPath, this)) {
     setWindowTitle(tr("Export Steps"));
-    format_->addItem(tr("PDF step sheet"), QStringLiteral("pdf"));
-    format_->addItem(tr("PNG image per step"), QStringLiteral("png"));
-    format_->addItem(tr("SVG diagram per step"), QStringLiteral("svg"));
-    const steps::StepSheetOptions defaults;
+    for (const std::string& name : exporters::stepsExporterNames()) {
+        format_->addItem(labelOf(exporters::createStepsExporter(name)->fileFilter()),
+                         QString::fromStdString(name));
+    }
+    const exporters::StepSheetOptions defaults;
     grid_->setToolTip(tr("Unticked: one step per page"));
     columns_->setRange(1, 8);
     columns_->setValue(defaults.columns);
@@ -186,9 +188,11 @@ ExportStepsDialog::ExportStepsDialog(const QString& defaultPath, QWidget* parent
 }
 
 void ExportStepsDialog::formatChanged() {
-    const QString format = format_->currentData().toString();
-    file_->setSuffix(format, format_->currentText() + QStringLiteral(" (*.") + format + QLatin1Char(')'));
-    const bool pdf = format == QLatin1String("pdf");
+    const std::string name = format_->currentData().toString().toStdString();
+    const auto exporter = exporters::createStepsExporter(name);
+    file_->setSuffix(QString::fromStdString(exporter->suffix()),
+                     QString::fromStdString(exporter->fileFilter()));
+    const bool pdf = name == "pdf";
     grid_->setEnabled(pdf);
     columns_->setEnabled(pdf && grid_->isChecked());
     rows_->setEnabled(pdf && grid_->isChecked());
@@ -198,8 +202,8 @@ void ExportStepsDialog::formatChanged() {
 StepsExport ExportStepsDialog::choice() const {
     StepsExport e;
     e.path = file_->path();
-    e.format = format_->currentData().toString();
-    e.options.grid = e.format == QLatin1String("pdf") && grid_->isChecked();
+    e.format = format_->currentData().toString().toStdString();
+    e.options.grid = e.format == "pdf" && grid_->isChecked();
     e.options.columns = columns_->value();
     e.options.rows = rows_->value();
     e.options.arrows = arrows_->isChecked();

@@ -4,8 +4,7 @@
 // name, its suffix following the format) in one dialog, so that everything `overunder-cli export` and
 // `overunder-cli steps` can write, the app can too.
 
-#include "io/export/Exporter.h"
-#include "steps/StepSheet.h"
+#include "export/Exporter.h"
 
 #include <QDialog>
 #include <string>
@@ -35,9 +34,8 @@ private:
 /// What File > Export Diagram writes.
 struct DiagramExport {
     QString path;
-    std::string format = "svg"; ///< an io::exporterNames() name
-    io::ExportOptions options;
-    io::DiagramLayout layout = io::DiagramLayout::Rope;
+    std::string format = "svg"; ///< an exporters::diagramExporterNames() name
+    exporters::ExportOptions options;
 };
 
 class ExportDiagramDialog : public QDialog {
@@ -46,7 +44,8 @@ public:
     /// `defaultPath`: the file name offered first, its suffix replaced by the format's.
     ExportDiagramDialog(const QString& defaultPath, QWidget* parent = nullptr);
     DiagramExport choice() const;
-    /// The formats offered: the knot diagram's pictures and codes (io::exporterNames() without obj).
+    /// The formats offered: the knot diagram's pictures and codes (exporters::diagramExporterNames() without
+    /// obj).
     static std::vector<std::string> formats();
 
     QComboBox* formatBox() const { return format_; }
@@ -67,8 +66,8 @@ private:
 /// What File > Export Steps writes.
 struct StepsExport {
     QString path;
-    QString format = QStringLiteral("pdf"); ///< pdf, png or svg
-    steps::StepSheetOptions options;
+    std::string format = "pdf"; ///< an exporters::stepsExporterNames() name
+    exporters::StepSheetOptions options;
 };
 
 class ExportStepsDialog : public QDialog {

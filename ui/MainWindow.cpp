@@ -17,7 +17,6 @@
 #include "check/SceneCheck.h"
 #include "io/SceneFormat.h"
 #include "knot/KnotLayout.h"
-#include "steps/StepSheet.h"
 
 #include <QActionGroup>
 #include <QApplication>
@@ -345,7 +344,8 @@ void MainWindow::updateExportSteps() {
 }
 
 QString MainWindow::exportDiagram(const DiagramExport& choice) {
-    const std::unique_ptr<io::Exporter> exporter = io::createExporter(choice.format);
+    const std::unique_ptr<exporters::DiagramExporter> exporter =
+        exporters::createDiagramExporter(choice.format);
     std::string message;
     if (!exporter) {
         message = "unknown format '" + choice.format + "'";
@@ -353,8 +353,9 @@ QString MainWindow::exportDiagram(const DiagramExport& choice) {
         message = "choose a file to export to";
     } else {
         QApplication::setOverrideCursor(Qt::WaitCursor);
-        message = io::writeDiagram(*exporter, document_->scene(), choice.path.toStdString(), choice.options,
-                                   choice.layout);
+        if (!exporter->write(document_->scene(), choice.path.toStdString(), choice.options)) {
+            message = exporter->errorString();
+        }
         QApplication::restoreOverrideCursor();
     }
     if (!message.empty()) {
@@ -856,22 +857,20 @@ void MainWindow::chooseColor(const std::string& id) {
 QString MainWindow::exportSteps(const QString& path) {
     StepsExport choice;
     choice.path = path;
-    choice.format = QFileInfo(path).suffix().toLower();
+    choice.format = QFileInfo(path).suffix().toLower().toStdString();
     return exportSteps(choice);
 }
 
 QString MainWindow::exportSteps(const StepsExport& choice) {
     const std::filesystem::path file = choice.path.toStdString();
     std::string message;
+    const std::unique_ptr<exporters::StepsExporter> exporter = exporters::createStepsExporter(choice.format);
     if (document_->scene().steps.empty()) {
         message = "the scene has no tying steps: add them in the Steps dock";
-    } else if (choice.format == "pdf") {
-        message = steps::writeStepSheetPdf(document_->scene(), file, choice.options);
-    } else if (choice.format == "png" || choice.format == "svg") {
-        message =
-            steps::writeStepImages(document_->scene(), file, choice.format.toStdString(), choice.options);
-    } else {
+    } else if (!exporter) {
         message = choice.path.toStdString() + ": choose a .pdf, .png or .svg file name";
+    } else if (!exporter->write(document_->scene(), file, choice.options)) {
+        message = exporter->errorString();
     }
     if (!message.empty()) {
         showError(QString::fromStdString(message));

@@ -1,7 +1,7 @@
 // overunder-cli export: the knot diagram as a picture or codes, or the tubes and cloth as OBJ.
 
 #include "Cli.h"
-#include "io/export/Exporter.h"
+#include "export/Exporter.h"
 #include "knot/Identify.h"
 
 #include <QtGui/QGuiApplication>
@@ -13,7 +13,7 @@ namespace {
 
 std::string formatList() {
     std::string s;
-    for (const std::string& n : io::exporterNames()) {
+    for (const std::string& n : exporters::diagramExporterNames()) {
         s += s.empty() ? "" : "|";
         s += n;
     }
@@ -30,12 +30,12 @@ int runExport(const Args& args) {
         error("export", "needs --format " + formatList() + " and -o OUT");
         return BadInput;
     }
-    std::unique_ptr<io::Exporter> exporter = io::createExporter(*format);
+    std::unique_ptr<exporters::DiagramExporter> exporter = exporters::createDiagramExporter(*format);
     if (!exporter) {
         error("export", "unknown format '" + *format + "' (one of " + formatList() + ")");
         return BadInput;
     }
-    io::ExportOptions options;
+    exporters::ExportOptions options;
     options.crossingNumbers = args.flag("numbers");
     options.orientationArrows = args.flag("arrows");
     if (args.flag("each-rope")) {
@@ -69,6 +69,7 @@ int runExport(const Args& args) {
         error("export", "--layout is rope or tidy, not '" + layout + "'");
         return BadInput;
     }
+    options.layout = layout == "tidy" ? exporters::DiagramLayout::Tidy : exporters::DiagramLayout::Rope;
     auto scene = loadOrReport("export", args.positional[0]);
     if (!scene) {
         return BadInput;
@@ -76,13 +77,10 @@ int runExport(const Args& args) {
     // PNG and PDF paint text with Qt's fonts, which need a QGuiApplication; no window is shown.
     std::unique_ptr<QGuiApplication> app;
     if (*format == "png" || *format == "pdf") {
-        app = io::applicationForPainting("overunder-cli");
+        app = exporters::applicationForPainting("overunder-cli");
     }
-    const std::string failed =
-        io::writeDiagram(*exporter, *scene, *output, options,
-                         layout == "tidy" ? io::DiagramLayout::Tidy : io::DiagramLayout::Rope);
-    if (!failed.empty()) {
-        error("export", failed);
+    if (!exporter->write(*scene, *output, options)) {
+        error("export", exporter->errorString());
         return CannotDo;
     }
     return Success;

@@ -1,8 +1,7 @@
 // overunder-cli steps: the step sheet of a knot-tying sequence, as a PDF or one PNG or SVG per step.
 
 #include "Cli.h"
-#include "io/export/Exporter.h"
-#include "steps/StepSheet.h"
+#include "export/Exporter.h"
 #include "steps/TyingSteps.h"
 
 #include <QtGui/QGuiApplication>
@@ -68,11 +67,12 @@ int runSteps(const Args& args) {
         error("steps", "needs --format pdf|png|svg and -o OUT");
         return BadInput;
     }
-    if (*format != "pdf" && *format != "png" && *format != "svg") {
+    const std::unique_ptr<exporters::StepsExporter> exporter = exporters::createStepsExporter(*format);
+    if (!exporter) {
         error("steps", "unknown format '" + *format + "' (pdf, png or svg)");
         return BadInput;
     }
-    steps::StepSheetOptions options;
+    exporters::StepSheetOptions options;
     options.arrows = !args.flag("no-arrows");
     if (const auto grid = args.option("grid")) {
         const auto cells = parseGrid(*grid);
@@ -93,19 +93,12 @@ int runSteps(const Args& args) {
         error("steps", args.positional[0] + ": the scene has no tying steps");
         return CannotDo;
     }
-    const auto app = io::applicationForPainting("overunder-cli");
-    std::vector<std::filesystem::path> written;
-    const std::string message = *format == "pdf"
-                                    ? steps::writeStepSheetPdf(*scene, *output, options)
-                                    : steps::writeStepImages(*scene, *output, *format, options, &written);
-    if (!message.empty()) {
-        error("steps", message);
+    const auto app = exporters::applicationForPainting("overunder-cli");
+    if (!exporter->write(*scene, *output, options)) {
+        error("steps", exporter->errorString());
         return CannotDo;
     }
-    if (*format == "pdf") {
-        written.push_back(*output);
-    }
-    for (const auto& file : written) {
+    for (const auto& file : exporter->writtenFiles()) {
         std::cout << file.string() << "\n";
     }
     return Success;

@@ -1,7 +1,7 @@
 #pragma once
 
 // The picture of a knot diagram as in the knot tables: each component a line, broken where it passes under
-// another strand. Shared by the SVG, TikZ, PDF and PNG exporters (core/io/export/) and the app.
+// another strand. Shared by the SVG, TikZ, PDF and PNG exporters (core/export/) and the app.
 
 #include "knot/Diagram.h"
 

@@ -2,8 +2,8 @@
 
 #include "KnotScenes.h"
 #include "TestSupport.h"
+#include "export/Exporter.h"
 #include "io/SceneFormat.h"
-#include "io/export/Exporter.h"
 #include "knot/Diagram.h"
 
 #include <QtCore/QFile>
@@ -60,22 +60,23 @@ class TestExport : public QObject {
 
 private Q_SLOTS:
     void everyFormatIsRegistered() {
-        for (const std::string& name : io::exporterNames()) {
-            const auto e = io::createExporter(name);
+        for (const std::string& name : exporters::diagramExporterNames()) {
+            const auto e = exporters::createDiagramExporter(name);
             QVERIFY2(e, name.c_str());
             QCOMPARE(e->name(), name);
             QVERIFY(
                 QString::fromStdString(e->fileFilter()).contains("*." + QString::fromStdString(e->suffix())));
         }
-        QVERIFY(!io::createExporter("bmp"));
+        QVERIFY(!exporters::createDiagramExporter("bmp"));
     }
 
     void svgMatchesGoldenFile() {
         std::string error;
-        io::ExportOptions options;
-        compareGolden(io::exportText("svg", torusKnotScene(3, false), options, error), "trefoil-right.svg");
+        exporters::ExportOptions options;
+        compareGolden(exporters::exportText("svg", torusKnotScene(3, false), options, error),
+                      "trefoil-right.svg");
         options.crossingNumbers = options.orientationArrows = true;
-        compareGolden(io::exportText("svg", hopfScene(), options, error), "hopf-numbers-arrows.svg");
+        compareGolden(exporters::exportText("svg", hopfScene(), options, error), "hopf-numbers-arrows.svg");
     }
 
     void svgHasOneGapPerCrossing_data() {
@@ -95,7 +96,8 @@ private Q_SLOTS:
         const int crossings = int(knot::buildDiagram(scene).crossingCount());
         QVERIFY(crossings >= 2);
         std::string error;
-        const SvgStrands svg = parseSvg(QString::fromStdString(io::exportText("svg", scene, {}, error)));
+        const SvgStrands svg =
+            parseSvg(QString::fromStdString(exporters::exportText("svg", scene, {}, error)));
         QVERIFY(svg.ok);
         // Closed curves: every gap ends one strand and starts the next, so strands = gaps = crossings.
         QCOMPARE(svg.strands, crossings);
@@ -113,9 +115,9 @@ private Q_SLOTS:
 
     void tikzMatchesGoldenFile() {
         std::string error;
-        io::ExportOptions options;
+        exporters::ExportOptions options;
         options.crossingNumbers = true;
-        const std::string tikz = io::exportText("tikz", torusKnotScene(3, false), options, error);
+        const std::string tikz = exporters::exportText("tikz", torusKnotScene(3, false), options, error);
         QVERIFY(tikz.find("\\begin{tikzpicture}") != std::string::npos);
         compareGolden(tikz, "trefoil-right.tikz");
     }
@@ -125,7 +127,7 @@ private Q_SLOTS:
         const Scene scene = torusKnotScene(3, false);
         std::string all;
         for (const char* format : {"pd", "gauss", "dt"}) {
-            const auto e = io::createExporter(format);
+            const auto e = exporters::createDiagramExporter(format);
             const QString file = dir.filePath(format);
             QVERIFY2(e->write(scene, file.toStdString(), {}), e->errorString().c_str());
             all += "# " + std::string(format) + "\n" + readTextFile(file).toStdString();
@@ -141,14 +143,14 @@ private Q_SLOTS:
             QVERIFY(f.open(QIODevice::WriteOnly));
             f.write("old");
         }
-        const auto e = io::createExporter("dt");
+        const auto e = exporters::createDiagramExporter("dt");
         QVERIFY(!e->write(hopfScene(), file.toStdString(), {}));
         QVERIFY(QString::fromStdString(e->errorString()).contains("2 components"));
         QCOMPARE(readTextFile(file), QStringLiteral("old"));
     }
 
     void unwritablePlaceIsAnError() {
-        const auto e = io::createExporter("svg");
+        const auto e = exporters::createDiagramExporter("svg");
         QVERIFY(!e->write(torusKnotScene(3, false), "/nonexistent-directory/x.svg", {}));
         QVERIFY(QString::fromStdString(e->errorString()).contains("/nonexistent-directory/x.svg"));
     }
@@ -156,10 +158,10 @@ private Q_SLOTS:
     void pngIsAPictureOfTheRopes() {
         QTemporaryDir dir;
         const QString file = dir.filePath("trefoil.png");
-        io::ExportOptions options;
+        exporters::ExportOptions options;
         options.imageWidth = 300;
         options.crossingNumbers = true;
-        const auto e = io::createExporter("png");
+        const auto e = exporters::createDiagramExporter("png");
         QVERIFY2(e->write(torusKnotScene(3, false), file.toStdString(), options), e->errorString().c_str());
         const QImage image(file);
         QCOMPARE(image.width(), 300);
@@ -177,7 +179,7 @@ private Q_SLOTS:
     void pdfIsAPdf() {
         QTemporaryDir dir;
         const QString file = dir.filePath("trefoil.pdf");
-        const auto e = io::createExporter("pdf");
+        const auto e = exporters::createDiagramExporter("pdf");
         QVERIFY2(e->write(torusKnotScene(3, false), file.toStdString(), {}), e->errorString().c_str());
         QFile f(file);
         QVERIFY(f.open(QIODevice::ReadOnly));
@@ -194,9 +196,9 @@ private Q_SLOTS:
         cloth.shape = Cloth{0.05, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 2}, {1, 3, 2}}, ""};
         scene.objects.push_back(cloth);
         std::string error;
-        io::ExportOptions options;
+        exporters::ExportOptions options;
         options.tubeSides = 8;
-        const QString obj = QString::fromStdString(io::exportText("obj", scene, options, error));
+        const QString obj = QString::fromStdString(exporters::exportText("obj", scene, options, error));
         const std::size_t openPoints = scene.objects[1].rope().points.size();
         int vertices = 0, faces = 0, objects = 0;
         bool inRange = true;
@@ -263,7 +265,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString scene = dir.filePath("trefoil.ovu");
         QVERIFY(saveScene(torusKnotScene(3, false), scene.toStdString()).empty());
-        for (const std::string& format : io::exporterNames()) {
+        for (const std::string& format : exporters::diagramExporterNames()) {
             const QString out = dir.filePath("out." + QString::fromStdString(format));
             QProcess cli;
             cli.start(QStringLiteral(OVERUNDER_CLI),

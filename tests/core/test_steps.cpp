@@ -1,9 +1,9 @@
 // Tying steps: capture, interpolation for replay, and the arrows of a step sheet.
 
 #include "TestSupport.h"
+#include "export/Exporter.h"
 #include "io/SceneFormat.h"
 #include "knot/Identify.h"
-#include "steps/StepSheet.h"
 #include "steps/TyingSteps.h"
 
 #include <QGuiApplication>
@@ -20,6 +20,21 @@ namespace {
 
 Scene example(const char* name) {
     return test::loadExample(name);
+}
+
+/// Write the steps with the exporter of `format`: empty, or the exporter's error; `files` gets what it wrote.
+std::string writeSteps(const std::string& format, const Scene& scene, const std::filesystem::path& file,
+                       const exporters::StepSheetOptions& options = {},
+                       std::vector<std::filesystem::path>* files = nullptr) {
+    const auto exporter = exporters::createStepsExporter(format);
+    if (!exporter) {
+        return "no exporter for " + format;
+    }
+    const bool written = exporter->write(scene, file, options);
+    if (files) {
+        *files = exporter->writtenFiles();
+    }
+    return written ? std::string() : exporter->errorString();
 }
 
 /// The overhand knot tied in three steps from a straight rope (positions interpolated for the middle step).
@@ -269,7 +284,7 @@ private Q_SLOTS:
         const Scene s = overhandSteps();
         QTemporaryDir dir;
         const QString pdf = dir.filePath("sheet.pdf");
-        QCOMPARE(steps::writeStepSheetPdf(s, pdf.toStdString()), std::string());
+        QCOMPARE(writeSteps("pdf", s, pdf.toStdString()), std::string());
         QCOMPARE(pdfPages(pdf), 3);
         const QString text = pdfText(pdf);
         for (const TyingStep& step : s.steps) {
@@ -277,22 +292,22 @@ private Q_SLOTS:
         }
         QVERIFY(text.contains("Step 1") && text.contains("Step 3"));
         // The grid layout: 3 steps in a 2 x 2 grid fit on one page; a 1 x 2 grid needs two.
-        steps::StepSheetOptions grid;
+        exporters::StepSheetOptions grid;
         grid.grid = true;
         grid.columns = 2;
         grid.rows = 2;
-        QCOMPARE(steps::writeStepSheetPdf(s, pdf.toStdString(), grid), std::string());
+        QCOMPARE(writeSteps("pdf", s, pdf.toStdString(), grid), std::string());
         QCOMPARE(pdfPages(pdf), 1);
         QVERIFY(pdfText(pdf).contains("Bring the end round"));
         QVERIFY(!pdfLandscape(pdf));
         grid.columns = 1;
-        QCOMPARE(steps::writeStepSheetPdf(s, pdf.toStdString(), grid), std::string());
+        QCOMPARE(writeSteps("pdf", s, pdf.toStdString(), grid), std::string());
         QCOMPARE(pdfPages(pdf), 2);
         QVERIFY(!pdfLandscape(pdf));
         // A grid wider than tall goes on landscape pages.
         grid.columns = 3;
         grid.rows = 1;
-        QCOMPARE(steps::writeStepSheetPdf(s, pdf.toStdString(), grid), std::string());
+        QCOMPARE(writeSteps("pdf", s, pdf.toStdString(), grid), std::string());
         QCOMPARE(pdfPages(pdf), 1);
         QVERIFY(pdfLandscape(pdf));
     }
@@ -302,7 +317,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         std::vector<std::filesystem::path> files;
         const auto base = std::filesystem::path(dir.path().toStdString()) / "step.png";
-        QCOMPARE(steps::writeStepImages(s, base, "png", {}, &files), std::string());
+        QCOMPARE(writeSteps("png", s, base, {}, &files), std::string());
         QCOMPARE(files.size(), std::size_t(3));
         QCOMPARE(files[0].filename().string(), std::string("step-01.png"));
         const QColor rope(QString::fromStdString(s.objects[0].color));
@@ -316,9 +331,9 @@ private Q_SLOTS:
         // Steps 1 and 2 move the rope on: they carry an arrow (dark grey); the last step has none.
         const QColor arrow(40, 40, 40);
         QVERIFY(pixelsNear(QImage(QString::fromStdString(files[0].string())), arrow) > 20);
-        steps::StepSheetOptions plain;
+        exporters::StepSheetOptions plain;
         plain.arrows = false;
-        QCOMPARE(steps::writeStepImages(s, base, "png", plain, nullptr), std::string());
+        QCOMPARE(writeSteps("png", s, base, plain), std::string());
         const int withArrow = pixelsNear(QImage(QString::fromStdString(files[0].string())), arrow);
         QVERIFY(withArrow < 20);
     }
@@ -330,7 +345,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         std::vector<std::filesystem::path> files;
         const auto base = std::filesystem::path(dir.path().toStdString()) / "step.png";
-        QCOMPARE(steps::writeStepImages(s, base, "png", {}, &files), std::string());
+        QCOMPARE(writeSteps("png", s, base, {}, &files), std::string());
         QCOMPARE(files.size(), s.steps.size());
         const QImage last(QString::fromStdString(files.back().string()));
         for (const SceneObject& rope : s.objects) {
@@ -373,8 +388,7 @@ private Q_SLOTS:
         const Scene s = overhandSteps();
         QTemporaryDir dir;
         std::vector<std::filesystem::path> files;
-        QCOMPARE(steps::writeStepImages(s, std::filesystem::path(dir.path().toStdString()) / "s.svg", "svg",
-                                        {}, &files),
+        QCOMPARE(writeSteps("svg", s, std::filesystem::path(dir.path().toStdString()) / "s.svg", {}, &files),
                  std::string());
         QCOMPARE(files.size(), std::size_t(3));
         for (const auto& file : files) {
@@ -387,9 +401,10 @@ private Q_SLOTS:
         const Scene s = example("trefoil.ovu");
         QTemporaryDir dir;
         const auto file = std::filesystem::path(dir.path().toStdString()) / "x.pdf";
-        QVERIFY(QString::fromStdString(steps::writeStepSheetPdf(s, file)).contains("no tying steps"));
+        QVERIFY(QString::fromStdString(writeSteps("pdf", s, file)).contains("no tying steps"));
         QVERIFY(!std::filesystem::exists(file));
-        QVERIFY(!steps::writeStepImages(s, file, "gif").empty());
+        QVERIFY(!exporters::createStepsExporter("doc"));
+        QVERIFY(!writeSteps("png", s, file).empty());
     }
 
     void cliSteps() {

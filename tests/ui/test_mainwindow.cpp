@@ -450,7 +450,8 @@ private Q_SLOTS:
                 DiagramExport choice;
                 choice.format = format;
                 choice.path = dir.filePath("app-" + name);
-                choice.layout = tidy ? io::DiagramLayout::Tidy : io::DiagramLayout::Rope;
+                choice.options.layout =
+                    tidy ? exporters::DiagramLayout::Tidy : exporters::DiagramLayout::Rope;
                 const bool picture =
                     format == "svg" || format == "tikz" || format == "pdf" || format == "png";
                 choice.options.crossingNumbers = choice.options.orientationArrows = picture;

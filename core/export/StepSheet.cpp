@@ -1,5 +1,8 @@
-#include "steps/StepSheet.h"
+// The step sheet of a knot-tying sequence: every step drawn as a knot diagram with its number and caption,
+// and an arrow where the moving strand goes next. As a PDF (one page per step, or a grid of steps per page),
+// or one PNG or SVG per step.
 
+#include "export/Exporter.h"
 #include "knot/Drawing.h"
 #include "steps/TyingSteps.h"
 
@@ -16,7 +19,10 @@
 #include <cmath>
 #include <optional>
 
-namespace ou::steps {
+namespace ou::exporters {
+
+using steps::MotionArrow;
+using steps::motionArrows;
 
 namespace {
 
@@ -232,51 +238,152 @@ std::optional<std::string> checkInput(const Scene& scene, const StepSheetOptions
     return std::nullopt;
 }
 
+/// The step sheet as a PDF on A4 pages.
+class StepSheetPdf : public StepsExporter {
+public:
+    std::string name() const override { return "pdf"; }
+    std::string fileFilter() const override { return "PDF step sheet (*.pdf)"; }
+    std::string suffix() const override { return "pdf"; }
+
+protected:
+    bool writeSteps(const Scene& scene, const std::filesystem::path& file,
+                    const StepSheetOptions& options) override {
+        const Sheet sheet = prepare(scene, options);
+        QSaveFile out(QString::fromStdString(file.string()));
+        if (!out.open(QIODevice::WriteOnly)) {
+            error_ = file.string() + ": cannot write: " + out.errorString().toStdString();
+            return false;
+        }
+        {
+            QPdfWriter writer(&out);
+            writer.setPageSize(QPageSize(QPageSize::A4));
+            // Landscape for a grid wider than tall, or for one wide diagram a page; portrait otherwise.
+            const Vec2 frame = sheet.max - sheet.min;
+            const bool wide = options.grid ? options.columns > options.rows : frame.x() > frame.y();
+            writer.setPageOrientation(wide ? QPageLayout::Landscape : QPageLayout::Portrait);
+            writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
+            writer.setResolution(144);
+            writer.setCreator(QStringLiteral("Overunder"));
+            writer.setTitle(QStringLiteral("Tying steps"));
+            QPainter painter(&writer);
+            const QRectF pageBox(QPointF(0, 0), QSizeF(writer.width(), writer.height()));
+            const int perPage = options.grid ? options.columns * options.rows : 1;
+            const int columns = options.grid ? options.columns : 1;
+            const int rows = options.grid ? options.rows : 1;
+            const double cellW = pageBox.width() / columns, cellH = pageBox.height() / rows;
+            for (std::size_t i = 0; i < sheet.steps.size(); ++i) {
+                const int slot = int(i % std::size_t(perPage));
+                if (i > 0 && slot == 0) {
+                    writer.newPage();
+                }
+                const QRectF cell(pageBox.left() + (slot % columns) * cellW,
+                                  pageBox.top() + (slot / columns) * cellH, cellW, cellH);
+                const double pad = options.grid ? 0.04 * std::min(cellW, cellH) : 0.0;
+                paintStep(painter, sheet, sheet.steps[i], cell.adjusted(pad, pad, -pad, -pad));
+            }
+            painter.end();
+        }
+        if (!out.commit()) {
+            error_ = file.string() + ": cannot save: " + out.errorString().toStdString();
+            return false;
+        }
+        written_.push_back(file);
+        return true;
+    }
+};
+
+/// One PNG or SVG image per step, named by stepFileName.
+class StepImages : public StepsExporter {
+public:
+    explicit StepImages(bool png) : png_(png) {}
+    std::string name() const override { return png_ ? "png" : "svg"; }
+    std::string fileFilter() const override {
+        return png_ ? "PNG image per step (*.png)" : "SVG diagram per step (*.svg)";
+    }
+    std::string suffix() const override { return name(); }
+
+protected:
+    bool writeSteps(const Scene& scene, const std::filesystem::path& base,
+                    const StepSheetOptions& options) override {
+        const Sheet sheet = prepare(scene, options);
+        const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
+        const int width = options.imageWidth;
+        // The diagram's aspect, plus the title and caption band on top.
+        const int height = std::clamp(int(std::lround(width * size.y() / size.x() / 0.8)), 16, 4 * width);
+        for (std::size_t i = 0; i < sheet.steps.size(); ++i) {
+            // A base name without a suffix takes the format's ("steps" gives "steps-01.png").
+            std::filesystem::path named = base;
+            if (!named.has_extension()) {
+                named.replace_extension(suffix());
+            }
+            const std::filesystem::path file = stepFileName(named, i, sheet.steps.size());
+            QSaveFile out(QString::fromStdString(file.string()));
+            if (!out.open(QIODevice::WriteOnly)) {
+                error_ = file.string() + ": cannot write: " + out.errorString().toStdString();
+                return false;
+            }
+            const QRectF box(0.04 * width, 0.04 * width, width * 0.92, height - 0.08 * width);
+            if (png_) {
+                QImage image(width, height, QImage::Format_ARGB32_Premultiplied);
+                image.fill(Qt::white);
+                QPainter painter(&image);
+                paintStep(painter, sheet, sheet.steps[i], box);
+                painter.end();
+                if (!image.save(&out, "PNG")) {
+                    out.cancelWriting();
+                    error_ = file.string() + ": cannot encode the PNG image";
+                    return false;
+                }
+            } else {
+                QSvgGenerator svg;
+                svg.setOutputDevice(&out);
+                svg.setSize(QSize(width, height));
+                svg.setViewBox(QRect(0, 0, width, height));
+                svg.setTitle(QString::fromStdString(sheet.steps[i].title));
+                svg.setDescription(QString::fromStdString(sheet.steps[i].caption));
+                QPainter painter(&svg);
+                painter.fillRect(QRectF(0, 0, width, height), Qt::white);
+                paintStep(painter, sheet, sheet.steps[i], box);
+                painter.end();
+            }
+            if (!out.commit()) {
+                error_ = file.string() + ": cannot save: " + out.errorString().toStdString();
+                return false;
+            }
+            written_.push_back(file);
+        }
+        return true;
+    }
+
+private:
+    bool png_;
+};
+
 } // namespace
 
-std::string writeStepSheetPdf(const Scene& scene, const std::filesystem::path& file,
-                              const StepSheetOptions& options) {
+bool StepsExporter::write(const Scene& scene, const std::filesystem::path& file,
+                          const StepSheetOptions& options) {
+    error_.clear();
+    written_.clear();
     if (const auto problem = checkInput(scene, options)) {
-        return file.string() + ": " + *problem;
+        error_ = file.string() + ": " + *problem;
+        return false;
     }
-    const Sheet sheet = prepare(scene, options);
-    QSaveFile out(QString::fromStdString(file.string()));
-    if (!out.open(QIODevice::WriteOnly)) {
-        return file.string() + ": cannot write: " + out.errorString().toStdString();
+    return writeSteps(scene, file, options);
+}
+
+std::unique_ptr<StepsExporter> createStepsExporter(const std::string& name) {
+    if (name == "pdf") {
+        return std::make_unique<StepSheetPdf>();
     }
-    {
-        QPdfWriter writer(&out);
-        writer.setPageSize(QPageSize(QPageSize::A4));
-        // Landscape for a grid wider than tall, or for one wide diagram a page; portrait otherwise.
-        const Vec2 frame = sheet.max - sheet.min;
-        const bool wide = options.grid ? options.columns > options.rows : frame.x() > frame.y();
-        writer.setPageOrientation(wide ? QPageLayout::Landscape : QPageLayout::Portrait);
-        writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
-        writer.setResolution(144);
-        writer.setCreator(QStringLiteral("Overunder"));
-        writer.setTitle(QStringLiteral("Tying steps"));
-        QPainter painter(&writer);
-        const QRectF pageBox(QPointF(0, 0), QSizeF(writer.width(), writer.height()));
-        const int perPage = options.grid ? options.columns * options.rows : 1;
-        const int columns = options.grid ? options.columns : 1;
-        const int rows = options.grid ? options.rows : 1;
-        const double cellW = pageBox.width() / columns, cellH = pageBox.height() / rows;
-        for (std::size_t i = 0; i < sheet.steps.size(); ++i) {
-            const int slot = int(i % std::size_t(perPage));
-            if (i > 0 && slot == 0) {
-                writer.newPage();
-            }
-            const QRectF cell(pageBox.left() + (slot % columns) * cellW,
-                              pageBox.top() + (slot / columns) * cellH, cellW, cellH);
-            const double pad = options.grid ? 0.04 * std::min(cellW, cellH) : 0.0;
-            paintStep(painter, sheet, sheet.steps[i], cell.adjusted(pad, pad, -pad, -pad));
-        }
-        painter.end();
+    if (name == "png" || name == "svg") {
+        return std::make_unique<StepImages>(name == "png");
     }
-    if (!out.commit()) {
-        return file.string() + ": cannot save: " + out.errorString().toStdString();
-    }
-    return {};
+    return nullptr;
+}
+
+std::vector<std::string> stepsExporterNames() {
+    return {"pdf", "png", "svg"};
 }
 
 std::filesystem::path stepFileName(const std::filesystem::path& base, std::size_t index, std::size_t count) {
@@ -288,61 +395,4 @@ std::filesystem::path stepFileName(const std::filesystem::path& base, std::size_
     return name;
 }
 
-std::string writeStepImages(const Scene& scene, const std::filesystem::path& base, const std::string& format,
-                            const StepSheetOptions& options, std::vector<std::filesystem::path>* written) {
-    if (format != "png" && format != "svg") {
-        return "unknown step image format '" + format + "' (png or svg)";
-    }
-    if (const auto problem = checkInput(scene, options)) {
-        return base.string() + ": " + *problem;
-    }
-    const Sheet sheet = prepare(scene, options);
-    const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
-    const int width = options.imageWidth;
-    // The diagram's aspect, plus the title and caption band on top.
-    const int height = std::clamp(int(std::lround(width * size.y() / size.x() / 0.8)), 16, 4 * width);
-    for (std::size_t i = 0; i < sheet.steps.size(); ++i) {
-        // A base name without a suffix takes the format's ("steps" gives "steps-01.png").
-        std::filesystem::path named = base;
-        if (!named.has_extension()) {
-            named += "." + format;
-        }
-        const std::filesystem::path file = stepFileName(named, i, sheet.steps.size());
-        QSaveFile out(QString::fromStdString(file.string()));
-        if (!out.open(QIODevice::WriteOnly)) {
-            return file.string() + ": cannot write: " + out.errorString().toStdString();
-        }
-        const QRectF box(0.04 * width, 0.04 * width, width * 0.92, height - 0.08 * width);
-        if (format == "png") {
-            QImage image(width, height, QImage::Format_ARGB32_Premultiplied);
-            image.fill(Qt::white);
-            QPainter painter(&image);
-            paintStep(painter, sheet, sheet.steps[i], box);
-            painter.end();
-            if (!image.save(&out, "PNG")) {
-                out.cancelWriting();
-                return file.string() + ": cannot encode the PNG image";
-            }
-        } else {
-            QSvgGenerator svg;
-            svg.setOutputDevice(&out);
-            svg.setSize(QSize(width, height));
-            svg.setViewBox(QRect(0, 0, width, height));
-            svg.setTitle(QString::fromStdString(sheet.steps[i].title));
-            svg.setDescription(QString::fromStdString(sheet.steps[i].caption));
-            QPainter painter(&svg);
-            painter.fillRect(QRectF(0, 0, width, height), Qt::white);
-            paintStep(painter, sheet, sheet.steps[i], box);
-            painter.end();
-        }
-        if (!out.commit()) {
-            return file.string() + ": cannot save: " + out.errorString().toStdString();
-        }
-        if (written) {
-            written->push_back(file);
-        }
-    }
-    return {};
-}
-
-} // namespace ou::steps
+} // namespace ou::exporters

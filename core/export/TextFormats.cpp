@@ -1,6 +1,6 @@
-#include "io/export/TextFormats.h"
+#include "export/TextFormats.h"
 
-#include "io/export/Picture.h"
+#include "export/Picture.h"
 #include "knot/Codes.h"
 
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
-namespace ou::io::detail {
+namespace ou::exporters::detail {
 
 namespace {
 
@@ -284,4 +284,4 @@ std::string objText(const Scene& scene, const ExportOptions& options) {
     return s;
 }
 
-} // namespace ou::io::detail
+} // namespace ou::exporters::detail

@@ -1,13 +1,13 @@
 #pragma once
 
-// Inside core/io/export: the formats that are text, as strings.
+// Inside core/export: the formats that are text, as strings.
 
-#include "io/export/Exporter.h"
+#include "export/Exporter.h"
 
 #include <optional>
 #include <string>
 
-namespace ou::io::detail {
+namespace ou::exporters::detail {
 
 std::string svgText(const Scene& scene, const ExportOptions& options);
 std::string tikzText(const Scene& scene, const ExportOptions& options);
@@ -17,4 +17,4 @@ std::string gaussFileText(const Scene& scene, const ExportOptions& options);
 std::optional<std::string> dtFileText(const Scene& scene, const ExportOptions& options, std::string& error);
 std::string objText(const Scene& scene, const ExportOptions& options);
 
-} // namespace ou::io::detail
+} // namespace ou::exporters::detail

@@ -1,7 +1,8 @@
-#include "io/export/Exporter.h"
+// The diagram formats: pictures painted with QPainter (PDF, PNG), text (SVG, TikZ, the codes, OBJ).
 
-#include "io/export/Picture.h"
-#include "io/export/TextFormats.h"
+#include "export/Exporter.h"
+#include "export/Picture.h"
+#include "export/TextFormats.h"
 #include "knot/Drawing.h"
 #include "knot/KnotLayout.h"
 
@@ -14,7 +15,7 @@
 #include <QtGui/QPdfWriter>
 #include <functional>
 
-namespace ou::io {
+namespace ou::exporters {
 
 namespace {
 
@@ -40,7 +41,7 @@ bool commit(QSaveFile& out, const std::filesystem::path& file, std::string& erro
     return true;
 }
 
-class TextExporter : public Exporter {
+class TextExporter : public DiagramExporter {
 public:
     TextExporter(std::string name, std::string filter, std::string suffix)
         : name_(std::move(name)), filter_(std::move(filter)), suffix_(std::move(suffix)) {}
@@ -49,8 +50,9 @@ public:
     std::string fileFilter() const override { return filter_; }
     std::string suffix() const override { return suffix_; }
 
-    bool write(const Scene& scene, const std::filesystem::path& file, const ExportOptions& options) override {
-        error_.clear();
+protected:
+    bool writeDrawn(const Scene& scene, const std::filesystem::path& file,
+                    const ExportOptions& options) override {
         std::string reason;
         const std::string text = exportText(name_, scene, options, reason);
         if (!reason.empty()) {
@@ -105,7 +107,7 @@ void paint(QPainter& painter, const detail::Picture& p) {
     }
 }
 
-class PainterExporter : public Exporter {
+class PainterExporter : public DiagramExporter {
 public:
     explicit PainterExporter(bool pdf) : pdf_(pdf) {}
 
@@ -115,8 +117,9 @@ public:
     }
     std::string suffix() const override { return pdf_ ? "pdf" : "png"; }
 
-    bool write(const Scene& scene, const std::filesystem::path& file, const ExportOptions& options) override {
-        error_.clear();
+protected:
+    bool writeDrawn(const Scene& scene, const std::filesystem::path& file,
+                    const ExportOptions& options) override {
         if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance())) {
             error_ = "PDF and PNG export paint with Qt and need a QGuiApplication (the app and overunder-cli "
                      "create one)";
@@ -195,7 +198,7 @@ std::unique_ptr<QGuiApplication> applicationForPainting(const char* name) {
     return std::make_unique<QGuiApplication>(argc, argv);
 }
 
-std::unique_ptr<Exporter> createExporter(const std::string& name) {
+std::unique_ptr<DiagramExporter> createDiagramExporter(const std::string& name) {
     if (name == "svg") {
         return std::make_unique<TextExporter>("svg", "SVG knot diagram (*.svg)", "svg");
     }
@@ -223,26 +226,25 @@ std::unique_ptr<Exporter> createExporter(const std::string& name) {
     return nullptr;
 }
 
-std::string writeDiagram(Exporter& exporter, const Scene& scene, const std::filesystem::path& file,
-                         const ExportOptions& options, DiagramLayout layout) {
-    const Scene* drawn = &scene;
-    std::optional<Scene> tidy;
-    if (layout == DiagramLayout::Tidy) {
-        knot::KnotLayoutOptions tidyOptions;
-        if (const double r = knot::largestRopeRadius(scene); r > 0) {
-            tidyOptions.radius = r;
-        }
-        knot::KnotLayoutResult result = knot::tidyKnot(scene, options.diagram, tidyOptions);
-        if (!result.scene) {
-            return "no tidy diagram: " + result.error;
-        }
-        tidy = std::move(result.scene);
-        drawn = &*tidy;
+bool DiagramExporter::write(const Scene& scene, const std::filesystem::path& file,
+                            const ExportOptions& options) {
+    error_.clear();
+    if (options.layout == DiagramLayout::Rope) {
+        return writeDrawn(scene, file, options);
     }
-    return exporter.write(*drawn, file, options) ? std::string() : exporter.errorString();
+    knot::KnotLayoutOptions tidyOptions;
+    if (const double r = knot::largestRopeRadius(scene); r > 0) {
+        tidyOptions.radius = r;
+    }
+    const knot::KnotLayoutResult tidy = knot::tidyKnot(scene, options.diagram, tidyOptions);
+    if (!tidy.scene) {
+        error_ = "no tidy diagram: " + tidy.error;
+        return false;
+    }
+    return writeDrawn(*tidy.scene, file, options);
 }
 
-std::vector<std::string> exporterNames() {
+std::vector<std::string> diagramExporterNames() {
     return {"svg", "pdf", "png", "tikz", "pd", "gauss", "dt", "obj"};
 }
 
@@ -271,4 +273,4 @@ std::string exportText(const std::string& format, const Scene& scene, const Expo
     return {};
 }
 
-} // namespace ou::io
+} // namespace ou::exporters

@@ -1,9 +1,9 @@
-#include "io/export/Picture.h"
+#include "export/Picture.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace ou::io::detail {
+namespace ou::exporters::detail {
 
 namespace {
 
@@ -111,4 +111,4 @@ Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidt
     return p;
 }
 
-} // namespace ou::io::detail
+} // namespace ou::exporters::detail

@@ -1,14 +1,14 @@
 #pragma once
 
-// Inside core/io/export: the knot drawing placed on a page, shared by the picture exporters.
+// Inside core/export: the knot drawing placed on a page, shared by the picture exporters.
 
-#include "io/export/Exporter.h"
+#include "export/Exporter.h"
 #include "knot/Drawing.h"
 
 #include <string>
 #include <vector>
 
-namespace ou::io::detail {
+namespace ou::exporters::detail {
 
 /// The drawing in page coordinates: origin top left, y down, units of the page (px, pt or cm).
 struct Picture {
@@ -43,4 +43,4 @@ struct Picture {
 /// view from above).
 Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidth);
 
-} // namespace ou::io::detail
+} // namespace ou::exporters::detail

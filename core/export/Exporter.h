@@ -1,0 +1,139 @@
+#pragma once
+
+// Everything Overunder writes besides its own scenes, behind one interface: the knot diagram as a picture
+// (SVG, PDF, PNG, TikZ), its codes as text (PD, Gauss, DT), the 3D tubes and cloth as OBJ, and the step sheet
+// of a tying sequence (a PDF, or one PNG or SVG per step). overunder-cli export and steps, the app's File >
+// Export Diagram and Export Steps and the Python module list whatever is registered here.
+//
+// Each format is a FileFormat: a name, a file filter, a suffix, and a write() that returns false and leaves
+// the reason in errorString() (the old file then untouched, as every writer replaces a file only when the
+// whole file is written).
+
+#include "knot/Diagram.h"
+#include "knot/Identify.h"
+#include "model/Scene.h"
+
+#include <QtGui/QGuiApplication>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ou::exporters {
+
+/// How the diagram is drawn: the ropes' own projection, or the knot's simplified diagram laid out anew
+/// (knot::tidyKnot, the ropes at the scene's largest rope radius).
+enum class DiagramLayout { Rope, Tidy };
+
+struct ExportOptions {
+    /// Print the crossing numbers (as in the codes) beside the crossings.
+    bool crossingNumbers = false;
+    /// Draw one arrow per component showing its orientation (the orientation the codes use).
+    bool orientationArrows = false;
+    /// Width of PNG images in pixels (the height follows the picture); SVG uses it as its width in px.
+    int imageWidth = 800;
+    /// How the knot diagram is made from the ropes (closure of open ropes, hidden or inactive ropes).
+    knot::DiagramOptions diagram;
+    DiagramLayout layout = DiagramLayout::Rope;
+    /// Sides of the polygon around each rope sphere in OBJ tubes (>= 3).
+    int tubeSides = 12;
+    /// When set, a picture is titled with its knot's name in this convention (the SVG's <title>, the PDF's
+    /// and the PNG's Title, a TikZ comment), as `identify` names it; unset, the title is "Knot diagram". The
+    /// codes and OBJ have no place for a name.
+    std::optional<knot::NameConvention> nameConvention;
+};
+
+struct StepSheetOptions {
+    /// PDF: false gives one page per step, true a grid of `columns` × `rows` steps per page.
+    bool grid = false;
+    int columns = 2;
+    int rows = 3;
+    /// Draw an arrow from where the moving strand is to where it goes in the next step.
+    bool arrows = true;
+    /// A strand that moves less than this (in units of the largest rope radius) gets no arrow.
+    double arrowThreshold = 2.0;
+    /// Width of each PNG or SVG image, in pixels.
+    int imageWidth = 800;
+};
+
+/// What every format has: its name, how a file dialog offers it, and why the last write failed.
+class FileFormat {
+public:
+    virtual ~FileFormat() = default;
+    /// The format's short name, as `overunder-cli export --format` and `steps --format` take it ("svg").
+    virtual std::string name() const = 0;
+    /// For a file dialog: "SVG knot diagram (*.svg)".
+    virtual std::string fileFilter() const = 0;
+    /// The file suffix, without the dot ("svg").
+    virtual std::string suffix() const = 0;
+    /// Why the last write failed (empty after a success).
+    std::string errorString() const { return error_; }
+
+protected:
+    std::string error_;
+};
+
+/// A format for the knot diagram (or, for OBJ, the 3D scene).
+class DiagramExporter : public FileFormat {
+public:
+    /// Write the scene in `options.layout`. On failure returns false with the reason in errorString() (no
+    /// tidy diagram, the format cannot express the scene, the file cannot be written); the old file is then
+    /// untouched.
+    bool write(const Scene& scene, const std::filesystem::path& file, const ExportOptions& options);
+
+protected:
+    /// Write `drawn`, the scene already in its layout.
+    virtual bool writeDrawn(const Scene& drawn, const std::filesystem::path& file,
+                            const ExportOptions& options) = 0;
+};
+
+/// A format for the tying steps of a scene: a step sheet, or one file per step.
+class StepsExporter : public FileFormat {
+public:
+    /// Write the scene's steps. On failure returns false with the reason in errorString() (no steps, bad
+    /// options, a file that cannot be written); the files not yet written are then untouched.
+    bool write(const Scene& scene, const std::filesystem::path& file, const StepSheetOptions& options);
+    /// The files the last write wrote, in order (one for a sheet, one per step for images).
+    const std::vector<std::filesystem::path>& writtenFiles() const { return written_; }
+
+protected:
+    /// Write the steps of `scene` (it has some, the options are valid and a QGuiApplication exists); push
+    /// every file written onto written_.
+    virtual bool writeSteps(const Scene& scene, const std::filesystem::path& file,
+                            const StepSheetOptions& options) = 0;
+
+    std::vector<std::filesystem::path> written_;
+};
+
+/// A new diagram exporter for a format name, or nullptr.
+std::unique_ptr<DiagramExporter> createDiagramExporter(const std::string& name);
+
+/// The names of all diagram formats, in menu order: svg, pdf, png, tikz, pd, gauss, dt, obj.
+std::vector<std::string> diagramExporterNames();
+
+/// A new steps exporter for a format name, or nullptr.
+std::unique_ptr<StepsExporter> createStepsExporter(const std::string& name);
+
+/// The names of all steps formats, in menu order: pdf, png, svg.
+std::vector<std::string> stepsExporterNames();
+
+/// The title of a picture of the scene: "Knot diagram", or with `nameConvention` set "Knot diagram: 3_1*
+/// (Knot Atlas convention)" when `identify` names the knot.
+std::string pictureTitle(const Scene& scene, const ExportOptions& options);
+
+/// The picture and text formats as text (for the text formats and for tests): the SVG document, the TikZ
+/// picture, the codes, of the scene as its ropes lie. Empty with `error` set when the format cannot express
+/// the scene (DT of a link).
+std::string exportText(const std::string& format, const Scene& scene, const ExportOptions& options,
+                       std::string& error);
+
+/// The file of step `index` (from 0) for a base name: "sheet.png" gives "sheet-01.png", "sheet-02.png", ...
+std::filesystem::path stepFileName(const std::filesystem::path& base, std::size_t index, std::size_t count);
+
+/// Text in PDF and PNG pictures is painted with Qt's fonts, which need a QGuiApplication: when the process
+/// has no application yet, a new one (offscreen unless QT_QPA_PLATFORM says otherwise; no window is shown),
+/// to keep alive while painting; otherwise nullptr. `name` is the program's name.
+std::unique_ptr<QGuiApplication> applicationForPainting(const char* name);
+
+} // namespace ou::exporters
