@@ -22,6 +22,7 @@ add_library(overunder_core STATIC
     knot/ReginaLink.h
     layers/ApparentLayers.cpp layers/ApparentLayers.h
     layers/PlanarMap.h
+    model/Fixture.cpp model/Fixture.h
     model/Picking.cpp model/Picking.h
     model/Polyline.cpp model/Polyline.h
     model/RopeSketch.cpp model/RopeSketch.h

@@ -68,6 +68,10 @@ void setPoints(const ObjectHandle& h, const Points& array, const char* what) {
     std::vector<Vec3> points = pointsFrom(array, what);
     std::lock_guard lock(h.scene->mutex);
     SceneObject& o = h.object();
+    if (o.isFixed()) {
+        throw FormatError(std::string("a ") + fixtureKindName(o.fixture().kind) +
+                          " is placed by its own values, not by points");
+    }
     if (points.size() < (o.isRope() ? 1u : 3u)) {
         throw FormatError(std::string(what) +
                           (o.isRope() ? " needs at least one point" : " needs at least three"));
@@ -182,8 +186,12 @@ void bindCommon(Class& c) {
             "Indices of the points the simulation never moves, increasing.")
         .def_property_readonly(
             "kind",
-            [](const H& h) { return with(h, [](SceneObject& o) { return o.isRope() ? "rope" : "cloth"; }); },
-            "\"rope\" or \"cloth\".")
+            [](const H& h) {
+                return with(h, [](SceneObject& o) {
+                    return o.isRope() ? "rope" : o.isCloth() ? "cloth" : fixtureKindName(o.fixture().kind);
+                });
+            },
+            "\"rope\", \"cloth\", or for a fixed object \"post\", \"rod\" or \"ring\".")
         .def_property_readonly(
             "scene", [](const H& h) { return wrapScene(h.scene); }, "The scene this object belongs to.")
         .def(
@@ -206,6 +214,9 @@ SceneObject& objectOf(SceneHandle& handle, const std::string& id) {
 py::object objectHandle(const SceneRef& scene, const SceneObject& o) {
     if (o.isRope()) {
         return py::cast(RopeHandle{{scene, o.id}});
+    }
+    if (o.isFixed()) {
+        return py::cast(ObjectHandle{scene, o.id}); // a post, rod or ring: what every object has
     }
     return py::cast(ClothHandle{{scene, o.id}});
 }

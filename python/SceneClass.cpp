@@ -67,8 +67,12 @@ std::string describe(const Scene& scene) {
             s << ", ... (" << scene.objects.size() << " objects)";
             break;
         }
-        s << (i ? ", " : "") << (scene.objects[i].isRope() ? "rope '" : "cloth '") << scene.objects[i].id
-          << "'";
+        const SceneObject& o = scene.objects[i];
+        s << (i ? ", " : "")
+          << (o.isRope()    ? "rope"
+              : o.isCloth() ? "cloth"
+                            : fixtureKindName(o.fixture().kind))
+          << " '" << o.id << "'";
     }
     if (!scene.steps.empty()) {
         s << "; " << scene.steps.size() << " tying steps";
@@ -134,6 +138,10 @@ py::object dragFraction(PyScene& s, const std::string& id, long long fraction, s
         if (fraction < 0 || std::size_t(fraction) >= points) {
             refused = "object '" + id + "' has " + std::to_string(points) + " points; fraction " +
                       std::to_string(fraction) + " is out of range";
+            return false;
+        }
+        if (scene.objects[*object].isFixed()) {
+            refused = "'" + id + "' is fixed: the layer drag moves ropes and cloth round it, never it";
             return false;
         }
         result = drag::dragAlong(scene, int(*object), int(fraction), target, options, steps, timeLimit);

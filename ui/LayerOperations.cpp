@@ -1,5 +1,6 @@
 #include "LayerOperations.h"
 
+#include "check/SceneCheck.h"
 #include "drag/LayerDrag.h"
 #include "swap/LayerSwap.h"
 
@@ -73,6 +74,50 @@ private:
     Vec2 last_;
 };
 
+/// Ctrl-drag of a fixture: it moves as a whole in the ground plane (a post stays on the ground, a rod or ring
+/// keeps its height), and the simulation pushes what it meets aside; released, the scene settles.
+class FixtureMoveSession : public DragSession {
+public:
+    FixtureMoveSession(const Scene& scene, int object, const Vec2& grabbed)
+        : working_(scene.clone()), start_(scene.clone()), object_(object), last_(grabbed) {
+        simulator_ = std::make_unique<physics::Simulator>(working_);
+    }
+
+    Scene moveTo(const Vec2& target, bool) override {
+        if (!target.allFinite()) {
+            return working_.clone();
+        }
+        // In steps of at most half the fixture's tube radius, so that what it meets is pushed, not jumped.
+        Fixture& f = working_.objects[std::size_t(object_)].fixture();
+        const Vec2 motion = target - last_;
+        const int steps = int(std::clamp(std::ceil(motion.norm() / (0.5 * f.tubeRadius())), 1.0, 64.0));
+        for (int i = 0; i < steps; ++i) {
+            for (Vec3& p : working_.objects[std::size_t(object_)].fixture().points) {
+                p.head<2>() += motion / steps;
+            }
+            simulator_->step();
+        }
+        last_ = target;
+        return working_.clone();
+    }
+
+    Scene finish() override {
+        physics::settle(working_);
+        problems_ = check::problemsIntroduced(working_, start_);
+        return working_.clone();
+    }
+
+    std::string description() const override { return "moving it"; }
+    std::string problem() const override { return problems_.empty() ? std::string() : problems_.front(); }
+
+private:
+    Scene working_, start_;
+    int object_;
+    Vec2 last_;
+    std::unique_ptr<physics::Simulator> simulator_;
+    std::vector<std::string> problems_;
+};
+
 } // namespace
 
 int pointOfPick(const Scene& scene, const PickHit& hit) {
@@ -80,8 +125,8 @@ int pointOfPick(const Scene& scene, const PickHit& hit) {
         return -1;
     }
     const SceneObject& object = scene.objects[std::size_t(hit.object)];
-    if (object.isRope()) {
-        return hit.fraction;
+    if (object.isRope() || object.isFixed()) {
+        return object.isRope() ? hit.fraction : 0;
     }
     // The vertex of the picked face nearest to where the press landed.
     const Face& face = object.cloth().faces[std::size_t(hit.fraction)];
@@ -102,6 +147,11 @@ std::unique_ptr<DragSession> beginDrag(const Scene& scene, const PickHit& grab, 
     const SceneObject& object = scene.objects[std::size_t(grab.object)];
     if (!object.active || grab.fraction < 0) {
         return nullptr;
+    }
+    if (object.isFixed()) {
+        // Fixed: only Ctrl-drag moves it, as a whole.
+        return intact ? std::make_unique<FixtureMoveSession>(scene, grab.object, grab.point.head<2>())
+                      : nullptr;
     }
     const int point = pointOfPick(scene, grab);
     try {

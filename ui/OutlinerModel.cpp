@@ -48,6 +48,14 @@ QVariant OutlinerModel::data(const QModelIndex& index, int role) const {
         if (role == Qt::DecorationRole || role == ColorRole) {
             return QColor(QString::fromStdString(object.color));
         }
+        if (role == Qt::ToolTipRole && object.isFixed()) {
+            const FixtureKind kind = object.fixture().kind;
+            return tr("%1 \"%2\" (fixed: Ctrl-drag moves it)")
+                .arg(kind == FixtureKind::Post  ? tr("Post")
+                     : kind == FixtureKind::Rod ? tr("Rod")
+                                                : tr("Ring"),
+                     QString::fromStdString(object.id));
+        }
         if (role == Qt::ToolTipRole) {
             return tr("%1 \"%2\": %3 %4")
                 .arg(object.isRope() ? tr("Rope") : tr("Cloth"), QString::fromStdString(object.id))

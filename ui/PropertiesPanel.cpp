@@ -42,9 +42,12 @@ PropertiesPanel::PropertiesPanel(Document* document, QWidget* parent)
         if (!index) {
             return;
         }
-        QUndoCommand* command = document_->scene().objects[*index].isRope()
-                                    ? radiusCommand(document_, *index, value)
-                                    : thicknessCommand(document_, *index, value);
+        const SceneObject& object = document_->scene().objects[*index];
+        if (object.isFixed()) {
+            return;
+        }
+        QUndoCommand* command = object.isRope() ? radiusCommand(document_, *index, value)
+                                                : thicknessCommand(document_, *index, value);
         if (command != nullptr) {
             document_->undoStack()->push(command);
         }
@@ -74,6 +77,16 @@ void PropertiesPanel::refresh() {
         title_->setText(tr("No object selected"));
         sizeLabel_->setText(tr("Size"));
         size_->setValue(size_->minimum());
+    } else if (object->isFixed()) {
+        const FixtureKind kind = object->fixture().kind;
+        title_->setText(tr("%1 %2 (fixed)")
+                            .arg(kind == FixtureKind::Post  ? tr("Post")
+                                 : kind == FixtureKind::Rod ? tr("Rod")
+                                                            : tr("Ring"),
+                                 QString::fromStdString(object->name)));
+        sizeLabel_->setText(tr("Radius"));
+        size_->setValue(object->fixture().radius);
+        size_->setEnabled(false);
     } else if (object->isRope()) {
         title_->setText(tr("Rope %1 (%2 spheres)")
                             .arg(QString::fromStdString(object->name))

@@ -9,6 +9,8 @@ std::size_t objectBytes(const SceneObject& object) {
                         object.color.capacity() + object.pinned.capacity() * sizeof(int);
     if (object.isRope()) {
         bytes += object.rope().points.capacity() * sizeof(Vec3);
+    } else if (object.isFixed()) {
+        bytes += object.fixture().points.capacity() * sizeof(Vec3);
     } else {
         bytes += object.cloth().vertices.capacity() * sizeof(Vec3) +
                  object.cloth().faces.capacity() * sizeof(Face) + object.cloth().meshSource.capacity();

@@ -1,5 +1,7 @@
 #include "SceneMesh.h"
 
+#include "model/Fixture.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -267,8 +269,67 @@ TriangleMesh buildClothOutline(const Cloth& cloth) {
     return mesh;
 }
 
+TriangleMesh buildPostMesh(const Fixture& post, int sides) {
+    TriangleMesh mesh;
+    if (post.points.empty()) {
+        return mesh;
+    }
+    const Vec3 foot = post.points[0];
+    const auto add = [&](const Vec3& p, const Vec3& n) {
+        mesh.vertices.push_back(
+            {{float(p.x()), float(p.y()), float(p.z())}, {float(n.x()), float(n.y()), float(n.z())}, 0.0f});
+        return std::uint32_t(mesh.vertices.size() - 1);
+    };
+    const int n = std::max(8, 2 * sides);
+    // The side: a ring at the foot and one at the top, normals out.
+    for (int i = 0; i < n; ++i) {
+        const double a = 2.0 * std::numbers::pi * i / n;
+        const Vec3 out(std::cos(a), std::sin(a), 0.0);
+        add(foot + post.radius * out, out);
+        add(foot + post.radius * out + Vec3(0, 0, post.height), out);
+    }
+    for (int i = 0; i < n; ++i) {
+        const std::uint32_t a = std::uint32_t(2 * i), b = std::uint32_t(2 * ((i + 1) % n));
+        mesh.indices.insert(mesh.indices.end(), {a, b, a + 1, b, b + 1, a + 1});
+    }
+    // The top: a fan round its centre, normal up.
+    const std::uint32_t centre = add(foot + Vec3(0, 0, post.height), Vec3::UnitZ());
+    const std::uint32_t first = std::uint32_t(mesh.vertices.size());
+    for (int i = 0; i < n; ++i) {
+        const double a = 2.0 * std::numbers::pi * i / n;
+        add(foot + Vec3(post.radius * std::cos(a), post.radius * std::sin(a), post.height), Vec3::UnitZ());
+    }
+    for (int i = 0; i < n; ++i) {
+        mesh.indices.insert(mesh.indices.end(),
+                            {centre, first + std::uint32_t(i), first + std::uint32_t((i + 1) % n)});
+    }
+    return mesh;
+}
+
+TriangleMesh buildFixtureMesh(const Fixture& fixture, const TubeOptions& options) {
+    if (fixture.kind == FixtureKind::Post) {
+        return buildPostMesh(fixture, options.sides);
+    }
+    // A rod is the tube along its segment with round ends, a ring the closed tube round its circle.
+    TubeOptions smooth = options;
+    smooth.sides = std::max(options.sides, 16);
+    TriangleMesh mesh = buildRopeMesh(fixtureAsRope(fixture), smooth);
+    for (MeshVertex& v : mesh.vertices) {
+        v.param = 0.0f;
+    }
+    return mesh;
+}
+
 TriangleMesh buildObjectMesh(const SceneObject& object, const TubeOptions& options) {
-    return object.isRope() ? buildRopeMesh(object.rope(), options) : buildClothMesh(object.cloth());
+    switch (object.kind()) {
+    case ObjectKind::Rope:
+        return buildRopeMesh(object.rope(), options);
+    case ObjectKind::Cloth:
+        return buildClothMesh(object.cloth());
+    case ObjectKind::Fixture:
+        break;
+    }
+    return buildFixtureMesh(object.fixture(), options);
 }
 
 } // namespace ou::ui

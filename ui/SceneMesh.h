@@ -47,6 +47,10 @@ TriangleMesh buildRopeMesh(const Rope& rope, const TubeOptions& options = {});
 /// along the boundary edges.
 TriangleMesh buildClothMesh(const Cloth& cloth);
 
+/// A fixed object: a post as a cylinder from the ground with a flat top, a rod as a tube with round ends, a
+/// ring as a torus.
+TriangleMesh buildFixtureMesh(const Fixture& fixture, const TubeOptions& options = {});
+
 TriangleMesh buildObjectMesh(const SceneObject& object, const TubeOptions& options = {});
 
 /// The outlines a person reads a cloth's layers by, as line segments (pairs of indices): its border edges and

@@ -207,7 +207,7 @@ void SceneRenderer::setScene(const Scene& scene) {
         const SceneObject& object = scene.objects[i];
         GpuMesh& gpu = meshes_[i];
         cpuMeshes_[i] = buildObjectMesh(object);
-        if (!object.isRope()) {
+        if (object.isCloth()) {
             drawTopFirst(cpuMeshes_[i]);
         }
         upload(gpu, cpuMeshes_[i]);
@@ -229,6 +229,9 @@ void SceneRenderer::setScene(const Scene& scene) {
     const double span = all.empty() ? 1.0 : (all.max - all.min).head<2>().maxCoeff();
     for (const SceneObject& object : scene.objects) {
         if (!object.visible) {
+            continue;
+        }
+        if (object.isFixed()) {
             continue;
         }
         const double size =

@@ -121,6 +121,10 @@ void DragTool::press(const ViewInput& input) {
                            .arg(QString::fromStdString(object.name)));
         return;
     }
+    if (object.isFixed() && !(input.modifiers & Qt::ControlModifier)) {
+        Q_EMIT message(tr("%1 is fixed: Ctrl-drag moves it").arg(QString::fromStdString(object.name)));
+        return;
+    }
     const bool intact = (input.modifiers & Qt::ControlModifier) ||
                         (object.isCloth() && !isBoundaryFace(object.cloth(), hit->fraction));
     session_ = beginDrag(scene, *hit, intact);

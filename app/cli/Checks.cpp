@@ -44,8 +44,10 @@ bool fractionInRange(const std::string& command, const SceneObject& object, cons
     const std::size_t points = object.pointCount();
     if (k < 0 || static_cast<std::size_t>(k) >= points) {
         error(command, "object '" + id + "' has " + std::to_string(points) + " " +
-                           (object.isRope() ? "spheres" : "vertices") + "; --fraction " + std::to_string(k) +
-                           " is out of range");
+                           (object.isRope()    ? "spheres"
+                            : object.isCloth() ? "vertices"
+                                               : "placing points") +
+                           "; --fraction " + std::to_string(k) + " is out of range");
         return false;
     }
     return true;

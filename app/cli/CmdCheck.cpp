@@ -5,6 +5,7 @@
 #include "check/SceneCheck.h"
 #include "report/JsonReports.h"
 
+#include <algorithm>
 #include <iostream>
 
 namespace ou::cli {
@@ -76,7 +77,12 @@ int runCheck(const Args& args) {
         }
         std::cout << "  " << report.spherePairs.size() << " interpenetrating sphere pair(s), "
                   << report.sphereFaces.size() << " sphere(s) in cloth, " << report.facePairs.size()
-                  << " crossing face pair(s)\n";
+                  << " crossing face pair(s)";
+        if (std::any_of(scene->objects.begin(), scene->objects.end(),
+                        [](const SceneObject& o) { return o.isFixed(); })) {
+            std::cout << ", " << report.inFixtures.size() << " inside a fixed object";
+        }
+        std::cout << "\n";
         for (const std::string& p : report.problems(*scene)) {
             std::cout << "  - " << p << "\n";
         }

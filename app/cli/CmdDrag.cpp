@@ -65,6 +65,12 @@ int runDrag(const Args& args) {
     if (!object || !fractionInRange("drag", scene->objects[*object], *id, *index)) {
         return BadInput;
     }
+    if (scene->objects[*object].isFixed()) {
+        error("drag", "'" + *id + "' is a fixed " + fixtureKindName(scene->objects[*object].fixture().kind) +
+                          ": the layer drag moves ropes and cloth round it, never it (in the app, Ctrl-drag "
+                          "moves it as a whole)");
+        return BadInput;
+    }
     drag::LayerDragOptions options;
     options.mode = args.flag("under") ? drag::DragMode::Under : drag::DragMode::Over;
     options.intact = args.flag("intact");

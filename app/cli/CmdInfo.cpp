@@ -7,6 +7,34 @@
 #include <iostream>
 
 namespace ou::cli {
+
+namespace {
+
+std::string point(const Vec3& p, int coordinates = 3) {
+    std::string s = std::string("(") + formatNumber(p.x()) + ", " + formatNumber(p.y());
+    if (coordinates == 3) {
+        s += ", " + formatNumber(p.z());
+    }
+    return s + ")";
+}
+
+/// "radius 1 at (0, 0), 8 high", "radius 0.8 from (0, -8, 3) to (0, 8, 3)", "radius 3, tube 0.4, at ...".
+std::string fixtureSummary(const Fixture& f) {
+    switch (f.kind) {
+    case FixtureKind::Post:
+        return "radius " + formatNumber(f.radius) + " at " + point(f.points[0], 2) + ", " +
+               formatNumber(f.height) + " high";
+    case FixtureKind::Rod:
+        return "radius " + formatNumber(f.radius) + " from " + point(f.points[0]) + " to " +
+               point(f.points[1]);
+    case FixtureKind::Ring:
+        return "radius " + formatNumber(f.radius) + ", tube " + formatNumber(f.tube) + ", centre " +
+               point(f.points[0]) + ", normal " + point(f.normal);
+    }
+    return {};
+}
+
+} // namespace
 namespace {
 
 int runInfo(const Args& args) {
@@ -28,8 +56,13 @@ int runInfo(const Args& args) {
     for (const SceneObject& o : scene->objects) {
         const Bounds b = objectBounds(o);
         std::cout << "  " << o.id << (o.name != o.id ? " \"" + o.name + "\"" : "") << "  "
-                  << (o.isRope() ? "rope" : "cloth") << ", ";
-        if (o.isRope()) {
+                  << (o.isRope()    ? "rope"
+                      : o.isCloth() ? "cloth"
+                                    : fixtureKindName(o.fixture().kind))
+                  << ", ";
+        if (o.isFixed()) {
+            std::cout << "fixed, " << fixtureSummary(o.fixture());
+        } else if (o.isRope()) {
             std::cout << o.rope().points.size() << " spheres of radius " << formatNumber(o.rope().radius)
                       << (o.rope().closed ? ", closed" : ", open") << ", length "
                       << formatNumber(o.rope().length());

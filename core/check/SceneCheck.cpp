@@ -1,5 +1,6 @@
 #include "check/SceneCheck.h"
 
+#include "model/Fixture.h"
 #include "model/Polyline.h"
 #include "physics/BroadPhase.h"
 #include "physics/Closest.h"
@@ -180,6 +181,40 @@ void checkFaces(const Scene& scene, const CheckOptions& options, CheckReport& re
             });
             if (found) {
                 report.sphereFaces.push_back(*found);
+            }
+        }
+    }
+}
+
+/// Rope spheres and cloth vertices inside fixtures: nearer a fixture's surface than the radius (half the
+/// thickness), as a fraction of it.
+void checkFixtures(const Scene& scene, const CheckOptions& options, CheckReport& report) {
+    for (std::size_t f = 0; f < scene.objects.size(); ++f) {
+        if (!scene.objects[f].isFixed()) {
+            continue;
+        }
+        const Fixture& fixture = scene.objects[f].fixture();
+        const Bounds near = objectBounds(scene.objects[f]);
+        for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+            const SceneObject& o = scene.objects[k];
+            if (o.isFixed() || (o.isCloth() && !options.cloth)) {
+                continue;
+            }
+            const double reach = o.halfThickness();
+            std::optional<PointInFixture> deepest;
+            for (std::size_t i = 0; i < o.points().size(); ++i) {
+                const Vec3& x = o.points()[i];
+                if (!finite(x) || (x.array() < near.min.array() - reach).any() ||
+                    (x.array() > near.max.array() + reach).any()) {
+                    continue;
+                }
+                const double depth = 1.0 - fixtureDistance(fixture, x).distance / reach;
+                if (depth > options.penetrationTolerance && (!deepest || depth > deepest->depth)) {
+                    deepest = PointInFixture{int(k), int(i), int(f), depth};
+                }
+            }
+            if (deepest) {
+                report.inFixtures.push_back(*deepest);
             }
         }
     }
@@ -367,9 +402,11 @@ std::string sameShape(const Scene& scene, const Scene& rest) {
         const SceneObject& o = scene.objects[k];
         const SceneObject& r = rest.objects[k];
         const std::string where = "objects[" + std::to_string(k) + "] (" + o.id + ")";
-        if (o.isRope() != r.isRope()) {
-            return where + " is a " + (o.isRope() ? "rope" : "cloth") + " in the scene and a " +
-                   (r.isRope() ? "rope" : "cloth") + " in the rest scene";
+        if (o.kind() != r.kind()) {
+            const auto kind = [](const SceneObject& x) {
+                return std::string(x.isRope() ? "rope" : x.isCloth() ? "cloth" : "fixed object");
+            };
+            return where + " is a " + kind(o) + " in the scene and a " + kind(r) + " in the rest scene";
         }
         if (o.pointCount() != r.pointCount()) {
             return where + " has " + std::to_string(o.pointCount()) + " points, " +
@@ -408,7 +445,7 @@ CheckReport checkScene(const Scene& scene, const CheckOptions& options, const Sc
                 r.stretch = worst;
             }
             report.ropes.push_back(r);
-        } else if (options.cloth) {
+        } else if (o.isCloth() && options.cloth) {
             ClothReport c;
             c.object = int(k);
             if (rest) {
@@ -436,6 +473,7 @@ CheckReport checkScene(const Scene& scene, const CheckOptions& options, const Sc
     if (options.cloth) {
         checkFaces(scene, options, report);
     }
+    checkFixtures(scene, options, report);
     std::sort(report.spherePairs.begin(), report.spherePairs.end(),
               [](const SpherePair& a, const SpherePair& b) { return a.depth > b.depth; });
     std::sort(report.sphereFaces.begin(), report.sphereFaces.end(),
@@ -444,7 +482,7 @@ CheckReport checkScene(const Scene& scene, const CheckOptions& options, const Sc
 }
 
 bool CheckReport::whole() const {
-    if (!spherePairs.empty() || !sphereFaces.empty() || !facePairs.empty()) {
+    if (!spherePairs.empty() || !sphereFaces.empty() || !facePairs.empty() || !inFixtures.empty()) {
         return false;
     }
     for (const RopeReport& r : ropes) {
@@ -494,6 +532,13 @@ std::vector<std::string> CheckReport::problems(const Scene& scene) const {
         out.push_back(std::to_string(sphereFaces.size()) + " rope sphere(s) lie inside cloth, the deepest " +
                       id(p.rope) + "[" + std::to_string(p.sphere) + "] in face " + std::to_string(p.face) +
                       " of " + id(p.cloth) + " by " + percent(p.depth));
+    }
+    for (const PointInFixture& p : inFixtures) {
+        out.push_back(
+            id(p.object) + " lies inside " + id(p.fixture) + ", the deepest at " +
+            (scene.objects[std::size_t(p.object)].isRope() ? "sphere " : "vertex ") +
+            std::to_string(p.point) + " by " + percent(p.depth) +
+            (scene.objects[std::size_t(p.object)].isRope() ? " of its radius" : " of half its thickness"));
     }
     if (!facePairs.empty()) {
         const FacePair& p = facePairs.front();

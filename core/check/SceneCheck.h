@@ -50,6 +50,13 @@ struct FacePair {
     Vec3 at = Vec3::Zero();
 };
 
+/// A rope or cloth inside a fixed object: the deepest of its points there.
+struct PointInFixture {
+    int object = -1, point = -1, fixture = -1;
+    /// How deep, as a fraction of the sphere's radius or of half the cloth's thickness.
+    double depth = 0.0;
+};
+
 struct RopeReport {
     int object = -1;
     /// The largest k·r and the sphere where it is (-1 for a rope too short to bend).
@@ -75,6 +82,8 @@ struct CheckReport {
     std::vector<SpherePair> spherePairs;
     std::vector<SphereFace> sphereFaces;
     std::vector<FacePair> facePairs;
+    /// Per rope or cloth and fixture, the deepest point inside the fixture, if any.
+    std::vector<PointInFixture> inFixtures;
     CheckOptions options;
 
     /// No interpenetration, no crossing faces, every bend and stretch within the limits.

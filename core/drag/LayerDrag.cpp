@@ -2,6 +2,7 @@
 
 #include "check/SceneCheck.h"
 #include "layers/ApparentLayers.h"
+#include "model/Fixture.h"
 #include "model/Polyline.h"
 #include "swap/LayerOrder.h"
 
@@ -126,6 +127,9 @@ bool connected(const Scene& scene, const FractionRef& a, const FractionRef& b) {
         return false;
     }
     const SceneObject& o = scene.objects[a.object];
+    if (o.isFixed()) {
+        return std::abs(a.index - b.index) <= 2; // spheres of the chain that stands for it
+    }
     if (o.isRope()) {
         return ropeIndexDistance(o.rope(), a.index, b.index) <= 2;
     }
@@ -166,8 +170,11 @@ void ProjectedFractions::update(const Scene& scene) {
         if (!o.active) {
             continue;
         }
-        if (o.isRope()) {
-            const Rope& rope = o.rope();
+        if (o.isRope() || o.isFixed()) {
+            // A rod or ring as the chain of spheres that stands for it (a post stands for none: nothing
+            // passes over or under it).
+            const Rope standIn = o.isFixed() ? fixtureAsRope(o.fixture()) : Rope();
+            const Rope& rope = o.isFixed() ? standIn : o.rope();
             for (std::size_t i = 0; i < rope.points.size(); ++i) {
                 Fraction f;
                 f.ref = {static_cast<int>(k), static_cast<int>(i)};
@@ -710,6 +717,9 @@ LayerDrag::LayerDrag(Scene& scene, int object, int point, const LayerDragOptions
         point >= static_cast<int>(scene.objects[object].pointCount())) {
         throw std::invalid_argument("no such object or point");
     }
+    if (scene.objects[object].isFixed()) {
+        throw std::invalid_argument("a fixed object is not dragged through the layers (move it as a whole)");
+    }
     simulator_ = std::make_unique<physics::Simulator>(scene, options.simulation);
     if (std::any_of(scene.objects.begin(), scene.objects.end(),
                     [](const SceneObject& o) { return o.isCloth(); })) {
@@ -925,7 +935,7 @@ bool lengthenPressedEdges(Cloth& cloth, const Cloth& rest, const std::vector<int
 }
 
 double dragStepLength(const SceneObject& object) {
-    return 0.25 * (object.isRope() ? object.rope().radius : object.cloth().thickness);
+    return 0.25 * (object.isCloth() ? object.cloth().thickness : object.halfThickness());
 }
 
 int defaultDragSteps(const Scene& scene, int object, int point, const Vec2& to) {

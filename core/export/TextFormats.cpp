@@ -2,6 +2,7 @@
 
 #include "export/Picture.h"
 #include "knot/Codes.h"
+#include "model/Fixture.h"
 
 #include <algorithm>
 #include <cmath>
@@ -213,7 +214,14 @@ std::string objText(const Scene& scene, const ExportOptions& options) {
             base += cloth.vertices.size();
             continue;
         }
-        const Rope& rope = o.rope();
+        // A rod or ring as the tube of the spheres that stand for it, a post as the tube up its axis.
+        Rope standIn;
+        if (o.isFixed()) {
+            const Fixture& f = o.fixture();
+            standIn = f.kind == FixtureKind::Post ? Rope{f.radius, false, fixtureAxis(f, f.height), 0.0}
+                                                  : fixtureAsRope(f);
+        }
+        const Rope& rope = o.isFixed() ? standIn : o.rope();
         const std::size_t n = rope.points.size();
         if (n < 2) {
             continue;

@@ -273,6 +273,74 @@ const std::set<std::string> ropeKeys = {"kind",   "id",     "name",   "color",  
                                         "radius", "closed", "points", "pinned", "spacing"};
 const std::set<std::string> clothKeys = {"kind",      "id",       "name",  "color", "visible", "active",
                                          "thickness", "vertices", "faces", "mesh",  "pinned"};
+const std::set<std::string> postKeys = {"kind",   "id",     "name",   "color", "visible",
+                                        "active", "center", "radius", "height"};
+const std::set<std::string> rodKeys = {"kind",   "id",   "name", "color", "visible",
+                                       "active", "from", "to",   "radius"};
+const std::set<std::string> ringKeys = {"kind",   "id",     "name",   "color",  "visible",
+                                        "active", "center", "normal", "radius", "tube"};
+
+/// A point of the ground [x, y].
+Vec2 groundPoint(const Json& value, const std::string& path) {
+    if (!value.is_array() || value.size() != 2) {
+        fail(path, "expected a ground point [x, y], got " +
+                       (value.is_array() ? "an array of " + std::to_string(value.size()) + " numbers"
+                                         : typeName(value)));
+    }
+    const Vec2 p(finiteNumber(value[0], index(path, 0)), finiteNumber(value[1], index(path, 1)));
+    for (int k = 0; k < 2; ++k) {
+        if (std::abs(p[k]) > maxSceneCoordinate) {
+            fail(index(path, std::size_t(k)), formatNumber(p[k]) + " lies beyond the " +
+                                                  formatNumber(maxSceneCoordinate) +
+                                                  " scene units a scene may span");
+        }
+    }
+    return p;
+}
+
+const Json& required(const Json& object, const std::string& key, const std::string& path) {
+    const auto it = object.find(key);
+    if (it == object.end()) {
+        fail(path, "missing \"" + key + "\"");
+    }
+    return *it;
+}
+
+/// A post, rod or ring (format version 2): its placing points and sizes, each checked.
+Fixture readFixture(const Json& object, const std::string& path, const std::string& kind) {
+    Fixture f;
+    if (kind == "post") {
+        f.kind = FixtureKind::Post;
+        const Vec2 c = groundPoint(required(object, "center", path), member(path, "center"));
+        f.points = {Vec3(c.x(), c.y(), 0.0)};
+        f.radius = positiveNumber(required(object, "radius", path), member(path, "radius"));
+        f.height = positiveNumber(required(object, "height", path), member(path, "height"));
+    } else if (kind == "rod") {
+        f.kind = FixtureKind::Rod;
+        f.points = {point(required(object, "from", path), member(path, "from")),
+                    point(required(object, "to", path), member(path, "to"))};
+        f.radius = positiveNumber(required(object, "radius", path), member(path, "radius"));
+        if (!((f.points[1] - f.points[0]).norm() > 1e-9 * std::max(1.0, f.radius))) {
+            fail(member(path, "to"), "a rod's two ends must differ (it has zero length)");
+        }
+    } else {
+        f.kind = FixtureKind::Ring;
+        f.points = {point(required(object, "center", path), member(path, "center"))};
+        const Vec3 n = point(required(object, "normal", path), member(path, "normal"));
+        if (!(n.norm() > 1e-12)) {
+            fail(member(path, "normal"), "the normal must not be zero");
+        }
+        f.normal = n.normalized();
+        f.radius = positiveNumber(required(object, "radius", path), member(path, "radius"));
+        f.tube = positiveNumber(required(object, "tube", path), member(path, "tube"));
+        if (!(f.tube < f.radius)) {
+            fail(member(path, "tube"), "the tube (" + formatNumber(f.tube) +
+                                           ") must be smaller than the ring's radius (" +
+                                           formatNumber(f.radius) + ")");
+        }
+    }
+    return f;
+}
 
 /// The optional "pinned" list: point indices below `count`, each once, read in increasing order.
 std::vector<int> readPinned(const Json& object, const std::string& path, std::size_t count) {
@@ -326,19 +394,28 @@ std::vector<int> movePins(const std::vector<int>& pinned, const std::vector<Vec3
 }
 
 SceneObject readObject(const Json& object, const std::string& path, const std::filesystem::path& sceneFile,
-                       std::size_t ordinal, ElementBudget& budget, std::vector<std::string>& warnings) {
+                       std::size_t ordinal, int version, ElementBudget& budget,
+                       std::vector<std::string>& warnings) {
     if (!object.is_object()) {
         fail(path, "expected an object, got " + typeName(object));
     }
     SceneObject result;
     const auto kind = object.find("kind");
+    const char* const kinds = "\"rope\", \"cloth\", \"post\", \"rod\" or \"ring\"";
     if (kind == object.end()) {
-        fail(path, "missing \"kind\" (\"rope\" or \"cloth\")");
+        fail(path, std::string("missing \"kind\" (") + kinds + ")");
     }
-    if (!kind->is_string() || (*kind != "rope" && *kind != "cloth")) {
-        fail(member(path, "kind"), "unknown kind " + kind->dump() + " (expected \"rope\" or \"cloth\")");
+    const std::string kindName = kind->is_string() ? kind->get<std::string>() : std::string();
+    const bool isRope = kindName == "rope", isCloth = kindName == "cloth";
+    const bool isFixture = kindName == "post" || kindName == "rod" || kindName == "ring";
+    if (!isRope && !isCloth && !isFixture) {
+        fail(member(path, "kind"), "unknown kind " + kind->dump() + " (expected " + kinds + ")");
     }
-    const bool isRope = *kind == "rope";
+    if (isFixture && version < 2) {
+        fail(member(path, "kind"), "a " + kindName +
+                                       " needs format version 2 (\"version\": 2); this file says version " +
+                                       std::to_string(version));
+    }
 
     const auto id = object.find("id");
     if (id == object.end()) {
@@ -373,13 +450,23 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
             (std::string(flag) == "visible" ? result.visible : result.active) = it->get<bool>();
         }
     }
+    const std::set<std::string>& keys = isRope               ? ropeKeys
+                                        : isCloth            ? clothKeys
+                                        : kindName == "post" ? postKeys
+                                        : kindName == "rod"  ? rodKeys
+                                                             : ringKeys;
     for (const auto& [key, value] : object.items()) {
-        if (!(isRope ? ropeKeys : clothKeys).contains(key)) {
+        if (!keys.contains(key)) {
             warnings.push_back(member(path, key) + ": unknown key, ignored");
         }
     }
 
-    if (isRope) {
+    if (isFixture) {
+        result.shape = readFixture(object, path, kindName);
+        if (!object.contains("color")) {
+            result.color = "#9a9a9a"; // fixtures are grey unless the file says otherwise
+        }
+    } else if (isRope) {
         Rope rope;
         if (!object.contains("radius")) {
             fail(path, "missing \"radius\"");
@@ -431,13 +518,13 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
 
 /// The objects of the scene or of one step: each read, ids unique within the list.
 std::vector<SceneObject> readObjects(const Json& objects, const std::string& path,
-                                     const std::filesystem::path& sceneFile, ElementBudget& budget,
-                                     std::vector<std::string>& warnings) {
+                                     const std::filesystem::path& sceneFile, int version,
+                                     ElementBudget& budget, std::vector<std::string>& warnings) {
     std::vector<SceneObject> result;
     std::set<std::string> ids;
     for (std::size_t i = 0; i < objects.size(); ++i) {
         const std::string here = index(path, i);
-        SceneObject object = readObject(objects[i], here, sceneFile, i, budget, warnings);
+        SceneObject object = readObject(objects[i], here, sceneFile, i, version, budget, warnings);
         if (!ids.insert(object.id).second) {
             fail(member(here, "id"), "duplicate id \"" + object.id + "\"");
         }
@@ -611,9 +698,11 @@ SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& f
                                 ", newer than this Overunder reads (" + std::to_string(sceneFormatVersion) +
                                 "); please update Overunder");
         }
+        const int fileVersion = int(version->get<std::int64_t>());
         ElementBudget budget{0, options.maxElements};
         Scene scene;
-        scene.objects = readObjects(array(root, "objects", ""), "objects", file, budget, result.warnings);
+        scene.objects =
+            readObjects(array(root, "objects", ""), "objects", file, fileVersion, budget, result.warnings);
         if (const auto steps = root.find("steps"); steps != root.end()) {
             if (!steps->is_array()) {
                 fail("steps", "expected an array of steps, got " + typeName(*steps));
@@ -632,7 +721,7 @@ SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& f
                     parsed.caption = caption->get<std::string>();
                 }
                 parsed.objects = readObjects(array(step, "objects", path), member(path, "objects"), file,
-                                             budget, result.warnings);
+                                             fileVersion, budget, result.warnings);
                 for (const auto& [key, value] : step.items()) {
                     if (key != "caption" && key != "objects") {
                         result.warnings.push_back(member(path, key) + ": unknown key, ignored");
@@ -714,19 +803,55 @@ void writePoints(std::string& out, const std::vector<Vec3>& points, const std::s
 
 namespace {
 
+void writeFixture(std::string& out, const Fixture& f, const std::string& in) {
+    switch (f.kind) {
+    case FixtureKind::Post:
+        out += ",\n" + in + "\"center\": [" + formatNumberExact(f.points[0].x()) + ", " +
+               formatNumberExact(f.points[0].y()) + "]";
+        out += ",\n" + in + "\"radius\": " + formatNumberExact(f.radius);
+        out += ",\n" + in + "\"height\": " + formatNumberExact(f.height);
+        break;
+    case FixtureKind::Rod:
+        out += ",\n" + in + "\"from\": ";
+        writePoint(out, f.points[0]);
+        out += ",\n" + in + "\"to\": ";
+        writePoint(out, f.points[1]);
+        out += ",\n" + in + "\"radius\": " + formatNumberExact(f.radius);
+        break;
+    case FixtureKind::Ring:
+        out += ",\n" + in + "\"center\": ";
+        writePoint(out, f.points[0]);
+        out += ",\n" + in + "\"normal\": ";
+        writePoint(out, f.normal);
+        out += ",\n" + in + "\"radius\": " + formatNumberExact(f.radius);
+        out += ",\n" + in + "\"tube\": " + formatNumberExact(f.tube);
+        break;
+    }
+}
+
+bool hasFixtures(const std::vector<SceneObject>& objects) {
+    return std::any_of(objects.begin(), objects.end(), [](const SceneObject& o) { return o.isFixed(); });
+}
+
 void writeObjects(std::string& out, const std::vector<SceneObject>& objects, const std::string& indent) {
     out += '[';
     for (std::size_t i = 0; i < objects.size(); ++i) {
         const SceneObject& o = objects[i];
         const std::string in = indent + "  ";
         out += (i == 0 ? "\n" : ",\n") + indent + "{";
-        out += "\n" + in + "\"kind\": " + Json(o.isRope() ? "rope" : "cloth").dump();
+        out += "\n" + in + "\"kind\": " +
+               Json(o.isRope()    ? "rope"
+                    : o.isCloth() ? "cloth"
+                                  : fixtureKindName(o.fixture().kind))
+                   .dump();
         out += ",\n" + in + "\"id\": " + Json(o.id).dump();
         out += ",\n" + in + "\"name\": " + Json(o.name).dump();
         out += ",\n" + in + "\"color\": " + Json(o.color).dump();
         out += ",\n" + in + "\"visible\": " + (o.visible ? "true" : "false");
         out += ",\n" + in + "\"active\": " + (o.active ? "true" : "false");
-        if (o.isRope()) {
+        if (o.isFixed()) {
+            writeFixture(out, o.fixture(), in);
+        } else if (o.isRope()) {
             const Rope& r = o.rope();
             out += ",\n" + in + "\"radius\": " + formatNumberExact(r.radius);
             out += ",\n" + in + "\"closed\": " + (r.closed ? "true" : "false");
@@ -763,8 +888,13 @@ void writeObjects(std::string& out, const std::vector<SceneObject>& objects, con
 } // namespace
 
 std::string serializeScene(const Scene& scene) {
+    // Version 1 unless something needs version 2, so that older readers still open what they can read.
+    bool fixtures = hasFixtures(scene.objects);
+    for (const TyingStep& step : scene.steps) {
+        fixtures = fixtures || hasFixtures(step.objects);
+    }
     std::string out =
-        "{\n  \"format\": \"overunder-scene\",\n  \"version\": " + std::to_string(sceneFormatVersion) +
+        "{\n  \"format\": \"overunder-scene\",\n  \"version\": " + std::to_string(fixtures ? 2 : 1) +
         ",\n  \"objects\": ";
     writeObjects(out, scene.objects, "    ");
     if (!scene.steps.empty()) {

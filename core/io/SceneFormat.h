@@ -1,6 +1,7 @@
 #pragma once
 
-// The scene format v1 (`.ovu`, JSON). See README.md "Scene format" for the schema.
+// The scene format (`.ovu`, JSON; version 1, and version 2 with fixed objects). See README.md "Scene format"
+// for the schema.
 
 #include "model/Scene.h"
 
@@ -47,14 +48,16 @@ SceneLoadResult loadScene(const std::filesystem::path& file, const SceneLoadOpti
 SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& file,
                            const SceneLoadOptions& options = {});
 
-/// The scene as format-v1 text. Coordinates are written so that parsing them gives the same bits.
+/// The scene as format text (version 1, or 2 when it has fixed objects). Coordinates are written so that
+/// parsing them gives the same bits.
 std::string serializeScene(const Scene& scene);
 
 /// Write the scene through a temporary file and a rename, so a failed save never damages the old file.
 /// Returns an empty string on success, otherwise the message.
 std::string saveScene(const Scene& scene, const std::filesystem::path& file);
 
-/// The current format version; files with a newer version are refused.
-inline constexpr int sceneFormatVersion = 1;
+/// The newest format version this reads; files with a newer version are refused. Version 2 adds the fixed
+/// objects (posts, rods, rings); a scene without them is written as version 1.
+inline constexpr int sceneFormatVersion = 2;
 
 } // namespace ou

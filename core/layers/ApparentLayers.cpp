@@ -2,6 +2,7 @@
 
 #include "layers/ApparentLayers.h"
 
+#include "model/Fixture.h"
 #include "model/Polyline.h"
 #include "model/UnionFind.h"
 
@@ -1114,8 +1115,12 @@ void ApparentLayers::Impl::collectObjects(const Scene& scene) {
         }
         if (object.isRope()) {
             collectRope(int(o), object.rope());
-        } else {
+        } else if (object.isCloth()) {
             collectCloth(int(o), object.cloth());
+        } else {
+            // A rod or ring as the chain of spheres that stands for it (its layers' fractions are those
+            // spheres); a post stands for none, as nothing lies over or under it but over its top.
+            collectRope(int(o), fixtureAsRope(object.fixture()));
         }
     }
 }

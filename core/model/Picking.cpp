@@ -1,5 +1,7 @@
 #include "model/Picking.h"
 
+#include "model/Fixture.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -88,6 +90,28 @@ bool rayHitsBounds(const Ray& ray, const Bounds& b) {
 std::vector<PickHit> objectHits(const SceneObject& object, int index, const Ray& ray) {
     std::vector<PickHit> hits;
     if (!rayHitsBounds(ray, objectBounds(object))) {
+        return hits;
+    }
+    if (object.isFixed()) {
+        // A fixture by the capsules along its axis (a post's from its foot to its top): one hit, the
+        // nearest, on its point 0.
+        const Fixture& fixture = object.fixture();
+        const std::vector<Vec3> axis = fixtureAxis(fixture, fixture.tubeRadius());
+        std::optional<double> nearest;
+        for (std::size_t i = 0; i < axis.size(); ++i) {
+            const bool wraps = fixture.kind == FixtureKind::Ring;
+            if (i + 1 == axis.size() && !wraps) {
+                break;
+            }
+            double s = 0.0;
+            if (auto t = rayCapsule(ray, axis[i], axis[(i + 1) % axis.size()], fixture.tubeRadius(), s);
+                t && (!nearest || *t < *nearest)) {
+                nearest = t;
+            }
+        }
+        if (nearest) {
+            hits.push_back(PickHit{index, 0, *nearest, 0.0, ray.at(*nearest)});
+        }
         return hits;
     }
     if (object.isRope()) {

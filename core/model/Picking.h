@@ -21,7 +21,7 @@ struct Ray {
 struct PickHit {
     /// Object index in the scene.
     int object = -1;
-    /// Sphere index (rope) or face index (cloth).
+    /// Sphere index (rope) or face index (cloth); 0 for a fixture.
     int fraction = -1;
     /// Distance along the ray.
     double t = 0.0;

@@ -1,5 +1,6 @@
 #include "model/RopeSketch.h"
 
+#include "model/Fixture.h"
 #include "model/Polyline.h"
 
 #include <algorithm>
@@ -115,16 +116,31 @@ Rope sketchRope(const Scene& scene, const std::vector<Vec3>& stroke, const LayRo
     if (options.under) {
         return rope;
     }
-    // Pass over: each sphere rests on whatever visible rope or cloth lies under it.
+    // Pass over: each sphere rests on whatever visible rope, cloth or fixture lies under it (a rod or ring
+    // as the chain of spheres that stands for it, a post by its top).
+    std::vector<Rope> standIns(scene.objects.size());
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        if (scene.objects[k].isFixed()) {
+            standIns[k] = fixtureAsRope(scene.objects[k].fixture());
+        }
+    }
     for (Vec3& p : rope.points) {
-        for (const SceneObject& object : scene.objects) {
+        for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+            const SceneObject& object = scene.objects[k];
             if (!object.visible) {
                 continue;
             }
-            if (object.isRope()) {
-                for (const Vec3& q : object.rope().points) {
+            if (object.isRope() || object.isFixed()) {
+                const Rope& other = object.isRope() ? object.rope() : standIns[k];
+                for (const Vec3& q : other.points) {
                     const double d = std::hypot(p.x() - q.x(), p.y() - q.y());
-                    p.z() = std::max(p.z(), restingHeight(q.z(), object.rope().radius, rope.radius, d));
+                    p.z() = std::max(p.z(), restingHeight(q.z(), other.radius, rope.radius, d));
+                }
+                if (object.isFixed() && object.fixture().kind == FixtureKind::Post) {
+                    const Fixture& post = object.fixture();
+                    if ((p.head<2>() - post.points[0].head<2>()).norm() < post.radius + rope.radius) {
+                        p.z() = std::max(p.z(), post.height + rope.radius);
+                    }
                 }
             } else {
                 p.z() = std::max(p.z(), clothTopAt(object.cloth(), Vec2(p.x(), p.y())) + rope.radius);
@@ -147,8 +163,8 @@ LayRopeResult layRope(const Scene& scene, const std::vector<Vec3>& stroke, const
     if (options.under) {
         // Pass under: lift what the new rope crosses so that it rests on the new rope.
         for (SceneObject& object : result.scene.objects) {
-            if (!object.visible) {
-                continue;
+            if (!object.visible || object.isFixed()) {
+                continue; // a fixture is never lifted: the new rope's check finds it inside one
             }
             if (object.isRope()) {
                 Rope& other = object.rope();

@@ -1,6 +1,8 @@
 #include "model/Scene.h"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 namespace ou {
 
@@ -20,8 +22,40 @@ double Rope::length() const {
     return total;
 }
 
+const char* fixtureKindName(FixtureKind kind) {
+    switch (kind) {
+    case FixtureKind::Post:
+        return "post";
+    case FixtureKind::Rod:
+        return "rod";
+    case FixtureKind::Ring:
+        return "ring";
+    }
+    return "fixture";
+}
+
+double SceneObject::halfThickness() const {
+    switch (kind()) {
+    case ObjectKind::Rope:
+        return rope().radius;
+    case ObjectKind::Cloth:
+        return 0.5 * cloth().thickness;
+    case ObjectKind::Fixture:
+        return fixture().tubeRadius();
+    }
+    return 0.0;
+}
+
 std::size_t SceneObject::fractionCount() const {
-    return isRope() ? rope().points.size() : cloth().faces.size();
+    switch (kind()) {
+    case ObjectKind::Rope:
+        return rope().points.size();
+    case ObjectKind::Cloth:
+        return cloth().faces.size();
+    case ObjectKind::Fixture:
+        return 0;
+    }
+    return 0;
 }
 
 std::size_t SceneObject::pointCount() const {
@@ -43,14 +77,63 @@ void SceneObject::setPinned(int point, bool pin) {
 }
 
 std::vector<Vec3>& SceneObject::points() {
-    return isRope() ? rope().points : cloth().vertices;
+    return const_cast<std::vector<Vec3>&>(std::as_const(*this).points());
 }
 
 const std::vector<Vec3>& SceneObject::points() const {
-    return isRope() ? rope().points : cloth().vertices;
+    switch (kind()) {
+    case ObjectKind::Rope:
+        return rope().points;
+    case ObjectKind::Cloth:
+        return cloth().vertices;
+    case ObjectKind::Fixture:
+        break;
+    }
+    return fixture().points;
 }
 
+namespace {
+
+/// A fixture's bounds: a post from the ground to its top, a rod's capsule, a ring's torus (the bounds of the
+/// circle of its tube centres, grown by the tube).
+Bounds fixtureBounds(const Fixture& f) {
+    Bounds bounds;
+    if (f.points.empty()) {
+        return bounds;
+    }
+    const Vec3& a = f.points.front();
+    switch (f.kind) {
+    case FixtureKind::Post:
+        bounds.add(a - Vec3(f.radius, f.radius, a.z()));
+        bounds.add(a + Vec3(f.radius, f.radius, f.height - a.z()));
+        break;
+    case FixtureKind::Rod:
+        for (const Vec3& p : f.points) {
+            bounds.add(p - Vec3::Constant(f.radius));
+            bounds.add(p + Vec3::Constant(f.radius));
+        }
+        break;
+    case FixtureKind::Ring: {
+        // The circle's extent along each axis is radius × sin(angle between the axis and the normal).
+        const Vec3 n = f.normal.normalized();
+        Vec3 reach;
+        for (int k = 0; k < 3; ++k) {
+            reach[k] = f.radius * std::sqrt(std::max(0.0, 1.0 - n[k] * n[k])) + f.tube;
+        }
+        bounds.add(a - reach);
+        bounds.add(a + reach);
+        break;
+    }
+    }
+    return bounds;
+}
+
+} // namespace
+
 Bounds objectBounds(const SceneObject& object) {
+    if (object.isFixed()) {
+        return fixtureBounds(object.fixture());
+    }
     Bounds bounds;
     const double pad = object.halfThickness();
     for (const Vec3& p : object.points()) {

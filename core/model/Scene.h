@@ -1,6 +1,7 @@
 #pragma once
 
-// The scene: ropes (chains of spheres) and cloths (triangle meshes) resting on the ground.
+// The scene: ropes (chains of spheres) and cloths (triangle meshes) resting on the ground, and fixed objects
+// (posts, rods, rings) that the ropes are tied round.
 //
 // Conventions (DESIGN.md): world is right-handed, z is up, the ground is the plane z = 0, and the default
 // view looks straight down, so "on top" means larger z. Lengths are in scene units.
@@ -60,7 +61,36 @@ struct Cloth {
     bool operator==(const Cloth&) const = default;
 };
 
-enum class ObjectKind { Rope, Cloth };
+enum class FixtureKind { Post, Rod, Ring };
+
+/// A fixed object: the simulation never moves it and the layer operations move what lies on it, never it (a
+/// person moves one as a whole, with Ctrl-drag). A post is a cylinder standing on the ground; a rod a
+/// cylinder between two points with rounded ends (a rail, a bar, a branch); a ring a torus.
+struct Fixture {
+    FixtureKind kind = FixtureKind::Rod;
+    /// What places it, so that moving these moves the object: a post's foot (its axis's point on the ground,
+    /// z = 0); a rod's two ends (`from`, `to`, the centres of its end caps); a ring's centre.
+    std::vector<Vec3> points;
+    /// A ring: the unit normal of its plane.
+    Vec3 normal = Vec3::UnitZ();
+    /// A post's or rod's radius; a ring's, from its centre to its tube's centre (> tube).
+    double radius = 1.0;
+    /// A post: how high it stands above the ground.
+    double height = 1.0;
+    /// A ring: its tube's radius.
+    double tube = 0.25;
+
+    /// How far its surface lies from its axis (a post's or rod's radius, a ring's tube): its thickness for
+    /// layering is twice this.
+    double tubeRadius() const { return kind == FixtureKind::Ring ? tube : radius; }
+
+    bool operator==(const Fixture&) const = default;
+};
+
+/// The name the format gives a kind of fixture: "post", "rod", "ring".
+const char* fixtureKindName(FixtureKind kind);
+
+enum class ObjectKind { Rope, Cloth, Fixture };
 
 /// One object of the scene, with what every object has (id, name, colour, flags) and its shape.
 struct SceneObject {
@@ -73,31 +103,34 @@ struct SceneObject {
     bool visible = true;
     /// An inactive object is ignored by the layer operations.
     bool active = true;
-    std::variant<Rope, Cloth> shape;
+    std::variant<Rope, Cloth, Fixture> shape;
     /// Points held in place (sphere or vertex indices, increasing): the simulation never moves them, as a
     /// hand holding the standing part to the table. Operations that set positions directly still may.
     std::vector<int> pinned;
 
-    ObjectKind kind() const {
-        return std::holds_alternative<Rope>(shape) ? ObjectKind::Rope : ObjectKind::Cloth;
-    }
+    ObjectKind kind() const { return ObjectKind(shape.index()); }
     bool isRope() const { return kind() == ObjectKind::Rope; }
     bool isCloth() const { return kind() == ObjectKind::Cloth; }
+    /// A post, rod or ring: fixed in place.
+    bool isFixed() const { return kind() == ObjectKind::Fixture; }
     Rope& rope() { return std::get<Rope>(shape); }
     const Rope& rope() const { return std::get<Rope>(shape); }
     Cloth& cloth() { return std::get<Cloth>(shape); }
     const Cloth& cloth() const { return std::get<Cloth>(shape); }
+    Fixture& fixture() { return std::get<Fixture>(shape); }
+    const Fixture& fixture() const { return std::get<Fixture>(shape); }
 
-    /// The thickness for layering: a rope's diameter 2r, a cloth's thickness t.
-    double thickness() const { return isRope() ? 2.0 * rope().radius : cloth().thickness; }
-    /// Half of it: how far a sphere centre or a cloth's mid-surface rests above the ground (r, or t/2).
-    double halfThickness() const { return isRope() ? rope().radius : 0.5 * cloth().thickness; }
+    /// The thickness for layering: a rope's diameter 2r, a cloth's thickness t, a fixture's 2 × tubeRadius.
+    double thickness() const { return 2.0 * halfThickness(); }
+    /// Half of it: how far a sphere centre or a cloth's mid-surface rests above the ground (r, or t/2); a
+    /// fixture's tubeRadius.
+    double halfThickness() const;
 
-    /// Number of fractions (spheres of a rope, faces of a cloth).
+    /// Number of fractions (spheres of a rope, faces of a cloth; a fixture has none of its own).
     std::size_t fractionCount() const;
-    /// Number of simulated points (spheres of a rope, vertices of a cloth).
+    /// Number of points: spheres of a rope, vertices of a cloth, the points that place a fixture.
     std::size_t pointCount() const;
-    /// The simulated points (sphere centres or vertices).
+    /// The points (sphere centres, vertices, or what places a fixture).
     std::vector<Vec3>& points();
     const std::vector<Vec3>& points() const;
     bool isPinned(int point) const;

@@ -1,5 +1,6 @@
 #include "physics/Simulator.h"
 
+#include "model/Fixture.h"
 #include "physics/BroadPhase.h"
 #include "physics/Closest.h"
 
@@ -170,7 +171,10 @@ struct Simulator::State {
     // out-of-plane bending.
     std::vector<double> restTurn, bendLambdaPlane, bendLambdaLift;
     std::vector<int> object, ropeOf; // ropeOf: index into ropes, or -1 for cloth
-    std::vector<int> objectBegin;    // per object, first point; plus the end
+    // Per point: one of the points that place a fixture (never moved, in no contact but as the fixture).
+    std::vector<char> fixed;
+    std::vector<int> fixtures;    // the fixtures' object indices
+    std::vector<int> objectBegin; // per object, first point; plus the end
     std::vector<RopeInfo> ropes;
     std::vector<Constraint> chain; // rope segments, rope by rope in order
     std::vector<int> chainBegin;   // per rope, first constraint; plus the end
@@ -204,9 +208,11 @@ struct Simulator::State {
     static std::vector<std::size_t> signatureOf(const Scene& scene) {
         std::vector<std::size_t> s;
         for (const SceneObject& o : scene.objects) {
-            s.push_back(o.isRope() ? 1 : 2);
+            s.push_back(std::size_t(o.kind()));
             s.push_back(o.pointCount());
-            s.push_back(o.isRope() ? (o.rope().closed ? 1 : 0) : o.cloth().faces.size());
+            s.push_back(o.isRope()    ? (o.rope().closed ? 1 : 0)
+                        : o.isCloth() ? o.cloth().faces.size()
+                                      : std::size_t(o.fixture().kind));
         }
         return s;
     }
@@ -238,6 +244,7 @@ void Simulator::State::build(const Scene& scene) {
     arc.assign(N, 0.0);
     object.resize(N);
     ropeOf.assign(N, -1);
+    fixed.assign(N, 0);
     chainBegin.clear();
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
         const SceneObject& o = scene.objects[k];
@@ -247,7 +254,14 @@ void Simulator::State::build(const Scene& scene) {
             // A point that is not finite (the loader refuses them, a caller may not) starts at the origin.
             x[i] = finite(o.points()[i - begin]) ? o.points()[i - begin] : Vec3::Zero();
         }
-        if (o.isRope()) {
+        if (o.isFixed()) {
+            fixtures.push_back(static_cast<int>(k));
+            for (int i = begin; i < begin + count; ++i) {
+                fixed[i] = 1;
+                contact[i] = 0.0;
+                size[i] = o.fixture().tubeRadius();
+            }
+        } else if (o.isRope()) {
             const Rope& rope = o.rope();
             const int r = static_cast<int>(ropes.size());
             ropes.push_back(
@@ -695,6 +709,9 @@ void Simulator::findContacts(State& s, const SimulationOptions& options) {
     }
     s.faceHash.build(s.faceBoxes, 0.0);
     for (int p = 0; p < np; ++p) {
+        if (s.fixed[p]) {
+            continue;
+        }
         const bool sphere = s.ropeOf[p] >= 0;
         s.faceHash.query(paddedBox(s, {p}, facePad(p)), [&](int f) {
             const auto& F = s.faces[f];
@@ -819,7 +836,8 @@ Vec3 Simulator::position(int object, int point) const {
 bool Simulator::setDrag(const DragTarget& drag) {
     const auto& objects = scene_.objects;
     if (drag.object < 0 || drag.object >= static_cast<int>(objects.size()) || drag.point < 0 ||
-        drag.point >= static_cast<int>(objects[drag.object].pointCount()) || !finite(drag.target)) {
+        drag.point >= static_cast<int>(objects[drag.object].pointCount()) || !finite(drag.target) ||
+        objects[drag.object].isFixed()) {
         return false;
     }
     DragTarget d = drag;
@@ -867,7 +885,9 @@ struct DragStep {
 
 /// Every point moves freely but the pinned ones.
 void holdPins(Simulator::State& s, const Scene& scene) {
-    std::fill(s.invMass.begin(), s.invMass.end(), 1.0);
+    for (std::size_t i = 0; i < s.invMass.size(); ++i) {
+        s.invMass[i] = s.fixed[i] ? 0.0 : 1.0;
+    }
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
         for (const int p : scene.objects[k].pinned) {
             if (p >= 0 && p < s.objectBegin[k + 1] - s.objectBegin[k]) {
@@ -1446,10 +1466,39 @@ void solveDistances(Simulator::State& s, DragStep& drag, int iteration, bool wit
     }
 }
 
+/// Rope spheres and cloth vertices against the fixtures: each point pushed out to its contact distance
+/// from the fixture's surface (a fixture never gives way), with friction as against another rope.
+void solveFixtureContacts(Simulator::State& s, const Scene& scene, const SimulationOptions& options) {
+    const double mu = std::max(0.0, options.friction);
+    for (const int k : s.fixtures) {
+        const Fixture& fixture = scene.objects[std::size_t(k)].fixture();
+        const Bounds bounds = objectBounds(scene.objects[std::size_t(k)]);
+        for (std::size_t i = 0; i < s.x.size(); ++i) {
+            if (s.invMass[i] == 0.0) {
+                continue;
+            }
+            const double reach = s.contact[i];
+            if ((s.x[i].array() < bounds.min.array() - reach).any() ||
+                (s.x[i].array() > bounds.max.array() + reach).any()) {
+                continue;
+            }
+            const FixtureDistance d = fixtureDistance(fixture, s.x[i]);
+            if (d.distance >= reach) {
+                continue;
+            }
+            const double depth = std::min(reach - d.distance, options.maxCollisionCorrection * s.size[i]);
+            s.x[i] += d.normal * depth;
+            const Vec3 slide = s.x[i] - s.prev[i];
+            const Vec3 tangent = slide - slide.dot(d.normal) * d.normal;
+            s.x[i] -= tangent * frictionFraction(mu, tangent.norm(), depth);
+        }
+    }
+}
+
 /// The ground, the held depths and the dragged point.
 void solveGroundAndHeld(Simulator::State& s, const DragStep& drag) {
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-        if (s.x[i].z() < s.contact[i]) {
+        if (s.x[i].z() < s.contact[i] && !s.fixed[i]) {
             s.groundDepth[i] += s.contact[i] - s.x[i].z();
             s.x[i].z() = s.contact[i];
         }
@@ -1587,6 +1636,7 @@ void Simulator::step() {
         solveEdgeContacts(s, options_);
         solveBending(s, options_, drag, it);
         solveDistances(s, drag, it);
+        solveFixtureContacts(s, scene_, options_);
         solveGroundAndHeld(s, drag);
     }
     applyGroundFriction(s, options_, drag);
@@ -1601,6 +1651,7 @@ void Simulator::step() {
         solveDistances(s, drag, options_.solverIterations + pass, false);
         solveBending(s, options_, drag, options_.solverIterations + pass, true);
         solveSphereContacts(s, options_, drag);
+        solveFixtureContacts(s, scene_, options_);
     }
     // And the cloth edges that friction left stretched beyond what it holds (see applyGroundFriction): a
     // strip pushed up onto another kept 5% of stretch. Only those: the others, projected after friction
@@ -1669,6 +1720,7 @@ double Simulator::relaxBends(double fraction, int iterations) {
         solveDistances(s, none, it, false);
         solveSphereContacts(s, relaxed, none);
         solveFaceContacts(s, relaxed, none, s.sphereFace, s.sphereFaceOrder, false);
+        solveFixtureContacts(s, scene_, relaxed);
         solveGroundAndHeld(s, none);
         // The broad phase again once a point has moved 40% of the margin, as a step finds it.
         if (movedPastMargin(s, relaxed)) {

@@ -114,8 +114,14 @@ nlohmann::json checkJson(const Scene& scene, const check::CheckReport& report) {
                          {"b", {id(p.objectB), p.faceB}},
                          {"at", {p.at.x(), p.at.y(), p.at.z()}}});
     }
+    nlohmann::json inFixtures = nlohmann::json::array();
+    for (const check::PointInFixture& p : report.inFixtures) {
+        inFixtures.push_back(
+            {{"point", {id(p.object), p.point}}, {"fixture", id(p.fixture)}, {"depth", p.depth}});
+    }
     return {{"whole", report.whole()},
             {"problems", report.problems(scene)},
+            {"inside_fixtures", inFixtures},
             {"ropes", ropes},
             {"cloths", cloths},
             {"interpenetrating_spheres", spheres},
@@ -153,7 +159,9 @@ nlohmann::json infoJson(const Scene& scene) {
     for (const SceneObject& o : scene.objects) {
         nlohmann::json j = {{"id", o.id},
                             {"name", o.name},
-                            {"kind", o.isRope() ? "rope" : "cloth"},
+                            {"kind", o.isRope()    ? "rope"
+                                     : o.isCloth() ? "cloth"
+                                                   : fixtureKindName(o.fixture().kind)},
                             {"color", o.color},
                             {"visible", o.visible},
                             {"active", o.active},
@@ -164,10 +172,25 @@ nlohmann::json infoJson(const Scene& scene) {
             j["radius"] = o.rope().radius;
             j["closed"] = o.rope().closed;
             j["length"] = o.rope().length();
-        } else {
+        } else if (o.isCloth()) {
             j["vertices"] = o.cloth().vertices.size();
             j["faces"] = o.cloth().faces.size();
             j["thickness"] = o.cloth().thickness;
+        } else {
+            const Fixture& f = o.fixture();
+            j["fixed"] = true;
+            j["radius"] = f.radius;
+            if (f.kind == FixtureKind::Post) {
+                j["center"] = {f.points[0].x(), f.points[0].y()};
+                j["height"] = f.height;
+            } else if (f.kind == FixtureKind::Rod) {
+                j["from"] = {f.points[0].x(), f.points[0].y(), f.points[0].z()};
+                j["to"] = {f.points[1].x(), f.points[1].y(), f.points[1].z()};
+            } else {
+                j["center"] = {f.points[0].x(), f.points[0].y(), f.points[0].z()};
+                j["normal"] = {f.normal.x(), f.normal.y(), f.normal.z()};
+                j["tube"] = f.tube;
+            }
         }
         objects.push_back(std::move(j));
     }

@@ -79,6 +79,18 @@ std::vector<SceneObject> interpolate(const TyingStep& from, const TyingStep& to,
                 r.points[i] = (1.0 - w) * a[i] + w * target.rope().points[i];
             }
             r.radius = (1.0 - w) * source->rope().radius + w * target.rope().radius;
+        } else if (target.isFixed()) {
+            // A fixture moved as a whole between the steps glides there; its sizes change half way.
+            Fixture& f = mixed.fixture();
+            if (source->fixture().kind == f.kind && source->fixture().points.size() == f.points.size()) {
+                for (std::size_t i = 0; i < f.points.size(); ++i) {
+                    f.points[i] = (1.0 - w) * source->fixture().points[i] + w * target.fixture().points[i];
+                }
+            }
+            if (t < 0.5) {
+                mixed.fixture() = source->fixture();
+                mixed.fixture().points = f.points;
+            }
         } else if (source->cloth().vertices.size() == target.cloth().vertices.size() &&
                    source->cloth().faces == target.cloth().faces) {
             Cloth& c = mixed.cloth();
@@ -105,8 +117,8 @@ std::vector<MotionArrow> motionArrows(const TyingStep& from, const TyingStep& to
     std::vector<MotionArrow> arrows;
     for (const SceneObject& target : to.objects) {
         const SceneObject* source = findById(from.objects, target.id);
-        if (!source || source->kind() != target.kind()) {
-            continue;
+        if (!source || source->kind() != target.kind() || target.isFixed()) {
+            continue; // arrows show where the rope goes, not the fixtures it goes round
         }
         std::vector<Vec3> before;
         if (target.isRope()) {

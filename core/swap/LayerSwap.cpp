@@ -222,8 +222,10 @@ std::vector<std::vector<double>> solveLayerDepths(const Scene& scene, const laye
         }
         for (int i = 0; i < problem.regions[k].layers; ++i) {
             halfThickness[base[k] + i] = 0.5 * thicknessOf(scene, region.layers[i].object);
-            // The centre stays: each layer is held weakly at its old depth.
-            row({{base[k] + i, 1.0}}, region.layers[i].depth, 0.1);
+            // The centre stays: each layer is held weakly at its old depth, a fixture's firmly (it never
+            // moves: what lies on it or under it moves instead).
+            const bool fixed = scene.objects[std::size_t(region.layers[i].object)].isFixed();
+            row({{base[k] + i, 1.0}}, region.layers[i].depth, fixed ? 1000.0 : 0.1);
         }
         // Connected layers across region boundaries are at one depth.
         std::set<std::pair<int, int>> done;
@@ -353,6 +355,9 @@ std::map<int, std::vector<DepthTarget>> depthTargets(const Scene& scene,
         const auto& region = apparent.regions()[problem.regions[k].source];
         for (std::size_t i = 0; i < region.layers.size(); ++i) {
             const auto& layer = region.layers[i];
+            if (scene.objects[std::size_t(layer.object)].isFixed()) {
+                continue; // a fixture stays where it is
+            }
             auto& list = targets[layer.object];
             const std::vector<DepthTarget> mine =
                 layerTargets(scene.objects[layer.object], layer, region, depths[k][i]);

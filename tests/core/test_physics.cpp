@@ -3,7 +3,9 @@
 
 #include "RopeChecks.h"
 #include "TestSupport.h"
+#include "check/SceneCheck.h"
 #include "io/SceneFormat.h"
+#include "model/Fixture.h"
 #include "model/Polyline.h"
 #include "physics/Simulator.h"
 
@@ -201,7 +203,155 @@ private Q_SLOTS:
     void settleReportsTheStepLimit();
     void cliSettle();
     void cliSettleRejectsBadInput();
+    void ropeDrapesOverARail();
+    void ropeRoundAPostStaysRoundIt();
+    void ropeRestsOnARingAndNothingEntersIt();
 };
+
+namespace {
+
+SceneObject fixtureObject(const std::string& id, Fixture fixture) {
+    SceneObject o;
+    o.id = o.name = id;
+    o.color = "#9a9a9a";
+    o.shape = std::move(fixture);
+    return o;
+}
+
+/// The deepest any rope sphere lies inside any fixture, as a fraction of its radius (0 when none does).
+double deepestInFixtures(const Scene& scene) {
+    double deepest = 0.0;
+    for (const SceneObject& f : scene.objects) {
+        if (!f.isFixed()) {
+            continue;
+        }
+        for (const SceneObject& o : scene.objects) {
+            if (!o.isRope()) {
+                continue;
+            }
+            for (const Vec3& p : o.rope().points) {
+                deepest = std::max(deepest, 1.0 - fixtureDistance(f.fixture(), p).distance / o.rope().radius);
+            }
+        }
+    }
+    return deepest;
+}
+
+/// How many times the rope turns round the vertical line through `axis`, seen from above.
+double turnsRound(const Rope& rope, const Vec2& axis) {
+    double angle = 0.0;
+    for (std::size_t i = 0; i + 1 < rope.points.size(); ++i) {
+        const Vec2 a = rope.points[i].head<2>() - axis, b = rope.points[i + 1].head<2>() - axis;
+        angle += std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+    }
+    return angle / (2.0 * std::numbers::pi);
+}
+
+} // namespace
+
+void TestPhysics::ropeDrapesOverARail() {
+    // A rope dropped across a rail 3 above the ground (radius 0.8) hangs over it: its middle rests on the
+    // rail's top, both ends come down to the ground, nothing of it inside the rail, and the rail stays.
+    const double r = 0.5;
+    Scene scene;
+    Fixture rail;
+    rail.kind = FixtureKind::Rod;
+    rail.points = {Vec3(0, -6, 3.0), Vec3(0, 6, 3.0)};
+    rail.radius = 0.8;
+    scene.objects.push_back(fixtureObject("rail", rail));
+    scene.objects.push_back(ropeObject("rope", straight({-10, 0, 4.4}, {10, 0, 4.4}, 0.5 * r), r));
+    const physics::SettleReport report = physics::settle(scene);
+    QVERIFY2(report.converged, qPrintable(QStringLiteral("no rest after %1 steps").arg(report.steps)));
+    QCOMPARE(scene.objects[0].fixture(), rail);
+    const auto& p = scene.objects[1].rope().points;
+    const auto top =
+        std::max_element(p.begin(), p.end(), [](const Vec3& a, const Vec3& b) { return a.z() < b.z(); });
+    QVERIFY2(std::abs(top->z() - (3.0 + 0.8 + r)) < 0.05 * r && std::abs(top->x()) < 2 * r,
+             qPrintable(QStringLiteral("highest sphere at (%1, %2)").arg(top->x()).arg(top->z())));
+    QVERIFY2(std::abs(p.front().z() - r) < 0.05 * r && std::abs(p.back().z() - r) < 0.05 * r,
+             qPrintable(QStringLiteral("ends at z = %1 and %2").arg(p.front().z()).arg(p.back().z())));
+    const double deepest = deepestInFixtures(scene);
+    QVERIFY2(deepest < 0.02, qPrintable(QString::number(deepest)));
+    const check::CheckReport whole = check::checkScene(scene);
+    QVERIFY2(whole.whole(), qPrintable(QString::fromStdString(
+                                whole.problems(scene).empty() ? "" : whole.problems(scene)[0])));
+    // The check finds a rope pushed into the rail, and names both.
+    scene.objects[1].rope().points[p.size() / 2] = Vec3(0, 0, 3.2);
+    const check::CheckReport inside = check::checkScene(scene);
+    QVERIFY(!inside.whole());
+    QCOMPARE(inside.inFixtures.size(), std::size_t(1));
+    const std::string problem = inside.problems(scene).back();
+    QVERIFY2(problem.find("rope lies inside rail") != std::string::npos, problem.c_str());
+}
+
+void TestPhysics::ropeRoundAPostStaysRoundIt() {
+    // A rope laid once round a post (radius 1), its two ends running off the same way, settles round it:
+    // still a whole turn round the post's axis, none of it inside the post.
+    const double r = 0.5;
+    Scene scene;
+    Fixture post;
+    post.kind = FixtureKind::Post;
+    post.points = {Vec3(0, 0, 0)};
+    post.radius = 1.0;
+    post.height = 6.0;
+    scene.objects.push_back(fixtureObject("post", post));
+    std::vector<Vec3> path;
+    const double around = 1.0 + r + 0.05;
+    for (double x = -10; x < 0; x += 0.25) {
+        path.emplace_back(x, -around, r);
+    }
+    // A turn and a quarter, climbing a rope's width so that the end crosses over the start.
+    const int n = 60;
+    for (int i = 0; i <= n; ++i) {
+        const double a = -0.5 * std::numbers::pi + 2.5 * std::numbers::pi * i / n;
+        path.emplace_back(around * std::cos(a), around * std::sin(a), r + 2.0 * r * i / n);
+    }
+    for (double x = -0.25; x > -10; x -= 0.25) {
+        path.emplace_back(x, around, 3 * r);
+    }
+    scene.objects.push_back(ropeObject("rope", resampleEvenly(path, false, 0.5 * r), r));
+    const double before = turnsRound(scene.objects[1].rope(), Vec2(0, 0));
+    const physics::SettleReport report = physics::settle(scene);
+    QVERIFY(allFinite(scene));
+    QCOMPARE(scene.objects[0].fixture(), post);
+    const double after = turnsRound(scene.objects[1].rope(), Vec2(0, 0));
+    QVERIFY2(std::abs(after - before) < 0.1,
+             qPrintable(QStringLiteral("%1 turns, %2 before").arg(after).arg(before)));
+    const double deepest = deepestInFixtures(scene);
+    QVERIFY2(deepest < 0.02, qPrintable(QString::number(deepest)));
+    (void)report;
+}
+
+void TestPhysics::ropeRestsOnARingAndNothingEntersIt() {
+    // A ring lying on the ground (tube 0.4) and a rope dropped across it: where it crosses the ring it rests
+    // on the tube, beside and inside the ring on the ground.
+    const double r = 0.5;
+    Scene scene;
+    Fixture ring;
+    ring.kind = FixtureKind::Ring;
+    ring.points = {Vec3(0, 0, 0.4)};
+    ring.normal = Vec3::UnitZ();
+    ring.radius = 3.0;
+    ring.tube = 0.4;
+    scene.objects.push_back(fixtureObject("ring", ring));
+    scene.objects.push_back(ropeObject("rope", straight({-8, 0.3, 2.0}, {8, 0.3, 2.0}, 0.5 * r), r));
+    const physics::SettleReport report = physics::settle(scene);
+    QVERIFY2(report.converged, qPrintable(QStringLiteral("no rest after %1 steps").arg(report.steps)));
+    QCOMPARE(scene.objects[0].fixture(), ring);
+    double onTube = 0.0, middle = INFINITY;
+    for (const Vec3& p : scene.objects[1].rope().points) {
+        if (std::abs(std::abs(p.x()) - 3.0) < 0.2) {
+            onTube = std::max(onTube, p.z());
+        }
+        if (std::abs(p.x()) < 0.5) {
+            middle = std::min(middle, p.z());
+        }
+    }
+    QVERIFY2(std::abs(onTube - (0.4 + 0.4 + r)) < 0.05 * r, qPrintable(QString::number(onTube)));
+    QVERIFY2(middle < 1.2 * r, qPrintable(QString::number(middle)));
+    const double deepest = deepestInFixtures(scene);
+    QVERIFY2(deepest < 0.02, qPrintable(QString::number(deepest)));
+}
 
 void TestPhysics::drapedRopeRestsOnTheGroundAndOverTheCrossing() {
     const double r = 0.5;

@@ -1,5 +1,5 @@
-// The scene format v1: round trip, every kind of bad input, the examples, resampling, and the CLI's front
-// door.
+// The scene format (v1, and v2 with fixed objects): round trip, every kind of bad input, the examples,
+// resampling, and the CLI's front door.
 
 #include "TestSupport.h"
 #include "io/SceneFormat.h"
@@ -38,6 +38,17 @@ std::string scene(const std::string& objects) {
 
 const std::string rope =
     R"({"kind": "rope", "id": "r", "radius": 0.5, "points": [[0, 0, 0.5], [0.3, 0, 0.5]]})";
+
+/// A version-2 scene of these objects.
+std::string scene2(const std::string& objects) {
+    return R"({"format": "overunder-scene", "version": 2, "objects": [)" + objects + "]}";
+}
+
+const std::string post = R"({"kind": "post", "id": "post", "center": [0, 0], "radius": 1.0, "height": 8.0})";
+const std::string rod =
+    R"({"kind": "rod", "id": "rail", "from": [0, -8, 3.0], "to": [0, 8, 3.0], "radius": 0.8})";
+const std::string ring =
+    R"({"kind": "ring", "id": "ring", "center": [0, 0, 1.2], "normal": [0, 0, 1], "radius": 3.0, "tube": 0.4})";
 const std::string cloth = R"({"kind": "cloth", "id": "c", "thickness": 0.05,
     "vertices": [[0, 0, 0.025], [1, 0, 0.025], [0, 1, 0.025]], "faces": [[0, 1, 2]]})";
 
@@ -216,7 +227,7 @@ private Q_SLOTS:
         row("no format", R"({"version": 1, "objects": []})", "", "missing \"format\"");
         row("wrong format", R"({"format": "svg", "version": 1, "objects": []})",
             "format:", "expected \"overunder-scene\"");
-        row("newer version", R"({"format": "overunder-scene", "version": 2, "objects": []})",
+        row("newer version", R"({"format": "overunder-scene", "version": 3, "objects": []})",
             "version:", "newer than this Overunder reads");
         row("version not integer", R"({"format": "overunder-scene", "version": "1", "objects": []})",
             "version:", "expected a positive integer");
@@ -325,6 +336,41 @@ private Q_SLOTS:
             scene(
                 R"({"kind": "rope", "id": "r", "radius": 1, "points": [[0,0,1],[1,0,1]], "spacing": -0.5})"),
             "objects[0].spacing:", "must be greater than 0");
+        // Fixed objects (version 2): each bad value named by its path.
+        row("post in version 1", scene(post), "objects[0].kind:", "a post needs format version 2");
+        row("post radius zero",
+            scene2(R"({"kind": "post", "id": "p", "center": [0, 0], "radius": 0, "height": 8})"),
+            "objects[0].radius:", "must be greater than 0");
+        row("post height negative",
+            scene2(R"({"kind": "post", "id": "p", "center": [0, 0], "radius": 1, "height": -2})"),
+            "objects[0].height:", "must be greater than 0");
+        row("post height missing", scene2(R"({"kind": "post", "id": "p", "center": [0, 0], "radius": 1})"),
+            "objects[0]:", "missing \"height\"");
+        row("post center 3d",
+            scene2(R"({"kind": "post", "id": "p", "center": [0, 0, 0], "radius": 1, "height": 2})"),
+            "objects[0].center:", "expected a ground point [x, y]");
+        row("rod zero length",
+            scene2(R"({"kind": "rod", "id": "r", "from": [1, 2, 3], "to": [1, 2, 3], "radius": 0.5})"),
+            "objects[0].to:", "zero length");
+        row("rod radius huge",
+            scene2(R"({"kind": "rod", "id": "r", "from": [0, 0, 3], "to": [1, 0, 3], "radius": 1e300})"),
+            "objects[0].radius:", "scene units a scene may span");
+        row("rod end not a point",
+            scene2(R"({"kind": "rod", "id": "r", "from": [0, 0], "to": [1, 0, 3], "radius": 1})"),
+            "objects[0].from:", "expected a point of 3 coordinates");
+        row("ring zero normal",
+            scene2(R"({"kind": "ring", "id": "g", "center": [0, 0, 1], "normal": [0, 0, 0], "radius": 3,
+                       "tube": 0.4})"),
+            "objects[0].normal:", "the normal must not be zero");
+        row("ring tube too thick",
+            scene2(R"({"kind": "ring", "id": "g", "center": [0, 0, 1], "normal": [0, 0, 1], "radius": 1,
+                       "tube": 1})"),
+            "objects[0].tube:", "must be smaller than the ring's radius");
+        row("ring tube missing",
+            scene2(R"({"kind": "ring", "id": "g", "center": [0, 0, 1], "normal": [0, 0, 1], "radius": 1})"),
+            "objects[0]:", "missing \"tube\"");
+        row("unknown kind", scene2(R"({"kind": "hook", "id": "h"})"),
+            "objects[0].kind:", "unknown kind \"hook\"");
         row("visible not bool",
             scene(R"({"kind": "rope", "id": "r", "visible": 1, "radius": 1, "points": [[0,0,1],[1,0,1]]})"),
             "objects[0].visible:", "expected true or false");
@@ -348,6 +394,50 @@ private Q_SLOTS:
         QCOMPARE(cli.exitCode, 2);
         QVERIFY2(cli.err.contains(message), qPrintable(cli.err));
         QVERIFY(cli.out.isEmpty());
+    }
+
+    void fixturesRoundTripAsVersion2() {
+        const std::string text = scene2(post + ", " + rod + ", " + ring + ", " + rope);
+        const SceneLoadResult parsed = parseScene(text, "fixtures.ovu");
+        QVERIFY2(parsed.ok(), parsed.error.c_str());
+        const Scene& s = *parsed.scene;
+        QCOMPARE(s.objects.size(), std::size_t(4));
+        QVERIFY(s.objects[0].isFixed() && s.objects[1].isFixed() && s.objects[2].isFixed());
+        QCOMPARE(s.objects[0].fixture().kind, FixtureKind::Post);
+        QCOMPARE(s.objects[0].fixture().height, 8.0);
+        QCOMPARE(s.objects[1].fixture().points[1], Vec3(0, 8, 3));
+        QCOMPARE(s.objects[2].fixture().tube, 0.4);
+        // Grey unless the file gives a colour; the rope keeps the palette's.
+        QCOMPARE(s.objects[0].color, std::string("#9a9a9a"));
+        // Written as version 2 and read back to the same bits; bounds from the shapes.
+        const std::string written = serializeScene(s);
+        QVERIFY(written.find("\"version\": 2") != std::string::npos);
+        const SceneLoadResult again = parseScene(written, "again.ovu");
+        QVERIFY2(again.ok(), again.error.c_str());
+        QVERIFY(*again.scene == s);
+        const Bounds postBounds = objectBounds(s.objects[0]);
+        QCOMPARE(postBounds.min, Vec3(-1, -1, 0));
+        QCOMPARE(postBounds.max, Vec3(1, 1, 8));
+        const Bounds ringBounds = objectBounds(s.objects[2]);
+        QVERIFY(std::abs(ringBounds.max.x() - 3.4) < 1e-12 && std::abs(ringBounds.max.z() - 1.6) < 1e-12);
+        // Without fixtures a scene is still written as version 1, which older readers open.
+        Scene ropesOnly;
+        ropesOnly.objects.push_back(s.objects[3]);
+        QVERIFY(serializeScene(ropesOnly).find("\"version\": 1") != std::string::npos);
+        // info names them.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("fixtures.ovu");
+        writeFile(file.toStdString(), text);
+        const auto info = runCli({"info", file});
+        QCOMPARE(info.exitCode, 0);
+        QVERIFY2(info.out.contains("post, fixed, radius 1 at (0, 0), 8 high"), qPrintable(info.out));
+        QVERIFY2(info.out.contains("rod, fixed, radius 0.8 from (0, -8, 3) to (0, 8, 3)"),
+                 qPrintable(info.out));
+        QVERIFY2(info.out.contains("ring, fixed, radius 3, tube 0.4"), qPrintable(info.out));
+        const auto json = runCli({"info", file, "--json"});
+        const auto j = nlohmann::json::parse(json.out.toStdString());
+        QCOMPARE(j["objects"][1]["kind"].get<std::string>(), std::string("rod"));
+        QCOMPARE(j["objects"][1]["fixed"].get<bool>(), true);
     }
 
     void pinnedPointsSurviveSaveAndLoad() {
