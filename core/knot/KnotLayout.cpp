@@ -555,24 +555,28 @@ double spreadLeastByMoebius(std::vector<Vec2>& points, const std::vector<int>& o
     return best;
 }
 
-/// The piece drawn as a circle packing round the outer face (of the simple faces of most arcs) whose drawing
-/// spreads least, turned as its rotation system turns; `moebius`: each packing first moved as
-/// spreadLeastByMoebius finds best. Nothing, and why, when no face gives a drawing.
-std::optional<PieceDrawing> drawPiece(const PlaneGraph& g, const std::vector<int>& piece, bool moebius,
-                                      std::string& error) {
-    std::set<int> inPiece(piece.begin(), piece.end());
-    // Vertices: crossings, then arc points, then face centres.
-    std::map<int, int> crossingVertex;
+/// The vertices of a piece's circle packing before its face centres: its crossings, then the points inside
+/// each of its arcs (numbered in that order).
+struct PieceVertices {
+    std::map<int, int> crossingVertex; ///< crossing -> its vertex
+    std::vector<int> arcs;             ///< the arcs of the piece (those that leave one of its crossings)
+    std::map<int, int> arcVertex;      ///< arc -> the vertex of its first point (the others follow)
+    std::map<int, int> arcPoints;      ///< arc -> how many points lie inside it
+    int count = 0;                     ///< crossings and arc points together
+};
+
+PieceVertices pieceVertices(const PlaneGraph& g, const std::vector<int>& piece,
+                            const std::set<int>& inPiece) {
+    PieceVertices v;
     for (const int k : piece) {
-        crossingVertex[k] = int(crossingVertex.size());
+        v.crossingVertex[k] = int(v.crossingVertex.size());
     }
-    std::vector<int> arcs;
     for (std::size_t a = 0; a < g.arcs.size(); ++a) {
         if (inPiece.count(g.arcs[a].tail)) {
-            arcs.push_back(int(a));
+            v.arcs.push_back(int(a));
         }
     }
-    int vertices = int(crossingVertex.size());
+    v.count = int(v.crossingVertex.size());
     // Points inside each arc: two, but a dozen round a kink (an arc from a crossing back to it that bounds a
     // face alone): a packing gives a face room by the number of circles round it, and with two the loop
     // came out a sliver.
@@ -582,188 +586,237 @@ std::optional<PieceDrawing> drawPiece(const PlaneGraph& g, const std::vector<int
             faceSize[std::size_t(d)] = f.size();
         }
     }
-    std::map<int, int> arcVertex, arcPoints; // arc -> its first point (the others follow), and how many
-    for (const int a : arcs) {
-        arcVertex[a] = vertices;
-        arcPoints[a] = faceSize[2 * std::size_t(a)] == 1 || faceSize[2 * std::size_t(a) + 1] == 1 ? 12 : 2;
-        vertices += arcPoints[a];
+    for (const int a : v.arcs) {
+        v.arcVertex[a] = v.count;
+        v.arcPoints[a] = faceSize[2 * std::size_t(a)] == 1 || faceSize[2 * std::size_t(a) + 1] == 1 ? 12 : 2;
+        v.count += v.arcPoints[a];
     }
-    // The boundary of each face of the piece, as vertices.
+    return v;
+}
+
+/// The faces of a piece as the packing sees them: each face's boundary as vertices, in the faces' turning
+/// sense, and the number of arcs round it.
+struct PieceFaces {
     std::vector<std::vector<int>> boundaries;
-    std::vector<std::size_t> arcsRound; // per boundary, the arcs of its face
+    std::vector<std::size_t> arcsRound;
+};
+
+PieceFaces pieceFaces(const PlaneGraph& g, const std::set<int>& inPiece, const PieceVertices& v) {
+    PieceFaces faces;
     for (const auto& f : g.faces) {
         if (!inPiece.count(g.arcs[f[0] / 2].tail)) {
             continue;
         }
-        arcsRound.push_back(f.size());
+        faces.arcsRound.push_back(f.size());
         std::vector<int> b;
         for (const int d : f) {
             const Arc& a = g.arcs[d / 2];
-            const int base = arcVertex[d / 2], count = arcPoints[d / 2];
+            const int base = v.arcVertex.at(d / 2), count = v.arcPoints.at(d / 2);
+            // A dart along its arc meets the tail crossing and then the arc's points in order; against it,
+            // the head crossing and the points backwards.
             if (d % 2 == 0) {
-                b.push_back(crossingVertex[a.tail]);
+                b.push_back(v.crossingVertex.at(a.tail));
                 for (int i = 0; i < count; ++i) {
                     b.push_back(base + i);
                 }
             } else {
-                b.push_back(crossingVertex[a.head]);
+                b.push_back(v.crossingVertex.at(a.head));
                 for (int i = count - 1; i >= 0; --i) {
                     b.push_back(base + i);
                 }
             }
         }
-        boundaries.push_back(std::move(b));
+        faces.boundaries.push_back(std::move(b));
     }
-    // The outer face: one that passes no vertex twice. A packing is conformal, so the faces far from the
-    // outer one come out small, and the drawing is then scaled until its smallest features clear (10_13 laid
-    // out round its face of most arcs was 1,096 r wide, a clasp of two crossings squeezed to nothing on the
-    // far side). So the few simple faces of most arcs are each tried as the outer face, and the drawing
-    // kept whose shortest arc between two crossings is longest beside its width.
+    return faces;
+}
+
+/// The faces tried as the outer face, best first; empty, and why, when there is none. A candidate passes no
+/// vertex twice. A packing is conformal, so the faces far from the outer one come out small, and the drawing
+/// is then scaled until its smallest features clear (10_13 laid out round its face of most arcs was 1,096 r
+/// wide, a clasp of two crossings squeezed to nothing on the far side). So the few simple faces of most arcs
+/// are each tried, and the drawing kept whose shortest arc between two crossings is longest beside its width.
+std::vector<int> outerFaceCandidates(const PieceFaces& faces, std::string& error) {
     std::vector<int> candidates;
-    for (std::size_t f = 0; f < boundaries.size(); ++f) {
-        const std::set<int> distinct(boundaries[f].begin(), boundaries[f].end());
-        if (distinct.size() == boundaries[f].size()) {
+    for (std::size_t f = 0; f < faces.boundaries.size(); ++f) {
+        const std::set<int> distinct(faces.boundaries[f].begin(), faces.boundaries[f].end());
+        if (distinct.size() == faces.boundaries[f].size()) {
             candidates.push_back(int(f));
         }
     }
     if (candidates.empty()) {
         error = "the diagram has no face bounded by a simple loop to draw it round";
-        return std::nullopt;
+        return candidates;
     }
     std::stable_sort(candidates.begin(), candidates.end(), [&](int a, int b) {
-        return std::pair(arcsRound[std::size_t(a)], boundaries[std::size_t(a)].size()) >
-               std::pair(arcsRound[std::size_t(b)], boundaries[std::size_t(b)].size());
+        return std::pair(faces.arcsRound[std::size_t(a)], faces.boundaries[std::size_t(a)].size()) >
+               std::pair(faces.arcsRound[std::size_t(b)], faces.boundaries[std::size_t(b)].size());
     });
     constexpr std::size_t outerFacesTried = 6;
     candidates.resize(std::min(candidates.size(), outerFacesTried));
-    // The drawing of a packing, turned to the rotation system's sense, or nothing (and why) when its
-    // crossings do not all turn one way.
-    const auto orient = [&](const std::vector<Vec2>& x, std::string& why) -> std::optional<PieceDrawing> {
-        PieceDrawing drawing;
-        for (const auto& [k, v] : crossingVertex) {
-            drawing.crossing[k] = x[std::size_t(v)];
+    return candidates;
+}
+
+/// The triangulated disc a packing round `outer` is made on: the piece's vertices, then the new points inside
+/// the inner faces.
+struct InnerTriangulation {
+    int vertices = 0; ///< all of them, the new points included
+    std::vector<std::array<int, 3>> triangles;
+};
+
+/// Each inner face fanned from a point inside it, in the faces' turning sense.
+InnerTriangulation fanInnerFaces(const PieceFaces& faces, int outer, int pieceVertexCount) {
+    InnerTriangulation t;
+    t.vertices = pieceVertexCount;
+    for (std::size_t f = 0; f < faces.boundaries.size(); ++f) {
+        if (int(f) == outer) {
+            continue;
         }
-        for (const auto& [a, base] : arcVertex) {
-            for (int i = 0; i < arcPoints[a]; ++i) {
-                drawing.along[a].push_back(x[std::size_t(base + i)]);
+        const int centre = t.vertices++;
+        const auto& b = faces.boundaries[f];
+        const std::size_t n = b.size();
+        if (std::set<int>(b.begin(), b.end()).size() == n) {
+            for (std::size_t i = 0; i < n; ++i) {
+                t.triangles.push_back({centre, b[i], b[(i + 1) % n]});
             }
+            continue;
         }
-        // The drawing may have come out as the mirror image of the rotation system (which way the faces turn
-        // is not known in advance): each crossing's ends must lie counterclockwise in their rotation's order.
-        int counterclockwise = 0, clockwise = 0;
-        for (const int k : piece) {
-            std::array<double, 4> angle{};
-            for (int s = 0; s < 4; ++s) {
-                const End& e = g.rotation[k][s];
-                const Vec2 towards = (e.head ? drawing.along[e.arc].back() : drawing.along[e.arc].front()) -
-                                     drawing.crossing[k];
-                angle[s] = std::atan2(towards.y(), towards.x());
-            }
-            const auto turn = [&](int s) {
-                double t = angle[s] - angle[0];
-                while (t < 0) {
-                    t += 2.0 * std::numbers::pi;
-                }
-                return t;
-            };
-            if (turn(1) < turn(2) && turn(2) < turn(3)) {
-                ++counterclockwise;
-            } else if (turn(1) > turn(2) && turn(2) > turn(3)) {
-                ++clockwise;
-            }
+        // A face that passes a vertex twice (round a kink, the crossing of a loop): fanned from the centre,
+        // it would join the centre to that vertex twice, and two tangent circles touch once, so the packing
+        // shrank what lies between to nothing. A ring of points inside the face, one for each point round
+        // it, keeps the two passes apart.
+        const int ring = t.vertices;
+        t.vertices += int(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const int q = ring + int(i), next = ring + int((i + 1) % n);
+            t.triangles.push_back({q, b[i], b[(i + 1) % n]});
+            t.triangles.push_back({q, b[(i + 1) % n], next});
+            t.triangles.push_back({centre, q, next});
         }
-        const int all = int(piece.size());
-        if (clockwise == all) {
-            for (auto& [k, p] : drawing.crossing) {
+    }
+    return t;
+}
+
+/// How much the drawing `x` of a packing must grow for its tightest arc: its width over its shortest arc
+/// between two crossings (the face centres left out).
+double spreadOf(const PlaneGraph& g, const PieceVertices& v, const std::vector<Vec2>& x) {
+    Vec2 low = Vec2::Constant(INFINITY), high = Vec2::Constant(-INFINITY);
+    for (int i = 0; i < v.count; ++i) {
+        low = low.cwiseMin(x[std::size_t(i)]);
+        high = high.cwiseMax(x[std::size_t(i)]);
+    }
+    double shortest = INFINITY;
+    for (const int a : v.arcs) {
+        const Arc& arc = g.arcs[std::size_t(a)];
+        const int base = v.arcVertex.at(a);
+        Vec2 from = x[std::size_t(v.crossingVertex.at(arc.tail))];
+        double length = 0.0;
+        for (int i = 0; i < v.arcPoints.at(a); ++i) {
+            length += (x[std::size_t(base + i)] - from).norm();
+            from = x[std::size_t(base + i)];
+        }
+        length += (x[std::size_t(v.crossingVertex.at(arc.head))] - from).norm();
+        shortest = std::min(shortest, length);
+    }
+    return (high - low).maxCoeff() / std::max(shortest, 1e-300);
+}
+
+/// The drawing of a packing `x`, turned to the rotation system's sense, or nothing (and why) when its
+/// crossings do not all turn one way.
+std::optional<PieceDrawing> orientPacking(const PlaneGraph& g, const std::vector<int>& piece,
+                                          const PieceVertices& v, const std::vector<Vec2>& x,
+                                          std::string& why) {
+    PieceDrawing drawing;
+    for (const auto& [k, vertex] : v.crossingVertex) {
+        drawing.crossing[k] = x[std::size_t(vertex)];
+    }
+    for (const auto& [a, base] : v.arcVertex) {
+        for (int i = 0; i < v.arcPoints.at(a); ++i) {
+            drawing.along[a].push_back(x[std::size_t(base + i)]);
+        }
+    }
+    // The drawing may have come out as the mirror image of the rotation system (which way the faces turn is
+    // not known in advance): each crossing's ends must lie counterclockwise in their rotation's order.
+    int counterclockwise = 0, clockwise = 0;
+    for (const int k : piece) {
+        std::array<double, 4> angle{};
+        for (int s = 0; s < 4; ++s) {
+            const End& e = g.rotation[k][s];
+            const Vec2 towards =
+                (e.head ? drawing.along[e.arc].back() : drawing.along[e.arc].front()) - drawing.crossing[k];
+            angle[s] = std::atan2(towards.y(), towards.x());
+        }
+        const auto turn = [&](int s) {
+            double t = angle[s] - angle[0];
+            while (t < 0) {
+                t += 2.0 * std::numbers::pi;
+            }
+            return t;
+        };
+        if (turn(1) < turn(2) && turn(2) < turn(3)) {
+            ++counterclockwise;
+        } else if (turn(1) > turn(2) && turn(2) > turn(3)) {
+            ++clockwise;
+        }
+    }
+    const int all = int(piece.size());
+    if (clockwise == all) {
+        for (auto& [k, p] : drawing.crossing) {
+            p.x() = -p.x();
+        }
+        for (auto& [a, points] : drawing.along) {
+            for (Vec2& p : points) {
                 p.x() = -p.x();
             }
-            for (auto& [a, points] : drawing.along) {
-                for (Vec2& p : points) {
-                    p.x() = -p.x();
-                }
-            }
-        } else if (counterclockwise != all) {
-            // Both senses: the drawing is not an embedding. One sense and some crossings neither: the
-            // packing's circles there came out too small to tell the four ends apart (a long braid's tightest
-            // twists).
-            why = clockwise > 0 && counterclockwise > 0
-                      ? "the diagram could not be drawn in the plane without its crossings turning over"
-                      : "the diagram's drawing packs " + std::to_string(all - counterclockwise - clockwise) +
-                            " of its crossings too tightly to draw (too many crossings in too little room)";
-            return std::nullopt;
         }
-        return drawing;
-    };
-    std::vector<std::pair<double, std::vector<Vec2>>> packings; // (width over shortest arc, drawing)
+    } else if (counterclockwise != all) {
+        // Both senses: the drawing is not an embedding. One sense and some crossings neither: the packing's
+        // circles there came out too small to tell the four ends apart (a long braid's tightest twists).
+        why = clockwise > 0 && counterclockwise > 0
+                  ? "the diagram could not be drawn in the plane without its crossings turning over"
+                  : "the diagram's drawing packs " + std::to_string(all - counterclockwise - clockwise) +
+                        " of its crossings too tightly to draw (too many crossings in too little room)";
+        return std::nullopt;
+    }
+    return drawing;
+}
+
+/// The piece drawn as a circle packing round the outer face (of the simple faces of most arcs) whose drawing
+/// spreads least, turned as its rotation system turns; `moebius`: each packing first moved as
+/// spreadLeastByMoebius finds best. Nothing, and why, when no face gives a drawing.
+std::optional<PieceDrawing> drawPiece(const PlaneGraph& g, const std::vector<int>& piece, bool moebius,
+                                      std::string& error) {
+    const std::set<int> inPiece(piece.begin(), piece.end());
+    const PieceVertices vertices = pieceVertices(g, piece, inPiece);
+    const PieceFaces faces = pieceFaces(g, inPiece, vertices);
+    const std::vector<int> candidates = outerFaceCandidates(faces, error);
+    if (candidates.empty()) {
+        return std::nullopt;
+    }
+    // A packing round each candidate, with its spread.
+    std::vector<std::pair<double, std::vector<Vec2>>> packings;
+    const auto spread = [&](const std::vector<Vec2>& x) { return spreadOf(g, vertices, x); };
     for (const int outer : candidates) {
-        // The triangles: each inner face fanned from a point inside it, in the faces' turning sense.
-        int count = vertices;
-        std::vector<std::array<int, 3>> triangles;
-        for (std::size_t f = 0; f < boundaries.size(); ++f) {
-            if (int(f) == outer) {
-                continue;
-            }
-            const int centre = count++;
-            const auto& b = boundaries[f];
-            const std::size_t n = b.size();
-            if (std::set<int>(b.begin(), b.end()).size() == n) {
-                for (std::size_t i = 0; i < n; ++i) {
-                    triangles.push_back({centre, b[i], b[(i + 1) % n]});
-                }
-                continue;
-            }
-            // A face that passes a vertex twice (round a kink, the crossing of a loop): fanned from the
-            // centre, it would join the centre to that vertex twice, and two tangent circles touch once, so
-            // the packing shrank what lies between to nothing. A ring of points inside the face, one for
-            // each point round it, keeps the two passes apart.
-            const int ring = count;
-            count += int(n);
-            for (std::size_t i = 0; i < n; ++i) {
-                const int q = ring + int(i), next = ring + int((i + 1) % n);
-                triangles.push_back({q, b[i], b[(i + 1) % n]});
-                triangles.push_back({q, b[(i + 1) % n], next});
-                triangles.push_back({centre, q, next});
-            }
-        }
-        std::vector<Vec2> packed = packCircles(count, triangles, boundaries[std::size_t(outer)]);
+        const InnerTriangulation disc = fanInnerFaces(faces, outer, vertices.count);
+        const std::vector<int>& boundary = faces.boundaries[std::size_t(outer)];
+        std::vector<Vec2> packed = packCircles(disc.vertices, disc.triangles, boundary);
         if (packed.empty()) {
             continue;
         }
-        // How much the drawing must grow for its tightest arc: its width over its shortest arc.
-        const auto spread = [&](const std::vector<Vec2>& x) {
-            Vec2 low = Vec2::Constant(INFINITY), high = Vec2::Constant(-INFINITY);
-            for (int v = 0; v < vertices; ++v) {
-                low = low.cwiseMin(x[std::size_t(v)]);
-                high = high.cwiseMax(x[std::size_t(v)]);
-            }
-            double shortest = INFINITY;
-            for (const int a : arcs) {
-                const Arc& arc = g.arcs[std::size_t(a)];
-                Vec2 from = x[std::size_t(crossingVertex.at(arc.tail))];
-                double length = 0.0;
-                for (int i = 0; i < arcPoints[a]; ++i) {
-                    length += (x[std::size_t(arcVertex[a] + i)] - from).norm();
-                    from = x[std::size_t(arcVertex[a] + i)];
-                }
-                length += (x[std::size_t(crossingVertex.at(arc.head))] - from).norm();
-                shortest = std::min(shortest, length);
-            }
-            return (high - low).maxCoeff() / std::max(shortest, 1e-300);
-        };
-        const double best =
-            moebius ? spreadLeastByMoebius(packed, boundaries[std::size_t(outer)], spread) : spread(packed);
+        const double best = moebius ? spreadLeastByMoebius(packed, boundary, spread) : spread(packed);
         packings.emplace_back(best, std::move(packed));
     }
     if (packings.empty()) {
         error = "the diagram's circle packing did not converge";
         return std::nullopt;
     }
+    // The packing that spreads least and turns one way is the drawing; the first refusal says why none does.
     std::stable_sort(packings.begin(), packings.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     std::string firstError;
-    for (const auto& [spread, x] : packings) {
+    for (const auto& [spreadOfPacking, x] : packings) {
         std::string why;
-        if (auto drawing = orient(x, why)) {
+        if (auto drawing = orientPacking(g, piece, vertices, x, why)) {
             return drawing;
         }
         if (firstError.empty()) {
