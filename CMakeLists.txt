@@ -58,6 +58,17 @@ function(overunder_target_defaults target)
     endif()
 endfunction()
 
+# three.js for the HTML step pages (overunder-cli steps --format html): Debian's libjs-three, embedded into the
+# program at build time (core/CMakeLists.txt), never copied into the repository.
+find_file(OVERUNDER_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+find_file(OVERUNDER_ORBIT_CONTROLS_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls
+          NO_DEFAULT_PATH)
+if(NOT OVERUNDER_THREE_JS OR NOT OVERUNDER_ORBIT_CONTROLS_JS)
+    message(FATAL_ERROR "three.js not found (/usr/share/javascript/three/three.min.js and "
+                        "examples/js/controls/OrbitControls.js): install Debian's libjs-three (scripts/setup does), "
+                        "or set OVERUNDER_THREE_JS and OVERUNDER_ORBIT_CONTROLS_JS to the two files")
+endif()
+
 add_subdirectory(resources)
 add_subdirectory(core)
 if(OVERUNDER_FUZZ)

@@ -5,9 +5,14 @@ add_library(overunder_core STATIC
     check/SceneCheck.cpp check/SceneCheck.h
     drag/DrawRope.cpp drag/DrawRope.h
     drag/LayerDrag.cpp drag/LayerDrag.h
+    export/Bands.cpp export/Bands.h
     export/DiagramExporters.cpp export/Exporter.h
+    export/GifWriter.cpp export/GifWriter.h
     export/Picture.cpp export/Picture.h
+    export/StepAnimation.cpp
+    export/StepPainting.cpp export/StepPainting.h
     export/StepSheet.cpp
+    export/StepsPage.cpp
     export/TextFormats.cpp export/TextFormats.h
     io/MeshImport.cpp io/MeshImport.h
     io/SceneFormat.cpp io/SceneFormat.h
@@ -39,6 +44,11 @@ add_library(overunder_core STATIC
     swap/Search.cpp swap/Search.h
 )
 add_library(overunder::core ALIAS overunder_core)
+# three.js and its OrbitControls (found by the top CMakeLists.txt) as the Qt resource "three", read by
+# export/StepsPage.cpp: the .qrc is generated here, naming the files where Debian installs them.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/export/three.qrc.in ${CMAKE_CURRENT_BINARY_DIR}/three.qrc @ONLY)
+qt_add_resources(overunder_three_resource ${CMAKE_CURRENT_BINARY_DIR}/three.qrc)
+target_sources(overunder_core PRIVATE ${overunder_three_resource})
 target_include_directories(overunder_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(overunder_core
     PUBLIC Qt6::Core Qt6::Gui Qt6::Svg Eigen3::Eigen nlohmann_json::nlohmann_json

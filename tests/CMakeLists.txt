@@ -26,6 +26,7 @@ set(OVERUNDER_CORE_TESTS
     test_determinism
     test_drag
     test_export
+    test_gif_writer
     test_knot
     test_layers
     test_mesh_import

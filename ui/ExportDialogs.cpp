@@ -27,6 +27,18 @@ bool isPicture(const std::string& format) {
     return format == "svg" || format == "pdf" || format == "png" || format == "tikz";
 }
 
+/// The two drawing styles, the default first.
+void addStyles(QComboBox* box, exporters::DrawingStyle first) {
+    const auto add = [&](exporters::DrawingStyle style) {
+        box->addItem(style == exporters::DrawingStyle::Band ? QObject::tr("Bands, as knot books draw rope")
+                                                            : QObject::tr("Thin lines, as knot tables draw"),
+                     int(style));
+    };
+    add(first);
+    add(first == exporters::DrawingStyle::Band ? exporters::DrawingStyle::Line
+                                               : exporters::DrawingStyle::Band);
+}
+
 /// The end of both dialogs: the width and file rows under the format's options, then Export and Cancel.
 void finishForm(QDialog* dialog, QFormLayout* form, QSpinBox* width, FileField* file) {
     form->addRow(QObject::tr("&Width:"), width);
@@ -89,8 +101,9 @@ std::vector<std::string> ExportDiagramDialog::formats() {
 }
 
 ExportDiagramDialog::ExportDiagramDialog(const QString& defaultPath, QWidget* parent)
-    : QDialog(parent), format_(new QComboBox(this)), layout_(new QComboBox(this)),
-      convention_(new QComboBox(this)), numbers_(new QCheckBox(tr("Crossing numbers"), this)),
+    : QDialog(parent), format_(new QComboBox(this)), style_(new QComboBox(this)),
+      layout_(new QComboBox(this)), convention_(new QComboBox(this)),
+      numbers_(new QCheckBox(tr("Crossing numbers"), this)),
       arrows_(new QCheckBox(tr("Orientation arrows"), this)), width_(new QSpinBox(this)),
       file_(new FileField(defaultPath, this)) {
     setWindowTitle(tr("Export Diagram"));
@@ -98,6 +111,7 @@ ExportDiagramDialog::ExportDiagramDialog(const QString& defaultPath, QWidget* pa
         format_->addItem(labelOf(exporters::createDiagramExporter(name)->fileFilter()),
                          QString::fromStdString(name));
     }
+    addStyles(style_, exporters::ExportOptions{}.style);
     layout_->addItem(tr("As the ropes lie"), int(exporters::DiagramLayout::Rope));
     layout_->addItem(tr("Tidy: the simplified diagram, laid out anew"), int(exporters::DiagramLayout::Tidy));
     convention_->addItem(tr("None (\"Knot diagram\")"), -1);
@@ -111,6 +125,7 @@ ExportDiagramDialog::ExportDiagramDialog(const QString& defaultPath, QWidget* pa
 
     auto* form = new QFormLayout;
     form->addRow(tr("&Format:"), format_);
+    form->addRow(tr("&Style:"), style_);
     form->addRow(tr("&Layout:"), layout_);
     form->addRow(tr("&Title:"), convention_);
     form->addRow(QString(), numbers_);
@@ -131,6 +146,7 @@ void ExportDiagramDialog::formatChanged() {
     numbers_->setEnabled(picture);
     arrows_->setEnabled(picture);
     width_->setEnabled(name == "svg" || name == "png" || name == "pdf");
+    style_->setEnabled(name == "svg" || name == "png" || name == "pdf");
 }
 
 DiagramExport ExportDiagramDialog::choice() const {
@@ -142,6 +158,9 @@ DiagramExport ExportDiagramDialog::choice() const {
     e.options.crossingNumbers = picture && numbers_->isChecked();
     e.options.orientationArrows = picture && arrows_->isChecked();
     e.options.imageWidth = width_->value();
+    if (style_->isEnabled()) {
+        e.options.style = exporters::DrawingStyle(style_->currentData().toInt());
+    }
     if (const int c = convention_->currentData().toInt(); picture && c >= 0) {
         e.options.nameConvention = knot::NameConvention(c);
     }
@@ -151,22 +170,26 @@ DiagramExport ExportDiagramDialog::choice() const {
 // --- Export Steps -----------------------------------------------------------------------------------------
 
 ExportStepsDialog::ExportStepsDialog(const QString& defaultPath, QWidget* parent)
-    : QDialog(parent), format_(new QComboBox(this)),
-      grid_(new QCheckBox(tr("A grid of steps per page"), this)), columns_(new QSpinBox(this)),
+    : QDialog(parent), format_(new QComboBox(this)), style_(new QComboBox(this)),
+      grid_(new QCheckBox(tr("This grid of steps on every page"), this)), columns_(new QSpinBox(this)),
       rows_(new QSpinBox(this)), arrows_(new QCheckBox(tr("Arrows where the strand goes next"), this)),
-      width_(new QSpinBox(this)), file_(new FileField(defaultPath, this)) {
+      frames_(new QSpinBox(this)), width_(new QSpinBox(this)), file_(new FileField(defaultPath, this)) {
     setWindowTitle(tr("Export Steps"));
     for (const std::string& name : exporters::stepsExporterNames()) {
         format_->addItem(labelOf(exporters::createStepsExporter(name)->fileFilter()),
                          QString::fromStdString(name));
     }
     const exporters::StepSheetOptions defaults;
-    grid_->setToolTip(tr("Unticked: one step per page"));
+    addStyles(style_, defaults.style);
+    grid_->setToolTip(tr("Unticked: the grid that fits the steps on the fewest pages that read well"));
     columns_->setRange(1, 8);
-    columns_->setValue(defaults.columns);
+    columns_->setValue(2);
     rows_->setRange(1, 8);
-    rows_->setValue(defaults.rows);
+    rows_->setValue(3);
     arrows_->setChecked(defaults.arrows);
+    frames_->setRange(5, 60);
+    frames_->setValue(defaults.framesBetweenSteps);
+    frames_->setToolTip(tr("Pictures of the rope moving between one step and the next"));
     width_->setRange(16, 20000);
     width_->setValue(defaults.imageWidth);
     width_->setSuffix(tr(" px"));
@@ -178,9 +201,11 @@ ExportStepsDialog::ExportStepsDialog(const QString& defaultPath, QWidget* parent
 
     auto* form = new QFormLayout;
     form->addRow(tr("&Format:"), format_);
+    form->addRow(tr("&Style:"), style_);
     form->addRow(QString(), grid_);
     form->addRow(tr("Columns × rows:"), gridSize);
     form->addRow(QString(), arrows_);
+    form->addRow(tr("&Moving pictures:"), frames_);
     finishForm(this, form, width_, file_);
     connect(format_, &QComboBox::currentIndexChanged, this, &ExportStepsDialog::formatChanged);
     connect(grid_, &QCheckBox::toggled, this, &ExportStepsDialog::formatChanged);
@@ -192,21 +217,29 @@ void ExportStepsDialog::formatChanged() {
     const auto exporter = exporters::createStepsExporter(name);
     file_->setSuffix(QString::fromStdString(exporter->suffix()),
                      QString::fromStdString(exporter->fileFilter()));
-    const bool pdf = name == "pdf";
+    // What the format has no place for is greyed out: pages for the PDF alone, a drawing style for the
+    // pictures (the HTML page shows the rope in 3D), moving pictures for the GIF and the HTML page.
+    const bool pdf = name == "pdf", animated = name == "gif" || name == "html";
+    style_->setEnabled(name != "html");
     grid_->setEnabled(pdf);
     columns_->setEnabled(pdf && grid_->isChecked());
     rows_->setEnabled(pdf && grid_->isChecked());
-    width_->setEnabled(!pdf);
+    arrows_->setEnabled(!animated);
+    frames_->setEnabled(animated);
+    width_->setEnabled(name == "png" || name == "svg" || name == "gif");
 }
 
 StepsExport ExportStepsDialog::choice() const {
     StepsExport e;
     e.path = file_->path();
     e.format = format_->currentData().toString().toStdString();
-    e.options.grid = e.format == "pdf" && grid_->isChecked();
-    e.options.columns = columns_->value();
-    e.options.rows = rows_->value();
+    e.options.style = exporters::DrawingStyle(style_->currentData().toInt());
+    if (e.format == "pdf" && grid_->isChecked()) {
+        e.options.columns = columns_->value();
+        e.options.rows = rows_->value();
+    }
     e.options.arrows = arrows_->isChecked();
+    e.options.framesBetweenSteps = frames_->value();
     e.options.imageWidth = width_->value();
     return e;
 }

@@ -49,12 +49,14 @@ public:
     static std::vector<std::string> formats();
 
     QComboBox* formatBox() const { return format_; }
+    QComboBox* styleBox() const { return style_; }
     FileField* fileField() const { return file_; }
 
 private:
     void formatChanged();
 
     QComboBox* format_;
+    QComboBox* style_;
     QComboBox* layout_;
     QComboBox* convention_;
     QCheckBox* numbers_;
@@ -77,16 +79,19 @@ public:
     StepsExport choice() const;
 
     QComboBox* formatBox() const { return format_; }
+    QComboBox* styleBox() const { return style_; }
     FileField* fileField() const { return file_; }
 
 private:
     void formatChanged();
 
     QComboBox* format_;
+    QComboBox* style_;
     QCheckBox* grid_;
     QSpinBox* columns_;
     QSpinBox* rows_;
     QCheckBox* arrows_;
+    QSpinBox* frames_;
     QSpinBox* width_;
     FileField* file_;
 };

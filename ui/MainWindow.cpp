@@ -166,7 +166,8 @@ void MainWindow::createActions() {
         }
     });
     exportStepsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
-    exportStepsAction_->setToolTip(tr("The tying steps as a PDF step sheet, or one PNG or SVG per step"));
+    exportStepsAction_->setToolTip(tr(
+        "The tying steps as a PDF step sheet, one PNG or SVG per step, an animated GIF or a 3D HTML page"));
     connect(document_, &Document::stepsChanged, this, &MainWindow::updateExportSteps);
     connect(document_, &Document::structureChanged, this, &MainWindow::updateExportSteps);
     updateExportSteps();
@@ -868,7 +869,10 @@ QString MainWindow::exportSteps(const StepsExport& choice) {
     if (document_->scene().steps.empty()) {
         message = "the scene has no tying steps: add them in the Steps dock";
     } else if (!exporter) {
-        message = choice.path.toStdString() + ": choose a .pdf, .png or .svg file name";
+        message =
+            choice.path.toStdString() +
+            ": choose a .pdf, .png or .svg file name for a step sheet, .gif for an animation or .html for "
+            "a 3D page";
     } else if (!exporter->write(document_->scene(), file, choice.options)) {
         message = exporter->errorString();
     }

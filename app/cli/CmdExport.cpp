@@ -70,13 +70,26 @@ int runExport(const Args& args) {
         return BadInput;
     }
     options.layout = layout == "tidy" ? exporters::DiagramLayout::Tidy : exporters::DiagramLayout::Rope;
+    if (const auto style = args.option("style")) {
+        const auto chosen = exporters::styleFromName(*style);
+        if (!chosen) {
+            error("export", "--style is line or band, not '" + *style + "'");
+            return BadInput;
+        }
+        if (*chosen == exporters::DrawingStyle::Band && *format != "svg" && *format != "pdf" &&
+            *format != "png") {
+            error("export", "--style band draws pictures (svg, pdf, png); " + *format + " draws no bands");
+            return BadInput;
+        }
+        options.style = *chosen;
+    }
     auto scene = loadOrReport("export", args.positional[0]);
     if (!scene) {
         return BadInput;
     }
-    // PNG and PDF paint text with Qt's fonts, which need a QGuiApplication; no window is shown.
+    // PNG, PDF and band pictures paint with Qt (its fonts need a QGuiApplication); no window is shown.
     std::unique_ptr<QGuiApplication> app;
-    if (*format == "png" || *format == "pdf") {
+    if (*format == "png" || *format == "pdf" || options.style == exporters::DrawingStyle::Band) {
         app = exporters::applicationForPainting("overunder-cli");
     }
     if (!exporter->write(*scene, *output, options)) {
@@ -91,12 +104,18 @@ const Registrar exportCommand{
      "Write the knot diagram (svg, pdf, png, tikz), its codes (pd, gauss, dt) or the 3D tubes and cloth "
      "(obj).",
      "SCENE --format " + formatList() +
-         " -o OUT [--layout rope|tidy] [--numbers] [--arrows] [--width PX] [--each-rope] [--convention "
+         " -o OUT [--layout rope|tidy] [--style line|band] [--numbers] [--arrows] [--width PX] [--each-rope] "
+         "[--convention "
          "knotatlas|knotinfo]",
      {{"format", true, "the output format: " + formatList(), "FORMAT"},
       {"layout", true,
        "rope: the ropes' own projection (default); tidy: the knot's simplified diagram laid out anew",
        "LAYOUT"},
+      {"style", true,
+       "line: thin lines as in the knot tables (default); band: the rope as a band of its width with an "
+       "outline "
+       "and a clean gap at each under-crossing (svg, pdf, png)",
+       "STYLE"},
       {"numbers", false, "print crossing numbers beside the crossings (pictures)"},
       {"arrows", false, "draw the orientation of each component (pictures)"},
       {"width", true, "picture width in pixels (svg, png, pdf points; default 800)", "PX"},

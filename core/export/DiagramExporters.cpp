@@ -1,5 +1,6 @@
 // The diagram formats: pictures painted with QPainter (PDF, PNG), text (SVG, TikZ, the codes, OBJ).
 
+#include "export/Bands.h"
 #include "export/Exporter.h"
 #include "export/Picture.h"
 #include "export/TextFormats.h"
@@ -13,6 +14,7 @@
 #include <QtGui/QPainter>
 #include <QtGui/QPainterPath>
 #include <QtGui/QPdfWriter>
+#include <QtSvg/QSvgGenerator>
 #include <functional>
 
 namespace ou::exporters {
@@ -53,6 +55,9 @@ public:
 protected:
     bool writeDrawn(const Scene& scene, const std::filesystem::path& file,
                     const ExportOptions& options) override {
+        if (name_ == "svg" && options.style == DrawingStyle::Band) {
+            return writeBandSvg(scene, file, options);
+        }
         std::string reason;
         const std::string text = exportText(name_, scene, options, reason);
         if (!reason.empty()) {
@@ -71,22 +76,50 @@ protected:
     }
 
 private:
+    /// The band style has outlines and gaps painted over one another: the SVG is painted as the PNG is.
+    bool writeBandSvg(const Scene& scene, const std::filesystem::path& file, const ExportOptions& options);
+
     std::string name_, filter_, suffix_;
 };
 
+/// The strands as bands of the rope's width (DrawingStyle::Band).
+void paintBandStrands(QPainter& painter, const detail::Picture& p) {
+    detail::BandStyle style;
+    style.width = std::max(2.0, p.ropeWidth);
+    style.outline = std::max(1.0, 0.1 * style.width);
+    style.halo = std::max(1.0, 0.16 * style.width);
+    std::vector<detail::BandStrand> bands;
+    for (const detail::Picture::Strand& s : p.strands) {
+        detail::BandStrand band{QColor(QString::fromStdString(s.color)), {}, {}};
+        for (const Vec2& q : s.points) {
+            band.points.emplace_back(q.x(), q.y());
+        }
+        bands.push_back(std::move(band));
+    }
+    std::vector<QPointF> crossings;
+    for (const Vec2& c : p.crossings) {
+        crossings.emplace_back(c.x(), c.y());
+    }
+    detail::paintBands(painter, bands, crossings, style);
+}
+
 /// Paint the picture with QPainter (page units are the painter's units).
-void paint(QPainter& painter, const detail::Picture& p) {
+void paint(QPainter& painter, const detail::Picture& p, DrawingStyle style) {
     painter.setRenderHint(QPainter::Antialiasing);
     painter.fillRect(QRectF(0, 0, p.width, p.height), Qt::white);
-    for (const detail::Picture::Strand& s : p.strands) {
-        QPainterPath path(QPointF(s.points[0].x(), s.points[0].y()));
-        for (std::size_t i = 1; i < s.points.size(); ++i) {
-            path.lineTo(s.points[i].x(), s.points[i].y());
+    if (style == DrawingStyle::Band) {
+        paintBandStrands(painter, p);
+    } else {
+        for (const detail::Picture::Strand& s : p.strands) {
+            QPainterPath path(QPointF(s.points[0].x(), s.points[0].y()));
+            for (std::size_t i = 1; i < s.points.size(); ++i) {
+                path.lineTo(s.points[i].x(), s.points[i].y());
+            }
+            painter.setPen(QPen(QColor(QString::fromStdString(s.color)), p.lineWidth, Qt::SolidLine,
+                                Qt::RoundCap, Qt::RoundJoin));
+            painter.setBrush(Qt::NoBrush);
+            painter.drawPath(path);
         }
-        painter.setPen(QPen(QColor(QString::fromStdString(s.color)), p.lineWidth, Qt::SolidLine, Qt::RoundCap,
-                            Qt::RoundJoin));
-        painter.setBrush(Qt::NoBrush);
-        painter.drawPath(path);
     }
     painter.setPen(Qt::NoPen);
     for (const detail::Picture::Arrow& a : p.arrows) {
@@ -105,6 +138,32 @@ void paint(QPainter& painter, const detail::Picture& p) {
             painter.drawText(box, Qt::AlignCenter, QString::fromStdString(l.text));
         }
     }
+}
+
+bool TextExporter::writeBandSvg(const Scene& scene, const std::filesystem::path& file,
+                                const ExportOptions& options) {
+    if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance())) {
+        error_ = "band style pictures paint with Qt and need a QGuiApplication (the app and overunder-cli "
+                 "create one)";
+        return false;
+    }
+    const detail::Picture p = detail::layOut(scene, options, double(options.imageWidth));
+    QSaveFile out;
+    if (!openSave(out, file, error_)) {
+        return false;
+    }
+    QSvgGenerator svg;
+    svg.setOutputDevice(&out);
+    const QSize size(int(std::lround(p.width)), std::max(1, int(std::lround(p.height))));
+    svg.setSize(size);
+    svg.setViewBox(QRectF(0, 0, p.width, p.height));
+    svg.setTitle(QString::fromStdString(pictureTitle(scene, options)));
+    svg.setDescription(QStringLiteral("Exported by Overunder: the ropes seen from above as bands, each "
+                                      "under-strand broken at its crossing"));
+    QPainter painter(&svg);
+    paint(painter, p, DrawingStyle::Band);
+    painter.end();
+    return commit(out, file, error_);
 }
 
 class PainterExporter : public DiagramExporter {
@@ -144,14 +203,14 @@ protected:
             writer.setCreator(QStringLiteral("Overunder"));
             writer.setTitle(QString::fromStdString(pictureTitle(scene, options)));
             QPainter painter(&writer);
-            paint(painter, p);
+            paint(painter, p, options.style);
             painter.end();
         } else {
             QImage image(int(std::lround(p.width)), std::max(1, int(std::lround(p.height))),
                          QImage::Format_ARGB32_Premultiplied);
             image.fill(Qt::white);
             QPainter painter(&image);
-            paint(painter, p);
+            paint(painter, p, options.style);
             painter.end();
             image.setText(QStringLiteral("Title"), QString::fromStdString(pictureTitle(scene, options)));
             if (!image.save(&out, "PNG")) {

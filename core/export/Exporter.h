@@ -2,8 +2,9 @@
 
 // Everything Overunder writes besides its own scenes, behind one interface: the knot diagram as a picture
 // (SVG, PDF, PNG, TikZ), its codes as text (PD, Gauss, DT), the 3D tubes and cloth as OBJ, and the step sheet
-// of a tying sequence (a PDF, or one PNG or SVG per step). overunder-cli export and steps, the app's File >
-// Export Diagram and Export Steps and the Python module list whatever is registered here.
+// of a tying sequence (a PDF, one PNG or SVG per step, an animated GIF, or an HTML page with a 3D view of
+// each step). overunder-cli export and steps, the app's File > Export Diagram and Export Steps and the Python
+// module list whatever is registered here.
 //
 // Each format is a FileFormat: a name, a file filter, a suffix, and a write() that returns false and leaves
 // the reason in errorString() (the old file then untouched, as every writer replaces a file only when the
@@ -26,6 +27,21 @@ namespace ou::exporters {
 /// (knot::tidyKnot, the ropes at the scene's largest rope radius).
 enum class DiagramLayout { Rope, Tidy };
 
+/// How ropes are drawn in a picture.
+enum class DrawingStyle {
+    /// Thin lines in the ropes' colours, each under-strand broken at its crossing: the knot tables' look.
+    Line,
+    /// Bands of the rope's width with a dark outline and a clean white gap where a strand passes under
+    /// another; on a step sheet the working end in the rope's full colour and the standing part paler: the
+    /// knot books' look.
+    Band
+};
+
+/// "line" or "band", as the CLI's --style takes it.
+std::string styleName(DrawingStyle style);
+/// The style of a name, or nothing for a name that is neither.
+std::optional<DrawingStyle> styleFromName(const std::string& name);
+
 struct ExportOptions {
     /// Print the crossing numbers (as in the codes) beside the crossings.
     bool crossingNumbers = false;
@@ -36,6 +52,8 @@ struct ExportOptions {
     /// How the knot diagram is made from the ropes (closure of open ropes, hidden or inactive ropes).
     knot::DiagramOptions diagram;
     DiagramLayout layout = DiagramLayout::Rope;
+    /// Lines (the knot tables' look, for papers) or bands; for SVG, PDF and PNG (TikZ always draws lines).
+    DrawingStyle style = DrawingStyle::Line;
     /// Sides of the polygon around each rope sphere in OBJ tubes (>= 3).
     int tubeSides = 12;
     /// When set, a picture is titled with its knot's name in this convention (the SVG's <title>, the PDF's
@@ -45,17 +63,37 @@ struct ExportOptions {
 };
 
 struct StepSheetOptions {
-    /// PDF: false gives one page per step, true a grid of `columns` × `rows` steps per page.
-    bool grid = false;
-    int columns = 2;
-    int rows = 3;
+    /// Bands like rope in a knot book (the working end stronger), or the knot tables' thin lines.
+    DrawingStyle style = DrawingStyle::Band;
+    /// PDF: `columns` × `rows` steps per page (1 × 1: a page per step); 0 × 0 chooses the grid that fits the
+    /// steps on the fewest pages that read well (automaticGrid).
+    int columns = 0;
+    int rows = 0;
     /// Draw an arrow from where the moving strand is to where it goes in the next step.
     bool arrows = true;
     /// A strand that moves less than this (in units of the largest rope radius) gets no arrow.
     double arrowThreshold = 2.0;
-    /// Width of each PNG or SVG image, in pixels.
+    /// Width of each PNG or SVG image and of the GIF animation, in pixels.
     int imageWidth = 800;
+    /// GIF and HTML: the pictures drawn between one step and the next (5 to 60), so that the rope moves
+    /// smoothly (steps::interpolate).
+    int framesBetweenSteps = 10;
+    /// GIF and HTML: how long each step is held, and how long the move to the next takes, in seconds.
+    double holdSeconds = 1.5;
+    double moveSeconds = 0.6;
 };
+
+/// A page of a step sheet: `columns` × `rows` steps on an A4 page.
+struct SheetGrid {
+    int columns = 1;
+    int rows = 1;
+    bool landscape = false;
+};
+
+/// The grid that puts `steps` steps on the fewest A4 pages (15 mm margins) with each step's drawing, its
+/// frame `aspect` (width over height) wide, at least 35 mm across its shorter side under its caption; of
+/// those, the grid that draws the steps largest.
+SheetGrid automaticGrid(std::size_t steps, double aspect);
 
 /// What every format has: its name, how a file dialog offers it, and why the last write failed.
 class FileFormat {
@@ -115,7 +153,7 @@ std::vector<std::string> diagramExporterNames();
 /// A new steps exporter for a format name, or nullptr.
 std::unique_ptr<StepsExporter> createStepsExporter(const std::string& name);
 
-/// The names of all steps formats, in menu order: pdf, png, svg.
+/// The names of all steps formats, in menu order: pdf, png, svg, gif, html.
 std::vector<std::string> stepsExporterNames();
 
 /// The title of a picture of the scene: "Knot diagram", or with `nameConvention` set "Knot diagram: 3_1*

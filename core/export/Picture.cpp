@@ -68,6 +68,9 @@ Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidt
     p.height = size.y() * p.scale;
     p.lineWidth = 0.3 * drawing.gap * p.scale;
     p.fontSize = 1.2 * drawing.gap * p.scale;
+    // The default gap is 1.6 rope radii: without a rope radius, the width follows the gap.
+    const double radius = knot::largestRopeRadius(scene);
+    p.ropeWidth = 2.0 * (radius > 0.0 ? radius : drawing.gap / 1.6) * p.scale;
     const auto page = [&](const Vec2& w) {
         return Vec2((w.x() - drawing.min.x() + margin) * p.scale,
                     (drawing.max.y() + margin - w.y()) * p.scale);
@@ -86,6 +89,9 @@ Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidt
             out.points.push_back(page(w));
         }
         p.strands.push_back(std::move(out));
+    }
+    for (const knot::CrossingMark& c : drawing.crossings) {
+        p.crossings.push_back(page(c.point));
     }
     if (options.crossingNumbers) {
         for (const knot::CrossingMark& c : drawing.crossings) {

@@ -37,6 +37,10 @@ struct Picture {
     std::vector<Arrow> arrows;
     std::vector<std::string> colors;
     int gapCount = 0;
+    /// The rope's width on the page (the largest rope's diameter), for the band style.
+    double ropeWidth = 1.0;
+    /// Where the strands cross, on the page.
+    std::vector<Vec2> crossings;
 };
 
 /// Lay the scene's knot drawing out on a page `pageWidth` units wide (y flipped so that the page shows the

@@ -197,4 +197,56 @@ std::vector<MotionArrow> motionArrows(const TyingStep& from, const TyingStep& to
     return arrows;
 }
 
+std::vector<WorkingPart> workingParts(const std::vector<TyingStep>& steps) {
+    // Each open rope followed at even stations along its length, from one step to the next.
+    constexpr std::size_t stationCount = 65;
+    std::vector<std::string> ids;
+    std::vector<std::vector<double>> travel; // per rope, per station: how far it went in all
+    for (std::size_t k = 0; k + 1 < steps.size(); ++k) {
+        for (const SceneObject& target : steps[k + 1].objects) {
+            const SceneObject* source = findById(steps[k].objects, target.id);
+            if (!target.isRope() || target.rope().closed || !source || !source->isRope() ||
+                source->rope().points.size() < 2) {
+                continue;
+            }
+            const auto at = std::find(ids.begin(), ids.end(), target.id);
+            const std::size_t r = std::size_t(at - ids.begin());
+            if (at == ids.end()) {
+                ids.push_back(target.id);
+                travel.emplace_back(stationCount, 0.0);
+            }
+            const std::vector<Vec3> after = stations(target.rope(), stationCount);
+            for (std::size_t j = 0; j < stationCount; ++j) {
+                travel[r][j] += distanceToPolyline(Vec2(after[j].head<2>()), source->rope().points, false);
+            }
+        }
+    }
+    std::vector<WorkingPart> parts;
+    for (std::size_t r = 0; r < ids.size(); ++r) {
+        const std::vector<double>& t = travel[r];
+        const bool last = t.back() > t.front();
+        const double end = std::max(t.front(), t.back());
+        const double radius = [&] {
+            for (const TyingStep& step : steps) {
+                for (const SceneObject& o : step.objects) {
+                    if (o.id == ids[r] && o.isRope()) {
+                        return o.rope().radius;
+                    }
+                }
+            }
+            return 0.0;
+        }();
+        if (!(end > radius)) {
+            continue; // the ends stayed where the rope was: nothing works
+        }
+        std::size_t reach = 0; // stations from the working end that went at least a fifth as far
+        while (reach + 1 < stationCount && t[last ? stationCount - 2 - reach : reach + 1] >= end / 5.0) {
+            ++reach;
+        }
+        const double fraction = std::clamp(double(reach) / double(stationCount - 1), 0.25, 0.7);
+        parts.push_back({ids[r], last, fraction});
+    }
+    return parts;
+}
+
 } // namespace ou::steps

@@ -40,4 +40,20 @@ struct MotionArrow {
 /// that does; for a cloth, the vertex that moves most.
 std::vector<MotionArrow> motionArrows(const TyingStep& from, const TyingStep& to, double minDistance);
 
+/// The working part of an open rope over a tying sequence: the end that moves between the steps (as a step
+/// sheet shades it apart from the standing part) and how much of the rope goes with it.
+struct WorkingPart {
+    std::string objectId;
+    /// Which end works: the last sphere's (true) or the first's.
+    bool atLastPoint = false;
+    /// The working part's share of the rope's length, from that end (0.25 to 0.7).
+    double fraction = 0.0;
+};
+
+/// One per open rope of the steps whose points go somewhere new between steps: the end whose points went
+/// farthest in all (each step's distance from the rope as it lay before, so that a rope sliding along
+/// itself does not count, summed over the sequence), and the stretch from that end whose points went at
+/// least a fifth as far as the end. Ropes that do not move, closed ropes and cloth have none.
+std::vector<WorkingPart> workingParts(const std::vector<TyingStep>& steps);
+
 } // namespace ou::steps

@@ -6,13 +6,17 @@
 #include "knot/Identify.h"
 #include "steps/TyingSteps.h"
 
+#include <QDir>
+#include <QElapsedTimer>
 #include <QGuiApplication>
 #include <QImage>
+#include <QImageReader>
 #include <QProcess>
 #include <QStandardPaths>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUrl>
 
 using namespace ou;
 
@@ -102,6 +106,65 @@ int pixelsNear(const QImage& image, const QColor& color) {
         }
     }
     return n;
+}
+
+/// Two straight ropes crossing at right angles in the middle: red along x on the ground (under), blue along y
+/// over it. With `moveRedEnd`, a first step where the red rope's left end lies elsewhere: that end works.
+Scene crossingSteps(bool moveRedEnd) {
+    Scene s;
+    const auto rope = [](const std::string& id, const std::string& colour, Vec3 from, Vec3 to) {
+        SceneObject o;
+        o.id = o.name = id;
+        o.color = colour;
+        Rope r;
+        r.radius = 0.5;
+        for (int i = 0; i <= 80; ++i) {
+            r.points.push_back(from + (to - from) * (double(i) / 80.0));
+        }
+        o.shape = r;
+        return o;
+    };
+    s.objects = {rope("red", "#d62728", Vec3(-10, 0, 0.5), Vec3(10, 0, 0.5)),
+                 rope("blue", "#1f77b4", Vec3(0, -10, 1.5), Vec3(0, 10, 1.5))};
+    TyingStep crossed = steps::capture(s, "Crossed");
+    if (moveRedEnd) {
+        TyingStep before = crossed;
+        auto& points = before.objects[0].rope().points;
+        for (std::size_t i = 0; i < 30; ++i) {
+            points[i].y() -= 6.0 * double(30 - i) / 30.0;
+        }
+        before.caption = "The red end below";
+        s.steps = {before, crossed};
+    } else {
+        s.steps = {crossed};
+    }
+    return s;
+}
+
+int colourDistance(const QColor& a, const QColor& b) {
+    return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue());
+}
+
+/// The row (or column) of the image holding the most pixels near `colour`, below the text band.
+int busiestLine(const QImage& image, const QColor& colour, bool rows) {
+    int best = -1, most = -1;
+    const int lines = rows ? image.height() : image.width(), across = rows ? image.width() : image.height();
+    for (int k = rows ? image.height() * 3 / 10 : 0; k < lines; ++k) {
+        int n = 0;
+        for (int j = rows ? 0 : image.height() * 3 / 10; j < across; ++j) {
+            n += colourDistance(rows ? image.pixelColor(j, k) : image.pixelColor(k, j), colour) < 40;
+        }
+        if (n > most) {
+            most = n;
+            best = k;
+        }
+    }
+    return best;
+}
+
+/// The one picture an export wrote (a null image when it wrote none or several).
+QImage onlyImage(const std::vector<std::filesystem::path>& files) {
+    return files.size() == 1 ? QImage(QString::fromStdString(files[0].string())) : QImage();
 }
 
 } // namespace
@@ -284,7 +347,9 @@ private Q_SLOTS:
         const Scene s = overhandSteps();
         QTemporaryDir dir;
         const QString pdf = dir.filePath("sheet.pdf");
-        QCOMPARE(writeSteps("pdf", s, pdf.toStdString()), std::string());
+        exporters::StepSheetOptions perPage;
+        perPage.columns = perPage.rows = 1;
+        QCOMPARE(writeSteps("pdf", s, pdf.toStdString(), perPage), std::string());
         QCOMPARE(pdfPages(pdf), 3);
         const QString text = pdfText(pdf);
         for (const TyingStep& step : s.steps) {
@@ -293,7 +358,6 @@ private Q_SLOTS:
         QVERIFY(text.contains("Step 1") && text.contains("Step 3"));
         // The grid layout: 3 steps in a 2 x 2 grid fit on one page; a 1 x 2 grid needs two.
         exporters::StepSheetOptions grid;
-        grid.grid = true;
         grid.columns = 2;
         grid.rows = 2;
         QCOMPARE(writeSteps("pdf", s, pdf.toStdString(), grid), std::string());
@@ -313,11 +377,14 @@ private Q_SLOTS:
     }
 
     void pngPerStepShowsTheRope() {
+        // Today's thin lines (--style line), whose arrows are the only dark grey.
         const Scene s = overhandSteps();
         QTemporaryDir dir;
         std::vector<std::filesystem::path> files;
         const auto base = std::filesystem::path(dir.path().toStdString()) / "step.png";
-        QCOMPARE(writeSteps("png", s, base, {}, &files), std::string());
+        exporters::StepSheetOptions lines;
+        lines.style = exporters::DrawingStyle::Line;
+        QCOMPARE(writeSteps("png", s, base, lines, &files), std::string());
         QCOMPARE(files.size(), std::size_t(3));
         QCOMPARE(files[0].filename().string(), std::string("step-01.png"));
         const QColor rope(QString::fromStdString(s.objects[0].color));
@@ -331,7 +398,7 @@ private Q_SLOTS:
         // Steps 1 and 2 move the rope on: they carry an arrow (dark grey); the last step has none.
         const QColor arrow(40, 40, 40);
         QVERIFY(pixelsNear(QImage(QString::fromStdString(files[0].string())), arrow) > 20);
-        exporters::StepSheetOptions plain;
+        exporters::StepSheetOptions plain = lines;
         plain.arrows = false;
         QCOMPARE(writeSteps("png", s, base, plain), std::string());
         const int withArrow = pixelsNear(QImage(QString::fromStdString(files[0].string())), arrow);
@@ -345,7 +412,9 @@ private Q_SLOTS:
         QTemporaryDir dir;
         std::vector<std::filesystem::path> files;
         const auto base = std::filesystem::path(dir.path().toStdString()) / "step.png";
-        QCOMPARE(writeSteps("png", s, base, {}, &files), std::string());
+        exporters::StepSheetOptions lines; // each rope in its own colour all along
+        lines.style = exporters::DrawingStyle::Line;
+        QCOMPARE(writeSteps("png", s, base, lines, &files), std::string());
         QCOMPARE(files.size(), s.steps.size());
         const QImage last(QString::fromStdString(files.back().string()));
         for (const SceneObject& rope : s.objects) {
@@ -405,6 +474,259 @@ private Q_SLOTS:
         QVERIFY(!std::filesystem::exists(file));
         QVERIFY(!exporters::createStepsExporter("doc"));
         QVERIFY(!writeSteps("png", s, file).empty());
+    }
+
+    void bandsHaveAnOutlineAndACleanGapWhereTheyPassUnder() {
+        const Scene s = crossingSteps(false);
+        QTemporaryDir dir;
+        std::vector<std::filesystem::path> files;
+        QCOMPARE(writeSteps("png", s, std::filesystem::path(dir.path().toStdString()) / "x.png", {}, &files),
+                 std::string());
+        const QImage image = onlyImage(files);
+        QVERIFY(!image.isNull());
+        const QColor red("#d62728"), blue("#1f77b4"), outline(24, 24, 24), white(Qt::white);
+        const int row = busiestLine(image, red, true), column = busiestLine(image, blue, false);
+        QVERIFY(row > 0 && column > 0);
+        // The band is wide: the red rope's colour fills many rows round its centreline, edged in the outline.
+        int redRows = 0;
+        for (int y = row - 30; y <= row + 30; ++y) {
+            redRows += colourDistance(image.pixelColor(column / 2, y), red) < 40;
+        }
+        QVERIFY2(redRows >= 8, qPrintable(QString::number(redRows)));
+        int edge = row;
+        while (edge > 0 && colourDistance(image.pixelColor(column / 2, edge), outline) >= 60) {
+            --edge;
+        }
+        QVERIFY2(row - edge < 30, "no outline above the red band");
+        // At the crossing the blue band lies on top, and along the red centreline the red stops short of
+        // it: from the blue band outwards the outline, then white, then red again.
+        QVERIFY(colourDistance(image.pixelColor(column, row), blue) < 60);
+        for (const int direction : {-1, 1}) {
+            int x = column;
+            while (colourDistance(image.pixelColor(x, row), red) >= 40 && std::abs(x - column) < 200) {
+                x += direction;
+            }
+            int whites = 0, outlines = 0;
+            for (int k = column; k != x; k += direction) {
+                whites += colourDistance(image.pixelColor(k, row), white) < 30;
+                outlines += colourDistance(image.pixelColor(k, row), outline) < 60;
+            }
+            QVERIFY2(whites >= 2 && outlines >= 1,
+                     qPrintable(
+                         QString("side %1: %2 white, %3 outline").arg(direction).arg(whites).arg(outlines)));
+        }
+        // The line style draws the same crossing thin: far fewer red pixels across the rope.
+        exporters::StepSheetOptions lines;
+        lines.style = exporters::DrawingStyle::Line;
+        QCOMPARE(
+            writeSteps("png", s, std::filesystem::path(dir.path().toStdString()) / "y.png", lines, &files),
+            std::string());
+        const QImage thin = onlyImage(files);
+        int thinRows = 0;
+        for (int y = row - 30; y <= row + 30; ++y) {
+            thinRows += colourDistance(thin.pixelColor(column / 2, y), red) < 40;
+        }
+        QVERIFY2(thinRows < redRows, qPrintable(QString("%1 and %2 rows").arg(thinRows).arg(redRows)));
+    }
+
+    void theWorkingEndIsStrongerThanTheStandingPart() {
+        const Scene s = crossingSteps(true);
+        const auto parts = steps::workingParts(s.steps);
+        QCOMPARE(parts.size(), std::size_t(1)); // the blue rope does not move
+        QCOMPARE(parts[0].objectId, std::string("red"));
+        QVERIFY(!parts[0].atLastPoint); // the first point's end moved
+        QVERIFY(parts[0].fraction >= 0.25 && parts[0].fraction <= 0.7);
+        QTemporaryDir dir;
+        std::vector<std::filesystem::path> files;
+        QCOMPARE(writeSteps("png", s, std::filesystem::path(dir.path().toStdString()) / "w.png", {}, &files),
+                 std::string());
+        const QImage last(QString::fromStdString(files.back().string()));
+        const QColor red("#d62728");
+        const int row = busiestLine(last, red, true), column = busiestLine(last, QColor("#1f77b4"), false);
+        // Left of the crossing the working end in the rope's colour; far right the standing part, paler (the
+        // band's colour half way to white), across the band's rows round its centreline.
+        const QColor pale =
+            QColor::fromRgbF(float(0.5 * (red.redF() + 1.0)), float(0.5 * (red.greenF() + 1.0)),
+                             float(0.5 * (red.blueF() + 1.0)));
+        const auto nearestAcross = [&](int x, const QColor& colour) {
+            int best = 1000;
+            for (int y = row - 15; y <= row + 15; ++y) {
+                best = std::min(best, colourDistance(last.pixelColor(x, y), colour));
+            }
+            return best;
+        };
+        const int leftX = column / 4, rightX = column + (last.width() - column) * 3 / 4;
+        QVERIFY2(nearestAcross(leftX, red) < 30, qPrintable(QString::number(nearestAcross(leftX, red))));
+        QVERIFY2(nearestAcross(rightX, red) > 100, qPrintable(QString::number(nearestAcross(rightX, red))));
+        QVERIFY2(nearestAcross(rightX, pale) < 30, qPrintable(QString::number(nearestAcross(rightX, pale))));
+        // The overhand knot's working end is the one on the left in the first step, as its caption says.
+        const Scene overhand = example("overhand-steps.ovu");
+        const auto overhandParts = steps::workingParts(overhand.steps);
+        QCOMPARE(overhandParts.size(), std::size_t(1));
+        const auto& first = overhand.steps[0].objects[0].rope().points;
+        QCOMPARE(overhandParts[0].atLastPoint, first.back().x() < first.front().x());
+    }
+
+    void theAutomaticGridFitsTheStepsOnFewReadablePages() {
+        QCOMPARE(exporters::automaticGrid(1, 1.3).columns * exporters::automaticGrid(1, 1.3).rows, 1);
+        for (const double aspect : {0.6, 1.0, 1.5, 2.2}) {
+            for (const std::size_t steps : {2, 3, 7, 12, 20}) {
+                const exporters::SheetGrid g = exporters::automaticGrid(steps, aspect);
+                const std::size_t perPage = std::size_t(g.columns * g.rows);
+                QVERIFY2(perPage >= 1 && perPage <= 2 * steps + 1, qPrintable(QString::number(perPage)));
+                // Never a page per step when more fit: 7 steps of an ordinary aspect take one or two pages.
+                if (steps == 7 && aspect <= 1.5) {
+                    QVERIFY2((steps + perPage - 1) / perPage <= 2,
+                             qPrintable(QString("%1 x %2").arg(g.columns).arg(g.rows)));
+                }
+            }
+        }
+        // The overhand knot's seven steps: one page by default, seven with --grid 1x1.
+        const Scene s = example("overhand-steps.ovu");
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath("auto.pdf");
+        QCOMPARE(writeSteps("pdf", s, pdf.toStdString()), std::string());
+        QCOMPARE(pdfPages(pdf), 1);
+        exporters::StepSheetOptions single;
+        single.columns = single.rows = 1;
+        QCOMPARE(writeSteps("pdf", s, pdf.toStdString(), single), std::string());
+        QCOMPARE(pdfPages(pdf), 7);
+        QVERIFY(pdfText(pdf).contains("Out over the top of the loop"));
+    }
+
+    void gifAnimatesTheTyingFrameByFrame() {
+        const Scene s = example("overhand-steps.ovu");
+        QTemporaryDir dir;
+        const auto file = std::filesystem::path(dir.path().toStdString()) / "tying.gif";
+        exporters::StepSheetOptions options;
+        options.framesBetweenSteps = 5;
+        options.imageWidth = 400;
+        QElapsedTimer timer;
+        timer.start();
+        std::vector<std::filesystem::path> files;
+        QCOMPARE(writeSteps("gif", s, file, options, &files), std::string());
+        qInfo("GIF of %d steps, %d px wide: %lld bytes in %lld ms", int(s.steps.size()), options.imageWidth,
+              qint64(std::filesystem::file_size(file)), timer.elapsed());
+        QCOMPARE(files.size(), std::size_t(1));
+        QVERIFY2(QImageReader::supportedImageFormats().contains("gif"), "Qt's gif plugin is needed");
+        QImageReader reader(QString::fromStdString(file.string()), "gif");
+        const int expected = int(s.steps.size()) + int(s.steps.size() - 1) * 5;
+        QCOMPARE(reader.imageCount(), expected);
+        QCOMPARE(reader.loopCount(), -1);
+        const QColor rope(QString::fromStdString(s.objects[0].color));
+        QImage previous;
+        int holds = 0, moves = 0, changed = 0;
+        for (int k = 0; k < expected; ++k) {
+            QImage frame;
+            QVERIFY2(reader.read(&frame),
+                     qPrintable(QString("frame %1: %2").arg(k).arg(reader.errorString())));
+            QCOMPARE(frame.width(), 400);
+            const int delay = reader.nextImageDelay();
+            holds += delay >= 1500;
+            moves += delay == 100; // 0.6 s over the 6 gaps between 5 pictures
+            QVERIFY2(pixelsNear(frame, rope) > 100, qPrintable(QString("frame %1 shows no rope").arg(k)));
+            changed += !previous.isNull() && frame != previous;
+            previous = frame;
+        }
+        QCOMPARE(holds, int(s.steps.size()));
+        QCOMPARE(moves, expected - int(s.steps.size()));
+        QVERIFY2(changed >= expected - 2, qPrintable(QString::number(changed))); // the rope moves every frame
+    }
+
+    void htmlShowsTheRopeIn3DWithoutTheNetwork() {
+        const Scene s = example("overhand-steps.ovu");
+        QTemporaryDir dir;
+        const QString page = dir.filePath("tying.html");
+        QElapsedTimer timer;
+        timer.start();
+        QCOMPARE(writeSteps("html", s, page.toStdString()), std::string());
+        QFile f(page);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QString html = QString::fromUtf8(f.readAll());
+        qInfo("HTML page of %d steps: %lld bytes in %lld ms", int(s.steps.size()), f.size(), timer.elapsed());
+        // Everything inline: no script, style or picture fetched from anywhere.
+        // (three.js's own text names URLs in comments and XML namespaces; what would fetch is a tag's
+        // attribute or a style's url.)
+        for (const char* fetch : {"<script[^>]*\\bsrc\\s*=", "<link", "<img", "<iframe",
+                                  "url\\(\\s*['\"]?https?:", "<[a-z]+[^>]*\\bhref\\s*=\\s*['\"]?https?:"}) {
+            QVERIFY2(!html.contains(QRegularExpression(fetch, QRegularExpression::CaseInsensitiveOption)),
+                     fetch);
+        }
+        QCOMPARE(html.count("<script>"), 4);
+        QVERIFY(html.contains("OrbitControls") && html.contains("WebGLRenderer"));
+        for (const TyingStep& step : s.steps) {
+            QVERIFY(html.contains(QString::fromStdString(step.caption)));
+        }
+        // Headless Chromium draws it: the last step's rope in its colour (the tube lit, so by its hue).
+        const QString chromium = QStandardPaths::findExecutable("chromium");
+        QVERIFY2(!chromium.isEmpty(), "chromium is needed (scripts/setup installs it)");
+        const QString shot = dir.filePath("shot.png");
+        QProcess p;
+        p.start(chromium, {"--headless", "--no-sandbox", "--use-angle=swiftshader",
+                           "--enable-unsafe-swiftshader", "--disable-gpu-sandbox", "--hide-scrollbars",
+                           "--screenshot=" + shot, "--window-size=800,600", "--virtual-time-budget=3000",
+                           "--user-data-dir=" + dir.filePath("profile"),
+                           QUrl::fromLocalFile(page).toString() + "#step=7"});
+        QVERIFY(p.waitForFinished(test::processTimeoutMs));
+        const QImage image(shot);
+        QVERIFY2(!image.isNull(), qPrintable(QString::fromUtf8(p.readAllStandardError()).right(2000)));
+        const QColor rope(QString::fromStdString(s.objects[0].color));
+        int ropePixels = 0;
+        for (int y = 0; y < image.height() * 85 / 100; ++y) {
+            for (int x = 0; x < image.width(); ++x) {
+                const QColor c = image.pixelColor(x, y);
+                ropePixels += c.hsvSaturation() > 90 && std::abs(c.hsvHue() - rope.hsvHue()) < 15;
+            }
+        }
+        QVERIFY2(ropePixels > 3000, qPrintable(QString("%1 pixels of the rope").arg(ropePixels)));
+    }
+
+    void cliRefusesBadStylesAndFormats() {
+        const QString scene = QString(OVERUNDER_EXAMPLES_DIR) + "/overhand-steps.ovu";
+        QTemporaryDir dir;
+        const auto run = [&](const QStringList& args) {
+            QProcess p;
+            p.start(OVERUNDER_CLI, args);
+            p.waitForFinished(test::processTimeoutMs);
+            return std::pair(p.exitCode(), QString::fromUtf8(p.readAllStandardError()));
+        };
+        const QString out = dir.filePath("out.gif");
+        auto [code, message] = run({"steps", scene, "--format", "gif", "--style", "foo", "-o", out});
+        QCOMPARE(code, 2);
+        QVERIFY2(message.contains("--style is band or line"), qPrintable(message));
+        std::tie(code, message) = run({"steps", scene, "--format", "bmp", "-o", dir.filePath("out.bmp")});
+        QCOMPARE(code, 2);
+        QVERIFY2(message.contains("unknown format 'bmp'") && message.contains("gif") &&
+                     message.contains("html"),
+                 qPrintable(message));
+        std::tie(code, message) = run({"steps", scene, "--format", "gif", "--frames", "2", "-o", out});
+        QCOMPARE(code, 2);
+        std::tie(code, message) = run({"steps", scene, "--format", "gif", "--grid", "2x2", "-o", out});
+        QCOMPARE(code, 2);
+        QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty()); // nothing written
+        for (const char* format : {"gif", "html"}) {
+            std::tie(code, message) = run({"steps", QString(OVERUNDER_EXAMPLES_DIR) + "/trefoil.ovu",
+                                           "--format", format, "-o", dir.filePath("t")});
+            QCOMPARE(code, 1);
+            QVERIFY(message.contains("no tying steps"));
+        }
+        std::tie(code, message) =
+            run({"steps", scene, "--format", "gif", "--frames", "5", "--width", "300", "-o", out});
+        QCOMPARE(code, 0);
+        QCOMPARE(QImageReader(out, "gif").imageCount(), 7 + 6 * 5);
+        // export: --style chooses lines or bands for pictures only.
+        const QString trefoil = QString(OVERUNDER_EXAMPLES_DIR) + "/trefoil.ovu";
+        std::tie(code, message) =
+            run({"export", trefoil, "--format", "png", "--style", "foo", "-o", dir.filePath("k.png")});
+        QCOMPARE(code, 2);
+        std::tie(code, message) =
+            run({"export", trefoil, "--format", "tikz", "--style", "band", "-o", dir.filePath("k.tikz")});
+        QCOMPARE(code, 2);
+        QVERIFY(!QFileInfo::exists(dir.filePath("k.png")) && !QFileInfo::exists(dir.filePath("k.tikz")));
+        std::tie(code, message) =
+            run({"export", trefoil, "--format", "svg", "--style", "band", "-o", dir.filePath("k.svg")});
+        QCOMPARE(code, 0);
+        QVERIFY(QSvgRenderer(dir.filePath("k.svg")).isValid());
     }
 
     void cliSteps() {

@@ -26,6 +26,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QImageReader>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -536,15 +537,39 @@ private Q_SLOTS:
             return f.open(QIODevice::ReadOnly) ? int(f.readAll().count("/Type /Page\n")) : -1;
         };
         StepsExport choice = dialog.choice();
+        QCOMPARE(choice.options.style, exporters::DrawingStyle::Band);
+        choice.path = dir.filePath("automatic.pdf");
+        QCOMPARE(window_->exportSteps(choice), QString());
+        QCOMPARE(pages(dir.filePath("automatic.pdf")), 1); // the seven steps fit on one page
         choice.path = dir.filePath("one-per-page.pdf");
+        choice.options.columns = 1;
+        choice.options.rows = 1;
         QCOMPARE(window_->exportSteps(choice), QString());
         choice.path = dir.filePath("grid.pdf");
-        choice.options.grid = true;
         choice.options.columns = 2;
         choice.options.rows = 2;
         QCOMPARE(window_->exportSteps(choice), QString());
         const int single = pages(dir.filePath("one-per-page.pdf")), grid = pages(dir.filePath("grid.pdf"));
         QVERIFY2(single == 7 && grid == 2, qPrintable(QString("%1 and %2 pages").arg(single).arg(grid)));
+        // Every registered format is offered; the GIF and the HTML page are written through the same path.
+        QCOMPARE(dialog.formatBox()->count(), int(exporters::stepsExporterNames().size()));
+        dialog.formatBox()->setCurrentIndex(dialog.formatBox()->findData("gif"));
+        QVERIFY(dialog.fileField()->path().endsWith("/overhand-steps-sheet.gif"));
+        QVERIFY(dialog.styleBox()->isEnabled());
+        StepsExport gif = dialog.choice();
+        QCOMPARE(gif.format, std::string("gif"));
+        gif.path = dir.filePath("tying.gif");
+        gif.options.framesBetweenSteps = 5;
+        gif.options.imageWidth = 300;
+        QCOMPARE(window_->exportSteps(gif), QString());
+        QCOMPARE(QImageReader(gif.path, "gif").imageCount(), 7 + 6 * 5);
+        dialog.formatBox()->setCurrentIndex(dialog.formatBox()->findData("html"));
+        QVERIFY(dialog.fileField()->path().endsWith("/overhand-steps-sheet.html"));
+        QVERIFY(!dialog.styleBox()->isEnabled()); // the page shows the rope in 3D
+        StepsExport html = dialog.choice();
+        html.path = dir.filePath("tying.html");
+        QCOMPARE(window_->exportSteps(html), QString());
+        QVERIFY(QFileInfo(html.path).size() > 500000); // three.js inlined
         // The last step's edits undone: no steps, greyed again.
         window_->document()->reset(test::loadExample("trefoil.ovu"), {});
         QVERIFY(!exportSteps->isEnabled());

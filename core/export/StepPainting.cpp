@@ -1,0 +1,374 @@
+#include "export/StepPainting.h"
+
+#include "export/Bands.h"
+
+#include <QtCore/QCoreApplication>
+#include <QtGui/QFontMetricsF>
+#include <QtGui/QGuiApplication>
+#include <QtGui/QPainter>
+#include <QtGui/QPainterPath>
+#include <algorithm>
+#include <cmath>
+
+namespace ou::exporters::detail {
+
+using steps::MotionArrow;
+
+namespace {
+
+/// The colour of the arrows and of their heads.
+const QColor arrowColor(40, 40, 40);
+
+Scene sceneOf(const std::vector<SceneObject>& objects) {
+    Scene scene;
+    scene.objects = objects;
+    return scene;
+}
+
+/// Per point of `strand`, whether it lies on the working part of `rope`: each point matched to the rope's
+/// nearest sphere, searched near the last match so that where the rope crosses itself the point keeps to
+/// its own strand.
+std::vector<bool> workingFlags(const knot::DrawnStrand& strand, const Rope& rope,
+                               const steps::WorkingPart& part) {
+    const std::size_t n = rope.points.size();
+    std::vector<double> s(n, 0.0);
+    for (std::size_t i = 1; i < n; ++i) {
+        s[i] = s[i - 1] + (rope.points[i] - rope.points[i - 1]).head<2>().norm();
+    }
+    const double total = n > 0 ? s.back() : 0.0;
+    const double boundary = part.atLastPoint ? total * (1.0 - part.fraction) : total * part.fraction;
+    std::vector<bool> flags;
+    std::optional<std::size_t> last;
+    for (const Vec2& p : strand.points) {
+        const std::size_t from = last ? (*last > 8 ? *last - 8 : 0) : 0;
+        const std::size_t to = last ? std::min(n, *last + 9) : n;
+        std::size_t nearest = from;
+        double best = INFINITY;
+        for (std::size_t i = from; i < to; ++i) {
+            const double d = (rope.points[i].head<2>() - p).squaredNorm();
+            if (d < best) {
+                best = d;
+                nearest = i;
+            }
+        }
+        last = nearest;
+        flags.push_back(n > 0 && (part.atLastPoint ? s[nearest] >= boundary : s[nearest] <= boundary));
+    }
+    return flags;
+}
+
+QColor colorOf(const StepPicture& step, const knot::DrawnStrand& strand) {
+    // As the view colours it: the rope's own colour, or the palette's by the rope's index.
+    if (strand.object >= 0 && strand.object < int(step.ropeColors.size())) {
+        const QColor own(QString::fromStdString(step.ropeColors[std::size_t(strand.object)]));
+        return own.isValid()
+                   ? own
+                   : QColor(QString::fromStdString(Scene::paletteColor(std::size_t(strand.object))));
+    }
+    const std::string& c = strand.component >= 0 && strand.component < int(step.drawing.colors.size())
+                               ? step.drawing.colors[std::size_t(strand.component)]
+                               : std::string();
+    const QColor component(QString::fromStdString(c));
+    return component.isValid() ? component
+                               : QColor(QString::fromStdString(
+                                     Scene::paletteColor(std::size_t(std::max(0, strand.component)))));
+}
+
+QFont textFont(double pixels, bool bold) {
+    QFont font(QStringLiteral("sans-serif"));
+    font.setPixelSize(std::max(1, int(std::lround(pixels))));
+    font.setBold(bold);
+    return font;
+}
+
+/// Where the world's (x, y) lands in the drawing area: the sheet's frame centred, y up.
+struct PageMap {
+    QPointF centre;
+    Vec2 mid;
+    double scale = 1.0;
+    QPointF operator()(const Vec2& w) const {
+        return {centre.x() + (w.x() - mid.x()) * scale, centre.y() - (w.y() - mid.y()) * scale};
+    }
+};
+
+/// Today's knot table look: thin lines in the ropes' colours.
+void paintLines(QPainter& painter, const StepPicture& step, const PageMap& page, double lineWidth) {
+    for (const knot::DrawnStrand& s : step.drawing.strands) {
+        if (s.points.size() < 2) {
+            continue;
+        }
+        QPainterPath path(page(s.points[0]));
+        for (std::size_t i = 1; i < s.points.size(); ++i) {
+            path.lineTo(page(s.points[i]));
+        }
+        painter.setPen(QPen(colorOf(step, s), lineWidth, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPath(path);
+    }
+}
+
+/// The ropes as bands of their width, the working part in the rope's colour and the standing part paler.
+void paintRopeBands(QPainter& painter, const Sheet& sheet, const StepPicture& step, const PageMap& page) {
+    BandStyle style;
+    style.width = std::max(2.0, 2.0 * sheet.radius * page.scale);
+    style.outline = std::max(1.0, 0.1 * style.width);
+    style.halo = std::max(1.0, 0.16 * style.width);
+    std::vector<BandStrand> bands;
+    for (std::size_t k = 0; k < step.drawing.strands.size(); ++k) {
+        const knot::DrawnStrand& s = step.drawing.strands[k];
+        BandStrand band{
+            colorOf(step, s), {}, k < step.working.size() ? step.working[k] : std::vector<bool>()};
+        for (const Vec2& w : s.points) {
+            band.points.push_back(page(w));
+        }
+        bands.push_back(std::move(band));
+    }
+    std::vector<QPointF> crossings;
+    for (const knot::CrossingMark& c : step.drawing.crossings) {
+        crossings.push_back(page(c.point));
+    }
+    paintBands(painter, bands, crossings, style);
+}
+
+/// Arrows: where the moving strand goes next, dashed along its way, with a head. In band style they are
+/// wider and cased in white, so that they read over the bands.
+void paintArrows(QPainter& painter, const StepPicture& step, const PageMap& page, double penWidth,
+                 double headLength, bool cased) {
+    for (const MotionArrow& a : step.arrows) {
+        std::vector<QPointF> way;
+        for (const Vec2& w : a.path.empty() ? std::vector<Vec2>{a.start, a.end} : a.path) {
+            const QPointF q = page(w);
+            if (way.empty() || std::hypot(q.x() - way.back().x(), q.y() - way.back().y()) >= 1.0) {
+                way.push_back(q);
+            }
+        }
+        double length = 0.0;
+        for (std::size_t k = 1; k < way.size(); ++k) {
+            length += std::hypot(way[k].x() - way[k - 1].x(), way[k].y() - way[k - 1].y());
+        }
+        if (way.size() < 2 || length < 1.0) {
+            continue;
+        }
+        const double head = std::min(length * 0.4, headLength);
+        // The head points along the way's last stretch of about its own length.
+        const QPointF to = way.back();
+        std::size_t last = 0; // the last point of the way before the head
+        for (std::size_t k = way.size() - 1; k-- > 0;) {
+            last = k;
+            if (std::hypot(to.x() - way[k].x(), to.y() - way[k].y()) >= head) {
+                break;
+            }
+        }
+        const QPointF back = way[last];
+        const QPointF d = to - back;
+        const double dl = std::hypot(d.x(), d.y());
+        if (!(dl > 0)) {
+            continue;
+        }
+        const QPointF u = d / dl, n(-u.y(), u.x());
+        QPainterPath dashed(way.front());
+        for (std::size_t k = 1; k <= last; ++k) {
+            dashed.lineTo(way[k]);
+        }
+        dashed.lineTo(to - u * head * 0.8);
+        const QPointF tri[3] = {to, to - u * head + n * head * 0.45, to - u * head - n * head * 0.45};
+        if (cased) {
+            painter.setPen(QPen(Qt::white, 2.5 * penWidth, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+            painter.setBrush(Qt::NoBrush);
+            painter.drawPath(dashed);
+            painter.setBrush(Qt::white);
+            painter.drawPolygon(tri, 3);
+        }
+        painter.setPen(QPen(arrowColor, penWidth, Qt::DashLine, Qt::RoundCap, Qt::RoundJoin));
+        painter.setBrush(Qt::NoBrush);
+        painter.drawPath(dashed);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(arrowColor);
+        painter.drawPolygon(tri, 3);
+    }
+}
+
+bool haveGuiApplication() {
+    return qobject_cast<QGuiApplication*>(QCoreApplication::instance()) != nullptr;
+}
+
+} // namespace
+
+std::optional<std::string> checkStepsInput(const Scene& scene, const StepSheetOptions& options) {
+    if (scene.steps.empty()) {
+        return "the scene has no tying steps (add steps in the app's Steps dock)";
+    }
+    if (!haveGuiApplication()) {
+        return "painting the step sheet needs a QGuiApplication (the app and overunder-cli create one)";
+    }
+    const bool automatic = options.columns == 0 && options.rows == 0;
+    if (!automatic && (options.columns < 1 || options.rows < 1 || options.columns > 64 || options.rows > 64 ||
+                       options.columns * options.rows > 64)) {
+        return "the grid must have between 1 and 64 cells (or 0 × 0 to choose one)";
+    }
+    if (options.imageWidth < 16 || options.imageWidth > 20000) {
+        return "the image width must be between 16 and 20000 pixels";
+    }
+    if (options.framesBetweenSteps < 5 || options.framesBetweenSteps > 60) {
+        return "an animation has 5 to 60 pictures between one step and the next";
+    }
+    if (!(options.holdSeconds >= 0.1 && options.holdSeconds <= 60.0) ||
+        !(options.moveSeconds >= 0.1 && options.moveSeconds <= 60.0)) {
+        return "an animation holds each step and moves between steps for 0.1 to 60 seconds";
+    }
+    return std::nullopt;
+}
+
+StepPicture pictureOf(const Sheet& sheet, const std::vector<SceneObject>& objects, std::string title,
+                      std::string caption) {
+    StepPicture picture;
+    picture.title = std::move(title);
+    picture.caption = std::move(caption);
+    picture.drawing = knot::drawDiagram(knot::buildDiagram(sceneOf(objects)), sheet.radius);
+    for (const SceneObject& o : objects) {
+        picture.ropeColors.push_back(o.color);
+    }
+    for (const knot::DrawnStrand& s : picture.drawing.strands) {
+        std::vector<bool> flags;
+        if (s.object >= 0 && s.object < int(objects.size()) && objects[std::size_t(s.object)].isRope()) {
+            const SceneObject& rope = objects[std::size_t(s.object)];
+            for (const steps::WorkingPart& part : sheet.workingParts) {
+                if (part.objectId == rope.id) {
+                    flags = workingFlags(s, rope.rope(), part);
+                }
+            }
+        }
+        picture.working.push_back(std::move(flags));
+    }
+    return picture;
+}
+
+Sheet prepareSheet(const Scene& scene, const StepSheetOptions& options) {
+    Sheet sheet;
+    sheet.style = options.style;
+    for (const TyingStep& step : scene.steps) {
+        sheet.radius = std::max(sheet.radius, knot::largestRopeRadius(sceneOf(step.objects)));
+    }
+    if (options.style == DrawingStyle::Band) {
+        sheet.workingParts = steps::workingParts(scene.steps);
+    }
+    bool framed = false;
+    auto include = [&](const Vec2& lo, const Vec2& hi) {
+        sheet.min = framed ? sheet.min.cwiseMin(lo) : lo;
+        sheet.max = framed ? sheet.max.cwiseMax(hi) : hi;
+        framed = true;
+    };
+    for (std::size_t i = 0; i < scene.steps.size(); ++i) {
+        const TyingStep& step = scene.steps[i];
+        StepPicture picture = pictureOf(sheet, step.objects, "Step " + std::to_string(i + 1), step.caption);
+        if (options.arrows && i + 1 < scene.steps.size()) {
+            picture.arrows =
+                steps::motionArrows(step, scene.steps[i + 1], options.arrowThreshold * sheet.radius);
+        }
+        sheet.steps.push_back(std::move(picture));
+    }
+    // The frame: the last step that has a drawing, every crossing and every arrow, and a margin.
+    for (auto it = sheet.steps.rbegin(); it != sheet.steps.rend(); ++it) {
+        if (!it->drawing.strands.empty()) {
+            include(it->drawing.min, it->drawing.max);
+            break;
+        }
+    }
+    for (const StepPicture& picture : sheet.steps) {
+        for (const knot::CrossingMark& c : picture.drawing.crossings) {
+            include(c.point, c.point);
+        }
+        for (const MotionArrow& a : picture.arrows) {
+            include(a.start.cwiseMin(a.end), a.start.cwiseMax(a.end)); // the path holds both, when it is set
+            for (const Vec2& w : a.path) {
+                include(w, w);
+            }
+        }
+    }
+    if (!framed) {
+        sheet.min = Vec2(-1, -1);
+        sheet.max = Vec2(1, 1);
+    } else {
+        const Vec2 margin = Vec2::Constant(3.0 * sheet.radius);
+        sheet.min -= margin;
+        sheet.max += margin;
+    }
+    return sheet;
+}
+
+double textBandHeight(const Sheet& sheet, const StepText& text, double width) {
+    const QFontMetricsF title(textFont(text.title, true)), caption(textFont(text.caption, false));
+    double tallest = 0.0;
+    for (const StepPicture& step : sheet.steps) {
+        const QRectF wrapped = caption.boundingRect(QRectF(0, 0, std::max(1.0, width), 1e6),
+                                                    Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap,
+                                                    QString::fromStdString(step.caption));
+        tallest = std::max(tallest, wrapped.height());
+    }
+    return title.height() + 0.25 * text.caption + tallest + 0.6 * text.caption;
+}
+
+double stepPictureHeight(const Sheet& sheet, double width, double band) {
+    const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
+    return band + width * size.y() / size.x();
+}
+
+void paintStep(QPainter& painter, const Sheet& sheet, const StepPicture& step, const QRectF& box,
+               const StepText& text, double band) {
+    // The number, bold, and the caption under it, wrapped to the box.
+    const QFont titleFont = textFont(text.title, true), captionFont = textFont(text.caption, false);
+    const double titleHeight = QFontMetricsF(titleFont).height();
+    painter.setPen(Qt::black);
+    painter.setFont(titleFont);
+    painter.drawText(QRectF(box.left(), box.top(), box.width(), titleHeight),
+                     Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(step.title));
+    painter.setFont(captionFont);
+    const double captionTop = box.top() + titleHeight + 0.25 * text.caption;
+    painter.drawText(
+        QRectF(box.left(), captionTop, box.width(), std::max(0.0, box.top() + band - captionTop)),
+        Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, QString::fromStdString(step.caption));
+
+    const QRectF area(box.left(), box.top() + band, box.width(), std::max(1.0, box.height() - band));
+    const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
+    const double margin = 0.05;
+    PageMap page;
+    page.scale = std::min(area.width() / size.x(), area.height() / size.y()) * (1.0 - 2.0 * margin);
+    page.centre = area.center();
+    page.mid = 0.5 * (sheet.min + sheet.max);
+    const double lineWidth = std::max(1.0, 0.9 * sheet.radius * page.scale);
+
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setClipRect(area);
+    // Bottom up: what the ropes lie on or round (the fixed objects to come, drawn in grey first), the ropes,
+    // then the arrows of where they go next.
+    if (sheet.style == DrawingStyle::Band) {
+        paintRopeBands(painter, sheet, step, page);
+        const double width = 2.0 * sheet.radius * page.scale;
+        paintArrows(painter, step, page, std::max(1.5, 0.16 * width), std::max(4.0, 1.4 * width), true);
+    } else {
+        paintLines(painter, step, page, lineWidth);
+        paintArrows(painter, step, page, std::max(1.0, 0.4 * lineWidth), 4.0 * lineWidth, false);
+    }
+    painter.restore();
+}
+
+std::vector<QRgb> sheetColors(const Sheet& sheet) {
+    std::vector<QRgb> colors{qRgb(255, 255, 255), qRgb(0, 0, 0), BandStyle{}.outlineColor.rgb(),
+                             arrowColor.rgb()};
+    for (const StepPicture& step : sheet.steps) {
+        for (const knot::DrawnStrand& s : step.drawing.strands) {
+            const QColor c = colorOf(step, s);
+            if (std::find(colors.begin(), colors.end(), c.rgb()) != colors.end()) {
+                continue;
+            }
+            colors.push_back(c.rgb());
+            for (const QColor& shade : bandColors(c)) {
+                colors.push_back(shade.rgb());
+            }
+        }
+    }
+    return colors;
+}
+
+} // namespace ou::exporters::detail
