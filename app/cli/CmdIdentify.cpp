@@ -40,6 +40,13 @@ int runIdentify(const Args& args) {
     if (!id.jones.empty()) {
         std::cout << "  Jones   " << id.jones << "\n  HOMFLY  " << id.homfly << "\n";
     }
+    for (const knot::FixtureLinking& l : id.fixtureLinking) {
+        std::string ropes;
+        for (const std::string& r : l.ropes) {
+            ropes += (ropes.empty() ? "" : ", ") + r;
+        }
+        std::cout << "  " << ropes << " round " << l.fixture << ": linking number " << l.value << "\n";
+    }
     if (!id.note.empty()) {
         std::cout << "  " << id.note << "\n";
     }

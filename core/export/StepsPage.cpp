@@ -4,7 +4,9 @@
 // The page asks the network for nothing.
 
 #include "export/Exporter.h"
+
 #include "export/StepPainting.h"
+#include "model/Fixture.h"
 #include "steps/TyingSteps.h"
 
 #include <QtCore/QFile>
@@ -32,17 +34,25 @@ nlohmann::json objectJson(const SceneObject& o, std::size_t index) {
     const QColor own(QString::fromStdString(o.color));
     j["color"] = own.isValid() ? o.color : Scene::paletteColor(index);
     j["id"] = o.id;
+    // A fixture is drawn as the tube that stands for it: a rod's or ring's chain of spheres, a post's axis.
+    Rope standIn;
+    if (o.isFixed()) {
+        const Fixture& f = o.fixture();
+        standIn = f.kind == FixtureKind::Post ? Rope{f.radius, false, fixtureAxis(f, f.height), 0.0}
+                                              : fixtureAsRope(f);
+    }
     std::vector<double> flat;
-    for (const Vec3& p : o.points()) {
+    for (const Vec3& p : o.isFixed() ? standIn.points : o.points()) {
         flat.push_back(rounded(p.x()));
         flat.push_back(rounded(p.y()));
         flat.push_back(rounded(p.z()));
     }
     j["points"] = flat;
-    if (o.isRope()) {
+    if (o.isRope() || o.isFixed()) {
+        const Rope& rope = o.isFixed() ? standIn : o.rope();
         j["kind"] = "rope";
-        j["radius"] = o.rope().radius;
-        j["closed"] = o.rope().closed;
+        j["radius"] = rope.radius;
+        j["closed"] = rope.closed;
     } else {
         j["kind"] = "cloth";
         j["thickness"] = o.cloth().thickness;

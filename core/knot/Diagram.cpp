@@ -1,5 +1,7 @@
 #include "knot/Diagram.h"
 
+#include "model/Fixture.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -316,9 +318,9 @@ void DiagramBuilder::orderPassages() {
     }
 }
 
-/// Whether an object stays out of the diagram: not a rope, or inactive or hidden and not asked for.
+/// Whether an object stays out of the diagram: a cloth, or inactive or hidden and not asked for.
 bool leftOut(const SceneObject& o, const DiagramOptions& options) {
-    return !o.isRope() || (!o.active && !options.includeInactive) || (!o.visible && !options.includeHidden);
+    return o.isCloth() || (!o.active && !options.includeInactive) || (!o.visible && !options.includeHidden);
 }
 
 /// The box of the ropes in the diagram and their largest radius.
@@ -333,6 +335,10 @@ RopeBox ropeBox(const Scene& scene, const DiagramOptions& options) {
     for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
         const SceneObject& o = scene.objects[oi];
         if (leftOut(o, options)) {
+            continue;
+        }
+        if (o.isFixed()) {
+            out.box.add(objectBounds(o)); // its closure goes round it too
             continue;
         }
         const Rope& rope = o.rope();
@@ -350,7 +356,7 @@ std::vector<OpenRope> addRopes(const Scene& scene, const DiagramOptions& options
     std::vector<OpenRope> open;
     for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
         const SceneObject& o = scene.objects[oi];
-        if (leftOut(o, options)) {
+        if (leftOut(o, options) || o.isFixed()) {
             continue;
         }
         const Rope& rope = o.rope();
@@ -580,6 +586,105 @@ void closeOpenRopes(const Scene& scene, const DiagramOptions& options, const Rop
     addClosedOpenRopes(scene, open, partnersOf(pairs), arcs, circle, eps, builder);
 }
 
+/// A fixture as a component, closed far outside the picture so that a hitch is a link: a ring as its tube's
+/// centre circle; a rod as its axis, continued level beyond both ends past everything and closed below
+/// everything; a post as its axis continued down below everything and closed from its top round the outside.
+void addFixtures(const Scene& scene, const DiagramOptions& options, const RopeBox& box, double eps,
+                 DiagramBuilder& builder) {
+    const ClosingCircle circle = closingCircle(box);
+    const double far = 4.0 * circle.radius + circle.extent;
+    const double below = -1000.0 * circle.extent;
+    const Vec2& centre = circle.centre;
+    for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
+        const SceneObject& o = scene.objects[oi];
+        if (!o.isFixed() || leftOut(o, options)) {
+            continue;
+        }
+        Fixture f = o.fixture();
+        std::vector<Vec3> pts;
+        std::vector<PointSource> src;
+        const auto own = [&](const Vec3& p) {
+            src.push_back({int(oi), int(pts.size())});
+            pts.push_back(p);
+        };
+        const auto closing = [&](const Vec3& p) {
+            pts.push_back(p);
+            src.push_back({-1, -1});
+        };
+        // Round the outside at height z, from angle a to angle b counterclockwise.
+        const auto roundOutside = [&](double a, double b, double z) {
+            while (b <= a) {
+                b += 2.0 * std::numbers::pi;
+            }
+            const int n = std::max(4, int(std::ceil(48.0 * (b - a) / (2.0 * std::numbers::pi))));
+            for (int i = 1; i < n; ++i) {
+                const double t = a + (b - a) * i / n;
+                closing(Vec3(centre.x() + far * std::cos(t), centre.y() + far * std::sin(t), z));
+            }
+        };
+        if (f.kind == FixtureKind::Ring) {
+            // A ring seen edge on projects to a segment: tilted within its tube (the core circle moves less
+            // than half the tube, through nothing), it projects to a thin ellipse.
+            const double least = std::min(0.5, 0.5 * f.tube / f.radius);
+            Vec3 n = f.normal.normalized();
+            if (std::abs(n.z()) < least) {
+                const Vec2 h = n.head<2>().normalized();
+                n = Vec3(h.x() * std::sqrt(1.0 - least * least), h.y() * std::sqrt(1.0 - least * least),
+                         n.z() < 0 ? -least : least);
+            }
+            f.normal = n;
+            for (const Vec3& p : fixtureAxis(f, 0.5 * f.tube)) {
+                own(p);
+            }
+        } else if (f.kind == FixtureKind::Rod &&
+                   (f.points[1] - f.points[0]).head<2>().norm() > 1e-9 * circle.extent) {
+            const Vec3 &from = f.points[0], &to = f.points[1];
+            const Vec2 u = (to - from).head<2>().normalized();
+            for (const Vec3& p : fixtureAxis(f, f.radius)) {
+                own(p);
+            }
+            const Vec2 endB = to.head<2>() + far * u, endA = from.head<2>() - far * u;
+            closing(Vec3(endB.x(), endB.y(), to.z()));
+            const Vec2 outB = endB + circle.step * u, outA = endA - circle.step * u;
+            closing(Vec3(outB.x(), outB.y(), below));
+            const auto angle = [&](const Vec2& p) {
+                return std::atan2(p.y() - centre.y(), p.x() - centre.x());
+            };
+            roundOutside(angle(outB), angle(outA), below);
+            closing(Vec3(outA.x(), outA.y(), below));
+            closing(Vec3(endA.x(), endA.y(), from.z()));
+        } else {
+            // A post, or a rod standing upright: its axis continued down through the ground, and from its top
+            // a closing arc level with the top out to beyond everything, down below everything and back in
+            // under the post's foot. The arc is drawn slanted across the post's inside so that the axis does
+            // not project to a point. The ropes' own closing arcs run above the top and pass over it: a
+            // rope's closure does not count as a turn round the post, only what lies round it below its top
+            // does.
+            const Vec2 c = f.points[0].head<2>();
+            const Vec2 d(1.0, 0.0);
+            const double inside = 0.5 * f.tubeRadius();
+            const double top =
+                f.kind == FixtureKind::Post ? f.height : std::max(f.points[0].z(), f.points[1].z());
+            own(Vec3(c.x() - inside, c.y(), below));
+            own(Vec3(c.x() + inside, c.y(), top));
+            const Vec2 toward = c + (far - (c - centre).dot(d)) * d;
+            closing(Vec3(toward.x(), toward.y(), top));
+            const auto angle = [&](const Vec2& p) {
+                return std::atan2(p.y() - centre.y(), p.x() - centre.x());
+            };
+            const Vec2 back = c - (far + (c - centre).dot(d)) * d;
+            roundOutside(angle(toward), angle(back), top);
+            closing(Vec3(back.x(), back.y(), top));
+            const Vec2 down = back - circle.step * d;
+            closing(Vec3(down.x(), down.y(), below));
+        }
+        dropProjectedDuplicates(pts, src, eps, true);
+        if (pts.size() >= 3) {
+            builder.addClosedChain(std::move(pts), std::move(src), o.id, o.color);
+        }
+    }
+}
+
 } // namespace
 
 Diagram buildDiagram(const Scene& scene, const DiagramOptions& options) {
@@ -591,6 +696,7 @@ Diagram buildDiagram(const Scene& scene, const DiagramOptions& options) {
     if (!open.empty()) {
         closeOpenRopes(scene, options, ropes, eps, open, builder);
     }
+    addFixtures(scene, options, ropes, eps, builder);
     builder.findCrossings();
     builder.orderPassages();
     return std::move(builder.diagram);

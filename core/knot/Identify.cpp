@@ -1197,7 +1197,27 @@ KnotIdentification identify(const Diagram& diagram, const IdentifyOptions& optio
 }
 
 KnotIdentification identify(const Scene& scene, const IdentifyOptions& options) {
-    return identify(buildDiagram(scene, options.diagram), options);
+    const Diagram diagram = buildDiagram(scene, options.diagram);
+    KnotIdentification id = identify(diagram, options);
+    // The components that are fixtures, and the turns of every other component round each.
+    const auto isFixture = [&](const DiagramComponent& c) {
+        const SceneObject* o = c.objectIds.empty() ? nullptr : scene.find(c.objectIds.front());
+        return o != nullptr && o->isFixed();
+    };
+    for (std::size_t f = 0; f < diagram.components.size(); ++f) {
+        if (!isFixture(diagram.components[f])) {
+            continue;
+        }
+        for (std::size_t r = 0; r < diagram.components.size(); ++r) {
+            if (r == f || isFixture(diagram.components[r])) {
+                continue;
+            }
+            id.fixtureLinking.push_back({diagram.components[f].objectIds.front(),
+                                         diagram.components[r].objectIds,
+                                         diagram.linkingNumber(int(r), int(f))});
+        }
+    }
+    return id;
 }
 
 std::vector<TableKnot> rolfsenTable() {

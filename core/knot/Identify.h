@@ -60,6 +60,15 @@ struct LinkingNumber {
     int value = 0;
 };
 
+/// How many times a rope goes round a fixed object: the linking number of the rope's component (the ropes
+/// joined outside the picture) with the object's (closed far outside the picture).
+struct FixtureLinking {
+    std::string fixture;
+    /// The ropes of the component, in order.
+    std::vector<std::string> ropes;
+    int value = 0;
+};
+
 struct KnotIdentification {
     int components = 0;
     /// Crossings of the diagram as drawn.
@@ -68,6 +77,8 @@ struct KnotIdentification {
     int simplifiedCrossings = 0;
     int writhe = 0;
     std::vector<LinkingNumber> linkingNumbers;
+    /// With fixed objects in the scene: for each rope component and each fixture, the turns round it.
+    std::vector<FixtureLinking> fixtureLinking;
     /// Polynomials as text (see Invariants.h); the Jones and HOMFLY-PT polynomials of the simplified diagram
     /// (they are invariants), the bracket of the diagram as drawn. Empty when not computed.
     std::string jones, homfly, bracket;

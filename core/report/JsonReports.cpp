@@ -138,7 +138,12 @@ nlohmann::json identifyJson(const knot::KnotIdentification& id) {
     for (const knot::LinkingNumber& l : id.linkingNumbers) {
         lk.push_back({{"components", {l.a + 1, l.b + 1}}, {"value", l.value}});
     }
+    nlohmann::json turns = nlohmann::json::array();
+    for (const knot::FixtureLinking& l : id.fixtureLinking) {
+        turns.push_back({{"fixture", l.fixture}, {"ropes", l.ropes}, {"linking_number", l.value}});
+    }
     return {{"components", id.components},
+            {"fixtures", turns},
             {"crossings", id.crossings},
             {"simplified_crossings", id.simplifiedCrossings},
             {"writhe", id.writhe},

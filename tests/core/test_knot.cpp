@@ -16,6 +16,8 @@
 #include <QtCore/QProcess>
 #include <QtCore/QTemporaryDir>
 #include <QtTest/QtTest>
+#include <algorithm>
+#include <numbers>
 
 using namespace ou;
 using namespace ou::test;
@@ -55,6 +57,100 @@ class TestKnot : public QObject {
     Q_OBJECT
 
 private Q_SLOTS:
+    void hitchesAreLinksWithTheirFixtures() {
+        // A rope laid once round a post (its two ends running off to the left), a rope taken once round a
+        // rail (over it, down behind, under it and up in front), and the same ropes only passing by: the
+        // turns round each fixture are the linking numbers identify reports; passing by, over or under is
+        // none.
+        const double r = 0.5;
+        Scene scene;
+        SceneObject post;
+        post.id = post.name = "post";
+        Fixture p;
+        p.kind = FixtureKind::Post;
+        p.points = {Vec3(0, 0, 0)};
+        p.radius = 1.0;
+        p.height = 6.0;
+        post.shape = p;
+        scene.objects.push_back(post);
+        // In along y = -1.55 to below the post, almost once round it counterclockwise (330°, climbing a
+        // rope's width), and out to the left over the way in.
+        std::vector<Vec3> round;
+        for (double x = -10; x < 0; x += 0.25) {
+            round.emplace_back(x, -1.55, r);
+        }
+        for (int i = 0; i <= 55; ++i) {
+            const double a = -0.5 * std::numbers::pi + (330.0 / 180.0) * std::numbers::pi * i / 55;
+            round.emplace_back(1.55 * std::cos(a), 1.55 * std::sin(a), r + 2.0 * r * i / 55);
+        }
+        const Vec3 last = round.back();
+        for (int i = 1; i <= 40; ++i) {
+            const double t = i / 40.0;
+            round.emplace_back(last.x() + t * (-10 - last.x()), last.y() + t * (-3 - last.y()), 3 * r);
+        }
+        SceneObject rope;
+        rope.id = rope.name = "rope";
+        rope.shape = Rope{r, false, round, 0.0};
+        scene.objects.push_back(rope);
+        knot::KnotIdentification id = knot::identify(scene);
+        QCOMPARE(id.components, 2);
+        QCOMPARE(id.fixtureLinking.size(), std::size_t(1));
+        QCOMPARE(id.fixtureLinking[0].fixture, std::string("post"));
+        QCOMPARE(id.fixtureLinking[0].ropes, std::vector<std::string>{"rope"});
+        QCOMPARE(std::abs(id.fixtureLinking[0].value), 1);
+        // Round the other way (its mirror image): the other sign.
+        const int once = id.fixtureLinking[0].value;
+        for (Vec3& q : round) {
+            q.y() = -q.y();
+        }
+        scene.objects[1].rope().points = round;
+        QCOMPARE(knot::identify(scene).fixtureLinking[0].value, -once);
+        // Passing by the post, or two ropes lying apart whose ends the closure joins round the post: no turn,
+        // and not linked.
+        scene.objects[1].rope().points = {Vec3(-5, -2, r), Vec3(0, -2, r), Vec3(5, -2, r)};
+        id = knot::identify(scene);
+        QCOMPARE(id.fixtureLinking[0].value, 0);
+        QCOMPARE(QString::fromStdString(id.knot), QStringLiteral("unlink"));
+        SceneObject other = scene.objects[1];
+        other.id = other.name = "other";
+        other.rope().points = {Vec3(-5, 2, r), Vec3(0, 2, r), Vec3(5, 2, r)};
+        scene.objects.push_back(other);
+        id = knot::identify(scene);
+        QCOMPARE(id.fixtureLinking.size(), std::size_t(1));
+        QCOMPARE(id.fixtureLinking[0].value, 0);
+
+        // A rail 3 above the ground along y; a rope over it, under it, and once round it. The rope's ends are
+        // closed above everything, the rail below: a rope draped over the rail goes round it no times, one
+        // lying under it once (lift its ends and the rail hangs in it).
+        Scene rail;
+        SceneObject bar;
+        bar.id = bar.name = "rail";
+        Fixture b;
+        b.kind = FixtureKind::Rod;
+        b.points = {Vec3(0, -8, 3), Vec3(0, 8, 3)};
+        b.radius = 0.8;
+        bar.shape = b;
+        rail.objects.push_back(bar);
+        rope.shape = Rope{r, false, {Vec3(-8, 0, r), Vec3(-1, 0, 4.3), Vec3(1, 0, 4.3), Vec3(8, 0, r)}, 0.0};
+        rail.objects.push_back(rope);
+        QCOMPARE(knot::identify(rail).fixtureLinking[0].value, 0);
+        rope.shape = Rope{r, false, {Vec3(-8, 0, r), Vec3(8, 0, r)}, 0.0};
+        rail.objects[1] = rope;
+        QCOMPARE(std::abs(knot::identify(rail).fixtureLinking[0].value), 1);
+        // Round it: in from the left, over the rail to the right, back under it, and over it again to
+        // the right.
+        rope.shape =
+            Rope{r,
+                 false,
+                 {Vec3(-8, -1, r), Vec3(-1, -1, 3.5), Vec3(1, -0.5, 4.3), Vec3(1.5, 0, 3), Vec3(1, 0.5, 1.5),
+                  Vec3(-1, 0.5, 1.5), Vec3(-1.5, 1, 3), Vec3(-1, 1.5, 3.5), Vec3(1, 1.5, 4.3), Vec3(8, 2, r)},
+                 0.0};
+        rail.objects[1] = rope;
+        id = knot::identify(rail);
+        QCOMPARE(std::abs(id.fixtureLinking[0].value), 1);
+        QCOMPARE(id.components, 2);
+    }
+
     void rightHandedTrefoilHasPositiveCrossings() {
         const Scene scene = torusKnotScene(3, false);
         const knot::Diagram d = knot::buildDiagram(scene);
