@@ -4,7 +4,6 @@
 // The page asks the network for nothing.
 
 #include "export/Exporter.h"
-
 #include "export/StepPainting.h"
 #include "model/Fixture.h"
 #include "steps/TyingSteps.h"
