@@ -5,6 +5,7 @@
 
 #include "export/Exporter.h"
 #include "export/StepPainting.h"
+#include "export/TextFormats.h"
 #include "model/Fixture.h"
 #include "steps/TyingSteps.h"
 
@@ -266,26 +267,6 @@ const char* const pageScript = R"js(
 })();
 )js";
 
-std::string htmlEscaped(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
-}
-
 class StepsPage : public StepsExporter {
 public:
     std::string name() const override { return "html"; }
@@ -330,7 +311,7 @@ protected:
         }
         std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                            "<meta name=\"generator\" content=\"Overunder\">\n<title>" +
-                           htmlEscaped(scene.steps.size() == 1 ? "Tying step" : "Tying steps") +
+                           detail::xmlEscaped(scene.steps.size() == 1 ? "Tying step" : "Tying steps") +
                            "</title>\n<style>" + pageStyle +
                            "</style>\n</head>\n<body>\n"
                            "<div id=\"view\"></div>\n"

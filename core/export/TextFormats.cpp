@@ -30,6 +30,14 @@ std::string fixed(double x, int digits) {
     return s;
 }
 
+std::string general(double x) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g", x);
+    return buf;
+}
+
+} // namespace
+
 std::string xmlEscaped(const std::string& text) {
     std::string out;
     for (const char c : text) {
@@ -49,14 +57,6 @@ std::string xmlEscaped(const std::string& text) {
     }
     return out;
 }
-
-std::string general(double x) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g", x);
-    return buf;
-}
-
-} // namespace
 
 std::string svgText(const Scene& scene, const ExportOptions& options) {
     const Picture p = layOut(scene, options, double(options.imageWidth));

@@ -9,6 +9,9 @@
 
 namespace ou::exporters::detail {
 
+/// The text with &, < and > written as XML (and HTML) entities, for element content.
+std::string xmlEscaped(const std::string& text);
+
 std::string svgText(const Scene& scene, const ExportOptions& options);
 std::string tikzText(const Scene& scene, const ExportOptions& options);
 std::string pdFileText(const Scene& scene, const ExportOptions& options);
