@@ -89,6 +89,16 @@ double positiveNumber(const Json& value, const std::string& path) {
     return x;
 }
 
+/// One coordinate of a point: a finite number no farther from the origin than a scene may span.
+double coordinate(const Json& value, const std::string& path) {
+    const double x = finiteNumber(value, path);
+    if (std::abs(x) > maxSceneCoordinate) {
+        fail(path, formatNumber(x) + " lies beyond the " + formatNumber(maxSceneCoordinate) +
+                       " scene units a scene may span");
+    }
+    return x;
+}
+
 Vec3 point(const Json& value, const std::string& path) {
     if (!value.is_array()) {
         fail(path, "expected a point [x, y, z], got " + typeName(value));
@@ -96,16 +106,8 @@ Vec3 point(const Json& value, const std::string& path) {
     if (value.size() != 3) {
         fail(path, "expected a point of 3 coordinates, got " + std::to_string(value.size()));
     }
-    const Vec3 p(finiteNumber(value[0], index(path, 0)), finiteNumber(value[1], index(path, 1)),
-                 finiteNumber(value[2], index(path, 2)));
-    for (int k = 0; k < 3; ++k) {
-        if (std::abs(p[k]) > maxSceneCoordinate) {
-            fail(index(path, std::size_t(k)), formatNumber(p[k]) + " lies beyond the " +
-                                                  formatNumber(maxSceneCoordinate) +
-                                                  " scene units a scene may span");
-        }
-    }
-    return p;
+    return Vec3(coordinate(value[0], index(path, 0)), coordinate(value[1], index(path, 1)),
+                coordinate(value[2], index(path, 2)));
 }
 
 const Json& array(const Json& object, const std::string& key, const std::string& path) {
@@ -287,15 +289,7 @@ Vec2 groundPoint(const Json& value, const std::string& path) {
                        (value.is_array() ? "an array of " + std::to_string(value.size()) + " numbers"
                                          : typeName(value)));
     }
-    const Vec2 p(finiteNumber(value[0], index(path, 0)), finiteNumber(value[1], index(path, 1)));
-    for (int k = 0; k < 2; ++k) {
-        if (std::abs(p[k]) > maxSceneCoordinate) {
-            fail(index(path, std::size_t(k)), formatNumber(p[k]) + " lies beyond the " +
-                                                  formatNumber(maxSceneCoordinate) +
-                                                  " scene units a scene may span");
-        }
-    }
-    return p;
+    return Vec2(coordinate(value[0], index(path, 0)), coordinate(value[1], index(path, 1)));
 }
 
 const Json& required(const Json& object, const std::string& key, const std::string& path) {
