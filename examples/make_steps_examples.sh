@@ -11,8 +11,9 @@
 # Each generator checks the final step with `identify` and writes nothing unless it is the named knot.
 set -euo pipefail
 
-cd "$(dirname "$0")/.."
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
 CLI=${1:-build/bin/overunder-cli}
+OUT=${OUT:-examples} # where the examples are written
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 
@@ -29,16 +30,31 @@ straight_rope() { # id name color N X0 X1 Y
     printf '      ]\n    }'
 }
 
-# straight_scene FILE "ID NAME COLOR N X0 X1 Y" ...: a scene of straight ropes (one quoted spec each).
+# A fixed object's JSON: post ID X Y RADIUS HEIGHT, rod ID X0,Y0,Z0 X1,Y1,Z1 RADIUS, ring ID X,Y,Z NX,NY,NZ R TUBE.
+post() { printf '    { "kind": "post", "id": "%s", "name": "Post", "center": [%s, %s], "radius": %s, "height": %s }' "$@"; }
+rod() { printf '    { "kind": "rod", "id": "%s", "name": "Rail", "from": [%s], "to": [%s], "radius": %s }' "$@"; }
+ring() {
+    printf '    { "kind": "ring", "id": "%s", "name": "Ring", "center": [%s], "normal": [%s], "radius": %s, "tube": %s }' "$@"
+}
+
+# straight_scene FILE "ID NAME COLOR N X0 X1 Y" ... ["post|rod|ring ARGS..."]: a scene of straight ropes (one
+# quoted spec each) and fixed objects (version 2 when there is one).
 straight_scene() {
-    local file=$1 spec first=1
+    local file=$1 spec first=1 version=1
     shift
+    for spec in "$@"; do
+        [[ $spec == post* || $spec == rod* || $spec == ring* ]] && version=2
+    done
     {
-        printf '{\n  "format": "overunder-scene",\n  "version": 1,\n  "objects": [\n'
+        printf '{\n  "format": "overunder-scene",\n  "version": %d,\n  "objects": [\n' "$version"
         for spec in "$@"; do
             ((first)) || printf ',\n'
             first=0
-            eval "straight_rope $spec"
+            if [[ $spec == post* || $spec == rod* || $spec == ring* ]]; then
+                eval "$spec"
+            else
+                eval "straight_rope $spec"
+            fi
         done
         printf '\n  ]\n}\n'
     } >"$file"
@@ -52,8 +68,13 @@ drag() {
     mv "$WORK/next.ovu" "$scene"
 }
 
-# step SCENE CAPTION: record the scene as the next tying step, in place.
+# step SCENE CAPTION: record the scene as the next tying step, in place, once `check` finds it whole.
 step() {
+    if ! "$CLI" check "$1" >"$WORK/check.txt"; then
+        echo "make_steps_examples.sh: the step \"$2\" is not whole:" >&2
+        cat "$WORK/check.txt" >&2
+        return 1
+    fi
     "$CLI" steps "$1" --add "$2" -o "$WORK/next.ovu" >/dev/null
     mv "$WORK/next.ovu" "$1"
 }
@@ -152,17 +173,33 @@ drags() {
     done
 }
 
-# check SCENE NAME "KNOTS": the last step must identify as one of KNOTS; then it becomes examples/NAME.ovu.
+# check SCENE NAME "KNOTS" [FIXTURE LINKING]: the last step must identify as one of KNOTS (and the rope's linking
+# number with FIXTURE be ±LINKING: its number of turns round it); then it becomes examples/NAME.ovu.
 check() {
-    local scene=$1 name=$2 knot
-    knot=$("$CLI" identify "$scene" --json | sed -n 's/.*"knot": "\([^"]*\)".*/\1/p')
+    local scene=$1 name=$2 knot linking
+    "$CLI" identify "$scene" --json >"$WORK/identify.json"
+    knot=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["knot"])' "$WORK/identify.json")
     if [[ " $3 " != *" $knot "* ]]; then
         echo "make_steps_examples.sh: $name gives $knot, not one of $3; nothing written" >&2
         return 1
     fi
-    cp "$scene" "examples/$name.ovu"
-    echo "examples/$name.ovu: $knot"
+    if (($# > 3)); then
+        linking=$(python3 -c 'import json, sys
+report = json.load(open(sys.argv[1]))
+print(",".join(str(abs(f["linking_number"])) for f in report.get("fixtures", []) if f["fixture"] == sys.argv[2]))' \
+            "$WORK/identify.json" "$4")
+        if [[ $linking != "$5" ]]; then
+            echo "make_steps_examples.sh: $name lies ${linking:-0} times round $4, not $5; nothing written" >&2
+            return 1
+        fi
+        knot="$knot, $linking round $4"
+    fi
+    cp "$scene" "$OUT/$name.ovu"
+    echo "$OUT/$name.ovu: $knot"
 }
+
+# Sourced (to try one generator: OUT=/tmp/x; source examples/make_steps_examples.sh; overhand), it stops here.
+[[ ${BASH_SOURCE[0]} == "$0" ]] || return 0
 
 overhand
 square_knot

@@ -13,8 +13,22 @@ function(overunder_add_test name)
         OVERUNDER_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
         OVERUNDER_CLI="$<TARGET_FILE:overunder-cli>")
     set_target_properties(${name} PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin/tests)
+    # The tests include their moc output themselves; the empty file AUTOMOC compiles needs no header (loading
+    # the precompiled one takes 3 s).
+    set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${name}_autogen/mocs_compilation.cpp
+                                TARGET_DIRECTORY ${name} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
     overunder_target_defaults(${name})
     add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+# One precompiled Precompiled.h per group of tests built with the same flags: made by the group's first
+# test, reused by the others.
+function(overunder_share_precompiled_header)
+    list(POP_FRONT ARGN first)
+    target_precompile_headers(${first} PRIVATE Precompiled.h)
+    foreach(name ${ARGN})
+        target_precompile_headers(${name} REUSE_FROM ${first})
+    endforeach()
 endfunction()
 
 # Every test is named here (a missing file fails the configure step); a new core/test_X.cpp or ui/test_X.cpp
@@ -41,6 +55,7 @@ foreach(name ${OVERUNDER_CORE_TESTS})
     overunder_add_test(${name} SOURCES core/${name}.cpp)
     add_dependencies(${name} overunder-cli)
 endforeach()
+overunder_share_precompiled_header(${OVERUNDER_CORE_TESTS})
 
 set(OVERUNDER_UI_TESTS
     test_autosave_kill
@@ -55,6 +70,7 @@ foreach(name ${OVERUNDER_UI_TESTS})
     overunder_add_test(${name} SOURCES ui/${name}.cpp LIBS overunder::ui)
     add_dependencies(${name} overunder-cli)
 endforeach()
+overunder_share_precompiled_header(${OVERUNDER_UI_TESTS})
 
 # The fuzz target's inputs as an ordinary test: every file in data/fuzz (each input that ever broke a reader)
 # through the scene loader, the mesh readers and the knot code readers (fuzz/fuzz_inputs.cpp).

@@ -41,6 +41,24 @@ inline SceneObject ropeObject(const std::string& id, std::vector<Vec3> points, d
     return o;
 }
 
+/// A fixed object (post, rod or ring) whose name is its id, grey as the format's default.
+inline SceneObject fixtureObject(const std::string& id, Fixture fixture) {
+    SceneObject o;
+    o.id = o.name = id;
+    o.color = "#9a9a9a";
+    o.shape = std::move(fixture);
+    return o;
+}
+
+/// A rail: a rod across y from −6 to 6, its axis `height` above the ground.
+inline Fixture rail(double height, double radius) {
+    Fixture f;
+    f.kind = FixtureKind::Rod;
+    f.points = {Vec3(0, -6, height), Vec3(0, 6, height)};
+    f.radius = radius;
+    return f;
+}
+
 /// A cloth object whose name is its id.
 inline SceneObject clothObject(const std::string& id, Cloth cloth, const std::string& color = "#3366cc") {
     SceneObject o;

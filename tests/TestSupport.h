@@ -12,6 +12,8 @@
 #include <QtCore/QString>
 #include <QtTest/QtTest>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace ou::test {
 
@@ -48,6 +50,16 @@ inline void compareGolden(const std::string& actual, const QString& folder, cons
 /// the same code paths are reached by the sample.
 inline int tableStride() {
     return qEnvironmentVariableIsSet("OVERUNDER_SANITIZED") ? 10 : 1;
+}
+
+/// Messages joined with "; " for a failing check's description (QVERIFY2 builds it even when the check
+/// passes, so it must not assume there is one).
+inline QString joined(const std::vector<std::string>& messages) {
+    QStringList out;
+    for (const std::string& m : messages) {
+        out << QString::fromStdString(m);
+    }
+    return out.join("; ");
 }
 
 /// How long a test waits for a process before calling it hung: long, as it is there to catch a hang, not to

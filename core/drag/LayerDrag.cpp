@@ -749,12 +749,14 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
     const ProjectedFractions& projected = projected_;
     const DepthDecision decision =
         dragDepth(scene_, projected, object_, point_, at.head<2>(), at.z(), target, options_.mode);
+    noteFixturesPassedOver(decision, target);
     physics::DragTarget drag;
     drag.object = object_;
     drag.point = point_;
     drag.target = Vec3(target.x(), target.y(), decision.depth);
     drag.intact = options_.intact;
     drag.passUnder = options_.mode == DragMode::Under;
+    drag.overFixtures = overFixtures_;
     std::vector<std::pair<int, DepthDecision>> heldDecisions; // of the advancing front
     if (options_.intact) {
         // The advancing front: points whose motion leads out of the object's own footprint.
@@ -839,6 +841,51 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
     }
     depth_ = decision.depth;
     return decision;
+}
+
+void LayerDrag::noteFixturesPassedOver(const DepthDecision& decision, const Vec2& target) {
+    const SceneObject& dragged = scene_.objects[std::size_t(object_)];
+    if (!dragged.isRope() || options_.intact) {
+        return;
+    }
+    // Per fixture passed over: the point of its stand-in chain nearest the target, and the chain's direction
+    // there; the crossing is the target's foot on that line.
+    std::vector<std::pair<int, int>> nearest; // fixture object, stand-in sphere
+    for (const FractionRef& f : decision.passesOver) {
+        const SceneObject& o = scene_.objects[std::size_t(f.object)];
+        if (!o.isFixed()) {
+            continue;
+        }
+        const Rope chain = fixtureAsRope(o.fixture());
+        auto it =
+            std::find_if(nearest.begin(), nearest.end(), [&](const auto& n) { return n.first == f.object; });
+        if (it == nearest.end()) {
+            nearest.emplace_back(f.object, f.index);
+        } else if ((chain.points[std::size_t(f.index)].head<2>() - target).squaredNorm() <
+                   (chain.points[std::size_t(it->second)].head<2>() - target).squaredNorm()) {
+            it->second = f.index;
+        }
+    }
+    const double radius = dragged.rope().radius;
+    for (const auto& [fixture, index] : nearest) {
+        const Rope chain = fixtureAsRope(scene_.objects[std::size_t(fixture)].fixture());
+        const std::size_t n = chain.points.size();
+        const std::size_t i = std::size_t(index);
+        const std::size_t before = i > 0 ? i - 1 : (chain.closed ? n - 1 : i);
+        const std::size_t after = i + 1 < n ? i + 1 : (chain.closed ? 0 : i);
+        const Vec2 span = chain.points[after].head<2>() - chain.points[before].head<2>();
+        if (!(span.norm() > 0.0)) {
+            continue; // seen end on: nothing to slip under
+        }
+        const Vec2 along = span.normalized(), p = chain.points[i].head<2>();
+        const Vec2 at = p + along * (target - p).dot(along);
+        const bool known = std::any_of(overFixtures_.begin(), overFixtures_.end(), [&](const auto& c) {
+            return c.fixture == fixture && std::abs((at - c.at).dot(c.along)) < radius;
+        });
+        if (!known) {
+            overFixtures_.push_back({fixture, at, along});
+        }
+    }
 }
 
 physics::SettleReport LayerDrag::finish(const physics::SettleOptions& options) {

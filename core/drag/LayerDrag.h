@@ -137,6 +137,11 @@ private:
     std::vector<std::string> problems_;
     ProjectedFractions projected_;
     double depth_ = 0; // the dragged point's target depth in the last step
+    /// Where this drag passed the dragged rope over a rail or a ring (its followers are lifted over there).
+    std::vector<physics::DragTarget::FixtureCrossing> overFixtures_;
+
+    /// Adds the places where the dragged point, going to `target`, passes over a fixture.
+    void noteFixturesPassedOver(const DepthDecision& decision, const Vec2& target);
 };
 
 /// What `dragAlong` did.

@@ -88,7 +88,7 @@ std::vector<double> lengthsAlong(const std::vector<QPointF>& points) {
 BandStrand stretch(const BandStrand& s, const std::vector<double>& along, double a, double b) {
     a = std::max(a, 0.0);
     b = std::min(b, along.back());
-    BandStrand out{s.color, {}, {}};
+    BandStrand out{s.color, {}, {}, s.width};
     const auto pointAt = [&](double x, std::size_t& segment) {
         segment = 0;
         while (segment + 2 < along.size() && along[segment + 1] < x) {
@@ -164,30 +164,36 @@ std::vector<QColor> bandColors(const QColor& color) {
 }
 
 void paintBands(QPainter& painter, const std::vector<BandStrand>& strands,
-                const std::vector<QPointF>& crossings, const BandStyle& style) {
+                const std::vector<QPointF>& crossings, const BandStyle& ropeStyle) {
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing);
+    const auto styleOf = [&](const BandStrand& s) {
+        BandStyle own = ropeStyle;
+        own.width = s.width > 0.0 ? s.width : ropeStyle.width;
+        return own;
+    };
     std::vector<std::vector<double>> along;
     for (const BandStrand& s : strands) {
         along.push_back(lengthsAlong(s.points));
         if (s.points.size() < 2) {
             continue;
         }
-        strokeOutline(painter, s, style, Qt::RoundCap);
-        strokeFills(painter, s, style, true);
+        strokeOutline(painter, s, styleOf(s), Qt::RoundCap);
+        strokeFills(painter, s, styleOf(s), true);
     }
     // The over-strand again at each crossing, over a stretch as long as the under-strand's ends can reach
     // into it at a shallow angle, with its halo: a margin of page white between it and them. The stretch
     // stays a band's width and a half from the strand's own ends, where it may pass under another strand
     // whose band its halo would cut. The outline runs a little past the halo and the fill past the outline,
     // so that no seam shows where the stretch joins the band painted before.
-    const double reach = 2.0 * style.width, keepOff = 1.5 * style.width, overlap = 0.25 * style.width;
     for (const QPointF& c : crossings) {
-        const auto over = overPassage(strands, along, c, style.width / 3.0);
+        const auto over = overPassage(strands, along, c, ropeStyle.width / 3.0);
         if (!over) {
             continue;
         }
         const BandStrand& s = strands[over->strand];
+        const BandStyle style = styleOf(s);
+        const double reach = 2.0 * style.width, keepOff = 1.5 * style.width, overlap = 0.25 * style.width;
         const double length = along[over->strand].back();
         const double a = std::max(over->at - reach, std::min(keepOff, over->at));
         const double b = std::min(over->at + reach, std::max(length - keepOff, over->at));
@@ -202,6 +208,21 @@ void paintBands(QPainter& painter, const std::vector<BandStrand>& strands,
         strokeOutline(painter, stretch(s, along[over->strand], a - overlap, b + overlap), style, Qt::FlatCap);
         strokeFills(painter, stretch(s, along[over->strand], a - 2.0 * overlap, b + 2.0 * overlap), style,
                     false);
+    }
+    painter.restore();
+}
+
+void paintDiscs(QPainter& painter, const std::vector<BandDisc>& discs, const BandStyle& style) {
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    for (const BandDisc& d : discs) {
+        const auto fills = bandFills(d.color, true);
+        painter.setPen(QPen(style.outlineColor, style.outline));
+        painter.setBrush(fills.first);
+        painter.drawEllipse(d.centre, d.radius, d.radius);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(fills.second);
+        painter.drawEllipse(d.centre, 0.6 * d.radius, 0.6 * d.radius);
     }
     painter.restore();
 }

@@ -34,6 +34,15 @@ struct BandStrand {
     /// Per point: true where it is the rope's working part (the end that moves; painted in the rope's full
     /// colour), false on the standing part (paler). Empty: all of it working.
     std::vector<bool> working;
+    /// Its own width on the page where it is not the rope's (a rail's or a ring's tube); 0: the style's.
+    double width = 0.0;
+};
+
+/// A post seen from above: a disc of its radius, under the ropes that lie round it.
+struct BandDisc {
+    QColor color;
+    QPointF centre;
+    double radius = 1.0;
 };
 
 /// The two fills of a band of `color` on its working part ({band, highlight}) or its standing part.
@@ -50,5 +59,9 @@ std::vector<QColor> bandColors(const QColor& color);
 /// every strand passes over one it also passes under).
 void paintBands(QPainter& painter, const std::vector<BandStrand>& strands,
                 const std::vector<QPointF>& crossings, const BandStyle& style);
+
+/// Paint the posts as discs with the bands' outline and a paler top: first, so that the ropes lie round (or
+/// over) them.
+void paintDiscs(QPainter& painter, const std::vector<BandDisc>& discs, const BandStyle& style);
 
 } // namespace ou::exporters::detail

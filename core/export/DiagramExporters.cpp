@@ -90,7 +90,7 @@ void paintBandStrands(QPainter& painter, const detail::Picture& p) {
     style.halo = std::max(1.0, 0.16 * style.width);
     std::vector<detail::BandStrand> bands;
     for (const detail::Picture::Strand& s : p.strands) {
-        detail::BandStrand band{QColor(QString::fromStdString(s.color)), {}, {}};
+        detail::BandStrand band{QColor(QString::fromStdString(s.color)), {}, {}, s.width};
         for (const Vec2& q : s.points) {
             band.points.emplace_back(q.x(), q.y());
         }
@@ -100,6 +100,12 @@ void paintBandStrands(QPainter& painter, const detail::Picture& p) {
     for (const Vec2& c : p.crossings) {
         crossings.emplace_back(c.x(), c.y());
     }
+    std::vector<detail::BandDisc> discs;
+    for (const detail::Picture::Disc& d : p.discs) {
+        discs.push_back(
+            {QColor(QString::fromStdString(d.color)), QPointF(d.centre.x(), d.centre.y()), d.radius});
+    }
+    detail::paintDiscs(painter, discs, style);
     detail::paintBands(painter, bands, crossings, style);
 }
 
@@ -110,6 +116,13 @@ void paint(QPainter& painter, const detail::Picture& p, DrawingStyle style) {
     if (style == DrawingStyle::Band) {
         paintBandStrands(painter, p);
     } else {
+        // A post as a disc of its colour edged with a thin line, under the strands.
+        for (const detail::Picture::Disc& d : p.discs) {
+            const QColor color(QString::fromStdString(d.color));
+            painter.setPen(QPen(color.darker(160), 0.5 * p.lineWidth));
+            painter.setBrush(color);
+            painter.drawEllipse(QPointF(d.centre.x(), d.centre.y()), d.radius, d.radius);
+        }
         for (const detail::Picture::Strand& s : p.strands) {
             QPainterPath path(QPointF(s.points[0].x(), s.points[0].y()));
             for (std::size_t i = 1; i < s.points.size(); ++i) {

@@ -76,15 +76,29 @@ Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidt
                     (drawing.max.y() + margin - w.y()) * p.scale);
     };
     const double tolerance = 0.02 * drawing.gap;
+    for (const SceneObject& o : scene.objects) {
+        const bool drawn =
+            (o.active || options.diagram.includeInactive) && (o.visible || options.diagram.includeHidden);
+        if (drawn && o.isFixed() && o.fixture().kind == FixtureKind::Post) {
+            p.discs.push_back({page(o.fixture().points[0].head<2>()), o.fixture().radius * p.scale, o.color});
+        }
+    }
     for (const knot::DrawnStrand& s : drawing.strands) {
+        const SceneObject* object = s.object >= 0 && s.object < int(scene.objects.size())
+                                        ? &scene.objects[std::size_t(s.object)]
+                                        : nullptr;
+        const Fixture* fixture = object && object->isFixed() ? &object->fixture() : nullptr;
+        if (fixture && fixture->kind == FixtureKind::Post) {
+            continue;
+        }
         std::string color = s.component < int(p.colors.size()) ? p.colors[s.component] : std::string();
-        if (s.object >= 0 && s.object < int(scene.objects.size())) {
-            color = scene.objects[s.object].color;
+        if (object) {
+            color = object->color;
         }
         if (color.size() != 7 || color[0] != '#') {
             color = Scene::paletteColor(std::size_t(s.component));
         }
-        Picture::Strand out{s.component, color, {}};
+        Picture::Strand out{s.component, color, {}, fixture ? 2.0 * fixture->tubeRadius() * p.scale : 0.0};
         for (const Vec2& w : simplified(s.points, tolerance)) {
             out.points.push_back(page(w));
         }

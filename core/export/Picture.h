@@ -22,8 +22,17 @@ struct Picture {
         /// "#rrggbb": the colour of the rope the strand belongs to.
         std::string color;
         std::vector<Vec2> points;
+        /// The band's own width on the page where it is not a rope's (a rail's or a ring's tube), else 0.
+        double width = 0.0;
     };
     std::vector<Strand> strands;
+    /// The posts seen from above (their axes are not strands): discs on the page.
+    struct Disc {
+        Vec2 centre;
+        double radius = 1.0;
+        std::string color;
+    };
+    std::vector<Disc> discs;
     struct Label {
         Vec2 at;
         std::string text;

@@ -9,6 +9,7 @@
 #include <QtGui/QPainterPath>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ou::exporters::detail {
 
@@ -57,6 +58,35 @@ std::vector<bool> workingFlags(const knot::DrawnStrand& strand, const Rope& rope
     return flags;
 }
 
+/// The box of each rope's stretch between its first and last crossing (StepPicture::knotBox).
+std::optional<std::pair<Vec2, Vec2>> knottedBox(const knot::Diagram& diagram,
+                                                const std::vector<SceneObject>& objects) {
+    std::vector<std::pair<int, int>> stretch(objects.size(), {std::numeric_limits<int>::max(), -1});
+    for (const knot::Crossing& c : diagram.crossings) {
+        for (const knot::StrandPoint& at : {c.over, c.under}) {
+            const knot::DiagramComponent& component = diagram.components[std::size_t(at.component)];
+            const knot::PointSource& source = component.sources[std::size_t(at.segment)];
+            if (source.object >= 0 && objects[std::size_t(source.object)].isRope()) {
+                auto& [first, last] = stretch[std::size_t(source.object)];
+                first = std::min(first, source.sphere);
+                last = std::max(last, source.sphere + 1);
+            }
+        }
+    }
+    std::optional<std::pair<Vec2, Vec2>> box;
+    for (std::size_t k = 0; k < objects.size(); ++k) {
+        if (!objects[k].isRope()) {
+            continue;
+        }
+        const std::vector<Vec3>& points = objects[k].rope().points;
+        for (int i = std::max(0, stretch[k].first); i <= stretch[k].second && i < int(points.size()); ++i) {
+            const Vec2 p = points[std::size_t(i)].head<2>();
+            box = box ? std::pair(box->first.cwiseMin(p), box->second.cwiseMax(p)) : std::pair(p, p);
+        }
+    }
+    return box;
+}
+
 QColor colorOf(const StepPicture& step, const knot::DrawnStrand& strand) {
     // As the view colours it: the rope's own colour, or the palette's by the rope's index.
     if (strand.object >= 0 && strand.object < int(step.ropeColors.size())) {
@@ -93,15 +123,19 @@ struct PageMap {
 
 /// Today's knot table look: thin lines in the ropes' colours.
 void paintLines(QPainter& painter, const StepPicture& step, const PageMap& page, double lineWidth) {
-    for (const knot::DrawnStrand& s : step.drawing.strands) {
+    for (std::size_t k = 0; k < step.drawing.strands.size(); ++k) {
+        const knot::DrawnStrand& s = step.drawing.strands[k];
         if (s.points.size() < 2) {
             continue;
         }
+        // A rail or a ring as thick, against its tube's width, as a rope's line is against the rope's.
+        const double width =
+            k < step.widths.size() && step.widths[k] > 0.0 ? 0.45 * step.widths[k] * page.scale : lineWidth;
         QPainterPath path(page(s.points[0]));
         for (std::size_t i = 1; i < s.points.size(); ++i) {
             path.lineTo(page(s.points[i]));
         }
-        painter.setPen(QPen(colorOf(step, s), lineWidth, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        painter.setPen(QPen(colorOf(step, s), width, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         painter.setBrush(Qt::NoBrush);
         painter.drawPath(path);
     }
@@ -116,8 +150,10 @@ void paintRopeBands(QPainter& painter, const Sheet& sheet, const StepPicture& st
     std::vector<BandStrand> bands;
     for (std::size_t k = 0; k < step.drawing.strands.size(); ++k) {
         const knot::DrawnStrand& s = step.drawing.strands[k];
-        BandStrand band{
-            colorOf(step, s), {}, k < step.working.size() ? step.working[k] : std::vector<bool>()};
+        BandStrand band{colorOf(step, s),
+                        {},
+                        k < step.working.size() ? step.working[k] : std::vector<bool>(),
+                        k < step.widths.size() ? step.widths[k] * page.scale : 0.0};
         for (const Vec2& w : s.points) {
             band.points.push_back(page(w));
         }
@@ -128,6 +164,17 @@ void paintRopeBands(QPainter& painter, const Sheet& sheet, const StepPicture& st
         crossings.push_back(page(c.point));
     }
     paintBands(painter, bands, crossings, style);
+}
+
+/// The posts as grey discs, under everything else.
+void paintPosts(QPainter& painter, const StepPicture& step, const PageMap& page, double outline) {
+    BandStyle style;
+    style.outline = outline;
+    std::vector<BandDisc> discs;
+    for (const StepPicture::Post& p : step.posts) {
+        discs.push_back({QColor(QString::fromStdString(p.color)), page(p.centre), p.radius * page.scale});
+    }
+    paintDiscs(painter, discs, style);
 }
 
 /// Arrows: where the moving strand goes next, dashed along its way, with a head. In band style they are
@@ -224,9 +271,27 @@ StepPicture pictureOf(const Sheet& sheet, const std::vector<SceneObject>& object
     StepPicture picture;
     picture.title = std::move(title);
     picture.caption = std::move(caption);
-    picture.drawing = knot::drawDiagram(knot::buildDiagram(sceneOf(objects)), sheet.radius);
+    const knot::Diagram diagram = knot::buildDiagram(sceneOf(objects));
+    picture.drawing = knot::drawDiagram(diagram, sheet.radius);
+    picture.knotBox = knottedBox(diagram, objects);
     for (const SceneObject& o : objects) {
         picture.ropeColors.push_back(o.color);
+        if (o.active && o.isFixed() && o.fixture().kind == FixtureKind::Post) {
+            picture.posts.push_back({o.fixture().points[0].head<2>(), o.fixture().radius, o.color});
+        }
+    }
+    const auto fixtureAt = [&](const knot::DrawnStrand& s) -> const Fixture* {
+        return s.object >= 0 && s.object < int(objects.size()) && objects[std::size_t(s.object)].isFixed()
+                   ? &objects[std::size_t(s.object)].fixture()
+                   : nullptr;
+    };
+    std::erase_if(picture.drawing.strands, [&](const knot::DrawnStrand& s) {
+        const Fixture* f = fixtureAt(s);
+        return f && f->kind == FixtureKind::Post;
+    });
+    for (const knot::DrawnStrand& s : picture.drawing.strands) {
+        const Fixture* f = fixtureAt(s);
+        picture.widths.push_back(f ? 2.0 * f->tubeRadius() : 0.0);
     }
     for (const knot::DrawnStrand& s : picture.drawing.strands) {
         std::vector<bool> flags;
@@ -267,16 +332,15 @@ Sheet prepareSheet(const Scene& scene, const StepSheetOptions& options) {
         }
         sheet.steps.push_back(std::move(picture));
     }
-    // The frame: the last step that has a drawing, every crossing and every arrow, and a margin.
-    for (auto it = sheet.steps.rbegin(); it != sheet.steps.rend(); ++it) {
-        if (!it->drawing.strands.empty()) {
-            include(it->drawing.min, it->drawing.max);
-            break;
-        }
-    }
+    // The frame: the knotted part of every step (loops and all, as a knot book draws it, the standing parts
+    // running out of the picture), the posts, every arrow, and a margin; the last step's whole drawing when
+    // nothing crosses and nothing moves.
     for (const StepPicture& picture : sheet.steps) {
-        for (const knot::CrossingMark& c : picture.drawing.crossings) {
-            include(c.point, c.point);
+        if (picture.knotBox) {
+            include(picture.knotBox->first, picture.knotBox->second);
+        }
+        for (const StepPicture::Post& p : picture.posts) {
+            include(p.centre - Vec2::Constant(p.radius), p.centre + Vec2::Constant(p.radius));
         }
         for (const MotionArrow& a : picture.arrows) {
             include(a.start.cwiseMin(a.end), a.start.cwiseMax(a.end)); // the path holds both, when it is set
@@ -285,11 +349,16 @@ Sheet prepareSheet(const Scene& scene, const StepSheetOptions& options) {
             }
         }
     }
+    for (auto it = sheet.steps.rbegin(); !framed && it != sheet.steps.rend(); ++it) {
+        if (!it->drawing.strands.empty()) {
+            include(it->drawing.min, it->drawing.max);
+        }
+    }
     if (!framed) {
         sheet.min = Vec2(-1, -1);
         sheet.max = Vec2(1, 1);
     } else {
-        const Vec2 margin = Vec2::Constant(3.0 * sheet.radius);
+        const Vec2 margin = Vec2::Constant(5.0 * sheet.radius);
         sheet.min -= margin;
         sheet.max += margin;
     }
@@ -340,13 +409,15 @@ void paintStep(QPainter& painter, const Sheet& sheet, const StepPicture& step, c
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setClipRect(area);
-    // Bottom up: what the ropes lie on or round (the fixed objects to come, drawn in grey first), the ropes,
+    // Bottom up: the posts the ropes lie round, the ropes (and the rails and rings they pass over and under),
     // then the arrows of where they go next.
     if (sheet.style == DrawingStyle::Band) {
+        paintPosts(painter, step, page, std::max(1.0, 0.2 * sheet.radius * page.scale));
         paintRopeBands(painter, sheet, step, page);
         const double width = 2.0 * sheet.radius * page.scale;
         paintArrows(painter, step, page, std::max(1.5, 0.16 * width), std::max(4.0, 1.4 * width), true);
     } else {
+        paintPosts(painter, step, page, std::max(1.0, 0.5 * lineWidth));
         paintLines(painter, step, page, lineWidth);
         paintArrows(painter, step, page, std::max(1.0, 0.4 * lineWidth), 4.0 * lineWidth, false);
     }
@@ -356,16 +427,21 @@ void paintStep(QPainter& painter, const Sheet& sheet, const StepPicture& step, c
 std::vector<QRgb> sheetColors(const Sheet& sheet) {
     std::vector<QRgb> colors{qRgb(255, 255, 255), qRgb(0, 0, 0), BandStyle{}.outlineColor.rgb(),
                              arrowColor.rgb()};
+    const auto add = [&](const QColor& c) {
+        if (std::find(colors.begin(), colors.end(), c.rgb()) != colors.end()) {
+            return;
+        }
+        colors.push_back(c.rgb());
+        for (const QColor& shade : bandColors(c)) {
+            colors.push_back(shade.rgb());
+        }
+    };
     for (const StepPicture& step : sheet.steps) {
         for (const knot::DrawnStrand& s : step.drawing.strands) {
-            const QColor c = colorOf(step, s);
-            if (std::find(colors.begin(), colors.end(), c.rgb()) != colors.end()) {
-                continue;
-            }
-            colors.push_back(c.rgb());
-            for (const QColor& shade : bandColors(c)) {
-                colors.push_back(shade.rgb());
-            }
+            add(colorOf(step, s));
+        }
+        for (const StepPicture::Post& p : step.posts) {
+            add(QColor(QString::fromStdString(p.color)));
         }
     }
     return colors;

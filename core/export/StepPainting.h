@@ -29,6 +29,19 @@ struct StepPicture {
     std::vector<steps::MotionArrow> arrows;
     /// Per strand of the drawing, per point: whether it lies on its rope's working part.
     std::vector<std::vector<bool>> working;
+    /// Per strand of the drawing, its width in scene units where it is not a rope's (a rail's or a ring's
+    /// tube: twice its radius), else 0.
+    std::vector<double> widths;
+    /// The posts, seen from above: discs (a post's axis is left out of the strands).
+    struct Post {
+        Vec2 centre = Vec2::Zero();
+        double radius = 1.0;
+        std::string color;
+    };
+    std::vector<Post> posts;
+    /// The box of the knotted part of the ropes, in world (x, y): per rope, the stretch from its first
+    /// crossing to its last (loops included, the standing parts beyond left out). None without crossings.
+    std::optional<std::pair<Vec2, Vec2>> knotBox;
 };
 
 struct Sheet {

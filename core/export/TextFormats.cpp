@@ -69,6 +69,11 @@ std::string svgText(const Scene& scene, const ExportOptions& options) {
          "crossing (" +
          std::to_string(p.gapCount) + " crossings).</desc>\n";
     s += "  <rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
+    for (const Picture::Disc& d : p.discs) {
+        s += "  <circle class=\"post\" cx=\"" + fixed(d.centre.x(), 2) + "\" cy=\"" + fixed(d.centre.y(), 2) +
+             "\" r=\"" + fixed(d.radius, 2) + "\" fill=\"" + d.color +
+             "\" stroke=\"#5c5c5c\" stroke-width=\"" + fixed(0.5 * p.lineWidth, 2) + "\"/>\n";
+    }
     s += "  <g fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\" stroke-width=\"" +
          fixed(p.lineWidth, 2) + "\">\n";
     for (const Picture::Strand& strand : p.strands) {
@@ -126,17 +131,28 @@ std::string tikzText(const Scene& scene, const ExportOptions& options) {
         const std::size_t k = std::size_t(it - palette.begin());
         return "ropecolor" + std::string(1, char('A' + k % 26)) + (k >= 26 ? std::to_string(k / 26) : "");
     };
-    for (const Picture::Strand& strand : p.strands) {
-        if (std::find(palette.begin(), palette.end(), strand.color) == palette.end()) {
-            palette.push_back(strand.color);
-            std::string hex = strand.color.substr(1);
+    const auto define = [&](const std::string& color) {
+        if (std::find(palette.begin(), palette.end(), color) == palette.end()) {
+            palette.push_back(color);
+            std::string hex = color.substr(1);
             for (char& ch : hex) {
                 ch = char(std::toupper(static_cast<unsigned char>(ch)));
             }
-            s += "\\definecolor{" + name(strand.color) + "}{HTML}{" + hex + "}\n";
+            s += "\\definecolor{" + name(color) + "}{HTML}{" + hex + "}\n";
         }
+    };
+    for (const Picture::Disc& d : p.discs) {
+        define(d.color);
+    }
+    for (const Picture::Strand& strand : p.strands) {
+        define(strand.color);
     }
     const double pt_per_cm = 72.27 / 2.54;
+    for (const Picture::Disc& d : p.discs) {
+        s += "\\filldraw[fill=" + name(d.color) +
+             ", draw=black!60, line width=" + fixed(0.5 * p.lineWidth * pt_per_cm, 2) + "pt] " +
+             pt(d.centre) + " circle (" + fixed(d.radius, 3) + ");\n";
+    }
     for (const Picture::Strand& strand : p.strands) {
         s += "\\draw[" + name(strand.color) + ", line width=" + fixed(p.lineWidth * pt_per_cm, 2) + "pt] " +
              pt(strand.points.front());

@@ -91,6 +91,36 @@ FixtureDistance fixtureDistance(const Fixture& fixture, const Vec3& p) {
     return {std::numeric_limits<double>::infinity(), Vec3::UnitZ()};
 }
 
+std::optional<double> restHeightOver(const Fixture& fixture, const Vec2& xy, double reach) {
+    SceneObject object;
+    object.shape = fixture;
+    const Bounds box = objectBounds(object);
+    if (!(reach > 0.0) || box.empty() || (xy.array() < box.min.head<2>().array() - reach).any() ||
+        (xy.array() > box.max.head<2>().array() + reach).any()) {
+        return std::nullopt;
+    }
+    // Down the vertical line from above the fixture, in steps a fifth of `reach` (nothing thinner than twice
+    // `reach` is missed: a fixture's tube is no thinner than that where a sphere is to rest on it), to the
+    // first height within `reach`; then halved down to a thousandth of `reach`.
+    const auto blocked = [&](double z) {
+        return fixtureDistance(fixture, Vec3(xy.x(), xy.y(), z)).distance < reach;
+    };
+    const double step = 0.2 * reach;
+    double free = box.max.z() + reach;
+    for (double z = free - step; z >= box.min.z() - reach; z -= step) {
+        if (blocked(z)) {
+            double hit = z;
+            while (free - hit > 1e-3 * reach) {
+                const double mid = 0.5 * (free + hit);
+                (blocked(mid) ? hit : free) = mid;
+            }
+            return free;
+        }
+        free = z;
+    }
+    return std::nullopt;
+}
+
 std::vector<Vec3> fixtureAxis(const Fixture& fixture, double spacing) {
     std::vector<Vec3> axis;
     const std::size_t needed = fixture.kind == FixtureKind::Rod ? 2 : 1;

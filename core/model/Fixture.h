@@ -5,6 +5,7 @@
 
 #include "model/Scene.h"
 
+#include <optional>
 #include <vector>
 
 namespace ou {
@@ -20,6 +21,11 @@ struct FixtureDistance {
 /// a cylinder with rounded ends (every point within `radius` of the segment between its ends), a ring a
 /// torus. A fixture without its placing points is infinitely far.
 FixtureDistance fixtureDistance(const Fixture& fixture, const Vec3& p);
+
+/// The height at which a sphere of contact radius `reach` centred over `xy` rests on top of the fixture (its
+/// centre `reach` from the surface, above all of it), or nothing where the vertical line through `xy` passes
+/// farther than `reach` from it.
+std::optional<double> restHeightOver(const Fixture& fixture, const Vec2& xy, double reach);
 
 /// The fixture's axis as a polyline of points (a ring's circle closed, its last point not repeating the
 /// first), at most `spacing` apart: a rod's segment, a ring's circle, a post's axis from the ground to its

@@ -1466,9 +1466,26 @@ void solveDistances(Simulator::State& s, DragStep& drag, int iteration, bool wit
     }
 }
 
+/// Whether sphere `i` of the dragged rope lies where the drag passed over fixture `k` (within a rope radius
+/// of the crossing along the fixture, and across it as far as it reaches): it is lifted over, not pushed out.
+bool liftedOver(const Simulator::State& s, const DragStep& drag, int k, std::size_t i) {
+    if (!drag.target || drag.rope < 0 || s.ropeOf[i] != drag.rope) {
+        return false;
+    }
+    for (const DragTarget::FixtureCrossing& c : drag.target->overFixtures) {
+        const Vec2 d = s.x[i].head<2>() - c.at;
+        if (c.fixture == k && std::abs(d.dot(c.along)) < s.size[i]) {
+            return true;
+        }
+    }
+    return false;
+}
+
 /// Rope spheres and cloth vertices against the fixtures: each point pushed out to its contact distance
-/// from the fixture's surface (a fixture never gives way), with friction as against another rope.
-void solveFixtureContacts(Simulator::State& s, const Scene& scene, const SimulationOptions& options) {
+/// from the fixture's surface (a fixture never gives way), with friction as against another rope. Where a
+/// drag passed the dragged rope over a fixture, its spheres there rise to rest on top of it.
+void solveFixtureContacts(Simulator::State& s, const Scene& scene, const SimulationOptions& options,
+                          const DragStep& drag) {
     const double mu = std::max(0.0, options.friction);
     for (const int k : s.fixtures) {
         const Fixture& fixture = scene.objects[std::size_t(k)].fixture();
@@ -1476,6 +1493,13 @@ void solveFixtureContacts(Simulator::State& s, const Scene& scene, const Simulat
         for (std::size_t i = 0; i < s.x.size(); ++i) {
             if (s.invMass[i] == 0.0) {
                 continue;
+            }
+            if (liftedOver(s, drag, k, i)) {
+                const std::optional<double> top = restHeightOver(fixture, s.x[i].head<2>(), s.contact[i]);
+                if (top && s.x[i].z() < *top) {
+                    s.x[i].z() += std::min(*top - s.x[i].z(), options.maxCollisionCorrection * s.size[i]);
+                    continue;
+                }
             }
             const double reach = s.contact[i];
             if ((s.x[i].array() < bounds.min.array() - reach).any() ||
@@ -1636,7 +1660,7 @@ void Simulator::step() {
         solveEdgeContacts(s, options_);
         solveBending(s, options_, drag, it);
         solveDistances(s, drag, it);
-        solveFixtureContacts(s, scene_, options_);
+        solveFixtureContacts(s, scene_, options_, drag);
         solveGroundAndHeld(s, drag);
     }
     applyGroundFriction(s, options_, drag);
@@ -1651,7 +1675,7 @@ void Simulator::step() {
         solveDistances(s, drag, options_.solverIterations + pass, false);
         solveBending(s, options_, drag, options_.solverIterations + pass, true);
         solveSphereContacts(s, options_, drag);
-        solveFixtureContacts(s, scene_, options_);
+        solveFixtureContacts(s, scene_, options_, drag);
     }
     // And the cloth edges that friction left stretched beyond what it holds (see applyGroundFriction): a
     // strip pushed up onto another kept 5% of stretch. Only those: the others, projected after friction
@@ -1720,7 +1744,7 @@ double Simulator::relaxBends(double fraction, int iterations) {
         solveDistances(s, none, it, false);
         solveSphereContacts(s, relaxed, none);
         solveFaceContacts(s, relaxed, none, s.sphereFace, s.sphereFaceOrder, false);
-        solveFixtureContacts(s, scene_, relaxed);
+        solveFixtureContacts(s, scene_, relaxed, none);
         solveGroundAndHeld(s, none);
         // The broad phase again once a point has moved 40% of the margin, as a step finds it.
         if (movedPastMargin(s, relaxed)) {

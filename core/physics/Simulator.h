@@ -89,6 +89,16 @@ struct DragTarget {
     /// (contacts push the other object up instead of aside). A drag over needs no hint: the caller lifts
     /// the dragged point above what it meets.
     bool passUnder = false;
+    /// Where the dragged rope has passed over a rail or a ring: the fixture's object index, the point of its
+    /// axis there in the view and the axis's direction. A rope on the ground could slip under a raised rail
+    /// as it follows its dragged end; each of its spheres that comes to such a place is lifted over the
+    /// fixture instead.
+    struct FixtureCrossing {
+        int fixture = -1;
+        Vec2 at = Vec2::Zero();
+        Vec2 along = Vec2::UnitX();
+    };
+    std::vector<FixtureCrossing> overFixtures;
 };
 
 /// The order meant between overlapping parts of the scene, where it is known: after a swap, the new layer

@@ -4,6 +4,7 @@
 
 #include "RopeChecks.h"
 #include "TestSupport.h"
+#include "check/SceneCheck.h"
 #include "drag/LayerDrag.h"
 #include "io/SceneFormat.h"
 #include "knot/Identify.h"
@@ -106,6 +107,8 @@ private Q_SLOTS:
     void tyingAnOverhandKnot();
     void aPinnedStandingPartHolds();
     void cardDraggedUnderAnotherEndsBelow();
+    void ropeEndOverOrUnderARail_data();
+    void ropeEndOverOrUnderARail();
     void cliDrag();
     void cliDragRejectsBadInput();
     void cliPin();
@@ -479,6 +482,50 @@ void TestDrag::cliPin() {
     run = runCli({QStringLiteral("pin"), out, QStringLiteral("--object"), QStringLiteral("dragged"),
                   QStringLiteral("--fraction"), QStringLiteral("1,"), QStringLiteral("-o"), out});
     QCOMPARE(run.code, 2);
+}
+
+void TestDrag::ropeEndOverOrUnderARail_data() {
+    QTest::addColumn<bool>("under");
+    QTest::newRow("over") << false;
+    QTest::newRow("under (Shift)") << true;
+}
+
+void TestDrag::ropeEndOverOrUnderARail() {
+    // A rope's end dragged across a rail 3 above the ground passes over it (and the rope behind it, which
+    // would slip under it where there is room, is lifted over as it follows) or, with Shift, under it. The
+    // rail never moves; the rope is whole; identify counts the turns as the user sees them: one under the
+    // rail (its ends closed above everything), none over it.
+    QFETCH(bool, under);
+    const Fixture rail = test::rail(3.0, 0.8);
+    Scene scene;
+    scene.objects.push_back(test::fixtureObject("rail", rail));
+    scene.objects.push_back(ropeObject("rope", straight({-3, 0, r}, {-30, 0, r}, 0.5 * r), r));
+    const Scene before = scene.clone();
+    drag::LayerDragOptions options;
+    options.mode = under ? drag::DragMode::Under : drag::DragMode::Over;
+    const drag::DragReport report = drag::dragAlong(scene, 1, 0, Vec2(5, 0), options);
+    QVERIFY2(report.problems.empty(), qPrintable(test::joined(report.problems)));
+    QCOMPARE(scene.objects[0].fixture(), rail);
+    const check::CheckReport whole = check::checkScene(scene, {}, &before);
+    QVERIFY2(whole.whole(), qPrintable(test::joined(whole.problems(scene))));
+    const Rope& rope = scene.objects[1].rope();
+    QVERIFY(rope.points.front().x() > 3.0); // the end went all the way across
+    const double top = 3.0 + 0.8, bottom = 3.0 - 0.8;
+    int overRail = 0;
+    for (const Vec3& p : rope.points) {
+        if (std::abs(p.x()) < 0.4) {
+            ++overRail;
+            if (under) {
+                QVERIFY2(p.z() + r < bottom, qPrintable(QStringLiteral("z %1 under the rail").arg(p.z())));
+            } else {
+                QVERIFY2(p.z() > top + 0.25 * r, qPrintable(QStringLiteral("z %1 over the rail").arg(p.z())));
+            }
+        }
+    }
+    QVERIFY(overRail >= 2); // the rope lies across the rail, not round its end
+    const knot::KnotIdentification id = knot::identify(scene);
+    QCOMPARE(int(id.fixtureLinking.size()), 1);
+    QCOMPARE(std::abs(id.fixtureLinking.front().value), under ? 1 : 0);
 }
 
 QTEST_GUILESS_MAIN(TestDrag)

@@ -210,14 +210,6 @@ private Q_SLOTS:
 
 namespace {
 
-SceneObject fixtureObject(const std::string& id, Fixture fixture) {
-    SceneObject o;
-    o.id = o.name = id;
-    o.color = "#9a9a9a";
-    o.shape = std::move(fixture);
-    return o;
-}
-
 /// The deepest any rope sphere lies inside any fixture, as a fraction of its radius (0 when none does).
 double deepestInFixtures(const Scene& scene) {
     double deepest = 0.0;
@@ -254,11 +246,8 @@ void TestPhysics::ropeDrapesOverARail() {
     // rail's top, both ends come down to the ground, nothing of it inside the rail, and the rail stays.
     const double r = 0.5;
     Scene scene;
-    Fixture rail;
-    rail.kind = FixtureKind::Rod;
-    rail.points = {Vec3(0, -6, 3.0), Vec3(0, 6, 3.0)};
-    rail.radius = 0.8;
-    scene.objects.push_back(fixtureObject("rail", rail));
+    const Fixture rail = test::rail(3.0, 0.8);
+    scene.objects.push_back(test::fixtureObject("rail", rail));
     scene.objects.push_back(ropeObject("rope", straight({-10, 0, 4.4}, {10, 0, 4.4}, 0.5 * r), r));
     const physics::SettleReport report = physics::settle(scene);
     QVERIFY2(report.converged, qPrintable(QStringLiteral("no rest after %1 steps").arg(report.steps)));
@@ -294,7 +283,7 @@ void TestPhysics::ropeRoundAPostStaysRoundIt() {
     post.points = {Vec3(0, 0, 0)};
     post.radius = 1.0;
     post.height = 6.0;
-    scene.objects.push_back(fixtureObject("post", post));
+    scene.objects.push_back(test::fixtureObject("post", post));
     std::vector<Vec3> path;
     const double around = 1.0 + r + 0.05;
     for (double x = -10; x < 0; x += 0.25) {
@@ -333,7 +322,7 @@ void TestPhysics::ropeRestsOnARingAndNothingEntersIt() {
     ring.normal = Vec3::UnitZ();
     ring.radius = 3.0;
     ring.tube = 0.4;
-    scene.objects.push_back(fixtureObject("ring", ring));
+    scene.objects.push_back(test::fixtureObject("ring", ring));
     scene.objects.push_back(ropeObject("rope", straight({-8, 0.3, 2.0}, {8, 0.3, 2.0}, 0.5 * r), r));
     const physics::SettleReport report = physics::settle(scene);
     QVERIFY2(report.converged, qPrintable(QStringLiteral("no rest after %1 steps").arg(report.steps)));

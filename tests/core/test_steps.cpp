@@ -555,7 +555,8 @@ private Q_SLOTS:
             }
             return best;
         };
-        const int leftX = column / 4, rightX = column + (last.width() - column) * 3 / 4;
+        // (The frame is cut to the knot and the end's moves: the red end starts a fifth of the way in.)
+        const int leftX = column / 2, rightX = column + (last.width() - column) * 3 / 4;
         QVERIFY2(nearestAcross(leftX, red) < 30, qPrintable(QString::number(nearestAcross(leftX, red))));
         QVERIFY2(nearestAcross(rightX, red) > 100, qPrintable(QString::number(nearestAcross(rightX, red))));
         QVERIFY2(nearestAcross(rightX, pale) < 30, qPrintable(QString::number(nearestAcross(rightX, pale))));

@@ -4,6 +4,8 @@
 #include "LayerTestScenes.h"
 #include "SwapTestProblems.h"
 #include "TestSupport.h"
+#include "check/SceneCheck.h"
+#include "knot/Identify.h"
 #include "layers/ApparentLayers.h"
 #include "physics/Simulator.h"
 #include "swap/LayerSwap.h"
@@ -594,6 +596,40 @@ private Q_SLOTS:
             }
         }
         QVERIFY(compared >= 10);
+    }
+
+    void ropeAndRailSwapAtTheirCrossing() {
+        // A rope lying on the ground under a rail (its axis 2.2 above the ground): a click where they cross
+        // lifts the rope over the rail (the rail holds its place: the rope is drawn in over it), and a
+        // second click there puts it back under. Each result is whole and identify counts the turn (one
+        // under the rail, none over it). A rail much higher than this needs more rope drawn in across the
+        // ground than a swap's settle slides in: the swap is refused, as stretched (README).
+        const double r = 0.5;
+        const Fixture rail = test::rail(2.2, 0.6);
+        Scene scene;
+        scene.objects.push_back(test::fixtureObject("rail", rail));
+        scene.objects.push_back(
+            test::ropeObject("rope", testing::straight({-12, 0, r}, {12, 0, r}, 0.5 * r), r));
+        const auto heightAtRail = [&] {
+            double z = 0.0;
+            for (const Vec3& p : scene.objects[1].rope().points) {
+                z = std::abs(p.x()) < 0.2 ? p.z() : z;
+            }
+            return z;
+        };
+        for (const bool toOver : {true, false}) {
+            const Scene before = scene.clone();
+            const SwapResult result = layerSwap(scene, Vec2(0, 0));
+            QVERIFY2(result.ok, result.message.c_str());
+            QCOMPARE(scene.objects[0].fixture(), rail);
+            QVERIFY2(toOver ? heightAtRail() > 2.8 + 0.75 * r : heightAtRail() + r < 1.6,
+                     qPrintable(QString::number(heightAtRail())));
+            const check::CheckReport whole = check::checkScene(scene, {}, &before);
+            QVERIFY2(whole.whole(), qPrintable(test::joined(whole.problems(scene))));
+            const knot::KnotIdentification id = knot::identify(scene);
+            QCOMPARE(int(id.fixtureLinking.size()), 1);
+            QCOMPARE(std::abs(id.fixtureLinking.front().value), toOver ? 0 : 1);
+        }
     }
 };
 
