@@ -1,14 +1,23 @@
 #!/usr/bin/env bash
-# Generates the tying-step examples from a straight rope, with the app's own operations only
-# (overunder-cli drag, settle, steps --add):
-#   examples/overhand-steps.ovu      a straight rope tied into an overhand knot (identifies as the trefoil)
-#   examples/square-knot-steps.ovu   two straight ropes tied into a square knot (3_1#3_1*)
-#   examples/bowline-steps.ovu       a straight rope tied into a bowline (6_3, joined over the eye)
+# Generates the tying library: examples/*-steps.ovu, each tied from straight ropes (and a fixed post, rail or
+# ring) with the app's own operations only (overunder-cli drag, swap, settle, steps --add):
+#   overhand-steps          an overhand knot (identifies as the trefoil)
+#   square-knot-steps       two ropes tied into a square (reef) knot (3_1#3_1*)
+#   bowline-steps           a bowline (6_3, joined over the eye)
+#   figure-eight-steps      a figure-eight (stopper) knot (4_1)
+#   double-overhand-steps   a double overhand knot (5_2)
+#   granny-knot-steps       two ropes tied into a granny knot (3_1#3_1)
+#   sheet-bend-steps        two ropes joined with a sheet bend (6_2*, the ends joined round the picture)
+#   clove-hitch-steps       a clove hitch round a post (the rope unknotted, twice round the post)
+#   two-half-hitches-steps  a turn round a rail and two half hitches (3_1#3_1 by itself, once round the rail)
+#   cow-hitch-steps         a cow hitch (lark's head) on a ring held level (unknotted, linking number 0)
 #
 # Run from the repository root after a build:
 #   bash examples/make_steps_examples.sh [path/to/overunder-cli]
 # (default: build/bin/overunder-cli). The result is deterministic: the same build gives the same files.
-# Each generator checks the final step with `identify` and writes nothing unless it is the named knot.
+# Each step is checked whole before it is recorded; each generator checks the final step with `identify` (and
+# the turns round its fixed object, and the crossings where a slipped tuck would keep the name) and writes
+# nothing unless it is right.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -173,26 +182,350 @@ drags() {
     done
 }
 
-# check SCENE NAME "KNOTS" [FIXTURE LINKING]: the last step must identify as one of KNOTS (and the rope's linking
-# number with FIXTURE be ±LINKING: its number of turns round it); then it becomes examples/NAME.ovu.
+# --- Figure-eight knot -----------------------------------------------------------------------------------
+# The working end is sphere 0 at x = -24; the standing part runs to x = 96 (every drag draws it in by the
+# length the end travels, so it ends about 20 to the right of the knot). The end is lifted and brought round
+# to the right and laid down over the standing part: a loop (crossing 1, the end over). It goes on round
+# behind the standing part (crossing 2, under), comes back left over the leg of the loop it made first
+# (crossing 3, over) and goes down through the loop, under its lower side (crossing 4, under). Along the rope
+# the crossings go over, under, over, under...: the alternating four-crossing diagram, the figure-eight
+# knot 4_1 (the open ends closed above everything change nothing: they cross nothing on their way out).
+figure_eight() {
+    local scene=$WORK/figure-eight.ovu
+    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 481 -24 96 0'
+    step "$scene" "A straight rope; the working end is on the left"
+    drags "$scene" -24,10 -21,13 -14,13 -11,10
+    step "$scene" "Lift the working end and bring it round to the right"
+    drag "$scene" rope-1 0 -11,-5
+    step "$scene" "Down over the standing part: a loop"
+    drags "$scene" -9,-7.5 -5,-7.5 -3,-5
+    drag "$scene" rope-1 0 -3,5 --under
+    step "$scene" "Round behind the standing part"
+    drags "$scene" -6,6 -17,6
+    step "$scene" "Back over the leg of the loop, into it"
+    drag "$scene" rope-1 0 -17,-7 --under
+    "$CLI" settle "$scene" -o "$scene" >/dev/null # let go, and the knot comes to rest
+    step "$scene" "Down through the loop: the figure-eight knot"
+    check "$scene" figure-eight-steps "4_1"
+}
+
+# --- Granny knot -----------------------------------------------------------------------------------------
+# Laid out as the square knot: the blue working end (sphere 224, at x = 6, y = 3) is folded into a bight turning
+# at x = 9, its end reaching back to x = -22 (further than the square knot's: with -16 the pulled end bent up
+# across the standing part and its closing arc added a crossing, 7_4); the red working end (sphere 0, at x = 16,
+# y = 1.5) comes in over the bight's turn, up under the upper blue leg, round the left over that leg but under the
+# lower one, and back in over the lower leg. Then it goes out *under* the
+# turn, not over it. A line across the middle of the knot meets it at the two turns only: the knot is the sum
+# of an upper half knot (red over the turn, under the upper leg, over it) and a lower one. In the square knot
+# the lower half is the mirror of the upper (red over the turn, under the lower leg, over it); here its three
+# crossings are the other way (red round the left under the lower leg, back in over it, out under the turn), so
+# it is the upper half turned over: two trefoils of one hand, 3_1#3_1 (or its mirror), never 3_1#3_1*. The red
+# standing part and end now leave the blue bight on opposite sides, one over it and one under it, and so do the
+# blue ones round the red bight: the granny's look.
+granny_knot() {
+    local scene=$WORK/granny-knot.ovu
+    straight_scene "$scene" 'rope-1 "Blue rope" "#2980b9" 225 -50 6 3' 'rope-2 "Red rope" "#c0392b" 305 16 92 1.5'
+    step "$scene" "Two straight ropes; the working ends are in the middle"
+    drag "$scene" rope-1 224 8.1,2.1
+    drag "$scene" rope-1 224 9,0
+    drag "$scene" rope-1 224 8.1,-2.1
+    drag "$scene" rope-1 224 6,-3
+    drag "$scene" rope-1 224 -22,-3
+    step "$scene" "Fold the blue end back into a bight"
+    drag "$scene" rope-2 0 0,1.5
+    step "$scene" "Lay the red end over the turn of the bight, into it"
+    drag "$scene" rope-2 0 0,6 --under
+    drag "$scene" rope-2 0 -6,6
+    step "$scene" "Up under the upper blue leg"
+    local deg
+    for deg in 120 150 180; do
+        drag "$scene" rope-2 0 "$(granny_turn_point "$deg")"
+    done
+    step "$scene" "Round the left, over the upper blue leg"
+    for deg in 210 240 270; do
+        drag "$scene" rope-2 0 "$(granny_turn_point "$deg")" --under
+    done
+    step "$scene" "On round, under the lower blue leg"
+    drag "$scene" rope-2 0 0,-6
+    drag "$scene" rope-2 0 0,-1.5
+    step "$scene" "Back in over the lower blue leg"
+    drag "$scene" rope-2 0 16,-1.5 --under
+    step "$scene" "Out under the turn of the bight: the granny knot"
+    check "$scene" granny-knot-steps "3_1#3_1 3_1*#3_1*"
+}
+
+# granny_turn_point DEGREES: the point of the red end's round turn (radius 6 about x = -6, y = 0) at that angle.
+granny_turn_point() {
+    awk -v d="$1" 'BEGIN { t = d * atan2(0, -1) / 180; printf "%.6f,%.6f", -6 + 6 * cos(t), 6 * sin(t) }'
+}
+
+# --- Sheet bend ------------------------------------------------------------------------------------------
+# Two ropes. The blue working end is its last sphere (480) at x = 6, y = 6: it is folded back into a long bight,
+# turning round x = 12, its end (the blue tail, the lower leg) reaching back to x = -50, y = -6. The red working
+# end is sphere 0 at x = 20, y = 0: it comes up through the bight (in under the middle of the turn), leaves it
+# over the lower leg, goes round behind both legs (x = -28), comes back over the upper leg and down across the
+# front of the bight, over its own part that came up through the bight and over the lower leg. A swap at that
+# one red-on-red crossing tucks the end under itself: the collar nips the tail against the bight, and the red
+# tail leaves beside the lower leg, on the same side as the blue tail (a sheet bend, not the left-handed one).
+# Each move is a straight pull, so the red lies in straight runs between the blue legs, as a pulled rope does;
+# the red crosses the turn square to it, so the friction of the rope drawn in under it only dents the turn (run
+# diagonally under it, it dragged the turn down the bight and collapsed it).
+# Joined outside the picture (blue standing part to red standing part over the top, blue tail to red tail round
+# the bottom, both arcs over everything), the diagram has 7 crossings: red under the turn, over the lower leg,
+# under both legs, over the upper leg, under itself, and the tail over the lower leg. The last one is free (the
+# tail runs on into a closing arc above everything), so identify reduces it to 6 crossings; their Jones
+# polynomial t^-1 - 1 + 2t - 2t^2 + 2t^3 - 2t^4 + t^5 and HOMFLY polynomial are those of the Miller Institute
+# knot 6_2 (as drawn here its mirror image, 6_2*), and identify finds no other candidate. The name is not the
+# bowline's 6_3: there the closing arc runs over the eye, here the ends of two separate ropes are joined.
+sheet_bend() {
+    local scene=$WORK/sheet-bend.ovu p
+    straight_scene "$scene" 'rope-1 "Blue rope" "#2980b9" 481 -114 6 6' 'rope-2 "Red rope" "#c0392b" 481 20 140 0'
+    step "$scene" "Two straight ropes; the working ends are in the middle"
+    for p in 9,5.196 11.196,3 12,0 11.196,-3 9,-5.196 6,-6 -50,-6; do
+        drag "$scene" rope-1 480 "$p"
+    done
+    step "$scene" "Fold the blue end back into a long bight"
+    drag "$scene" rope-2 0 -14,0 --under
+    step "$scene" "Bring the red end up through the bight, under its turn"
+    drag "$scene" rope-2 0 -22,-11
+    step "$scene" "Out over the lower blue leg"
+    for p in -25,-12 -28,-10; do
+        drag "$scene" rope-2 0 "$p"
+    done
+    drag "$scene" rope-2 0 -28,10 --under
+    step "$scene" "Round behind both blue legs"
+    for p in -26,12 -23,10; do
+        drag "$scene" rope-2 0 "$p"
+    done
+    drag "$scene" rope-2 0 0,-9
+    step "$scene" "Back over the upper leg and down across the front of the bight"
+    "$CLI" swap "$scene" --at "$(red_self_crossing "$scene")" -o "$WORK/next.ovu" >/dev/null
+    mv "$WORK/next.ovu" "$scene"
+    step "$scene" "Tuck the end under itself, where it came up through the bight: the sheet bend"
+    check "$scene" sheet-bend-steps "6_2 6_2*"
+}
+
+# red_self_crossing SCENE: X,Y of the one place where rope-2 crosses itself (the sheet bend's tuck).
+red_self_crossing() {
+    python3 - "$1" <<'PY'
+import json, sys
+rope = next(o for o in json.load(open(sys.argv[1]))["objects"] if o["id"] == "rope-2")
+p = [q[:2] for q in rope["points"]]
+hits = []
+for i in range(len(p) - 1):
+    for j in range(i + 8, len(p) - 1):
+        (ax, ay), (bx, by), (cx, cy), (ex, ey) = p[i], p[i + 1], p[j], p[j + 1]
+        d1x, d1y, d2x, d2y = bx - ax, by - ay, ex - cx, ey - cy
+        den = d1x * d2y - d1y * d2x
+        if abs(den) < 1e-12:
+            continue
+        t = ((cx - ax) * d2y - (cy - ay) * d2x) / den
+        u = ((cx - ax) * d1y - (cy - ay) * d1x) / den
+        if 0 <= t < 1 and 0 <= u < 1:
+            hits.append((ax + t * d1x, ay + t * d1y))
+if len(hits) != 1:
+    sys.exit("red_self_crossing: %d self-crossings, not 1" % len(hits))
+print("%.3f,%.3f" % hits[0])
+PY
+}
+
+# --- Clove hitch round a post ----------------------------------------------------------------------------
+# A post of radius 2.5 at the origin; the rope lies along y = -3.5, its working end (sphere 0) at x = -2.5
+# beside the post, the standing part running off to the right. Seen from above, the turns lie on the ground
+# round the post, the second outside the first and over what it crosses (as the higher turn on a real post
+# lies over the lower): the end goes once round the post clockwise, crosses down over the standing part, goes
+# round again outside the first turn (over the standing part where it comes in), then tucks left under the
+# crossing, alongside the standing part, and out under the second turn. The crossing lies over both ends
+# and the ends leave between the turns in opposite directions. The rope alone is the unknot; with the post it
+# goes round twice (the (2,4) torus link, which identify's link table does not name).
+clove_hitch() {
+    local scene=$WORK/clove-hitch.ovu
+    # points on the circle of radius R round the post from angle A0 (degrees, left out) to A1, STEP apart
+    clove_arc() {
+        awk -v r="$1" -v a0="$2" -v a1="$3" -v s="$4" 'BEGIN { pi = atan2(0, -1); n = int((a0 - a1) / s + 0.5)
+            for (i = 1; i <= n; ++i) { a = (a0 + (a1 - a0) * i / n) * pi / 180; printf "%.6f,%.6f ", r * cos(a), r * sin(a) } }'
+    }
+    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 377 -2.5 91.5 -3.5' 'post post 0 0 2.5 6'
+    step "$scene" "A straight rope; the working end is at the post"
+    # shellcheck disable=SC2046
+    drags "$scene" $(clove_arc 3.2 -135 -360 30)
+    step "$scene" "Take the end once round the post"
+    drag "$scene" rope-1 0 1.5,-8.4
+    step "$scene" "Cross it down over the standing part"
+    # shellcheck disable=SC2046
+    drags "$scene" $(clove_arc 8.5 -80 -400 30)
+    step "$scene" "Round the post again, outside the first turn"
+    drag "$scene" rope-1 0 3,-4.6
+    drag "$scene" rope-1 0 -3,-4.6 --under
+    step "$scene" "Tuck the end under the crossing, beside the standing part"
+    drag "$scene" rope-1 0 -11,-6 --under
+    "$CLI" settle "$scene" -o "$scene" >/dev/null
+    step "$scene" "Out under the second turn: the clove hitch"
+    check "$scene" clove-hitch-steps "0_1" --round post 2 --crossings 8
+}
+
+# --- Two half hitches ------------------------------------------------------------------------------------
+# A rail across y at x = 0, 3 above the ground (radius 0.8: a rope on the ground fits under it). The rope lies
+# on the ground along y = 0, its working end (sphere 0) at x = 3 just right of the rail, the standing part
+# running off to the right (long: the standing part is drawn in about 100 along its length while tying). The
+# end goes under the rail to the left and back over it at y = 5 (one turn; the drag lifts it over the rail).
+# Then two half hitches round the standing part, each the same way: down over the standing part (at x = 17,
+# then x = 27), back left round under it (at x = 10, then x = 22), and up over the part of itself that came
+# down to it, beyond the first. Pulling the end on for the second hitch draws the first one snug round the
+# standing part: its loop hangs below it, the crossings close together above it (loops kept wide to leave
+# it readable). Together the two hitches are a clove hitch round the standing part.
+# Linking number with the rail 1: the rail is closed below everything and the ends above, so only the
+# crossing where the rope lies under the rail counts (the standing part at y = 0; the turn back over it at
+# y = 5 counts nothing): one turn round it. identify's table names no link for the rope with the rail (a
+# 2-component link of 9 crossings, 8 after simplification); `check` takes the rope by itself, which must be
+# 3_1#3_1, the granny knot: the turn round the rail crosses nothing of the rope itself, and each half hitch
+# is the end looping round the standing part and out over itself, an overhand knot; two the same way round
+# are two trefoils of one handedness. The final step must also show all 9 crossings (2 with the rail, 7 of
+# the rope with itself): a tuck that slipped out leaves fewer, while the knot's name may stay the same.
+two_half_hitches() {
+    local scene=$WORK/two-half-hitches.ovu
+    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 561 3 143 0' 'rod rail 0,-12,3 0,12,3 0.8'
+    step "$scene" "A straight rope up to a rail; the working end is on the left"
+    drag "$scene" rope-1 0 -3,0 --under
+    step "$scene" "Pass the end under the rail"
+    drag "$scene" rope-1 0 -3,5
+    drag "$scene" rope-1 0 3,5
+    step "$scene" "Back over the rail: one turn round it"
+    drag "$scene" rope-1 0 17,5
+    drag "$scene" rope-1 0 17,-9
+    step "$scene" "Down over the standing part"
+    drag "$scene" rope-1 0 10,-9
+    drag "$scene" rope-1 0 10,1.5 --under
+    step "$scene" "Back round under it"
+    drag "$scene" rope-1 0 10,8
+    step "$scene" "Up over itself: one half hitch"
+    drag "$scene" rope-1 0 27,8
+    drag "$scene" rope-1 0 27,-7
+    step "$scene" "Along, and down over the standing part again"
+    drag "$scene" rope-1 0 22,-7
+    drag "$scene" rope-1 0 22,1.5 --under
+    step "$scene" "Round under it the same way"
+    drag "$scene" rope-1 0 22,9
+    step "$scene" "Up over itself: two half hitches"
+    check "$scene" two-half-hitches-steps "3_1#3_1" --round rail 1 --crossings 9
+}
+
+# --- Cow hitch ---------------------------------------------------------------------------------------------
+# A ring held level above the ground (centre 0,0 at height 2, radius 6, tube 0.6: the tube's underside at 1.4,
+# so a rope on the ground passes under it, and a rope through its hole goes under the tube on one side of
+# its crossing and over it on the other). The rope lies on the ground along y = 1.25, its working end (sphere
+# 0) at x = 9 just outside the ring's right-hand side, the standing part running off to the right. The end
+# goes in under the tube, up through the ring and back out over the tube (one turn round the tube); across
+# over the standing part; in over the tube the other way, down through the ring and back out under the tube
+# (a second turn, the other way round); and out under the bight it has made, beside the standing part. Seen
+# from above: the bight lies over the tube at y = 3.75 and y = -3.75 and across both legs at x = 12, and the
+# two legs come out from under the tube (y = 1.25, -1.25) and leave together under the bight: the cow hitch
+# (lark's head). The drag passes under the tube but not yet over it, so each turn is laid under the tube and
+# a swap at the crossing lifts the rope over it.
+# Linking number with the ring 0: of the rope's crossings with the ring, only the two where it lies under the
+# tube count (the ends are closed above everything, so the closing arc adds none of those), and they have
+# opposite signs: followed from the end, the rope runs into the ring under the tube at y = -1.25 and out of
+# it under the same stretch of tube at y = 1.25. The two turns go round the tube in opposite senses,
+# +1 - 1 = 0 (a clove hitch's two turns go the same way: 2). identify
+# agrees: with both ends closed together the rope is a closed sling girth-hitched round the tube, which can
+# be slipped off without passing through the ring: the unlink, linking number 0.
+cow_hitch() {
+    local scene=$WORK/cow-hitch.ovu
+    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 241 9 69 1.25' 'ring ring 0,0,2 0,0,1 6 0.6'
+    step "$scene" "A straight rope beside a ring; the working end is on the left"
+    drag "$scene" rope-1 0 2.5,1.25 --under
+    step "$scene" "Pass the end in under the ring"
+    drag "$scene" rope-1 0 2.5,3.75
+    drag "$scene" rope-1 0 12,3.75 --under
+    "$CLI" swap "$scene" --at 4.68,3.75 -o "$scene" >/dev/null # lift it over the tube
+    step "$scene" "Up through the ring and back out over it"
+    drag "$scene" rope-1 0 12,-3.75
+    step "$scene" "Across over the standing part"
+    drag "$scene" rope-1 0 2.5,-3.75 --under
+    "$CLI" swap "$scene" --at 4.68,-3.75 -o "$scene" >/dev/null
+    step "$scene" "Round again the other way: in over the ring"
+    drag "$scene" rope-1 0 2.5,-1.25
+    drag "$scene" rope-1 0 15,-1.25 --under
+    step "$scene" "Down through the ring, out under it and up through the bight: the cow hitch"
+    check "$scene" cow-hitch-steps "0_1" --round ring 0 --crossings 7
+}
+
+# --- Double overhand knot --------------------------------------------------------------------------------
+# The working end is sphere 0 at x = -60; the standing part runs to x = 300 (drawn in by the length the end
+# travels). As for the overhand, the end is brought round and laid down over the standing part at x = -12: a
+# large loop (44 wide, 28 high), so that both passes have room inside it. The end leads well left below the
+# loop, goes up under the loop's lower side at x = -36 and out over its top (an overhand knot so far; the
+# rope drawn after the end later pulls this first pass toward the middle of the loop). Then it goes round
+# the outside of the loop's far (left) side in a wide arc, crossing nothing, and up through the loop a second
+# time, left of its first pass (x = -48), under the lower side and over the top: the end has gone twice
+# through the loop. Five crossings; with the open ends closed above everything it is the three-twist knot
+# 5_2. A last settle lets the knot come to rest, loose.
+double_overhand() {
+    local scene=$WORK/double-overhand.ovu
+    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 1441 -60 300 0'
+    step "$scene" "A straight rope; the working end is on the left"
+    drags "$scene" -60,24 -56,28 -16,28 -12,24
+    step "$scene" "Lift the working end and bring it round to the right"
+    drag "$scene" rope-1 0 -12,-10
+    step "$scene" "Down over the standing part: a loop"
+    drag "$scene" rope-1 0 -36,-10
+    drag "$scene" rope-1 0 -36,10 --under
+    drag "$scene" rope-1 0 -36,38
+    step "$scene" "Up under the loop and out over its top"
+    drags "$scene" -40,44 -60,44 -70,34 -72,14 -68,-6 -60,-14 -48,-14
+    step "$scene" "Round the outside of the loop"
+    drag "$scene" rope-1 0 -48,10 --under
+    drag "$scene" rope-1 0 -48,36
+    "$CLI" settle "$scene" -o "$scene" >/dev/null # let go, and the knot comes to rest
+    step "$scene" "Up through the loop a second time: the double overhand knot"
+    check "$scene" double-overhand-steps "5_2 5_2*"
+}
+
+# check SCENE NAME "KNOTS" [--round FIXTURE N] [--crossings N]: the last step must be one of KNOTS (the ropes
+# by themselves: with the fixed objects taken out of a copy), the ropes' linking number with FIXTURE ±N (the
+# turns round it), and the whole diagram (fixtures in) N crossings where asked (a tuck that slipped out can
+# leave the name as it was); then it becomes $OUT/NAME.ovu.
 check() {
-    local scene=$1 name=$2 knot linking
-    "$CLI" identify "$scene" --json >"$WORK/identify.json"
-    knot=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["knot"])' "$WORK/identify.json")
-    if [[ " $3 " != *" $knot "* ]]; then
-        echo "make_steps_examples.sh: $name gives $knot, not one of $3; nothing written" >&2
+    local scene=$1 name=$2 knots=$3 fixture="" turns="" crossings="" id knot
+    shift 3
+    while (($#)); do
+        case $1 in
+        --round) fixture=$2 turns=$3 && shift 3 ;;
+        --crossings) crossings=$2 && shift 2 ;;
+        *) echo "check: unknown option $1" >&2 && return 2 ;;
+        esac
+    done
+    cp "$scene" "$WORK/alone.ovu"
+    for id in $(python3 -c 'import json, sys
+print(" ".join(o["id"] for o in json.load(open(sys.argv[1]))["objects"] if o["kind"] in ("post", "rod", "ring")))' "$scene"); do
+        "$CLI" edit "$WORK/alone.ovu" --object "$id" --delete -o "$WORK/alone.ovu" >/dev/null
+    done
+    knot=$("$CLI" identify "$WORK/alone.ovu" --json | python3 -c 'import json, sys; print(json.load(sys.stdin)["knot"])')
+    if [[ " $knots " != *" $knot "* ]]; then
+        echo "make_steps_examples.sh: $name gives $knot, not one of $knots; nothing written" >&2
         return 1
     fi
-    if (($# > 3)); then
+    "$CLI" identify "$scene" --json >"$WORK/identify.json"
+    if [[ -n $fixture ]]; then
+        local linking
         linking=$(python3 -c 'import json, sys
 report = json.load(open(sys.argv[1]))
-print(",".join(str(abs(f["linking_number"])) for f in report.get("fixtures", []) if f["fixture"] == sys.argv[2]))' \
-            "$WORK/identify.json" "$4")
-        if [[ $linking != "$5" ]]; then
-            echo "make_steps_examples.sh: $name lies ${linking:-0} times round $4, not $5; nothing written" >&2
+print(",".join(str(abs(f["linking_number"])) for f in report["fixtures"] if f["fixture"] == sys.argv[2]))' \
+            "$WORK/identify.json" "$fixture")
+        if [[ $linking != "$turns" ]]; then
+            echo "make_steps_examples.sh: $name lies ${linking:-no} times round $fixture, not $turns; nothing written" >&2
             return 1
         fi
-        knot="$knot, $linking round $4"
+        knot+=", $turns round $fixture"
+    fi
+    if [[ -n $crossings ]]; then
+        local found
+        found=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["crossings"])' "$WORK/identify.json")
+        if [[ $found != "$crossings" ]]; then
+            echo "make_steps_examples.sh: $name has $found crossings, not $crossings; nothing written" >&2
+            return 1
+        fi
+        knot+=", $crossings crossings"
     fi
     cp "$scene" "$OUT/$name.ovu"
     echo "$OUT/$name.ovu: $knot"
@@ -204,3 +537,10 @@ print(",".join(str(abs(f["linking_number"])) for f in report.get("fixtures", [])
 overhand
 square_knot
 bowline
+figure_eight
+double_overhand
+granny_knot
+sheet_bend
+clove_hitch
+two_half_hitches
+cow_hitch

@@ -35,22 +35,29 @@ struct Expected {
 
 // The settled examples: the hash of what saveScene writes, and the steps the settle took.
 const Expected expected[] = {
-    {"bowline-steps.ovu", 0xaac6e1f04bd76894ull, 66},
+    {"bowline-steps.ovu", 0xae59f6e5e8cfd8f2ull, 40},
     {"cards.ovu", 0x6f06c393aa41d6c7ull, 30},
     {"cinquefoil.ovu", 0x5673da275068afa4ull, 97},
+    {"clove-hitch-steps.ovu", 0x9cd7570bd5aa6972ull, 10},
+    {"cow-hitch-steps.ovu", 0x42f823542b7000a4ull, 46},
+    {"double-overhand-steps.ovu", 0x1802b091880fc890ull, 33},
+    {"figure-eight-steps.ovu", 0x7eaf92a308b891edull, 10},
     {"figure-eight.ovu", 0x614f1c456d017aa6ull, 72},
+    {"granny-knot-steps.ovu", 0xb51091e12c1a78ebull, 84},
     {"hopf-link.ovu", 0x79af9805da4b5e31ull, 95},
     {"napkin-half.ovu", 0xb00f5f96e79ba98cull, 37},
     {"napkin.ovu", 0x7084aa64825ea21full, 240},
-    {"overhand-steps.ovu", 0xba96ae9f87a6e26bull, 10},
+    {"overhand-steps.ovu", 0xfd281fb76dfaa14bull, 10},
     {"overhand.ovu", 0x763f6e63ad3b6d31ull, 97},
     {"ribbon.ovu", 0xe1dde1274932a465ull, 70},
     {"scarf.ovu", 0x4ebf871b50dd09ebull, 79},
+    {"sheet-bend-steps.ovu", 0xbab006ad250e0341ull, 72},
     {"spiral.ovu", 0xede8bf2251614956ull, 25},
-    {"square-knot-steps.ovu", 0x538a1082c3a51197ull, 43},
+    {"square-knot-steps.ovu", 0x3709117ea36d80d1ull, 45},
     {"square-knot.ovu", 0x207e56bef44b0a36ull, 74},
     {"tie.ovu", 0x2ce5769346680c44ull, 83},
     {"trefoil.ovu", 0x897db7efd6b7d38dull, 96},
+    {"two-half-hitches-steps.ovu", 0x60805b950484035bull, 97},
 };
 
 } // namespace

@@ -1,6 +1,7 @@
 // Tying steps: capture, interpolation for replay, and the arrows of a step sheet.
 
 #include "TestSupport.h"
+#include "check/SceneCheck.h"
 #include "export/Exporter.h"
 #include "io/SceneFormat.h"
 #include "knot/Identify.h"
@@ -24,6 +25,40 @@ namespace {
 
 Scene example(const char* name) {
     return test::loadExample(name);
+}
+
+/// A tying example (examples/NAME-steps.ovu) and what its last step must be: the knot of its ropes by
+/// themselves (either chirality where the example does not fix one), the turns round its fixed object
+/// (|linking number|), and where a tuck that slipped out would keep the name, the crossings of the whole
+/// diagram (0: not checked).
+struct TyingExample {
+    const char* file;
+    QStringList knots;
+    const char* fixture = "";
+    int turns = 0;
+    int crossings = 0;
+};
+
+/// The tying library (make_steps_examples.sh writes it).
+std::vector<TyingExample> tyingLibrary() {
+    return {
+        {"overhand-steps.ovu", {"3_1", "3_1*"}},
+        {"square-knot-steps.ovu", {"3_1#3_1*"}},
+        // The bowline's end lies inside its eye; joined over everything (over the eye) it is 6_3.
+        {"bowline-steps.ovu", {"6_3"}},
+        {"figure-eight-steps.ovu", {"4_1"}},
+        {"double-overhand-steps.ovu", {"5_2", "5_2*"}},
+        {"granny-knot-steps.ovu", {"3_1#3_1", "3_1*#3_1*"}},
+        // The ends joined to their neighbours round the picture, over everything.
+        {"sheet-bend-steps.ovu", {"6_2", "6_2*"}},
+        // Two turns round the post the same way; the rope by itself unknotted.
+        {"clove-hitch-steps.ovu", {"0_1"}, "post", 2, 8},
+        // A turn round the rail, then two half hitches round the standing part the same way (a clove hitch
+        // round it): two trefoils of one handedness.
+        {"two-half-hitches-steps.ovu", {"3_1#3_1", "3_1*#3_1*"}, "rail", 1, 9},
+        // The two turns go round the ring's tube opposite ways: a girth hitch slips off, linking number 0.
+        {"cow-hitch-steps.ovu", {"0_1"}, "ring", 0, 7},
+    };
 }
 
 /// Write the steps with the exporter of `format`: empty, or the exporter's error; `files` gets what it wrote.
@@ -312,33 +347,74 @@ private Q_SLOTS:
         QCOMPARE(previous, std::size_t(0)); // the working end is sphere 0
     }
 
-    void tyingExamplesEndInTheirKnot_data() {
+    void theTyingLibraryIsWholeAndEndsInItsKnots_data() {
         QTest::addColumn<QString>("file");
-        QTest::addColumn<QStringList>("knots"); // either chirality where the example does not fix one
-        QTest::newRow("overhand") << "overhand-steps.ovu" << QStringList{"3_1", "3_1*"};
-        QTest::newRow("square knot") << "square-knot-steps.ovu" << QStringList{"3_1#3_1*"};
-        // The bowline's end lies inside its eye; joined over everything (over the eye) it is 6_3.
-        QTest::newRow("bowline") << "bowline-steps.ovu" << QStringList{"6_3"};
+        QTest::addColumn<QStringList>("knots");
+        QTest::addColumn<QString>("fixture");
+        QTest::addColumn<int>("turns");
+        QTest::addColumn<int>("crossings");
+        for (const TyingExample& e : tyingLibrary()) {
+            QTest::newRow(e.file) << QString(e.file) << e.knots << QString(e.fixture) << e.turns
+                                  << e.crossings;
+        }
     }
 
-    void tyingExamplesEndInTheirKnot() {
-        // Each tying example starts from straight ropes (no crossing), and its last step is its knot.
+    void theTyingLibraryIsWholeAndEndsInItsKnots() {
+        // Each tying example starts from straight ropes (no crossing), every step is physically whole (the
+        // check a reader of the file would make: no rope through rope or fixture, no kink), every step has a
+        // caption, and the last step is its knot; the scene itself is left as the last step shows it.
         QFETCH(QString, file);
         QFETCH(QStringList, knots);
+        QFETCH(QString, fixture);
+        QFETCH(int, turns);
+        QFETCH(int, crossings);
         const Scene s = example(file.toUtf8().constData());
         QVERIFY(s.steps.size() >= 5);
-        Scene first;
-        first.objects = s.steps.front().objects;
-        QCOMPARE(knot::identify(first).crossings, 0);
-        Scene last;
-        last.objects = s.steps.back().objects;
-        const knot::KnotIdentification id = knot::identify(last);
-        QVERIFY2(knots.contains(QString::fromStdString(id.knot)), id.knot.c_str());
-        // The scene itself is left as the last step shows it.
-        QCOMPARE(QString::fromStdString(knot::identify(s).knot), QString::fromStdString(id.knot));
-        for (const TyingStep& step : s.steps) {
-            QVERIFY(!step.caption.empty());
+        const auto sceneOf = [](const std::vector<SceneObject>& objects, bool withFixtures) {
+            Scene out;
+            for (const SceneObject& o : objects) {
+                if (withFixtures || !o.isFixed()) {
+                    out.objects.push_back(o);
+                }
+            }
+            return out;
+        };
+        QCOMPARE(knot::identify(sceneOf(s.steps.front().objects, false)).crossings, 0);
+        for (std::size_t k = 0; k < s.steps.size(); ++k) {
+            const TyingStep& step = s.steps[k];
+            QVERIFY2(!step.caption.empty(), qPrintable(QString("step %1").arg(k + 1)));
+            const Scene at = sceneOf(step.objects, true);
+            const check::CheckReport whole = check::checkScene(at);
+            QVERIFY2(whole.whole(),
+                     qPrintable(QString("step %1: ").arg(k + 1) + test::joined(whole.problems(at))));
         }
+        const Scene last = sceneOf(s.steps.back().objects, true);
+        const knot::KnotIdentification alone = knot::identify(sceneOf(s.steps.back().objects, false));
+        QVERIFY2(knots.contains(QString::fromStdString(alone.knot)), alone.knot.c_str());
+        const knot::KnotIdentification id = knot::identify(last);
+        if (!fixture.isEmpty()) {
+            QCOMPARE(int(id.fixtureLinking.size()), 1);
+            QCOMPARE(QString::fromStdString(id.fixtureLinking.front().fixture), fixture);
+            QCOMPARE(std::abs(id.fixtureLinking.front().value), turns);
+        }
+        if (crossings > 0) {
+            QCOMPARE(id.crossings, crossings);
+        }
+        QCOMPARE(knot::identify(s).knot, id.knot);
+    }
+
+    void everyTyingExampleIsInTheLibrary() {
+        // Each examples/*-steps.ovu has its row in tyingLibrary() (what it must end in), and each row its
+        // file.
+        QStringList files = QDir(OVERUNDER_EXAMPLES_DIR).entryList({"*-steps.ovu"}, QDir::Files);
+        QStringList listed;
+        for (const TyingExample& e : tyingLibrary()) {
+            listed << e.file;
+        }
+        files.sort();
+        listed.sort();
+        QCOMPARE(files, listed);
+        QVERIFY2(files.size() >= 9, qPrintable(files.join(" ")));
     }
 
     void pdfHasOnePagePerStepWithCaptions() {
