@@ -5,11 +5,15 @@
 #   square-knot-steps       two ropes tied into a square (reef) knot (3_1#3_1*)
 #   bowline-steps           a bowline (6_3, joined over the eye)
 #   figure-eight-steps      a figure-eight (stopper) knot (4_1)
+#   figure-eight-loop-steps a figure-eight loop, followed through (the unknot: a doubled rope closed over its
+#                           ends is the edge of a band)
 #   double-overhand-steps   a double overhand knot (5_2)
+#   stevedore-steps         a stevedore knot (6_1)
 #   granny-knot-steps       two ropes tied into a granny knot (3_1#3_1)
 #   sheet-bend-steps        two ropes joined with a sheet bend (6_2*, the ends joined round the picture)
 #   clove-hitch-steps       a clove hitch round a post (the rope unknotted, twice round the post)
 #   two-half-hitches-steps  a turn round a rail and two half hitches (3_1#3_1 by itself, once round the rail)
+#   round-turn-steps        a round turn and two half hitches on a rail (3_1#3_1 by itself, twice round it)
 #   cow-hitch-steps         a cow hitch (lark's head) on a ring held level (unknotted, linking number 0)
 #
 # Run from the repository root after a build:
@@ -481,6 +485,149 @@ double_overhand() {
     check "$scene" double-overhand-steps "5_2 5_2*"
 }
 
+# --- Round turn and two half hitches ---------------------------------------------------------------------
+# A rail across y at x = 0, 3 above the ground (radius 0.8: a rope on the ground fits under it). The rope lies
+# on the ground along y = 0, its working end (sphere 0) at x = 3 just right of the rail, the standing part
+# running off to the right (long: the standing part is drawn in a long way while tying). The end goes under
+# the rail to the left, then wraps round it twice, each crossing one slanting drag a little further along the
+# rail: back over it to y = 2, under it again to y = 4, over it again to y = 6 (the drag lifts the end over
+# the raised rail). Both wraps go the same way round, side by side along the rail: a round turn. Then two
+# half hitches round the standing part, each the same way, as in two_half_hitches: down over the standing
+# part (at x = 17, then x = 27), back left round under it (at x = 10, then x = 22), and up over the part of
+# itself that came down to it, beyond the first. Pulling the end on draws the turns snug round the rail (the
+# first turn's over-pass comes to lie on the standing part's under-pass) and the first hitch snug round the
+# standing part; the loops are kept wide so that the knot stays readable.
+# Linking number with the rail 2: the rail is closed below everything and the ends above, so only the
+# crossings where the rope lies under the rail count: the standing part at y = 0 and the second under-pass
+# at y = 4, both run the same way (followed from the standing part, right to left under the rail), so they
+# add: one per full turn, 2 for a round turn; the over-passes count nothing. The rope by itself (the rail
+# deleted from a copy) is 3_1#3_1, the granny knot, as for two half hitches: the turns round the rail cross
+# nothing of the rope itself, and each half hitch is an overhand knot round the standing part, two of one
+# handedness. The whole final diagram has 11 crossings: 4 with the rail (two per turn) and 7 of the rope
+# with itself; a hitch that slipped out leaves fewer.
+round_turn_two_half_hitches() {
+    local scene=$WORK/round-turn.ovu
+    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 681 3 173 0' 'rod rail 0,-14,3 0,18,3 0.8'
+    step "$scene" "A straight rope up to a rail; the working end is on the left"
+    drag "$scene" rope-1 0 -3,0 --under
+    step "$scene" "Pass the end under the rail"
+    drag "$scene" rope-1 0 3,2
+    step "$scene" "Back over the rail: one turn"
+    drag "$scene" rope-1 0 -3,4 --under
+    step "$scene" "Under the rail again, beside the first turn"
+    drag "$scene" rope-1 0 3,6
+    step "$scene" "And over it again: a round turn"
+    drag "$scene" rope-1 0 17,6
+    drag "$scene" rope-1 0 17,-9
+    step "$scene" "Down over the standing part"
+    drag "$scene" rope-1 0 10,-9
+    drag "$scene" rope-1 0 10,1.5 --under
+    step "$scene" "Back round under it"
+    drag "$scene" rope-1 0 10,11
+    step "$scene" "Up over itself: one half hitch"
+    drag "$scene" rope-1 0 27,11
+    drag "$scene" rope-1 0 27,-7
+    step "$scene" "Along, and down over the standing part again"
+    drag "$scene" rope-1 0 22,-7
+    drag "$scene" rope-1 0 22,1.5 --under
+    step "$scene" "Round under it the same way"
+    drag "$scene" rope-1 0 22,13
+    step "$scene" "Up over itself: a round turn and two half hitches"
+    check "$scene" round-turn-steps "3_1#3_1" --round rail 2 --crossings 11
+}
+
+# --- Stevedore knot --------------------------------------------------------------------------------------
+# The working end is sphere 0 at x = -60; the standing part runs to x = 390 (drawn in by the length the end
+# travels). As for the figure-eight, the end is brought round and laid down over the standing part at x = -16:
+# a large loop (crossing 1, the end over). Then it goes twice round the standing part, the turns lying side by
+# side to the right of the loop: up behind it at x = -4 (crossing 2, under), down over it at x = 10 (crossing
+# 3, over), up behind it at x = 24 (crossing 4, under). It comes back left high above the turns, over the leg
+# of the loop (crossing 5, over), and goes down through the loop, under its lower side (crossing 6, under).
+# Along the rope the crossings go over, under, over, under...; the loop crossing and the three turn crossings
+# are one row of four twists, the last two crossings a clasp: the twist knot 6_1. (With the turns laid the
+# other way, working back toward the loop, it is 6_2 instead.) The rope drawn in pulls the first turn's top
+# into a small round curl, and the standing part rides up over the passes beneath it.
+stevedore() {
+    local scene=$WORK/stevedore.ovu
+    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 1801 -60 390 0'
+    step "$scene" "A straight rope; the working end is on the left"
+    drags "$scene" -60,24 -56,28 -20,28 -16,24
+    step "$scene" "Lift the working end and bring it round to the right"
+    drag "$scene" rope-1 0 -16,-12
+    step "$scene" "Down over the standing part: a loop"
+    drags "$scene" -14,-16 -6,-16 -4,-12
+    drag "$scene" rope-1 0 -4,12 --under
+    step "$scene" "Round behind the standing part"
+    drags "$scene" -1,16 7,16 10,12 10,-12
+    drags "$scene" 13,-16 21,-16 24,-12
+    drag "$scene" rope-1 0 24,12 --under
+    step "$scene" "Over it and round behind it a second time"
+    drags "$scene" 22,22 -30,22
+    step "$scene" "Back over the top and the leg of the loop, into it"
+    drag "$scene" rope-1 0 -34,-18 --under
+    "$CLI" settle "$scene" -o "$scene" >/dev/null # let go, and the knot comes to rest
+    step "$scene" "Down through the loop: the stevedore knot"
+    check "$scene" stevedore-steps "6_1 6_1*"
+}
+
+# --- Figure-eight loop (retraced) -------------------------------------------------------------------------
+# The working end is sphere 0 at x = -48; the rope runs to x = 502 (2201 spheres: tying and following back draw
+# in about 450 of it). A loose figure-eight is tied as in figure_eight, twice as large (loops about 25 across,
+# so a second strand fits beside each): round to the right, down over the standing part, round behind it, back
+# over the leg of the loop and down through it. The end is led on down and round a teardrop (the eye) and back
+# up to the right of where it came out, then follows the knot back beside itself, 2 to its right all the way
+# (the points are the knot's strand as it lies after the eye, offset; the under-drags are where the strand
+# beside it lies under), and leaves alongside the standing part. Last the eye is opened: its two sides, 20
+# spheres either side of its bottom, are drawn apart. Each of the knot's 4 crossings is now doubled (2 x 2 = 4
+# crossings), and the doubled rope is the edge of a band along the knot's path: closed above everything (the
+# standing part and the tail leave side by side) it is the unknot.
+# Left: 18 crossings, not 16 -- the eye's first leg kinks into a small hook where the end turned up, and the
+# strand beside it crosses it twice (an extra pair of crossings that cancel).
+figure_eight_loop() {
+    local scene=$WORK/figure-eight-loop.ovu
+    follow() { # follow SCENE X,Y[:u]...: drags of the end through the points, under where marked :u
+        local scene=$1 t
+        shift
+        for t in "$@"; do
+            if [[ $t == *:u ]]; then drag "$scene" rope-1 0 "${t%:u}" --under; else drag "$scene" rope-1 0 "$t"; fi
+        done
+    }
+    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 2201 -48 502 0'
+    step "$scene" "A straight rope; the working end is on the left"
+    drags "$scene" -48,20 -42,26 -28,26 -22,20
+    drag "$scene" rope-1 0 -22,-10
+    step "$scene" "Bring the end round and down over the standing part: a loop"
+    drags "$scene" -18,-15 -10,-15 -6,-10
+    drag "$scene" rope-1 0 -6,10 --under
+    step "$scene" "Round behind the standing part"
+    drags "$scene" -12,12 -34,12
+    drag "$scene" rope-1 0 -34,-14 --under
+    step "$scene" "Back over the leg of the loop and down through it: a loose figure-eight"
+    drags "$scene" -34,-30 -38,-40 -34,-48 -27,-49 -22,-44 -24,-36 -29,-30 -31.8,-24
+    step "$scene" "Lead the end down and round into the eye"
+    follow "$scene" -31.99,-13.32 -31.95,-10.87 -31.80,-8.53 -31.47,-5.72 -31.61,-3.25 -31.71,-0.81:u -31.69,1.53 \
+        -31.43,3.72 -30.82,5.62 -29.80,7.04 -28.46,7.83 -27.05,7.88 -25.98,7.17 -22.48,5.27
+    step "$scene" "Bring the end back up beside itself, under the loop"
+    follow "$scene" -19.76,7.04 -18.11,8.12 -16.28,8.68 -14.36,8.69 -12.47,8.16 -10.64,7.13 -9.37,6.19 \
+        -8.66,4.34:u -8.29,2.20 -8.21,-0.07 -8.37,-2.36 -8.78,-4.55 -9.48,-6.55 -10.54,-8.20 \
+        -11.92,-9.35 -13.53,-9.88 -15.23,-9.73 -16.89,-8.93 -18.43,-7.57 -19.91,-5.79 -21.48,-3.77 \
+        -23.38,-1.73 -25.97,0.03 -24.21,2.07
+    step "$scene" "Follow it over, round behind the standing part and the lower loop"
+    follow "$scene" -22.33,4.13 -20.68,7.05 -20.33,9.94:u -20.53,12.77 -21.14,15.49 -22.16,18.10 -23.61,20.55 \
+        -25.53,22.73 -27.88,24.47 -30.56,25.66 -33.41,26.25 -36.33,26.23 -39.18,25.61 -41.84,24.39 \
+        -44.18,22.61 -46.07,20.37 -47.43,17.80 -48.25,15.03 -48.51,12.15 -48.18,9.26 -47.24,6.48 \
+        -45.70,3.97 -43.72,1.90 -41.62,0.24 -39.73,-1.20
+    step "$scene" "Up under the crossing, round the top loop and over the legs"
+    follow "$scene" -38.27,-2.68 -37.26,-4.38 -36.16,-7.27 -31.06,-5.94 -30.33,-3.82 -29.23,-2.25 -28.07,-1.70 \
+        -25.99,-1.43:u -23.65,-1.45 -21.17,-1.56 -18.59,-1.63 -15.90,-1.53 -13.11,-1.05 -10.29,0.10 \
+        -7.83,2.34 -5.46,2.28 -3.13,0.51 -0.50,-0.71 1.68,-1.31 12,-2 24,-2
+    step "$scene" "Under the loop beside the standing part and out alongside it"
+    drag "$scene" rope-1 886 -24,-40
+    drag "$scene" rope-1 926 -42,-40
+    step "$scene" "Open the eye: the figure-eight loop"
+    check "$scene" figure-eight-loop-steps "0_1" --crossings 18
+}
+
 # check SCENE NAME "KNOTS" [--round FIXTURE N] [--crossings N]: the last step must be one of KNOTS (the ropes
 # by themselves: with the fixed objects taken out of a copy), the ropes' linking number with FIXTURE ±N (the
 # turns round it), and the whole diagram (fixtures in) N crossings where asked (a tuck that slipped out can
@@ -538,9 +685,12 @@ overhand
 square_knot
 bowline
 figure_eight
+figure_eight_loop
 double_overhand
+stevedore
 granny_knot
 sheet_bend
 clove_hitch
 two_half_hitches
+round_turn_two_half_hitches
 cow_hitch

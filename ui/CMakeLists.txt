@@ -7,6 +7,7 @@ add_library(overunder_ui STATIC
     Camera.cpp Camera.h
     CommandIds.h
     Document.cpp Document.h
+    ExampleDialog.cpp ExampleDialog.h
     ExportDialogs.cpp ExportDialogs.h
     HelpDialogs.cpp HelpDialogs.h
     KnotStatus.cpp KnotStatus.h
@@ -32,5 +33,6 @@ add_library(overunder::ui ALIAS overunder_ui)
 set_target_properties(overunder_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(overunder_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(overunder_ui PUBLIC overunder::core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
-target_compile_definitions(overunder_ui PRIVATE OVERUNDER_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(overunder_ui PRIVATE OVERUNDER_VERSION="${PROJECT_VERSION}"
+    OVERUNDER_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 overunder_target_defaults(overunder_ui)

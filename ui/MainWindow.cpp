@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "Autosave.h"
+#include "ExampleDialog.h"
 #include "ExportDialogs.h"
 #include "HelpDialogs.h"
 #include "KnotStatus.h"
@@ -137,6 +138,14 @@ void MainWindow::createActions() {
     openAction->setShortcut(QKeySequence::Open);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     updateRecentMenu();
+    QAction* exampleAction = file->addAction(tr("Open E&xample…"), this, [this] {
+        ExampleDialog dialog(examplesFolder(), this);
+        if (dialog.exec() == QDialog::Accepted && !dialog.chosenPath().isEmpty()) {
+            openExample(dialog.chosenPath());
+        }
+    });
+    exampleAction->setToolTip(
+        tr("The tying library and the other examples, each with a picture of its knot"));
     file->addSeparator();
     QAction* saveAction = file->addAction(tr("&Save"), this, &MainWindow::save);
     saveAction->setShortcut(QKeySequence::Save);
@@ -620,6 +629,14 @@ bool MainWindow::newSceneFrom(Scene scene) {
 }
 
 void MainWindow::openFile(const QString& path) {
+    load(path, false);
+}
+
+void MainWindow::openExample(const QString& path) {
+    load(path, true);
+}
+
+void MainWindow::load(const QString& path, bool asCopy) {
     if (tasks_.isRunning()) {
         statusBar()->showMessage(tr("Busy: wait for the running task or cancel it"), 4000);
         return;
@@ -631,20 +648,26 @@ void MainWindow::openFile(const QString& path) {
     tasks_.run(
         tr("Loading %1").arg(QFileInfo(path).fileName()),
         [result, file = path.toStdString()](const std::atomic<bool>&) { *result = loadScene(file); },
-        [this, result, path] {
+        [this, result, path, asCopy] {
             if (!result->ok()) {
                 showError(QString::fromStdString(result->error));
                 return;
             }
             lastError_.clear();
             selectedIds_.clear();
-            document_->reset(std::move(*result->scene), QFileInfo(path).absoluteFilePath());
+            document_->reset(std::move(*result->scene),
+                             asCopy ? QString() : QFileInfo(path).absoluteFilePath());
             viewport_->viewTop();
+            if (asCopy) {
+                viewport_->viewFit();
+            }
             if (!document_->scene().steps.empty()) {
                 stepsDockWidget_->show(); // a tying sequence: show its steps, even if the dock was closed
                 stepsDockWidget_->raise();
             }
-            addRecentFile(QFileInfo(path).absoluteFilePath());
+            if (!asCopy) {
+                addRecentFile(QFileInfo(path).absoluteFilePath());
+            }
             if (!result->warnings.empty()) {
                 statusBar()->showMessage(QString::fromStdString(result->warnings.front()) +
                                              (result->warnings.size() > 1

@@ -46,6 +46,9 @@ public:
     /// Open a scene file (after asking about unsaved changes). Loading runs off the UI thread; on failure
     /// the loader's message is shown (errorShown) and the open scene stays as it was.
     void openFile(const QString& path);
+    /// File ▸ Open Example…: open an example as a new, untitled scene (saving asks for a file; the example
+    /// stays as it is), its steps shown when it has any.
+    void openExample(const QString& path);
     /// Save to the current file, or ask for one. Returns false when nothing was saved.
     bool save();
     bool saveAs(const QString& path);
@@ -122,6 +125,8 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    /// Load a scene off the UI thread into the document: as its file, or (`asCopy`) as an untitled copy.
+    void load(const QString& path, bool asCopy);
     void createActions();
     void createDocks();
     void createStatusBar();

@@ -15,6 +15,7 @@
 #include "model/Scene.h"
 
 #include <QtGui/QGuiApplication>
+#include <QtGui/QImage>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -168,6 +169,10 @@ std::string exportText(const std::string& format, const Scene& scene, const Expo
 
 /// The file of step `index` (from 0) for a base name: "sheet.png" gives "sheet-01.png", "sheet-02.png", ...
 std::filesystem::path stepFileName(const std::filesystem::path& base, std::size_t index, std::size_t count);
+
+/// The scene's knot as the step sheets draw its last step (bands, posts as discs, framed on the knotted part
+/// of the ropes), on a white square `size` pixels wide: a thumbnail of a finished knot.
+QImage finishedKnotPicture(const Scene& scene, int size);
 
 /// Text in PDF and PNG pictures is painted with Qt's fonts, which need a QGuiApplication: when the process
 /// has no application yet, a new one (offscreen unless QT_QPA_PLATFORM says otherwise; no window is shown),

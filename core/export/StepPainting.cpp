@@ -397,7 +397,11 @@ void paintStep(QPainter& painter, const Sheet& sheet, const StepPicture& step, c
         QRectF(box.left(), captionTop, box.width(), std::max(0.0, box.top() + band - captionTop)),
         Qt::AlignLeft | Qt::AlignTop | Qt::TextWordWrap, QString::fromStdString(step.caption));
 
-    const QRectF area(box.left(), box.top() + band, box.width(), std::max(1.0, box.height() - band));
+    paintStepPicture(painter, sheet, step,
+                     QRectF(box.left(), box.top() + band, box.width(), std::max(1.0, box.height() - band)));
+}
+
+void paintStepPicture(QPainter& painter, const Sheet& sheet, const StepPicture& step, const QRectF& area) {
     const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
     const double margin = 0.05;
     PageMap page;
@@ -448,3 +452,89 @@ std::vector<QRgb> sheetColors(const Sheet& sheet) {
 }
 
 } // namespace ou::exporters::detail
+
+namespace ou::exporters {
+
+namespace {
+
+/// The cloth of the scene seen from above: its faces, lowest first, in its colour shaded lighter with height
+/// (a fold reads as the layer over it), in the frame of `sheet` as paintStepPicture maps it into `area`.
+void paintCloth(QPainter& painter, const Scene& scene, const detail::Sheet& sheet, const QRectF& area) {
+    struct Face {
+        double height;
+        QPolygonF outline;
+        QColor color;
+    };
+    const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
+    const double scale = std::min(area.width() / size.x(), area.height() / size.y()) * 0.9;
+    const Vec2 mid = 0.5 * (sheet.min + sheet.max);
+    const auto page = [&](const Vec3& w) {
+        return QPointF(area.center().x() + (w.x() - mid.x()) * scale,
+                       area.center().y() - (w.y() - mid.y()) * scale);
+    };
+    double lowest = INFINITY, highest = -INFINITY;
+    for (const SceneObject& o : scene.objects) {
+        if (o.isCloth() && o.active) {
+            for (const Vec3& v : o.cloth().vertices) {
+                lowest = std::min(lowest, v.z());
+                highest = std::max(highest, v.z());
+            }
+        }
+    }
+    std::vector<Face> faces;
+    for (const SceneObject& o : scene.objects) {
+        if (!o.isCloth() || !o.active) {
+            continue;
+        }
+        const QColor color(QString::fromStdString(o.color));
+        for (const auto& f : o.cloth().faces) {
+            const Vec3 &a = o.cloth().vertices[f[0]], &b = o.cloth().vertices[f[1]],
+                       &c = o.cloth().vertices[f[2]];
+            const double z = (a.z() + b.z() + c.z()) / 3.0;
+            const double t = highest > lowest ? (z - lowest) / (highest - lowest) : 0.0;
+            faces.push_back({z, QPolygonF({page(a), page(b), page(c)}),
+                             (color.isValid() ? color : QColor(90, 110, 160)).lighter(100 + int(40 * t))});
+        }
+    }
+    std::stable_sort(faces.begin(), faces.end(),
+                     [](const Face& x, const Face& y) { return x.height < y.height; });
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    for (const Face& f : faces) {
+        painter.setPen(QPen(f.color, 0.8)); // no seams between neighbouring faces
+        painter.setBrush(f.color);
+        painter.drawPolygon(f.outline);
+    }
+    painter.restore();
+}
+
+} // namespace
+
+QImage finishedKnotPicture(const Scene& scene, int size) {
+    // A sheet of one step, the scene's objects as they are: framed on the knot as the step sheets are, and
+    // on the cloth where there is some.
+    Scene one;
+    one.objects = scene.objects;
+    one.steps = {steps::capture(one, "")};
+    detail::Sheet sheet = detail::prepareSheet(one, StepSheetOptions{});
+    bool cloth = false;
+    for (const SceneObject& o : scene.objects) {
+        if (o.isCloth() && o.active) {
+            const Bounds b = objectBounds(o);
+            sheet.min = cloth ? Vec2(sheet.min.cwiseMin(b.min.head<2>())) : Vec2(b.min.head<2>());
+            sheet.max = cloth ? Vec2(sheet.max.cwiseMax(b.max.head<2>())) : Vec2(b.max.head<2>());
+            cloth = true;
+        }
+    }
+    QImage image(std::max(1, size), std::max(1, size), QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    const QRectF area(0, 0, image.width(), image.height());
+    if (cloth) {
+        paintCloth(painter, one, sheet, area);
+    }
+    detail::paintStepPicture(painter, sheet, sheet.steps.front(), area);
+    return image;
+}
+
+} // namespace ou::exporters

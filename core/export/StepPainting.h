@@ -79,6 +79,9 @@ double textBandHeight(const Sheet& sheet, const StepText& text, double width);
 
 /// Paint one step into `box` (painter units): its number and caption in the top `band`, the drawing below,
 /// seen from above.
+/// The drawing of a step alone (no number, no caption) in `area`.
+void paintStepPicture(QPainter& painter, const Sheet& sheet, const StepPicture& step, const QRectF& area);
+
 void paintStep(QPainter& painter, const Sheet& sheet, const StepPicture& step, const QRectF& box,
                const StepText& text, double band);
 

@@ -416,6 +416,9 @@ void TestPhysics::knotsStayTied() {
     const double spacing = worstSpacing(scene, rest);
     QVERIFY2(spacing <= 0.05, qPrintable(QStringLiteral("chain spacing off by %1").arg(spacing)));
     for (const SceneObject& o : scene.objects) {
+        if (o.isFixed()) {
+            continue; // its points place it (a rail's ends may be anywhere), and nothing moves them
+        }
         for (const Vec3& p : o.points()) {
             QVERIFY(p.z() >= (o.isRope() ? o.rope().radius : 0.5 * o.cloth().thickness) - 1e-9);
         }

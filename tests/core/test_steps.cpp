@@ -47,7 +47,11 @@ std::vector<TyingExample> tyingLibrary() {
         // The bowline's end lies inside its eye; joined over everything (over the eye) it is 6_3.
         {"bowline-steps.ovu", {"6_3"}},
         {"figure-eight-steps.ovu", {"4_1"}},
+        // The doubled rope closed above its two ends is the edge of a band: the unknot, however the band
+        // is knotted; the crossings tell a figure-eight followed through from a strand that slipped.
+        {"figure-eight-loop-steps.ovu", {"0_1"}, "", 0, 18},
         {"double-overhand-steps.ovu", {"5_2", "5_2*"}},
+        {"stevedore-steps.ovu", {"6_1", "6_1*"}},
         {"granny-knot-steps.ovu", {"3_1#3_1", "3_1*#3_1*"}},
         // The ends joined to their neighbours round the picture, over everything.
         {"sheet-bend-steps.ovu", {"6_2", "6_2*"}},
@@ -56,6 +60,8 @@ std::vector<TyingExample> tyingLibrary() {
         // A turn round the rail, then two half hitches round the standing part the same way (a clove hitch
         // round it): two trefoils of one handedness.
         {"two-half-hitches-steps.ovu", {"3_1#3_1", "3_1*#3_1*"}, "rail", 1, 9},
+        // The same with two full turns round the rail.
+        {"round-turn-steps.ovu", {"3_1#3_1", "3_1*#3_1*"}, "rail", 2, 11},
         // The two turns go round the ring's tube opposite ways: a girth hitch slips off, linking number 0.
         {"cow-hitch-steps.ovu", {"0_1"}, "ring", 0, 7},
     };
@@ -414,7 +420,7 @@ private Q_SLOTS:
         files.sort();
         listed.sort();
         QCOMPARE(files, listed);
-        QVERIFY2(files.size() >= 9, qPrintable(files.join(" ")));
+        QVERIFY2(files.size() >= 12, qPrintable(files.join(" ")));
     }
 
     void pdfHasOnePagePerStepWithCaptions() {

@@ -3,6 +3,7 @@
 // ropes over and under, with undo and Escape restoring the scene exactly.
 
 #include "Autosave.h"
+#include "ExampleDialog.h"
 #include "ExportDialogs.h"
 #include "HelpDialogs.h"
 #include "KnotStatus.h"
@@ -282,6 +283,59 @@ private Q_SLOTS:
         QVERIFY(window_->document()->filePath().isEmpty());
         window_->knotStatus()->wait();
         QVERIFY2(window_->knotStatus()->text().startsWith("7_4"), qPrintable(window_->knotStatus()->text()));
+    }
+
+    void openExampleListsTheTyingLibraryWithThumbnails() {
+        // File ▸ Open Example…: every example, the tying library first, named as a learner would name it,
+        // each with a picture of its finished knot; the chosen one opens as an untitled scene with its steps
+        // (saving it never writes over the example).
+        bool inMenu = false;
+        for (QAction* action : window_->menuBar()->actions().front()->menu()->actions()) {
+            inMenu = inMenu || action->text().remove('&') == "Open Example…";
+        }
+        QVERIFY(inMenu);
+        QCOMPARE(examplesFolder(), QStringLiteral(OVERUNDER_EXAMPLES_DIR));
+        ExampleDialog dialog(examplesFolder(), window_.get());
+        const int all = int(QDir(OVERUNDER_EXAMPLES_DIR).entryList({"*.ovu"}, QDir::Files).size());
+        const int tying = int(QDir(OVERUNDER_EXAMPLES_DIR).entryList({"*-steps.ovu"}, QDir::Files).size());
+        QCOMPARE(dialog.list()->count(), all);
+        QVERIFY(tying >= 12);
+        QTRY_VERIFY_WITH_TIMEOUT(dialog.thumbnailsDone(), 60000);
+        QStringList names;
+        int clove = -1;
+        for (int i = 0; i < dialog.list()->count(); ++i) {
+            const QListWidgetItem* item = dialog.list()->item(i);
+            QCOMPARE(item->data(Qt::UserRole).toString().endsWith("-steps.ovu"), i < tying);
+            QVERIFY2(item->flags() & Qt::ItemIsEnabled, qPrintable(item->toolTip()));
+            names << item->text();
+            clove = item->text() == "Clove hitch" ? i : clove;
+            // The thumbnail shows the knot or the cloth: more than a few pixels away from the page's white.
+            const QImage picture = item->icon().pixmap(QSize(160, 160)).toImage();
+            int drawn = 0;
+            for (int y = 0; y < picture.height(); y += 2) {
+                for (int x = 0; x < picture.width(); x += 2) {
+                    const QColor c = picture.pixelColor(x, y);
+                    drawn += c.red() + c.green() + c.blue() < 3 * 255 - 150;
+                }
+            }
+            QVERIFY2(drawn > 50, qPrintable(item->text()));
+        }
+        for (const char* name : {"Overhand knot", "Square knot", "Bowline", "Figure-eight knot",
+                                 "Granny knot", "Sheet bend", "Clove hitch", "Cow hitch", "Two half hitches",
+                                 "Round turn and two half hitches", "Hopf link"}) {
+            QVERIFY2(names.contains(name), qPrintable(names.join(", ")));
+        }
+        QVERIFY(clove >= 0);
+        dialog.list()->setCurrentRow(clove);
+        const QString path = dialog.chosenPath();
+        QVERIFY(path.endsWith("/clove-hitch-steps.ovu"));
+        window_->openExample(path);
+        window_->tasks()->wait();
+        QCoreApplication::processEvents();
+        QVERIFY(window_->document()->filePath().isEmpty());
+        const Scene& opened = window_->document()->scene();
+        QCOMPARE(opened.steps.size(), test::loadExample("clove-hitch-steps.ovu").steps.size());
+        QVERIFY(opened.find("post") && opened.find("post")->isFixed());
     }
 
     void tidyKnotReplacesTheRopeByTheMinimalDiagram() {
