@@ -5,8 +5,8 @@
 #   square-knot-steps       two ropes tied into a square (reef) knot (3_1#3_1*)
 #   bowline-steps           a bowline (6_3, joined over the eye)
 #   figure-eight-steps      a figure-eight (stopper) knot (4_1)
-#   figure-eight-loop-steps a figure-eight loop, followed through (the unknot: a doubled rope closed over its
-#                           ends is the edge of a band)
+#   figure-eight-loop-steps a figure-eight loop, followed through (the unknot, 16 crossings: a doubled rope
+#                           closed over its ends is the edge of a band)
 #   double-overhand-steps   a double overhand knot (5_2)
 #   stevedore-steps         a stevedore knot (6_1)
 #   granny-knot-steps       two ropes tied into a granny knot (3_1#3_1)
@@ -572,17 +572,18 @@ stevedore() {
 
 # --- Figure-eight loop (retraced) -------------------------------------------------------------------------
 # The working end is sphere 0 at x = -48; the rope runs to x = 502 (2201 spheres: tying and following back draw
-# in about 450 of it). A loose figure-eight is tied as in figure_eight, twice as large (loops about 25 across,
+# in about 500 of it). A loose figure-eight is tied as in figure_eight, twice as large (loops about 25 across,
 # so a second strand fits beside each): round to the right, down over the standing part, round behind it, back
-# over the leg of the loop and down through it. The end is led on down and round a teardrop (the eye) and back
-# up to the right of where it came out, then follows the knot back beside itself, 2 to its right all the way
-# (the points are the knot's strand as it lies after the eye, offset; the under-drags are where the strand
-# beside it lies under), and leaves alongside the standing part. Last the eye is opened: its two sides, 20
-# spheres either side of its bottom, are drawn apart. Each of the knot's 4 crossings is now doubled (2 x 2 = 4
-# crossings), and the doubled rope is the edge of a band along the knot's path: closed above everything (the
-# standing part and the tail leave side by side) it is the unknot.
-# Left: 18 crossings, not 16 -- the eye's first leg kinks into a small hook where the end turned up, and the
-# strand beside it crosses it twice (an extra pair of crossings that cancel).
+# over the leg of the loop and down through it. The end is led on down round a wide teardrop (the eye, drawn
+# round in 14 points so that it stays open once the knot is doubled) and comes back up to the right of where it
+# went down, heading straight up, then follows the knot back beside itself, 2 to its right all the way (the
+# points are the knot's strand offset; the under-drags are where the strand beside it lies under), and leaves
+# alongside the standing part. The last stretch is computed from the rope as it lies after the step before:
+# drawing the rope through the knot pulls the standing part's bend round the legs (where it turns up into the
+# top loop) down along them, so the end follows that bend down round the bottom of the knot, over both legs.
+# Each of the knot's 4 crossings is now doubled (4 x 4 = 16 crossings), and the doubled rope is the edge of a
+# band along the knot's path: closed above everything (the standing part and the tail leave side by side) it is
+# the unknot.
 figure_eight_loop() {
     local scene=$WORK/figure-eight-loop.ovu
     follow() { # follow SCENE X,Y[:u]...: drags of the end through the points, under where marked :u
@@ -603,7 +604,8 @@ figure_eight_loop() {
     drags "$scene" -12,12 -34,12
     drag "$scene" rope-1 0 -34,-14 --under
     step "$scene" "Back over the leg of the loop and down through it: a loose figure-eight"
-    drags "$scene" -34,-30 -38,-40 -34,-48 -27,-49 -22,-44 -24,-36 -29,-30 -31.8,-24
+    drags "$scene" -34,-24 -36.5,-28 -39,-33 -40,-39 -38,-45 -33.5,-49 -28,-49.5 -23.5,-46 -21.5,-40 -22.5,-34 \
+        -25.5,-29.5 -29,-26.5 -31.5,-23 -32,-18
     step "$scene" "Lead the end down and round into the eye"
     follow "$scene" -31.99,-13.32 -31.95,-10.87 -31.80,-8.53 -31.47,-5.72 -31.61,-3.25 -31.71,-0.81:u -31.69,1.53 \
         -31.43,3.72 -30.82,5.62 -29.80,7.04 -28.46,7.83 -27.05,7.88 -25.98,7.17 -22.48,5.27
@@ -618,14 +620,14 @@ figure_eight_loop() {
         -44.18,22.61 -46.07,20.37 -47.43,17.80 -48.25,15.03 -48.51,12.15 -48.18,9.26 -47.24,6.48 \
         -45.70,3.97 -43.72,1.90 -41.62,0.24 -39.73,-1.20
     step "$scene" "Up under the crossing, round the top loop and over the legs"
-    follow "$scene" -38.27,-2.68 -37.26,-4.38 -36.16,-7.27 -31.06,-5.94 -30.33,-3.82 -29.23,-2.25 -28.07,-1.70 \
-        -25.99,-1.43:u -23.65,-1.45 -21.17,-1.56 -18.59,-1.63 -15.90,-1.53 -13.11,-1.05 -10.29,0.10 \
-        -7.83,2.34 -5.46,2.28 -3.13,0.51 -0.50,-0.71 1.68,-1.31 12,-2 24,-2
-    step "$scene" "Under the loop beside the standing part and out alongside it"
-    drag "$scene" rope-1 886 -24,-40
-    drag "$scene" rope-1 926 -42,-40
-    step "$scene" "Open the eye: the figure-eight loop"
-    check "$scene" figure-eight-loop-steps "0_1" --crossings 18
+    follow "$scene" -39.66,-2.74 -39.01,-3.92 -38.46,-5.14 -38.01,-6.40 -37.67,-7.70 -37.41,-9.04 -37.25,-10.41 \
+        -37.15,-11.82 -37.07,-13.53 -34.11,-16.00 -31.35,-14.25 -30.81,-12.07 -30.74,-10.54 -30.68,-9.04 \
+        -30.60,-7.55 -30.52,-6.08 -30.42,-4.63 -30.27,-3.22 -30.06,-1.88 -29.74,-0.62 -29.31,0.51 -27.70,-0.61:u \
+        -25.53,-1.43 -23.79,-1.38 -22.24,-1.32:u -20.64,-1.20 -18.99,-0.96 -17.31,-0.54 -15.58,0.19 -13.88,1.46 \
+        -12.81,3.17 -11.94,5.20:u -11.35,6.78 -10.15,6.24 -8.95,5.57 -7.73,4.82 -6.49,4.02 -5.20,3.19 -3.87,2.37 \
+        -2.47,1.60 -1.03,0.89 0.47,0.26 12,-1.5 24,-1.5
+    step "$scene" "Round the bottom of the knot beside the standing part and out alongside it: the figure-eight loop"
+    check "$scene" figure-eight-loop-steps "0_1" --crossings 16
 }
 
 # check SCENE NAME "KNOTS" [--round FIXTURE N] [--crossings N]: the last step must be one of KNOTS (the ropes

@@ -41,7 +41,7 @@ const Expected expected[] = {
     {"clove-hitch-steps.ovu", 0x9cd7570bd5aa6972ull, 10},
     {"cow-hitch-steps.ovu", 0x42f823542b7000a4ull, 46},
     {"double-overhand-steps.ovu", 0x1802b091880fc890ull, 33},
-    {"figure-eight-loop-steps.ovu", 0x2e4d630a5fc1799dull, 43},
+    {"figure-eight-loop-steps.ovu", 0x98ecd6be079770e5ull, 55},
     {"figure-eight-steps.ovu", 0x7eaf92a308b891edull, 10},
     {"figure-eight.ovu", 0x614f1c456d017aa6ull, 72},
     {"granny-knot-steps.ovu", 0xb51091e12c1a78ebull, 84},

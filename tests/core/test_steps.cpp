@@ -49,7 +49,7 @@ std::vector<TyingExample> tyingLibrary() {
         {"figure-eight-steps.ovu", {"4_1"}},
         // The doubled rope closed above its two ends is the edge of a band: the unknot, however the band
         // is knotted; the crossings tell a figure-eight followed through from a strand that slipped.
-        {"figure-eight-loop-steps.ovu", {"0_1"}, "", 0, 18},
+        {"figure-eight-loop-steps.ovu", {"0_1"}, "", 0, 16},
         {"double-overhand-steps.ovu", {"5_2", "5_2*"}},
         {"stevedore-steps.ovu", {"6_1", "6_1*"}},
         {"granny-knot-steps.ovu", {"3_1#3_1", "3_1*#3_1*"}},
