@@ -19,6 +19,7 @@ add_executable(overunder-cli
     cli/Cli.h
 )
 target_link_libraries(overunder-cli PRIVATE overunder::core)
+target_precompile_headers(overunder-cli PRIVATE cli/Precompiled.h)
 overunder_target_defaults(overunder-cli)
 
 add_executable(overunder gui/main.cpp)

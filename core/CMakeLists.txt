@@ -49,6 +49,9 @@ add_library(overunder::core ALIAS overunder_core)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/export/three.qrc.in ${CMAKE_CURRENT_BINARY_DIR}/three.qrc @ONLY)
 qt_add_resources(overunder_three_resource ${CMAKE_CURRENT_BINARY_DIR}/three.qrc)
 target_sources(overunder_core PRIVATE ${overunder_three_resource})
+# The headers most core files read, parsed once (Precompiled.h); three.js as data needs none of them.
+target_precompile_headers(overunder_core PRIVATE Precompiled.h)
+set_source_files_properties(${overunder_three_resource} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_include_directories(overunder_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(overunder_core
     PUBLIC Qt6::Core Qt6::Gui Qt6::Svg Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -36,3 +36,4 @@ target_link_libraries(overunder_ui PUBLIC overunder::core Qt6::Widgets Qt6::Open
 target_compile_definitions(overunder_ui PRIVATE OVERUNDER_VERSION="${PROJECT_VERSION}"
     OVERUNDER_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 overunder_target_defaults(overunder_ui)
+target_precompile_headers(overunder_ui PRIVATE Precompiled.h)

@@ -557,7 +557,7 @@ std::vector<std::string> problemsIntroduced(const Scene& after, const Scene& bef
     }
     std::vector<std::string> problems = report.problems(after);
     if (problems.empty()) {
-        problems.push_back("not physically whole");
+        problems.emplace_back("not physically whole");
     }
     return problems;
 }
