@@ -4,6 +4,7 @@
 #pragma once
 
 #include "model/Scene.h"
+
 #include <Eigen/Dense>
 #include <QtCore/QString>
 #include <QtGui/QImage>

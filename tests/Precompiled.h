@@ -6,6 +6,7 @@
 #include "io/SceneFormat.h"
 #include "model/Scene.h"
 #include "physics/Simulator.h"
+
 #include <Eigen/Dense>
 #include <QJsonDocument>
 #include <QJsonObject>

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "model/Scene.h"
+
 #include <Eigen/Dense>
 #include <QAction>
 #include <QApplication>

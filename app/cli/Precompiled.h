@@ -6,6 +6,7 @@
 #include "export/Exporter.h"
 #include "knot/Identify.h"
 #include "report/JsonReports.h"
+
 #include <Eigen/Dense>
 #include <QtGui/QGuiApplication>
 #include <iostream>
