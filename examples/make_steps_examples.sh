@@ -368,6 +368,31 @@ clove_hitch() {
     check "$scene" clove-hitch-steps "0_1" --round post 2 --crossings 8
 }
 
+# half_hitches SCENE FROM TOP1 TOP2 LAST: two half hitches of the working end round the standing part (lying
+# along y = 0 to the right of a rail at x = 0), the same way both times: from where it leaves the rail at y =
+# FROM, right to x = 17 and down over the standing part, back left round under it at x = 10 and up over
+# itself to y = TOP1; then along to x = 27, down over the standing part again, round under it at x = 22 and up
+# over itself to TOP2. Each a step; the last captioned LAST.
+half_hitches() {
+    local scene=$1 from=$2 top1=$3 top2=$4 last=$5
+    drag "$scene" rope-1 0 17,"$from"
+    drag "$scene" rope-1 0 17,-9
+    step "$scene" "Down over the standing part"
+    drag "$scene" rope-1 0 10,-9
+    drag "$scene" rope-1 0 10,1.5 --under
+    step "$scene" "Back round under it"
+    drag "$scene" rope-1 0 10,"$top1"
+    step "$scene" "Up over itself: one half hitch"
+    drag "$scene" rope-1 0 27,"$top1"
+    drag "$scene" rope-1 0 27,-7
+    step "$scene" "Along, and down over the standing part again"
+    drag "$scene" rope-1 0 22,-7
+    drag "$scene" rope-1 0 22,1.5 --under
+    step "$scene" "Round under it the same way"
+    drag "$scene" rope-1 0 22,"$top2"
+    step "$scene" "$last"
+}
+
 # --- Two half hitches ------------------------------------------------------------------------------------
 # A rail across y at x = 0, 3 above the ground (radius 0.8: a rope on the ground fits under it). The rope lies
 # on the ground along y = 0, its working end (sphere 0) at x = 3 just right of the rail, the standing part
@@ -395,22 +420,7 @@ two_half_hitches() {
     drag "$scene" rope-1 0 -3,5
     drag "$scene" rope-1 0 3,5
     step "$scene" "Back over the rail: one turn round it"
-    drag "$scene" rope-1 0 17,5
-    drag "$scene" rope-1 0 17,-9
-    step "$scene" "Down over the standing part"
-    drag "$scene" rope-1 0 10,-9
-    drag "$scene" rope-1 0 10,1.5 --under
-    step "$scene" "Back round under it"
-    drag "$scene" rope-1 0 10,8
-    step "$scene" "Up over itself: one half hitch"
-    drag "$scene" rope-1 0 27,8
-    drag "$scene" rope-1 0 27,-7
-    step "$scene" "Along, and down over the standing part again"
-    drag "$scene" rope-1 0 22,-7
-    drag "$scene" rope-1 0 22,1.5 --under
-    step "$scene" "Round under it the same way"
-    drag "$scene" rope-1 0 22,9
-    step "$scene" "Up over itself: two half hitches"
+    half_hitches "$scene" 5 8 9 "Up over itself: two half hitches"
     check "$scene" two-half-hitches-steps "3_1#3_1" --round rail 1 --crossings 9
 }
 
@@ -517,22 +527,7 @@ round_turn_two_half_hitches() {
     step "$scene" "Under the rail again, beside the first turn"
     drag "$scene" rope-1 0 3,6
     step "$scene" "And over it again: a round turn"
-    drag "$scene" rope-1 0 17,6
-    drag "$scene" rope-1 0 17,-9
-    step "$scene" "Down over the standing part"
-    drag "$scene" rope-1 0 10,-9
-    drag "$scene" rope-1 0 10,1.5 --under
-    step "$scene" "Back round under it"
-    drag "$scene" rope-1 0 10,11
-    step "$scene" "Up over itself: one half hitch"
-    drag "$scene" rope-1 0 27,11
-    drag "$scene" rope-1 0 27,-7
-    step "$scene" "Along, and down over the standing part again"
-    drag "$scene" rope-1 0 22,-7
-    drag "$scene" rope-1 0 22,1.5 --under
-    step "$scene" "Round under it the same way"
-    drag "$scene" rope-1 0 22,13
-    step "$scene" "Up over itself: a round turn and two half hitches"
+    half_hitches "$scene" 6 11 13 "Up over itself: a round turn and two half hitches"
     check "$scene" round-turn-steps "3_1#3_1" --round rail 2 --crossings 11
 }
 
