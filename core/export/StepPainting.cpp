@@ -121,6 +121,17 @@ struct PageMap {
     }
 };
 
+/// The sheet's frame centred in `area`, with a margin of 5% of its size on each side.
+PageMap pageFor(const Sheet& sheet, const QRectF& area) {
+    const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
+    const double margin = 0.05;
+    PageMap page;
+    page.scale = std::min(area.width() / size.x(), area.height() / size.y()) * (1.0 - 2.0 * margin);
+    page.centre = area.center();
+    page.mid = 0.5 * (sheet.min + sheet.max);
+    return page;
+}
+
 /// Today's knot table look: thin lines in the ropes' colours.
 void paintLines(QPainter& painter, const StepPicture& step, const PageMap& page, double lineWidth) {
     for (std::size_t k = 0; k < step.drawing.strands.size(); ++k) {
@@ -402,12 +413,7 @@ void paintStep(QPainter& painter, const Sheet& sheet, const StepPicture& step, c
 }
 
 void paintStepPicture(QPainter& painter, const Sheet& sheet, const StepPicture& step, const QRectF& area) {
-    const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
-    const double margin = 0.05;
-    PageMap page;
-    page.scale = std::min(area.width() / size.x(), area.height() / size.y()) * (1.0 - 2.0 * margin);
-    page.centre = area.center();
-    page.mid = 0.5 * (sheet.min + sheet.max);
+    const PageMap page = pageFor(sheet, area);
     const double lineWidth = std::max(1.0, 0.9 * sheet.radius * page.scale);
 
     painter.save();
@@ -465,13 +471,8 @@ void paintCloth(QPainter& painter, const Scene& scene, const detail::Sheet& shee
         QPolygonF outline;
         QColor color;
     };
-    const Vec2 size = (sheet.max - sheet.min).cwiseMax(Vec2(1e-9, 1e-9));
-    const double scale = std::min(area.width() / size.x(), area.height() / size.y()) * 0.9;
-    const Vec2 mid = 0.5 * (sheet.min + sheet.max);
-    const auto page = [&](const Vec3& w) {
-        return QPointF(area.center().x() + (w.x() - mid.x()) * scale,
-                       area.center().y() - (w.y() - mid.y()) * scale);
-    };
+    const detail::PageMap map = detail::pageFor(sheet, area);
+    const auto page = [&](const Vec3& w) { return map(w.head<2>()); };
     double lowest = INFINITY, highest = -INFINITY;
     for (const SceneObject& o : scene.objects) {
         if (o.isCloth() && o.active) {
