@@ -34,13 +34,18 @@ nlohmann::json objectJson(const SceneObject& o, std::size_t index) {
     const QColor own(QString::fromStdString(o.color));
     j["color"] = own.isValid() ? o.color : Scene::paletteColor(index);
     j["id"] = o.id;
-    // A fixture is drawn as the tube that stands for it: a rod's or ring's chain of spheres, a post's axis.
-    Rope standIn;
-    if (o.isFixed()) {
+    // A post is drawn as the cylinder it is, flat on top; a rod or ring as the tube that stands for it (its
+    // chain of spheres).
+    if (o.isFixed() && o.fixture().kind == FixtureKind::Post) {
         const Fixture& f = o.fixture();
-        standIn = f.kind == FixtureKind::Post ? Rope{f.radius, false, fixtureAxis(f, f.height), 0.0}
-                                              : fixtureAsRope(f);
+        j["kind"] = "post";
+        j["center"] = {rounded(f.points[0].x()), rounded(f.points[0].y())};
+        j["radius"] = f.radius;
+        j["height"] = f.height;
+        j["points"] = nlohmann::json::array(); // nothing to blend between steps: it never moves
+        return j;
     }
+    const Rope standIn = o.isFixed() ? fixtureAsRope(o.fixture()) : Rope();
     std::vector<double> flat;
     for (const Vec3& p : o.isFixed() ? standIn.points : o.points()) {
         flat.push_back(rounded(p.x()));
@@ -192,6 +197,12 @@ const char* const pageScript = R"js(
             group.add(end);
           });
         }
+      } else if (o.kind === 'post') {
+        const cylinder = new THREE.CylinderGeometry(o.radius, o.radius, o.height, 40);
+        cylinder.rotateX(Math.PI / 2); // three.js stands a cylinder along y; the scene's up is z
+        const post = new THREE.Mesh(cylinder, material(o.color, false));
+        post.position.set(o.center[0], o.center[1], o.height / 2);
+        group.add(post);
       } else {
         const geometry = new THREE.BufferGeometry();
         geometry.setAttribute('position', new THREE.Float32BufferAttribute(o.points, 3));
