@@ -50,6 +50,24 @@ std::vector<Vec2> simplified(const std::vector<Vec2>& in, double tolerance) {
 
 } // namespace
 
+std::vector<PostDisc> postDiscs(const std::vector<SceneObject>& objects,
+                                const knot::DiagramOptions& options) {
+    std::vector<PostDisc> out;
+    for (const SceneObject& o : objects) {
+        if (o.isFixed() && o.fixture().kind == FixtureKind::Post && knot::inDiagram(o, options)) {
+            out.push_back({o.fixture().points[0].head<2>(), o.fixture().radius, o.color});
+        }
+    }
+    return out;
+}
+
+const Fixture* fixtureOf(const std::vector<SceneObject>& objects, const knot::DrawnStrand& strand) {
+    return strand.object >= 0 && strand.object < int(objects.size()) &&
+                   objects[std::size_t(strand.object)].isFixed()
+               ? &objects[std::size_t(strand.object)].fixture()
+               : nullptr;
+}
+
 Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidth) {
     const knot::Diagram diagram = knot::buildDiagram(scene, options.diagram);
     const knot::DiagramDrawing drawing = knot::drawDiagram(diagram, knot::largestRopeRadius(scene));
@@ -76,24 +94,17 @@ Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidt
                     (drawing.max.y() + margin - w.y()) * p.scale);
     };
     const double tolerance = 0.02 * drawing.gap;
-    for (const SceneObject& o : scene.objects) {
-        const bool drawn =
-            (o.active || options.diagram.includeInactive) && (o.visible || options.diagram.includeHidden);
-        if (drawn && o.isFixed() && o.fixture().kind == FixtureKind::Post) {
-            p.discs.push_back({page(o.fixture().points[0].head<2>()), o.fixture().radius * p.scale, o.color});
-        }
+    for (const PostDisc& d : postDiscs(scene.objects, options.diagram)) {
+        p.discs.push_back({page(d.centre), d.radius * p.scale, d.color});
     }
     for (const knot::DrawnStrand& s : drawing.strands) {
-        const SceneObject* object = s.object >= 0 && s.object < int(scene.objects.size())
-                                        ? &scene.objects[std::size_t(s.object)]
-                                        : nullptr;
-        const Fixture* fixture = object && object->isFixed() ? &object->fixture() : nullptr;
+        const Fixture* fixture = fixtureOf(scene.objects, s);
         if (fixture && fixture->kind == FixtureKind::Post) {
             continue;
         }
         std::string color = s.component < int(p.colors.size()) ? p.colors[s.component] : std::string();
-        if (object) {
-            color = object->color;
+        if (s.object >= 0 && s.object < int(scene.objects.size())) {
+            color = scene.objects[std::size_t(s.object)].color;
         }
         if (color.size() != 7 || color[0] != '#') {
             color = Scene::paletteColor(std::size_t(s.component));

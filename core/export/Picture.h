@@ -52,6 +52,20 @@ struct Picture {
     std::vector<Vec2> crossings;
 };
 
+/// A post seen from above, in world units: pictures draw it as a disc (the strand of its axis is left out).
+struct PostDisc {
+    Vec2 centre = Vec2::Zero();
+    double radius = 1.0;
+    std::string color;
+};
+
+/// The posts among `objects` that the diagram takes (knot::inDiagram).
+std::vector<PostDisc> postDiscs(const std::vector<SceneObject>& objects, const knot::DiagramOptions& options);
+
+/// The fixture a strand of the knot drawing of `objects` belongs to (a rod's or ring's tube, a post's axis),
+/// or nullptr (a rope's strand).
+const Fixture* fixtureOf(const std::vector<SceneObject>& objects, const knot::DrawnStrand& strand);
+
 /// Lay the scene's knot drawing out on a page `pageWidth` units wide (y flipped so that the page shows the
 /// view from above).
 Picture layOut(const Scene& scene, const ExportOptions& options, double pageWidth);

@@ -182,7 +182,7 @@ void paintPosts(QPainter& painter, const StepPicture& step, const PageMap& page,
     BandStyle style;
     style.outline = outline;
     std::vector<BandDisc> discs;
-    for (const StepPicture::Post& p : step.posts) {
+    for (const PostDisc& p : step.posts) {
         discs.push_back({QColor(QString::fromStdString(p.color)), page(p.centre), p.radius * page.scale});
     }
     paintDiscs(painter, discs, style);
@@ -287,21 +287,14 @@ StepPicture pictureOf(const Sheet& sheet, const std::vector<SceneObject>& object
     picture.knotBox = knottedBox(diagram, objects);
     for (const SceneObject& o : objects) {
         picture.ropeColors.push_back(o.color);
-        if (o.active && o.isFixed() && o.fixture().kind == FixtureKind::Post) {
-            picture.posts.push_back({o.fixture().points[0].head<2>(), o.fixture().radius, o.color});
-        }
     }
-    const auto fixtureAt = [&](const knot::DrawnStrand& s) -> const Fixture* {
-        return s.object >= 0 && s.object < int(objects.size()) && objects[std::size_t(s.object)].isFixed()
-                   ? &objects[std::size_t(s.object)].fixture()
-                   : nullptr;
-    };
+    picture.posts = postDiscs(objects, knot::DiagramOptions{});
     std::erase_if(picture.drawing.strands, [&](const knot::DrawnStrand& s) {
-        const Fixture* f = fixtureAt(s);
+        const Fixture* f = fixtureOf(objects, s);
         return f && f->kind == FixtureKind::Post;
     });
     for (const knot::DrawnStrand& s : picture.drawing.strands) {
-        const Fixture* f = fixtureAt(s);
+        const Fixture* f = fixtureOf(objects, s);
         picture.widths.push_back(f ? 2.0 * f->tubeRadius() : 0.0);
     }
     for (const knot::DrawnStrand& s : picture.drawing.strands) {
@@ -350,7 +343,7 @@ Sheet prepareSheet(const Scene& scene, const StepSheetOptions& options) {
         if (picture.knotBox) {
             include(picture.knotBox->first, picture.knotBox->second);
         }
-        for (const StepPicture::Post& p : picture.posts) {
+        for (const PostDisc& p : picture.posts) {
             include(p.centre - Vec2::Constant(p.radius), p.centre + Vec2::Constant(p.radius));
         }
         for (const MotionArrow& a : picture.arrows) {
@@ -450,7 +443,7 @@ std::vector<QRgb> sheetColors(const Sheet& sheet) {
         for (const knot::DrawnStrand& s : step.drawing.strands) {
             add(colorOf(step, s));
         }
-        for (const StepPicture::Post& p : step.posts) {
+        for (const PostDisc& p : step.posts) {
             add(QColor(QString::fromStdString(p.color)));
         }
     }

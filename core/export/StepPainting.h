@@ -5,6 +5,7 @@
 // from one picture to the next.
 
 #include "export/Exporter.h"
+#include "export/Picture.h"
 #include "knot/Drawing.h"
 #include "steps/TyingSteps.h"
 
@@ -33,12 +34,7 @@ struct StepPicture {
     /// tube: twice its radius), else 0.
     std::vector<double> widths;
     /// The posts, seen from above: discs (a post's axis is left out of the strands).
-    struct Post {
-        Vec2 centre = Vec2::Zero();
-        double radius = 1.0;
-        std::string color;
-    };
-    std::vector<Post> posts;
+    std::vector<PostDisc> posts;
     /// The box of the knotted part of the ropes, in world (x, y): per rope, the stretch from its first
     /// crossing to its last (loops included, the standing parts beyond left out). None without crossings.
     std::optional<std::pair<Vec2, Vec2>> knotBox;

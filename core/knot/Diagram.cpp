@@ -320,7 +320,7 @@ void DiagramBuilder::orderPassages() {
 
 /// Whether an object stays out of the diagram: a cloth, or inactive or hidden and not asked for.
 bool leftOut(const SceneObject& o, const DiagramOptions& options) {
-    return o.isCloth() || (!o.active && !options.includeInactive) || (!o.visible && !options.includeHidden);
+    return !inDiagram(o, options);
 }
 
 /// The box of the ropes in the diagram and their largest radius.
@@ -686,6 +686,10 @@ void addFixtures(const Scene& scene, const DiagramOptions& options, const RopeBo
 }
 
 } // namespace
+
+bool inDiagram(const SceneObject& o, const DiagramOptions& options) {
+    return !o.isCloth() && (o.active || options.includeInactive) && (o.visible || options.includeHidden);
+}
 
 Diagram buildDiagram(const Scene& scene, const DiagramOptions& options) {
     DiagramBuilder builder;

@@ -109,6 +109,10 @@ public:
     int linkingNumber(int a, int b) const;
 };
 
+/// Whether the diagram takes the object (a rope or a fixture; cloth never): inactive ones are left out unless
+/// `includeInactive`, hidden ones when not `includeHidden`.
+bool inDiagram(const SceneObject& object, const DiagramOptions& options);
+
 /// Project the ropes of the scene and find the diagram.
 Diagram buildDiagram(const Scene& scene, const DiagramOptions& options = {});
 
