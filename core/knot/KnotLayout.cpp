@@ -1,6 +1,7 @@
 #include "knot/KnotLayout.h"
 
 #include "check/SceneCheck.h"
+#include "knot/OrthogonalDrawing.h"
 #include "knot/ReginaLink.h"
 #include "model/UnionFind.h"
 
@@ -12,6 +13,7 @@
 #include <complex>
 #include <map>
 #include <numbers>
+#include <numeric>
 #include <set>
 #include <unordered_map>
 #include <utilities/randutils.h>
@@ -412,6 +414,11 @@ std::string planarityError(const PlaneGraph& g, int crossings) {
 struct PieceDrawing {
     std::map<int, Vec2> crossing;
     std::map<int, std::vector<Vec2>> along;
+    /// Where a drawing knows it, the direction of the curve at each of an arc's points (unit vectors);
+    /// elsewhere the curve runs along the chord of the points beside.
+    std::map<int, std::vector<Vec2>> heading;
+    /// A grid drawing's unit (its shortest segment), or 0.
+    double unit = 0.0;
 };
 
 /// The centres of a circle packing of the triangulated disc (Thurston; computed as Collins & Stephenson
@@ -827,6 +834,76 @@ std::optional<PieceDrawing> drawPiece(const PlaneGraph& g, const std::vector<int
     return std::nullopt;
 }
 
+/// The piece drawn orthogonally (OrthogonalDrawing.h) round whichever of its six faces of most arcs spans
+/// least, each bend rounded: a quarter circle as wide as half the shorter segment beside it (a bend between
+/// two others one unit away is a half circle), given to the curve as its two ends and its middle with their
+/// directions; an arc that runs straight, its middle. Nothing when the drawing fails.
+std::optional<PieceDrawing> drawPieceOrthogonally(const PlaneGraph& g, const std::vector<int>& piece) {
+    PlaneRotation rotation;
+    std::map<int, int> vertexOf, edgeOf;
+    for (const int k : piece) {
+        vertexOf[k] = rotation.vertices++;
+    }
+    std::vector<int> arcs;
+    for (std::size_t a = 0; a < g.arcs.size(); ++a) {
+        if (vertexOf.count(g.arcs[a].tail)) {
+            edgeOf[int(a)] = int(arcs.size());
+            arcs.push_back(int(a));
+            rotation.edges.push_back({vertexOf.at(g.arcs[a].tail), vertexOf.at(g.arcs[a].head)});
+        }
+    }
+    for (const int k : piece) {
+        std::vector<int> darts;
+        for (const End& e : g.rotation[std::size_t(k)]) {
+            darts.push_back(2 * edgeOf.at(e.arc) + (e.head ? 1 : 0));
+        }
+        rotation.rotation.push_back(std::move(darts));
+    }
+    const std::vector<std::vector<int>> faces = planeFaces(rotation);
+    std::vector<int> outer(faces.size());
+    std::iota(outer.begin(), outer.end(), 0);
+    std::stable_sort(outer.begin(), outer.end(), [&](int a, int b) {
+        return faces[std::size_t(a)].size() > faces[std::size_t(b)].size();
+    });
+    outer.resize(std::min<std::size_t>(outer.size(), 6));
+    const auto drawn = drawOrthogonally(rotation, outer);
+    if (!drawn) {
+        return std::nullopt;
+    }
+    PieceDrawing drawing;
+    drawing.unit = 1.0;
+    for (const int k : piece) {
+        drawing.crossing[k] = drawn->vertex[std::size_t(vertexOf.at(k))];
+    }
+    for (std::size_t e = 0; e < arcs.size(); ++e) {
+        const Arc& arc = g.arcs[std::size_t(arcs[e])];
+        std::vector<Vec2> line = {drawing.crossing.at(arc.tail)};
+        line.insert(line.end(), drawn->bends[e].begin(), drawn->bends[e].end());
+        line.push_back(drawing.crossing.at(arc.head));
+        std::vector<Vec2>& points = drawing.along[arcs[e]];
+        std::vector<Vec2>& heading = drawing.heading[arcs[e]];
+        const auto add = [&](const Vec2& p, const Vec2& direction) {
+            if (points.empty() || (points.back() - p).norm() > 1e-9) {
+                points.push_back(p);
+                heading.push_back(direction);
+            }
+        };
+        if (line.size() == 2) {
+            add(0.5 * (line[0] + line[1]), (line[1] - line[0]).normalized());
+            continue;
+        }
+        for (std::size_t i = 1; i + 1 < line.size(); ++i) {
+            const Vec2 back = (line[i - 1] - line[i]).normalized(), on = (line[i + 1] - line[i]).normalized();
+            const double r = 0.5 * std::min((line[i - 1] - line[i]).norm(), (line[i + 1] - line[i]).norm());
+            const Vec2 centre = line[i] + r * (back + on);
+            add(line[i] + r * back, -back);
+            add(centre - r * (back + on) / std::sqrt(2.0), (on - back) / std::sqrt(2.0));
+            add(line[i] + r * on, on);
+        }
+    }
+    return drawing;
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // From the drawing to ropes.
 
@@ -891,9 +968,12 @@ Curve curveOf(const KnotCode& code, const PlaneGraph& g, const PieceDrawing& dra
         control.push_back(drawing.crossing.at(k));
         fixed.push_back(directions.at(k)[passages[j] > 0 ? 1 : 0]);
         const int arc = g.componentArcs[std::size_t(component)][j];
-        for (const Vec2& p : drawing.along.at(arc)) {
-            control.push_back(p);
-            fixed.push_back(std::nullopt);
+        const auto& points = drawing.along.at(arc);
+        const auto heading = drawing.heading.find(arc);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            control.push_back(points[i]);
+            fixed.push_back(heading == drawing.heading.end() ? std::nullopt
+                                                             : std::optional(heading->second[i]));
         }
     }
     const int m = int(control.size());
@@ -1224,9 +1304,13 @@ KnotReadResult readKnot(KnotSource source, const std::string& text, const std::f
 
 namespace {
 
+/// How a piece is drawn: on a grid, or as a circle packing (moved by the Möbius transformation that spreads
+/// it least, or as it is).
+enum class Drawer { Orthogonal, PackingMoved, Packing };
+
 /// The layout at `enlarge` times the smallest scale tried, of a code that layOutKnot has checked.
 KnotLayoutResult layOutAt(const KnotCode& code, const KnotLayoutOptions& options, double enlarge,
-                          bool moebius) {
+                          Drawer drawer) {
     KnotLayoutResult result;
     const double radius = options.radius;
     const PlaneGraph g = planeGraph(code);
@@ -1237,7 +1321,15 @@ KnotLayoutResult layOutAt(const KnotCode& code, const KnotLayoutOptions& options
     std::vector<std::vector<Vec3>> ropes(code.components.size());
     double right = 0.0; // where the next piece goes, left to right
     for (const auto& piece : piecesOf(g, code.crossingCount())) {
-        const auto drawing = drawPiece(g, piece, moebius, result.error);
+        std::optional<PieceDrawing> drawing;
+        if (drawer == Drawer::Orthogonal) {
+            drawing = drawPieceOrthogonally(g, piece);
+            if (!drawing) {
+                result.error = "the diagram has no grid drawing";
+            }
+        } else {
+            drawing = drawPiece(g, piece, drawer == Drawer::PackingMoved, result.error);
+        }
         if (!drawing) {
             return result;
         }
@@ -1275,10 +1367,13 @@ KnotLayoutResult layOutAt(const KnotCode& code, const KnotLayoutOptions& options
             }
         }
         std::nth_element(stretches.begin(), stretches.begin() + stretches.size() / 2, stretches.end());
-        double scale = enlarge * 12.0 * radius / std::max(stretches[stretches.size() / 2], 1e-9);
+        double scale = drawing->unit > 0
+                           ? enlarge * 5.0 * radius / drawing->unit
+                           : enlarge * 12.0 * radius / std::max(stretches[stretches.size() / 2], 1e-9);
         bool apart = false;
         std::vector<std::vector<Vec3>> pieceRopes;
-        for (int attempt = 0; attempt < 40 && !apart; ++attempt, scale *= 1.1) {
+        const double growth = drawing->unit > 0 ? 1.04 : 1.1;
+        for (int attempt = 0; attempt < 60 && !apart; ++attempt, scale *= growth) {
             const Vec2 offset(right - scale * low.x() + radius, -scale * 0.5 * (low.y() + high.y()));
             pieceRopes.clear();
             double length = 0.0; // of all the ropes at this scale, in radii
@@ -1376,11 +1471,11 @@ KnotLayoutResult layOutKnot(const KnotCode& code, const KnotLayoutOptions& optio
         return result;
     }
     // Where the settle still kinks a rope over a crossing (a tight loop over another strand), more room.
-    // Where the packing moved by a Möbius transformation does not lay out (its straight arcs between
-    // points no longer keep apart), the packing as it is.
-    for (const bool moebius : {true, false}) {
+    // Where the grid drawing does not lay out, the circle packing moved by a Möbius transformation; where
+    // that does not (its straight arcs between points no longer keep apart), the packing as it is.
+    for (const Drawer drawer : {Drawer::Orthogonal, Drawer::PackingMoved, Drawer::Packing}) {
         for (const double enlarge : {1.0, 1.3, 1.7}) {
-            result = layOutAt(code, options, enlarge, moebius);
+            result = layOutAt(code, options, enlarge, drawer);
             if (result.scene || result.error.find("settle whole") == std::string::npos) {
                 break;
             }
