@@ -45,6 +45,7 @@ set(OVERUNDER_CORE_TESTS
     test_layers
     test_mesh_import
     test_new_knot
+    test_orthogonal_drawing
     test_physics
     test_planar_map
     test_scene_format

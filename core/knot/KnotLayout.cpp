@@ -407,7 +407,7 @@ std::string planarityError(const PlaneGraph& g, int crossings) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// Drawing one piece: Tutte's embedding.
+// Drawing one piece as a circle packing (where the grid drawing, below, does not lay out).
 
 /// Positions (in the unit disc) of the piece's crossings and arc points: crossing k at `crossing[k]`, arc a's
 /// points at `along[a]` (from its tail).
@@ -838,13 +838,13 @@ std::optional<PieceDrawing> drawPiece(const PlaneGraph& g, const std::vector<int
 /// least, each bend rounded: a quarter circle as wide as half the shorter segment beside it (a bend between
 /// two others one unit away is a half circle), given to the curve as its two ends and its middle with their
 /// directions; an arc that runs straight, its middle. Nothing when the drawing fails.
-std::optional<PieceDrawing> drawPieceOrthogonally(const PlaneGraph& g, const std::vector<int>& piece) {
+/// The rotation system of a piece's crossings (numbered in the piece's order) and arcs (in `arcs`' order).
+PlaneRotation pieceRotation(const PlaneGraph& g, const std::vector<int>& piece, std::vector<int>& arcs) {
     PlaneRotation rotation;
     std::map<int, int> vertexOf, edgeOf;
     for (const int k : piece) {
         vertexOf[k] = rotation.vertices++;
     }
-    std::vector<int> arcs;
     for (std::size_t a = 0; a < g.arcs.size(); ++a) {
         if (vertexOf.count(g.arcs[a].tail)) {
             edgeOf[int(a)] = int(arcs.size());
@@ -859,6 +859,12 @@ std::optional<PieceDrawing> drawPieceOrthogonally(const PlaneGraph& g, const std
         }
         rotation.rotation.push_back(std::move(darts));
     }
+    return rotation;
+}
+
+std::optional<PieceDrawing> drawPieceOrthogonally(const PlaneGraph& g, const std::vector<int>& piece) {
+    std::vector<int> arcs;
+    const PlaneRotation rotation = pieceRotation(g, piece, arcs);
     const std::vector<std::vector<int>> faces = planeFaces(rotation);
     std::vector<int> outer(faces.size());
     std::iota(outer.begin(), outer.end(), 0);
@@ -872,8 +878,8 @@ std::optional<PieceDrawing> drawPieceOrthogonally(const PlaneGraph& g, const std
     }
     PieceDrawing drawing;
     drawing.unit = 1.0;
-    for (const int k : piece) {
-        drawing.crossing[k] = drawn->vertex[std::size_t(vertexOf.at(k))];
+    for (std::size_t i = 0; i < piece.size(); ++i) {
+        drawing.crossing[piece[i]] = drawn->vertex[i];
     }
     for (std::size_t e = 0; e < arcs.size(); ++e) {
         const Arc& arc = g.arcs[std::size_t(arcs[e])];
@@ -1454,6 +1460,12 @@ KnotLayoutResult layOutAt(const KnotCode& code, const KnotLayoutOptions& options
 }
 
 } // namespace
+
+PlaneRotation planeRotation(const KnotCode& code) {
+    std::vector<int> crossings(static_cast<std::size_t>(code.crossingCount())), arcs;
+    std::iota(crossings.begin(), crossings.end(), 0);
+    return pieceRotation(planeGraph(code), crossings, arcs);
+}
 
 KnotLayoutResult layOutKnot(const KnotCode& code, const KnotLayoutOptions& options) {
     KnotLayoutResult result;

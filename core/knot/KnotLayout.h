@@ -6,15 +6,19 @@
 // The cyclic order of the four arc ends round each crossing follows from its sign (counterclockwise from the
 // incoming under-strand: the outgoing over-strand next at a positive crossing, the incoming one at a
 // negative crossing), and the faces of that rotation system must number crossings + 2 (Euler) or the code
-// is not planar. The graph is drawn as a circle packing (Thurston; Collins & Stephenson 2003) of the disc
-// triangulated from it: every arc cut in three (a kink's loop in thirteen), a point inside each face joined
-// to the face's corners, the outer face one of the simple faces of most arcs. A packing is conformal, so of
-// the outer faces tried and of the packings a Möbius transformation of the disc makes of each, the one whose
-// width over its shortest arc is least is kept. Each component is a cubic Hermite curve through its crossings
-// and arc points, crossing at right angles, resampled at half a radius, lifted to 3 r over each crossing it
-// passes over, scaled until no two spheres interpenetrate and no bend is too sharp, and settled.
+// is not planar. The graph is drawn on a grid (OrthogonalDrawing.h: the fewest bends, then compacted), round
+// whichever of its six faces of most arcs spans least: the strands cross at right angles, a twist is a row,
+// and no face is squeezed. Each component is a cubic Hermite curve through its crossings and its bends, each
+// bend rounded to a quarter circle, resampled at half a radius, lifted to 3 r over each crossing it passes
+// over, scaled (from 5 r a grid unit) until no two spheres interpenetrate and no bend is too sharp, and
+// settled. Where the grid drawing does not lay out, a circle packing (Thurston; Collins & Stephenson 2003) of
+// the disc triangulated from the graph: every arc cut in three (a kink's loop in thirteen), a point inside
+// each face joined to the face's corners, the outer face one of the simple faces of most arcs; of the outer
+// faces tried and of the packings a Möbius transformation of the disc makes of each, the one whose width
+// over its shortest arc is least.
 
 #include "knot/Diagram.h"
+#include "knot/OrthogonalDrawing.h"
 #include "model/Scene.h"
 #include "physics/Simulator.h"
 
@@ -85,6 +89,13 @@ struct KnotLayoutResult {
     /// The settle that followed the layout (when `settle`).
     physics::SettleReport settle;
 };
+
+/// The diagram's plane graph: a vertex per crossing (crossing k is vertex k − 1 of the code's numbering from
+/// 1), an edge per arc from one passage to the next (the components' arcs in order, arc j of a component
+/// leaving its passage j), and round each crossing its four ends counterclockwise from the incoming
+/// under-strand (the outgoing over-strand next at a positive crossing). The code must have passed readKnot's
+/// checks.
+PlaneRotation planeRotation(const KnotCode& code);
 
 /// Lay the diagram out as ropes (see the top of this file).
 KnotLayoutResult layOutKnot(const KnotCode& code, const KnotLayoutOptions& options = {});

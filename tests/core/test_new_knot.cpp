@@ -77,10 +77,10 @@ private Q_SLOTS:
         // All 250 names of the table (0_1 to 10_165), and the mirror image of every tenth chiral one, each
         // laid out from a diagram of as many crossings as its crossing number (Regina's greedy moves left 71
         // of the knots of 8 to 10 crossings one to three above it; 10_34 was 295 r wide at 12 crossings).
-        // Compact too: the widest at most 230 radii across, half of them at most 57 and nine in ten at most
-        // 90 (round its face of most arcs, 10_13 was 1,096 r wide and 10_58 560 r: a clasp on the far side
-        // squeezed to nothing; before the packing was moved by a Möbius transformation, half were at most
-        // 59 r, nine in ten 101 r, the widest 246 r).
+        // Compact too, drawn on a grid: the widest at most 52 radii across, half of them at most 40 and nine
+        // in ten at most 46 (drawn as circle packings, half were at most 54 r, nine in ten 85 r, and the
+        // widest, 10_43, 214 r: a packing is conformal, and a twist's crossings each packed inside the last
+        // set the scale; round its face of most arcs alone, 10_13 was 1,096 r wide).
         knot::IdentifyOptions options;
         options.useCensus = false;
         int made = 0, chiral = 0, index = 0;
@@ -104,7 +104,7 @@ private Q_SLOTS:
                 const Bounds b = scene.bounds();
                 const double across =
                     std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y()) / scene.objects[0].rope().radius;
-                QVERIFY2(across <= 230,
+                QVERIFY2(across <= 52,
                          qPrintable(QStringLiteral("%1 is %2 r wide").arg(name.c_str()).arg(across)));
                 widths.push_back(across);
                 QString why;
@@ -120,7 +120,7 @@ private Q_SLOTS:
         const double half = widths[widths.size() / 2], most = widths[widths.size() * 9 / 10];
         qInfo("widths: half at most %.0f r, nine in ten %.0f r, the widest %.0f r", half, most,
               widths.back());
-        QVERIFY2(half <= 57 && most <= 90, qPrintable(QStringLiteral("%1 r, %2 r").arg(half).arg(most)));
+        QVERIFY2(half <= 40 && most <= 46, qPrintable(QStringLiteral("%1 r, %2 r").arg(half).arg(most)));
     }
 
     void namesOfSumsLinksAndEverydayKnots_data() {
@@ -251,6 +251,14 @@ private Q_SLOTS:
         QVERIFY(!scene.objects.empty());
         QString why;
         QVERIFY2(wholeOnTheGround(scene, why), qPrintable(why));
+        // As wide as its crossings need, kinks too (the kinked unknot was 120 r wide as a circle packing,
+        // σ1³σ2 98 r; on the grid 12 r and 25 r).
+        const Bounds b = scene.bounds();
+        const double across =
+            std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y()) / scene.objects[0].rope().radius;
+        const std::size_t crossings = knot::buildDiagram(scene).crossingCount();
+        QVERIFY2(across <= 8.0 * double(crossings + 2),
+                 qPrintable(QStringLiteral("%1 r wide, %2 crossings").arg(across).arg(crossings)));
         const knot::KnotIdentification id = knot::identify(scene);
         QString found = QString::fromStdString(id.knot);
         // A DT code and a classical Gauss code do not tell a knot from its mirror image.
