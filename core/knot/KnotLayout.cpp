@@ -1163,16 +1163,35 @@ std::vector<Vec3> circleOfSpheres(const Vec2& centre, double radius) {
     return points;
 }
 
+/// The crossings of the diagram's longest twist: of the sets of crossings joined by bigons (faces of two
+/// arcs), the largest.
+int longestTwist(const PlaneGraph& g, int crossings) {
+    UnionFind twists(static_cast<std::size_t>(crossings));
+    for (const auto& f : g.faces) {
+        if (f.size() == 2) {
+            twists.unite(g.arcs[std::size_t(f[0] / 2)].tail, g.arcs[std::size_t(f[0] / 2)].head);
+        }
+    }
+    std::map<int, int> size;
+    int longest = 0;
+    for (int k = 0; k < crossings; ++k) {
+        longest = std::max(longest, ++size[twists.find(k)]);
+    }
+    return longest;
+}
+
+/// The larger side of a scene's bounds from above.
+double width(const Scene& scene) {
+    const Bounds b = scene.bounds();
+    return std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y());
+}
+
 /// The width of the layout of a diagram before its settle (infinite when it cannot be laid out).
 double layoutWidth(const KnotCode& code) {
     KnotLayoutOptions quick;
     quick.settle = false;
     const KnotLayoutResult laid = layOutKnot(code, quick);
-    if (!laid.scene) {
-        return INFINITY;
-    }
-    const Bounds b = laid.scene->bounds();
-    return std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y());
+    return laid.scene ? width(*laid.scene) : INFINITY;
 }
 
 /// Where the greedy moves stop above `fewest` crossings (the knot's crossing number, when its name says),
@@ -1482,10 +1501,29 @@ KnotLayoutResult layOutKnot(const KnotCode& code, const KnotLayoutOptions& optio
         result.error = e;
         return result;
     }
+    // The grid drawing; but a twist of all the crossings or all but two (the torus knots T(2, n) and the
+    // twist knots) the circle packing may lay out narrower, as a ring of crossings (9_1 27 r wide where the
+    // grid draws a row 48 r long, 10_1 43 r where the grid takes 49 r), and then it is taken. (Tried on every
+    // diagram, the packing was narrower only on those, and took six times as long as the grid drawing.)
+    std::vector<Drawer> drawers = {Drawer::Orthogonal, Drawer::PackingMoved, Drawer::Packing};
+    if (const int n = code.crossingCount(); n >= 3 && longestTwist(planeGraph(code), n) >= n - 2) {
+        KnotLayoutOptions unsettled = options;
+        unsettled.settle = false;
+        KnotLayoutResult grid = layOutAt(code, unsettled, 1.0, Drawer::Orthogonal),
+                         packing = layOutAt(code, unsettled, 1.0, Drawer::PackingMoved);
+        const bool packingFirst =
+            packing.scene && (!grid.scene || width(*packing.scene) < width(*grid.scene));
+        if (packingFirst) {
+            drawers = {Drawer::PackingMoved, Drawer::Orthogonal, Drawer::Packing};
+        }
+        if (!options.settle && (grid.scene || packing.scene)) {
+            return packingFirst ? std::move(packing) : std::move(grid);
+        }
+    }
     // Where the settle still kinks a rope over a crossing (a tight loop over another strand), more room.
-    // Where the grid drawing does not lay out, the circle packing moved by a Möbius transformation; where
-    // that does not (its straight arcs between points no longer keep apart), the packing as it is.
-    for (const Drawer drawer : {Drawer::Orthogonal, Drawer::PackingMoved, Drawer::Packing}) {
+    // Where a drawing does not lay out, the next: the grid, the circle packing moved by a Möbius
+    // transformation, the packing as it is (where its straight arcs between points no longer keep apart).
+    for (const Drawer drawer : drawers) {
         for (const double enlarge : {1.0, 1.3, 1.7}) {
             result = layOutAt(code, options, enlarge, drawer);
             if (result.scene || result.error.find("settle whole") == std::string::npos) {
