@@ -835,9 +835,8 @@ std::optional<PieceDrawing> drawPiece(const PlaneGraph& g, const std::vector<int
 }
 
 /// The piece drawn orthogonally (OrthogonalDrawing.h) round whichever of its six faces of most arcs spans
-/// least, each bend rounded: a quarter circle as wide as half the shorter segment beside it (a bend between
-/// two others one unit away is a half circle), given to the curve as its two ends and its middle with their
-/// directions; an arc that runs straight, its middle. Nothing when the drawing fails.
+/// least, each bend rounded: a quarter circle (see cornerRadius), given to the curve as its two ends and
+/// its middle with their directions; an arc that runs straight, its middle. Nothing when the drawing fails.
 /// The rotation system of a piece's crossings (numbered in the piece's order) and arcs (in `arcs`' order).
 PlaneRotation pieceRotation(const PlaneGraph& g, const std::vector<int>& piece, std::vector<int>& arcs) {
     PlaneRotation rotation;
@@ -862,6 +861,31 @@ PlaneRotation pieceRotation(const PlaneGraph& g, const std::vector<int>& piece, 
     return rotation;
 }
 
+/// The radius of the quarter circle that rounds a grid drawing's bend at `corner`, between the segments
+/// back to `from` and on to `to`: half the shorter of them, less where another segment of the drawing comes
+/// within a unit of the square the quarter circle lies in (a long arc's wide curve swept across a strand
+/// running by), but never under half a unit (the grid keeps everything else a unit away from a corner).
+double cornerRadius(const Vec2& from, const Vec2& corner, const Vec2& to,
+                    const std::vector<std::array<Vec2, 2>>& segments) {
+    const Vec2 back = (from - corner).normalized(), on = (to - corner).normalized();
+    double radius = 0.5 * std::min((from - corner).norm(), (to - corner).norm());
+    for (const auto& [a, b] : segments) {
+        const bool own = (a == corner && (b == from || b == to)) || (b == corner && (a == from || a == to));
+        if (own) {
+            continue;
+        }
+        // The segment in the corner's frame (u back along the first segment, v on along the second).
+        const Vec2 p(back.dot(a - corner), on.dot(a - corner)), q(back.dot(b - corner), on.dot(b - corner));
+        const Vec2 low = p.cwiseMin(q), high = p.cwiseMax(q);
+        if (high.x() < 0 || high.y() < 0) {
+            continue; // not in the quadrant the curve rounds into
+        }
+        const double enters = std::max({low.x(), low.y(), 0.0});
+        radius = std::min(radius, std::max(0.5, enters - 1.0));
+    }
+    return radius;
+}
+
 std::optional<PieceDrawing> drawPieceOrthogonally(const PlaneGraph& g, const std::vector<int>& piece) {
     std::vector<int> arcs;
     const PlaneRotation rotation = pieceRotation(g, piece, arcs);
@@ -881,11 +905,20 @@ std::optional<PieceDrawing> drawPieceOrthogonally(const PlaneGraph& g, const std
     for (std::size_t i = 0; i < piece.size(); ++i) {
         drawing.crossing[piece[i]] = drawn->vertex[i];
     }
+    std::vector<std::vector<Vec2>> lines;
+    std::vector<std::array<Vec2, 2>> segments;
     for (std::size_t e = 0; e < arcs.size(); ++e) {
         const Arc& arc = g.arcs[std::size_t(arcs[e])];
         std::vector<Vec2> line = {drawing.crossing.at(arc.tail)};
         line.insert(line.end(), drawn->bends[e].begin(), drawn->bends[e].end());
         line.push_back(drawing.crossing.at(arc.head));
+        for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+            segments.push_back({line[i], line[i + 1]});
+        }
+        lines.push_back(std::move(line));
+    }
+    for (std::size_t e = 0; e < arcs.size(); ++e) {
+        const std::vector<Vec2>& line = lines[e];
         std::vector<Vec2>& points = drawing.along[arcs[e]];
         std::vector<Vec2>& heading = drawing.heading[arcs[e]];
         const auto add = [&](const Vec2& p, const Vec2& direction) {
@@ -900,7 +933,7 @@ std::optional<PieceDrawing> drawPieceOrthogonally(const PlaneGraph& g, const std
         }
         for (std::size_t i = 1; i + 1 < line.size(); ++i) {
             const Vec2 back = (line[i - 1] - line[i]).normalized(), on = (line[i + 1] - line[i]).normalized();
-            const double r = 0.5 * std::min((line[i - 1] - line[i]).norm(), (line[i + 1] - line[i]).norm());
+            const double r = cornerRadius(line[i - 1], line[i], line[i + 1], segments);
             const Vec2 centre = line[i] + r * (back + on);
             add(line[i] + r * back, -back);
             add(centre - r * (back + on) / std::sqrt(2.0), (on - back) / std::sqrt(2.0));

@@ -269,6 +269,25 @@ private Q_SLOTS:
         QCOMPARE(found, knot);
     }
 
+    void aLongBraidLaysOutAsItsGridDrawingDoes() {
+        // A braid word of 70 crossings on five strands, its own diagram kept (kinks, and bigons a move would
+        // take out): laid out 160 r wide. A bend is rounded no wider than the room round it; rounded as wide
+        // as half its segments, a long arc's quarter circle swept across a strand running by, and the scale
+        // grew until no sphere touched another (340 r).
+        const char* word =
+            "-2,3,-1,4,-4,2,-1,-1,1,4,3,1,-2,-3,3,2,-1,3,-2,1,3,3,-2,2,3,3,-3,-1,-3,4,-2,2,-2,-4,3,"
+            "-1,3,1,3,3,-2,4,4,3,4,-4,2,-2,3,3,1,-1,1,-4,3,-4,-3,2,-2,-1,4,-2,-4,3,2,-3,4,-3,-2,-3";
+        const Scene scene = laidOut(knot::KnotSource::Braid, word);
+        QVERIFY(!scene.objects.empty());
+        QString why;
+        QVERIFY2(wholeOnTheGround(scene, why), qPrintable(why));
+        QCOMPARE(knot::buildDiagram(scene).crossingCount(), std::size_t(70));
+        const Bounds b = scene.bounds();
+        const double across =
+            std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y()) / scene.objects[0].rope().radius;
+        QVERIFY2(across <= 170, qPrintable(QStringLiteral("%1 r wide").arg(across)));
+    }
+
     void exportedCodesComeBackAsTheSameKnot_data() {
         QTest::addColumn<QString>("example");
         QTest::addColumn<QString>("format");
