@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
+#include <numeric>
 #include <string>
 
 namespace {
@@ -100,6 +101,44 @@ BENCHMARK_CAPTURE(BM_New, 3_1, "3_1")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_New, 7_4, "7_4")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_New, 10_165, "10_165")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_New, 12n_242, "12n_242")->Unit(benchmark::kMillisecond);
+
+/// The grid drawing alone (OrthogonalDrawing: the bend flow, the rectangle cuts, the compaction) of a
+/// braid's closure of `state.range(0)` crossings on five strands, its word drawn from a fixed sequence: how
+/// it grows towards `new`'s largest diagrams (400 crossings).
+void BM_GridDrawing(benchmark::State& state) {
+    std::string word;
+    unsigned seed = 12345;
+    for (int i = 0; i < state.range(0); ++i) {
+        seed = seed * 1103515245u + 12345u;
+        const int generator = int((seed >> 16) % 8);
+        word += i ? "," : "";
+        word += std::to_string(generator % 2 == 0 ? generator / 2 + 1 : -(generator / 2 + 1));
+    }
+    const ou::knot::KnotReadResult read = ou::knot::readKnot(ou::knot::KnotSource::Braid, word);
+    if (!read.code) {
+        state.SkipWithError(read.error.c_str());
+        return;
+    }
+    const ou::knot::PlaneRotation graph = ou::knot::planeRotation(*read.code);
+    const auto faces = ou::knot::planeFaces(graph);
+    std::vector<int> outer(faces.size());
+    std::iota(outer.begin(), outer.end(), 0);
+    std::stable_sort(outer.begin(), outer.end(), [&](int a, int b) {
+        return faces[std::size_t(a)].size() > faces[std::size_t(b)].size();
+    });
+    outer.resize(std::min<std::size_t>(outer.size(), 6));
+    std::optional<ou::knot::OrthogonalDrawing> drawing;
+    for (auto _ : state) {
+        drawing = ou::knot::drawOrthogonally(graph, outer);
+    }
+    if (!drawing) {
+        state.SkipWithError("no grid drawing (the closure is not connected)");
+        return;
+    }
+    state.counters["crossings"] = graph.vertices;
+    state.counters["span"] = std::max(drawing->width, drawing->height);
+}
+BENCHMARK(BM_GridDrawing)->Arg(30)->Arg(100)->Arg(300)->Unit(benchmark::kMillisecond);
 
 /// The live identify the app's knot indicator runs after each settle (no census), on ropes made by `new`:
 /// what has to fit in a frame.
