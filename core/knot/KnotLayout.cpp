@@ -889,14 +889,7 @@ double cornerRadius(const Vec2& from, const Vec2& corner, const Vec2& to,
 std::optional<PieceDrawing> drawPieceOrthogonally(const PlaneGraph& g, const std::vector<int>& piece) {
     std::vector<int> arcs;
     const PlaneRotation rotation = pieceRotation(g, piece, arcs);
-    const std::vector<std::vector<int>> faces = planeFaces(rotation);
-    std::vector<int> outer(faces.size());
-    std::iota(outer.begin(), outer.end(), 0);
-    std::stable_sort(outer.begin(), outer.end(), [&](int a, int b) {
-        return faces[std::size_t(a)].size() > faces[std::size_t(b)].size();
-    });
-    outer.resize(std::min<std::size_t>(outer.size(), 6));
-    const auto drawn = drawOrthogonally(rotation, outer);
+    const auto drawn = drawOrthogonally(rotation);
     if (!drawn) {
         return std::nullopt;
     }

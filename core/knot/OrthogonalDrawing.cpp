@@ -164,7 +164,7 @@ int turned(int direction, int by) {
     return ((direction + by) % 4 + 4) % 4;
 }
 
-/// The drawing's vertices (the graph's, its bends, and the points the compaction adds) and its straight
+/// The drawing's vertices (the graph's, its bends, and the points the rectangle cuts add) and its straight
 /// segments as half-edges (h and h ^ 1 are twins), each leaving its vertex in one of the four directions.
 class GridGraph {
 public:
@@ -196,7 +196,7 @@ public:
         half_[std::size_t(h)].to = x;
         half_[std::size_t(twin)].from = x;
         out_[std::size_t(x)][std::size_t(turned(was.direction, 2))] = twin;
-        out_[std::size_t(was.to)][std::size_t(turned(was.direction, 2))] = -1; // the new segment's now
+        out_[std::size_t(was.to)][std::size_t(turned(was.direction, 2))] = -1; // the new segment takes it
         addSegment(x, was.to, was.direction);
         return x;
     }
@@ -619,6 +619,21 @@ std::optional<OrthogonalDrawing> drawOrthogonally(const PlaneRotation& g,
         }
     }
     return best;
+}
+
+std::vector<int> largestFaces(const PlaneRotation& g, std::size_t count) {
+    const std::vector<std::vector<int>> faces = planeFaces(g);
+    std::vector<int> order(faces.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return faces[std::size_t(a)].size() > faces[std::size_t(b)].size();
+    });
+    order.resize(std::min(order.size(), count));
+    return order;
+}
+
+std::optional<OrthogonalDrawing> drawOrthogonally(const PlaneRotation& g) {
+    return drawOrthogonally(g, largestFaces(g, 6));
 }
 
 } // namespace ou::knot

@@ -11,9 +11,11 @@
 // - Compaction: every face is cut into rectangles (from a reflex corner followed by two convex ones, a new
 //   edge straight on to the side after them; the outer face is first joined to a box round the drawing),
 //   and the coordinates are the longest paths of unit segments through the vertical and horizontal sides.
+//   The cuts hold apart what could come closer (a row of loops, each held out by the last), so the drawing
+//   is then pushed together along each axis in turn, keeping only the order of lines that face each other.
 //
-// A twist (a chain of bigons) comes out as a straight diagonal row of unit squares, and no face is squeezed:
-// a drawing of n crossings spans a grid of the order of n units.
+// A twist (a chain of bigons) comes out as a row of loops a unit apart, and no face is squeezed: the knot
+// table's drawings of n crossings span at most n units.
 
 #include "model/Scene.h"
 
@@ -48,7 +50,14 @@ struct OrthogonalDrawing {
 std::optional<OrthogonalDrawing> drawOrthogonally(const PlaneRotation& graph,
                                                   const std::vector<int>& outerFaces);
 
+/// The graph drawn round whichever of its six faces of most darts spans least (a face of few arcs outside
+/// needs many bends round it).
+std::optional<OrthogonalDrawing> drawOrthogonally(const PlaneRotation& graph);
+
 /// The faces of the rotation system, each as its darts in order.
 std::vector<std::vector<int>> planeFaces(const PlaneRotation& graph);
+
+/// The `count` faces of most darts (indices into planeFaces' list), most first; of as many, the first found.
+std::vector<int> largestFaces(const PlaneRotation& graph, std::size_t count);
 
 } // namespace ou::knot

@@ -13,7 +13,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <numbers>
-#include <numeric>
 #include <string>
 
 namespace {
@@ -120,16 +119,9 @@ void BM_GridDrawing(benchmark::State& state) {
         return;
     }
     const ou::knot::PlaneRotation graph = ou::knot::planeRotation(*read.code);
-    const auto faces = ou::knot::planeFaces(graph);
-    std::vector<int> outer(faces.size());
-    std::iota(outer.begin(), outer.end(), 0);
-    std::stable_sort(outer.begin(), outer.end(), [&](int a, int b) {
-        return faces[std::size_t(a)].size() > faces[std::size_t(b)].size();
-    });
-    outer.resize(std::min<std::size_t>(outer.size(), 6));
     std::optional<ou::knot::OrthogonalDrawing> drawing;
     for (auto _ : state) {
-        drawing = ou::knot::drawOrthogonally(graph, outer);
+        drawing = ou::knot::drawOrthogonally(graph);
     }
     if (!drawing) {
         state.SkipWithError("no grid drawing (the closure is not connected)");

@@ -10,23 +10,10 @@
 
 #include <QtTest/QtTest>
 #include <cmath>
-#include <numeric>
 
 using namespace ou;
 
 namespace {
-
-/// The faces of most darts first, at most six (as `new` tries them).
-std::vector<int> outerCandidates(const knot::PlaneRotation& g) {
-    const auto faces = knot::planeFaces(g);
-    std::vector<int> order(faces.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return faces[std::size_t(a)].size() > faces[std::size_t(b)].size();
-    });
-    order.resize(std::min<std::size_t>(order.size(), 6));
-    return order;
-}
 
 /// The direction (0 east, 1 north, 2 west, 3 south) from p to q on the grid, or −1 when they are not on one
 /// grid line or are the same point.
@@ -128,7 +115,7 @@ std::string problemWith(const knot::PlaneRotation& g, const knot::OrthogonalDraw
 }
 
 std::optional<knot::OrthogonalDrawing> drawn(const knot::PlaneRotation& g) {
-    return knot::drawOrthogonally(g, outerCandidates(g));
+    return knot::drawOrthogonally(g);
 }
 
 knot::PlaneRotation rotationOf(knot::KnotSource source, const std::string& text) {
