@@ -9,6 +9,7 @@ add_library(overunder_core STATIC
     export/DiagramExporters.cpp export/Exporter.h
     export/GifWriter.cpp export/GifWriter.h
     export/Picture.cpp export/Picture.h
+    export/SaveFile.cpp export/SaveFile.h
     export/StepAnimation.cpp
     export/StepPainting.cpp export/StepPainting.h
     export/StepSheet.cpp

@@ -3,11 +3,11 @@
 #include "export/Bands.h"
 #include "export/Exporter.h"
 #include "export/Picture.h"
+#include "export/SaveFile.h"
 #include "export/TextFormats.h"
 #include "knot/Drawing.h"
 #include "knot/KnotLayout.h"
 
-#include <QtCore/QSaveFile>
 #include <QtGui/QGuiApplication>
 #include <QtGui/QImage>
 #include <QtGui/QPageSize>
@@ -20,28 +20,6 @@
 namespace ou::exporters {
 
 namespace {
-
-QString qPath(const std::filesystem::path& file) {
-    return QString::fromStdString(file.string());
-}
-
-/// Open a QSaveFile (the old file stays until commit) or say why not.
-bool openSave(QSaveFile& out, const std::filesystem::path& file, std::string& error) {
-    out.setFileName(qPath(file));
-    if (!out.open(QIODevice::WriteOnly)) {
-        error = file.string() + ": cannot write: " + out.errorString().toStdString();
-        return false;
-    }
-    return true;
-}
-
-bool commit(QSaveFile& out, const std::filesystem::path& file, std::string& error) {
-    if (!out.commit()) {
-        error = file.string() + ": cannot write: " + out.errorString().toStdString();
-        return false;
-    }
-    return true;
-}
 
 class TextExporter : public DiagramExporter {
 public:
@@ -65,14 +43,14 @@ protected:
             return false;
         }
         QSaveFile out;
-        if (!openSave(out, file, error_)) {
+        if (!detail::openSave(out, file, error_)) {
             return false;
         }
         if (out.write(text.data(), qint64(text.size())) != qint64(text.size())) {
             error_ = file.string() + ": cannot write: " + out.errorString().toStdString();
             return false;
         }
-        return commit(out, file, error_);
+        return detail::commitSave(out, file, error_);
     }
 
 private:
@@ -162,7 +140,7 @@ bool TextExporter::writeBandSvg(const Scene& scene, const std::filesystem::path&
     }
     const detail::Picture p = detail::layOut(scene, options, double(options.imageWidth));
     QSaveFile out;
-    if (!openSave(out, file, error_)) {
+    if (!detail::openSave(out, file, error_)) {
         return false;
     }
     QSvgGenerator svg;
@@ -176,7 +154,7 @@ bool TextExporter::writeBandSvg(const Scene& scene, const std::filesystem::path&
     QPainter painter(&svg);
     paint(painter, p, DrawingStyle::Band);
     painter.end();
-    return commit(out, file, error_);
+    return detail::commitSave(out, file, error_);
 }
 
 class PainterExporter : public DiagramExporter {
@@ -204,7 +182,7 @@ protected:
         }
         const detail::Picture p = detail::layOut(scene, options, double(options.imageWidth));
         QSaveFile out;
-        if (!openSave(out, file, error_)) {
+        if (!detail::openSave(out, file, error_)) {
             return false;
         }
         if (pdf_) {
@@ -231,7 +209,7 @@ protected:
                 return false;
             }
         }
-        return commit(out, file, error_);
+        return detail::commitSave(out, file, error_);
     }
 
 private:

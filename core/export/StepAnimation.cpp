@@ -3,9 +3,9 @@
 
 #include "export/Exporter.h"
 #include "export/GifWriter.h"
+#include "export/SaveFile.h"
 #include "export/StepPainting.h"
 
-#include <QtCore/QSaveFile>
 #include <QtGui/QPainter>
 #include <algorithm>
 #include <cmath>
@@ -52,9 +52,8 @@ protected:
         }
         const std::vector<QRgb> palette = gifPalette(held, detail::sheetColors(sheet));
 
-        QSaveFile out(QString::fromStdString(file.string()));
-        if (!out.open(QIODevice::WriteOnly)) {
-            error_ = file.string() + ": cannot write: " + out.errorString().toStdString();
+        QSaveFile out;
+        if (!detail::openSave(out, file, error_)) {
             return false;
         }
         GifWriter gif(out, width, height, palette);
@@ -82,8 +81,7 @@ protected:
             error_ = file.string() + ": " + gif.errorString();
             return false;
         }
-        if (!out.commit()) {
-            error_ = file.string() + ": cannot save: " + out.errorString().toStdString();
+        if (!detail::commitSave(out, file, error_)) {
             return false;
         }
         written_.push_back(file);

@@ -4,10 +4,10 @@
 // StepsPage.cpp.
 
 #include "export/Exporter.h"
+#include "export/SaveFile.h"
 #include "export/StepPainting.h"
 #include "knot/Drawing.h"
 
-#include <QtCore/QSaveFile>
 #include <QtGui/QImage>
 #include <QtGui/QPainter>
 #include <QtGui/QPdfWriter>
@@ -49,9 +49,8 @@ protected:
             // Landscape for a grid wider than tall, or for one wide diagram a page; portrait otherwise.
             grid.landscape = grid.columns * grid.rows == 1 ? frame.x() > frame.y() : grid.columns > grid.rows;
         }
-        QSaveFile out(QString::fromStdString(file.string()));
-        if (!out.open(QIODevice::WriteOnly)) {
-            error_ = file.string() + ": cannot write: " + out.errorString().toStdString();
+        QSaveFile out;
+        if (!detail::openSave(out, file, error_)) {
             return false;
         }
         {
@@ -83,8 +82,7 @@ protected:
             }
             painter.end();
         }
-        if (!out.commit()) {
-            error_ = file.string() + ": cannot save: " + out.errorString().toStdString();
+        if (!detail::commitSave(out, file, error_)) {
             return false;
         }
         written_.push_back(file);
@@ -120,9 +118,8 @@ protected:
                 named.replace_extension(suffix());
             }
             const std::filesystem::path file = stepFileName(named, i, sheet.steps.size());
-            QSaveFile out(QString::fromStdString(file.string()));
-            if (!out.open(QIODevice::WriteOnly)) {
-                error_ = file.string() + ": cannot write: " + out.errorString().toStdString();
+            QSaveFile out;
+            if (!detail::openSave(out, file, error_)) {
                 return false;
             }
             const QRectF box(margin, margin, width - 2.0 * margin, height - 2.0 * margin);
@@ -149,8 +146,7 @@ protected:
                 detail::paintStep(painter, sheet, sheet.steps[i], box, text, band);
                 painter.end();
             }
-            if (!out.commit()) {
-                error_ = file.string() + ": cannot save: " + out.errorString().toStdString();
+            if (!detail::commitSave(out, file, error_)) {
                 return false;
             }
             written_.push_back(file);

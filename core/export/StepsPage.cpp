@@ -4,13 +4,13 @@
 // The page asks the network for nothing.
 
 #include "export/Exporter.h"
+#include "export/SaveFile.h"
 #include "export/StepPainting.h"
 #include "export/TextFormats.h"
 #include "model/Fixture.h"
 #include "steps/TyingSteps.h"
 
 #include <QtCore/QFile>
-#include <QtCore/QSaveFile>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -335,13 +335,15 @@ protected:
                            *three + "\n</script>\n<script>\n" + *orbit +
                            "\n</script>\n<script>\nconst OVERUNDER_STEPS = " + json +
                            ";\n</script>\n<script>" + pageScript + "</script>\n</body>\n</html>\n";
-        QSaveFile out(QString::fromStdString(file.string()));
-        if (!out.open(QIODevice::WriteOnly)) {
+        QSaveFile out;
+        if (!detail::openSave(out, file, error_)) {
+            return false;
+        }
+        if (out.write(page.data(), qint64(page.size())) != qint64(page.size())) {
             error_ = file.string() + ": cannot write: " + out.errorString().toStdString();
             return false;
         }
-        if (out.write(page.data(), qint64(page.size())) != qint64(page.size()) || !out.commit()) {
-            error_ = file.string() + ": cannot save: " + out.errorString().toStdString();
+        if (!detail::commitSave(out, file, error_)) {
             return false;
         }
         written_.push_back(file);
