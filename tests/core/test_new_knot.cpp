@@ -7,6 +7,8 @@
 #include "knot/Codes.h"
 #include "knot/Identify.h"
 #include "knot/KnotLayout.h"
+#include "layers/ApparentLayers.h"
+#include "swap/LayerSwap.h"
 
 #include <QtCore/QFile>
 #include <QtCore/QFileInfo>
@@ -267,6 +269,38 @@ private Q_SLOTS:
             found.remove('*');
         }
         QCOMPARE(found, knot);
+    }
+
+    void everyCrossingOfANewKnotSwaps_data() {
+        QTest::addColumn<QString>("name");
+        for (const char* name : {"7_4", "8_17", "10_43"}) {
+            QTest::newRow(name) << QString(name);
+        }
+    }
+
+    void everyCrossingOfANewKnotSwaps() {
+        // What a knot designer does next with a knot `new` made: click its crossings. On the grid two
+        // crossings may be a unit (about 6 r) apart, half the room the circle packing left; every crossing
+        // still swaps, settles and is whole.
+        QFETCH(QString, name);
+        const Scene scene = laidOut(knot::KnotSource::Name, name.toStdString());
+        QVERIFY(!scene.objects.empty());
+        const layers::ApparentLayers apparent(scene);
+        std::size_t swaps = 0;
+        for (const auto& region : apparent.regions()) {
+            if (region.layers.size() < 2) {
+                continue;
+            }
+            Scene copy = scene.clone();
+            const swap::SwapResult result = swap::layerSwap(copy, region.sample);
+            QVERIFY2(result.ok, result.message.c_str());
+            QVERIFY(result.settle.converged);
+            const check::CheckReport whole = check::checkScene(copy, {}, &scene);
+            QVERIFY2(whole.whole(), qPrintable(test::joined(whole.problems(copy))));
+            QCOMPARE(knot::buildDiagram(copy).crossingCount(), knot::buildDiagram(scene).crossingCount());
+            ++swaps;
+        }
+        QCOMPARE(swaps, knot::buildDiagram(scene).crossingCount());
     }
 
     void aLongBraidLaysOutAsItsGridDrawingDoes() {
