@@ -4,7 +4,10 @@
 // the examples and scenes built in code are in TestScenes.h.
 
 #include "TestScenes.h"
+#include "check/SceneCheck.h"
 #include "io/SceneFormat.h"
+#include "layers/ApparentLayers.h"
+#include "swap/LayerSwap.h"
 
 #include <QtCore/QDir>
 #include <QtCore/QFile>
@@ -12,6 +15,8 @@
 #include <QtCore/QString>
 #include <QtTest/QtTest>
 #include <filesystem>
+#include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -60,6 +65,42 @@ inline QString joined(const std::vector<std::string>& messages) {
         out << QString::fromStdString(m);
     }
     return out.join("; ");
+}
+
+/// A swap at every region of two layers or more of `scene` (each on a copy of it), as a click there would
+/// make: the first that is refused, does not come to rest within `maxSettleSteps`, is not whole (the scene
+/// as the rest shape) or has what `also` finds wrong with the result, in words, or empty. `swaps` counts
+/// those done.
+inline QString everySwapProblem(const Scene& scene, std::size_t& swaps,
+                                int maxSettleSteps = std::numeric_limits<int>::max(),
+                                const std::function<QString(const Scene&)>& also = {}) {
+    swaps = 0;
+    const layers::ApparentLayers apparent(scene);
+    for (const auto& region : apparent.regions()) {
+        if (region.layers.size() < 2) {
+            continue;
+        }
+        const QString at = QStringLiteral("swap at (%1, %2): ").arg(region.sample.x()).arg(region.sample.y());
+        Scene copy = scene.clone();
+        const swap::SwapResult result = swap::layerSwap(copy, region.sample);
+        if (!result.ok) {
+            return at + QString::fromStdString(result.message);
+        }
+        if (!result.settle.converged || result.settle.steps > maxSettleSteps) {
+            return at + QStringLiteral("settled in %1 steps (converged: %2)")
+                            .arg(result.settle.steps)
+                            .arg(result.settle.converged);
+        }
+        const check::CheckReport whole = check::checkScene(copy, {}, &scene);
+        if (!whole.whole()) {
+            return at + joined(whole.problems(copy));
+        }
+        if (const QString wrong = also ? also(copy) : QString(); !wrong.isEmpty()) {
+            return at + wrong;
+        }
+        ++swaps;
+    }
+    return {};
 }
 
 /// How long a test waits for a process before calling it hung: long, as it is there to catch a hang, not to

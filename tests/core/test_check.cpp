@@ -48,11 +48,7 @@ std::vector<Vec3> rightAngle(double r, int* corner) {
 }
 
 QString problemsOf(const Scene& scene, const check::CheckReport& report) {
-    QStringList out;
-    for (const std::string& p : report.problems(scene)) {
-        out << QString::fromStdString(p);
-    }
-    return out.join("; ");
+    return test::joined(report.problems(scene));
 }
 
 } // namespace
@@ -255,24 +251,9 @@ private Q_SLOTS:
             QVERIFY2(moved <= 0.05,
                      qPrintable(QStringLiteral("settled again, a point moved %1 r").arg(moved)));
         }
-        const layers::ApparentLayers apparent(scene);
-        int swaps = 0;
-        for (const auto& region : apparent.regions()) {
-            if (region.layers.size() < 2) {
-                continue;
-            }
-            Scene copy = scene.clone();
-            const swap::SwapResult result = swap::layerSwap(copy, region.sample);
-            QVERIFY2(result.ok, result.message.c_str());
-            QVERIFY(result.settle.converged);
-            QVERIFY2(result.settle.steps <= 300, qPrintable(QString::number(result.settle.steps)));
-            const check::CheckReport whole = check::checkScene(copy, {}, &scene);
-            QVERIFY2(whole.whole(), qPrintable(QStringLiteral("swap at (%1, %2): %3")
-                                                   .arg(region.sample.x())
-                                                   .arg(region.sample.y())
-                                                   .arg(problemsOf(copy, whole))));
-            ++swaps;
-        }
+        std::size_t swaps = 0;
+        const QString problem = test::everySwapProblem(scene, swaps, 300);
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
         QVERIFY(swaps >= 2);
     }
 

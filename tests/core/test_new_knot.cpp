@@ -7,8 +7,6 @@
 #include "knot/Codes.h"
 #include "knot/Identify.h"
 #include "knot/KnotLayout.h"
-#include "layers/ApparentLayers.h"
-#include "swap/LayerSwap.h"
 
 #include <QtCore/QFile>
 #include <QtCore/QFileInfo>
@@ -285,22 +283,15 @@ private Q_SLOTS:
         QFETCH(QString, name);
         const Scene scene = laidOut(knot::KnotSource::Name, name.toStdString());
         QVERIFY(!scene.objects.empty());
-        const layers::ApparentLayers apparent(scene);
+        const std::size_t crossings = knot::buildDiagram(scene).crossingCount();
         std::size_t swaps = 0;
-        for (const auto& region : apparent.regions()) {
-            if (region.layers.size() < 2) {
-                continue;
-            }
-            Scene copy = scene.clone();
-            const swap::SwapResult result = swap::layerSwap(copy, region.sample);
-            QVERIFY2(result.ok, result.message.c_str());
-            QVERIFY(result.settle.converged);
-            const check::CheckReport whole = check::checkScene(copy, {}, &scene);
-            QVERIFY2(whole.whole(), qPrintable(test::joined(whole.problems(copy))));
-            QCOMPARE(knot::buildDiagram(copy).crossingCount(), knot::buildDiagram(scene).crossingCount());
-            ++swaps;
-        }
-        QCOMPARE(swaps, knot::buildDiagram(scene).crossingCount());
+        const QString problem =
+            test::everySwapProblem(scene, swaps, std::numeric_limits<int>::max(), [&](const Scene& swapped) {
+                const std::size_t after = knot::buildDiagram(swapped).crossingCount();
+                return after == crossings ? QString() : QStringLiteral("%1 crossings after it").arg(after);
+            });
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));
+        QCOMPARE(swaps, crossings);
     }
 
     void aLongBraidLaysOutAsItsGridDrawingDoes() {
