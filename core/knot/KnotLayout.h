@@ -11,11 +11,12 @@
 // and no face is squeezed. Each component is a cubic Hermite curve through its crossings and its bends, each
 // bend rounded to a quarter circle, resampled at half a radius, lifted to 3 r over each crossing it passes
 // over, scaled (from 5 r a grid unit) until no two spheres interpenetrate and no bend is too sharp, and
-// settled. Where the grid drawing does not lay out, a circle packing (Thurston; Collins & Stephenson 2003) of
-// the disc triangulated from the graph: every arc cut in three (a kink's loop in thirteen), a point inside
-// each face joined to the face's corners, the outer face one of the simple faces of most arcs; of the outer
-// faces tried and of the packings a Möbius transformation of the disc makes of each, the one whose width
-// over its shortest arc is least.
+// settled. A twist of all the crossings or all but two (T(2, n), the twist knots) is also laid out as a
+// circle packing, which draws it as a ring, and the narrower is kept; and where the grid drawing does not lay
+// out, the circle packing (Thurston; Collins & Stephenson 2003) of the disc triangulated from the graph:
+// every arc cut in three (a kink's loop in thirteen), a point inside each face joined to the face's corners,
+// the outer face one of the simple faces of most arcs; of the outer faces tried and of the packings a Möbius
+// transformation of the disc makes of each, the one whose width over its shortest arc is least.
 
 #include "knot/Diagram.h"
 #include "knot/OrthogonalDrawing.h"
