@@ -368,7 +368,7 @@ bool compactOnce(std::vector<Vec2>& points, const std::vector<std::array<int, 2>
             lines.unite(a, b);
         }
     }
-    std::vector<int> line(static_cast<std::size_t>(n), -1), members;
+    std::vector<int> line(static_cast<std::size_t>(n), -1);
     std::vector<double> at, low, high;
     for (int v = 0; v < n; ++v) {
         const int r = lines.find(v);

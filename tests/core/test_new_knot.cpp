@@ -46,6 +46,12 @@ Scene laidOut(knot::KnotSource source, const std::string& text) {
     return std::move(*laid.scene);
 }
 
+/// The larger side of the scene from above, in radii of its first rope.
+double acrossInRadii(const Scene& scene) {
+    const Bounds b = scene.bounds();
+    return std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y()) / scene.objects[0].rope().radius;
+}
+
 bool wholeOnTheGround(const Scene& scene, QString& why) {
     const check::CheckReport report = check::checkScene(scene);
     if (!report.whole()) {
@@ -101,9 +107,7 @@ private Q_SLOTS:
                     int(crossings) == t.crossingNumber,
                     qPrintable(
                         QStringLiteral("%1 laid out with %2 crossings").arg(name.c_str()).arg(crossings)));
-                const Bounds b = scene.bounds();
-                const double across =
-                    std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y()) / scene.objects[0].rope().radius;
+                const double across = acrossInRadii(scene);
                 QVERIFY2(across <= 52,
                          qPrintable(QStringLiteral("%1 is %2 r wide").arg(name.c_str()).arg(across)));
                 widths.push_back(across);
@@ -253,9 +257,7 @@ private Q_SLOTS:
         QVERIFY2(wholeOnTheGround(scene, why), qPrintable(why));
         // As wide as its crossings need, kinks too (the kinked unknot was 120 r wide as a circle packing,
         // σ1³σ2 98 r; on the grid 12 r and 25 r).
-        const Bounds b = scene.bounds();
-        const double across =
-            std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y()) / scene.objects[0].rope().radius;
+        const double across = acrossInRadii(scene);
         const std::size_t crossings = knot::buildDiagram(scene).crossingCount();
         QVERIFY2(across <= 8.0 * double(crossings + 2),
                  qPrintable(QStringLiteral("%1 r wide, %2 crossings").arg(across).arg(crossings)));
@@ -307,9 +309,7 @@ private Q_SLOTS:
         QString why;
         QVERIFY2(wholeOnTheGround(scene, why), qPrintable(why));
         QCOMPARE(knot::buildDiagram(scene).crossingCount(), std::size_t(70));
-        const Bounds b = scene.bounds();
-        const double across =
-            std::max(b.max.x() - b.min.x(), b.max.y() - b.min.y()) / scene.objects[0].rope().radius;
+        const double across = acrossInRadii(scene);
         QVERIFY2(across <= 170, qPrintable(QStringLiteral("%1 r wide").arg(across)));
     }
 
