@@ -7,7 +7,9 @@
 #include "model/Scene.h"
 
 #include <QtCore/QtGlobal>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -105,5 +107,56 @@ inline Scene serpentineRope(int spheres) {
     scene.objects.push_back(ropeObject("rope", std::move(points), r));
     return scene;
 }
+
+/// Ropes as a script writes them (issue 32): spheres about 0.3 apart for a radius of 0.5 (not the program's
+/// r/2), each spacing drawn at random within 15% of that when `uneven`, and no spacing recorded.
+namespace scripted {
+
+inline std::vector<Vec3> line(const Vec2& from, const Vec2& to, double r, bool uneven, unsigned seed) {
+    std::vector<Vec3> points;
+    const double length = (to - from).norm();
+    unsigned state = seed;
+    for (double s = 0.0; s <= length;) {
+        const Vec2 p = from + (to - from) * (s / length);
+        points.emplace_back(p.x(), p.y(), r);
+        state = state * 1664525u + 1013904223u; // a fixed sequence: the test is the same on every run
+        s += 0.3 * (uneven ? 0.85 + 0.3 * double(state >> 8) / double(1u << 24) : 1.0);
+    }
+    return points;
+}
+
+/// A Hopf link as a script writes it: two rings of radius 3 centred 3.6 apart (crossing at (0, ±2.4)),
+/// spheres 0.3 apart, ring-a lifted over ring-b at (0, 2.4) and ring-b over ring-a at (0, −2.4), to 2.05
+/// in a cosine ramp 3 long each side, steeper than the program's own.
+inline Scene hopfLink() {
+    const double r = 0.5, R = 3.0, c = 1.8;
+    const auto ring = [&](double cx, double overAtY) {
+        const int n = int(2 * std::numbers::pi * R / 0.3);
+        std::vector<Vec3> points;
+        for (int i = 0; i < n; ++i) {
+            const double t = 2 * std::numbers::pi * i / n;
+            const Vec2 p(cx + R * std::cos(t), R * std::sin(t));
+            const double d = std::min(1.0, (p - Vec2(0, overAtY)).norm() / 3.0);
+            points.emplace_back(p.x(), p.y(), r + (2.05 - r) * (0.5 + 0.5 * std::cos(std::numbers::pi * d)));
+        }
+        return points;
+    };
+    Scene scene;
+    scene.objects.push_back(ropeObject("ring-a", ring(-c, 2.4), r, true));
+    scene.objects.push_back(ropeObject("ring-b", ring(c, -2.4), r, true, "#3366cc"));
+    return scene;
+}
+
+/// Three straight ropes as a script writes them, their spacings uneven: a and b along y at x = ∓2 from
+/// y = −6 to 8, c beside them along y at x = −8 from y = −6 to 6.
+inline Scene threeRopes() {
+    Scene scene;
+    scene.objects.push_back(ropeObject("a", line({-2, -6}, {-2, 8}, 0.5, true, 1), 0.5));
+    scene.objects.push_back(ropeObject("b", line({2, -6}, {2, 8}, 0.5, true, 2), 0.5, false, "#3366cc"));
+    scene.objects.push_back(ropeObject("c", line({-8, -6}, {-8, 6}, 0.5, true, 3), 0.5, false, "#33aa55"));
+    return scene;
+}
+
+} // namespace scripted
 
 } // namespace ou::test

@@ -220,7 +220,8 @@ void checkFixtures(const Scene& scene, const CheckOptions& options, CheckReport&
     }
 }
 
-/// Keep in `worst` the stretch of edge (a, b) against the rest positions when it is larger in magnitude.
+/// Keep in `worst` the stretch of cloth edge (a, b) against the rest positions when it is larger in
+/// magnitude.
 void largestStretch(const std::vector<Vec3>& points, const std::vector<Vec3>& rest, int a, int b,
                     double& worst) {
     const double restLength = (rest[b] - rest[a]).norm();
@@ -437,10 +438,17 @@ CheckReport checkScene(const Scene& scene, const CheckOptions& options, const Sc
             r.object = int(k);
             r.largestCurvature = largestCurvature(rope.points, rope.closed, rope.radius, &r.at);
             if (rest) {
+                // Against the length the simulation holds each segment to (Rope::restSpacing), not the
+                // segments as the rest scene has them: a rope written by a script, its segments uneven, is
+                // evened by any settle, and that is no stretch.
+                const double spacing = rest->objects[k].rope().restSpacing();
                 double worst = 0.0;
-                const int n = int(rope.points.size());
-                for (int i = 0; i < int(rope.segmentCount()); ++i) {
-                    largestStretch(rope.points, rest->objects[k].rope().points, i, (i + 1) % n, worst);
+                const std::size_t n = rope.points.size();
+                for (std::size_t i = 0; spacing > 0 && i < rope.segmentCount(); ++i) {
+                    const double stretch = (rope.points[(i + 1) % n] - rope.points[i]).norm() / spacing - 1.0;
+                    if (std::abs(stretch) > std::abs(worst)) {
+                        worst = stretch;
+                    }
                 }
                 r.stretch = worst;
             }

@@ -62,7 +62,8 @@ struct RopeReport {
     /// The largest k·r and the sphere where it is (-1 for a rope too short to bend).
     double largestCurvature = 0.0;
     int at = -1;
-    /// Largest segment stretch against the rest scene (length / rest − 1, either sign, the larger magnitude);
+    /// Largest segment stretch against the rest scene (length / rest − 1, either sign, the larger magnitude),
+    /// the rest length being the rest rope's Rope::restSpacing, which the simulation holds every segment to;
     /// empty without a rest scene.
     std::optional<double> stretch;
 };

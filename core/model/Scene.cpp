@@ -22,6 +22,25 @@ double Rope::length() const {
     return total;
 }
 
+double Rope::restSpacing() const {
+    std::vector<double> lengths;
+    const std::size_t n = points.size();
+    for (std::size_t i = 0; i < segmentCount(); ++i) {
+        lengths.push_back((points[(i + 1) % n] - points[i]).norm());
+    }
+    return ou::restSpacing(std::move(lengths), spacing);
+}
+
+double restSpacing(std::vector<double> segmentLengths, double known) {
+    if (segmentLengths.empty()) {
+        return 0.0;
+    }
+    const auto middle = segmentLengths.begin() + std::ptrdiff_t(segmentLengths.size() / 2);
+    std::nth_element(segmentLengths.begin(), middle, segmentLengths.end());
+    const double median = *middle;
+    return known > 0.0 && std::abs(known - median) < 0.05 * median ? known : median;
+}
+
 const char* fixtureKindName(FixtureKind kind) {
     switch (kind) {
     case FixtureKind::Post:

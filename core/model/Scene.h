@@ -40,9 +40,19 @@ struct Rope {
     std::size_t segmentCount() const;
     /// Total centreline length.
     double length() const;
+    /// The length the simulation holds every segment to (see ou::restSpacing): `spacing` when it fits the
+    /// segments, else their median.
+    double restSpacing() const;
 
     bool operator==(const Rope&) const = default;
 };
+
+/// The rest length of every segment of a rope, from the lengths of its segments as given and the spacing it
+/// records (`known`, 0 when none): `known` while it lies within 5% of the median segment (a settled rope's
+/// median is up to 0.1% short of what it was made with), else the median itself (a rope written by a script
+/// or edited since). A rope is made of one spacing: a segment drawn out over a crossing rests at it too. 0
+/// without segments.
+double restSpacing(std::vector<double> segmentLengths, double known);
 
 using Face = std::array<int, 3>;
 

@@ -357,18 +357,9 @@ void Simulator::State::capture(const Scene& scene, const SimulationOptions& opti
         for (int k = cb; k < ce; ++k) {
             lengths.push_back((rest[chain[k].b] - rest[chain[k].a]).norm());
         }
-        rope.spacing = 0.0;
-        if (!lengths.empty()) {
-            std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-            rope.spacing = lengths[lengths.size() / 2];
-        }
-        // The spacing the rope was made with, when the scene knows it (a settled rope's median is up to 0.1%
-        // shorter, and a rope loaded again at that length drew in by a twentieth of its radius) and it still
-        // fits the rope's segments (points edited since then).
-        const double known = scene.objects[std::size_t(rope.object)].rope().spacing;
-        if (known > 0.0 && std::abs(known - rope.spacing) < 0.05 * rope.spacing) {
-            rope.spacing = known;
-        }
+        // The spacing the rope was made with, when the scene knows it and it still fits the rope's segments.
+        rope.spacing =
+            restSpacing(std::move(lengths), scene.objects[std::size_t(rope.object)].rope().spacing);
         for (int k = cb; k < ce; ++k) {
             chain[k].rest = rope.spacing;
         }

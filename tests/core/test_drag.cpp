@@ -109,6 +109,7 @@ private Q_SLOTS:
     void cardDraggedUnderAnotherEndsBelow();
     void ropeEndOverOrUnderARail_data();
     void ropeEndOverOrUnderARail();
+    void acrossScriptedRopes();
     void cliDrag();
     void cliDragRejectsBadInput();
     void cliPin();
@@ -391,6 +392,27 @@ Scene twoRopes() {
     return scene;
 }
 } // namespace
+
+void TestDrag::acrossScriptedRopes() {
+    // Issue 32: ropes written by a script, their spheres unevenly spaced about 0.3 apart: the end of c
+    // dragged across a and b (and, with Shift, under them) comes to rest whole, over (under) both.
+    for (const bool under : {false, true}) {
+        Scene scene = test::scripted::threeRopes();
+        const Scene before = scene.clone();
+        drag::LayerDragOptions options;
+        options.mode = under ? drag::DragMode::Under : drag::DragMode::Over;
+        const drag::DragReport report = drag::dragAlong(scene, 2, lastSphere(scene, 2), Vec2(8, 6), options);
+        QVERIFY2(report.problems.empty(), qPrintable(test::joined(report.problems)));
+        QVERIFY(check::checkScene(scene, {}, &before).whole());
+        for (const int other : {0, 1}) {
+            const std::vector<bool> states = crossingStates(scene, 2, other);
+            QVERIFY(!states.empty());
+            for (const bool over : states) {
+                QCOMPARE(over, !under);
+            }
+        }
+    }
+}
 
 void TestDrag::cliDrag() {
     QTemporaryDir dir;

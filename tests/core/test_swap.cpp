@@ -394,6 +394,22 @@ private Q_SLOTS:
         checkValidEverywhere(scene);
     }
 
+    void scriptedRopesSwap() {
+        // Issue 32: a Hopf link as a script writes it (spheres 0.3 apart, lifted in a steep ramp) swaps at
+        // both crossings, whole: the settle evens its segments, which is no stretch. Each swap unlinks it.
+        const Scene made = test::scripted::hopfLink();
+        QVERIFY(check::checkScene(made).whole());
+        QCOMPARE(std::abs(knot::identify(made).linkingNumbers.at(0).value), 1);
+        for (const Vec2& at : {Vec2(0, 2.4), Vec2(0, -2.4)}) {
+            Scene scene = made.clone();
+            const SwapResult result = layerSwap(scene, at);
+            QVERIFY2(result.ok, result.message.c_str());
+            const check::CheckReport report = check::checkScene(scene, {}, &made);
+            QVERIFY2(report.whole(), qPrintable(test::joined(report.problems(scene))));
+            QCOMPARE(knot::identify(scene).linkingNumbers.at(0).value, 0);
+        }
+    }
+
     void spiralSwapReversesTheLaps() {
         Scene scene = loadExample("spiral.ovu");
         const layers::ApparentLayers al(scene);
