@@ -88,6 +88,9 @@ void setPoints(const ObjectHandle& h, const Points& array, const char* what) {
         }
     }
     std::erase_if(o.pinned, [&](int p) { return std::size_t(p) >= points.size(); });
+    if (o.isCloth() && points.size() != o.cloth().vertices.size()) {
+        o.cloth().restVertices.clear(); // another cloth: what it is made of is what it is now
+    }
     h.scene->replacePoints(o.points(), std::move(points));
 }
 

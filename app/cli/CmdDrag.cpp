@@ -77,10 +77,13 @@ int runDrag(const Args& args) {
     const drag::DragReport report = drag::dragAlong(
         *scene, static_cast<int>(*object), static_cast<int>(*index), *target, options, steps, timeLimit);
     if (report.cutShort) {
-        error("drag",
-              "the drag took longer than " + formatSeconds(timeLimit) + " and was stopped after " +
-                  std::to_string(report.dragSteps) + " of its " + std::to_string(report.plannedSteps) +
-                  " steps; nothing was written (a shorter path, fewer --steps or a longer --time-limit)");
+        const std::string when =
+            report.dragSteps < report.plannedSteps
+                ? "after " + std::to_string(report.dragSteps) + " of its " +
+                      std::to_string(report.plannedSteps) + " steps"
+                : "while the scene settled after its " + std::to_string(report.plannedSteps) + " steps";
+        error("drag", "the drag took longer than " + formatSeconds(timeLimit) + " and was stopped " + when +
+                          "; nothing was written (a shorter path, fewer --steps or a longer --time-limit)");
         return CannotDo;
     }
     if (!report.problems.empty()) {

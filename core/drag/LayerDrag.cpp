@@ -1002,17 +1002,15 @@ DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to, const 
         steps = defaultDragSteps(scene, object, point, to);
     }
     report.plannedSteps = steps;
-    const auto started = std::chrono::steady_clock::now();
-    const auto late = [&] {
-        return timeLimitSeconds > 0 &&
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >
-                   timeLimitSeconds;
-    };
+    // One deadline for the whole drag: its steps and the settle after them (a rope of 99,002 spheres dragged
+    // within 5 s settled for a minute afterwards).
+    const auto deadline = physics::deadlineAfter(timeLimitSeconds);
+    const auto late = [&] { return std::chrono::steady_clock::now() > deadline; };
     Scene before = timeLimitSeconds > 0 ? scene.clone() : Scene{};
     LayerDrag drag(scene, object, point, options);
     const Vec2 from = scene.objects[object].points()[point].head<2>();
     for (int k = 1; k <= steps; ++k) {
-        if ((k & 15) == 0 && late()) {
+        if (late()) {
             report.cutShort = true;
             scene = std::move(before);
             return report;
@@ -1028,10 +1026,17 @@ DragReport dragAlong(Scene& scene, int object, int point, const Vec2& to, const 
         ++report.dragSteps;
     }
     // Let the dragged point reach the end of the path before letting go.
-    for (int k = 0; k < 8; ++k) {
+    for (int k = 0; k < 8 && !late(); ++k) {
         drag.moveTo(to);
     }
-    report.settle = drag.finish();
+    physics::SettleOptions settle;
+    settle.deadline = deadline;
+    report.settle = drag.finish(settle);
+    if (report.settle.timedOut || late()) {
+        report.cutShort = true;
+        scene = std::move(before);
+        return report;
+    }
     report.problems = drag.problems();
     return report;
 }

@@ -273,8 +273,9 @@ void readCloth(const Json& object, const std::string& path, const std::filesyste
 
 const std::set<std::string> ropeKeys = {"kind",   "id",     "name",   "color",  "visible", "active",
                                         "radius", "closed", "points", "pinned", "spacing"};
-const std::set<std::string> clothKeys = {"kind",      "id",       "name",  "color", "visible", "active",
-                                         "thickness", "vertices", "faces", "mesh",  "pinned"};
+const std::set<std::string> clothKeys = {"kind",    "id",     "name",      "color",
+                                         "visible", "active", "thickness", "vertices",
+                                         "faces",   "mesh",   "pinned",    "restVertices"};
 const std::set<std::string> postKeys = {"kind",   "id",     "name",   "color", "visible",
                                         "active", "center", "radius", "height"};
 const std::set<std::string> rodKeys = {"kind",   "id",   "name", "color", "visible",
@@ -504,6 +505,30 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
         }
         cloth.thickness = positiveNumber(object["thickness"], member(path, "thickness"));
         readCloth(object, path, sceneFile, cloth, budget);
+        if (object.contains("restVertices")) {
+            const Json& rest = array(object, "restVertices", path);
+            const std::string rpath = member(path, "restVertices");
+            if (rest.size() != cloth.vertices.size()) {
+                fail(rpath, "expected one rest point per vertex (" + std::to_string(cloth.vertices.size()) +
+                                "), got " + std::to_string(rest.size()));
+            }
+            budget.take(rest.size(), rpath);
+            cloth.restVertices.reserve(rest.size());
+            for (std::size_t i = 0; i < rest.size(); ++i) {
+                cloth.restVertices.push_back(point(rest[i], index(rpath, i)));
+            }
+            for (const Face& f : cloth.faces) {
+                for (int e = 0; e < 3; ++e) {
+                    const int a = f[e], b = f[(e + 1) % 3];
+                    if (!((cloth.restVertices[std::size_t(a)] - cloth.restVertices[std::size_t(b)]).norm() >
+                          0)) {
+                        fail(index(rpath, std::size_t(std::max(a, b))),
+                             "the rest points of vertices " + std::to_string(std::min(a, b)) + " and " +
+                                 std::to_string(std::max(a, b)) + " coincide: an edge of no length");
+                    }
+                }
+            }
+        }
         result.pinned = readPinned(object, path, cloth.vertices.size());
         result.shape = std::move(cloth);
     }
@@ -866,6 +891,10 @@ void writeObjects(std::string& out, const std::vector<SceneObject>& objects, con
                        std::to_string(c.faces[f][2]) + "]";
             }
             out += "]";
+            if (c.knowsRest()) {
+                out += ",\n" + in + "\"restVertices\": ";
+                writePoints(out, c.restVertices, in + "  ");
+            }
         }
         if (!o.pinned.empty()) {
             out += ",\n" + in + "\"pinned\": [";

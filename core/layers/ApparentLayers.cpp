@@ -5,6 +5,7 @@
 #include "model/Fixture.h"
 #include "model/Polyline.h"
 #include "model/UnionFind.h"
+#include "physics/BroadPhase.h"
 
 #include <algorithm>
 #include <chrono>
@@ -43,7 +44,9 @@ bool segmentsCrossProperly(const Point2& a, const Point2& b, const Point2& c, co
     return ((d1 > 0) != (d2 > 0)) && d1 != 0 && d2 != 0 && ((d3 > 0) != (d4 > 0)) && d3 != 0 && d4 != 0;
 }
 
-/// A uniform grid of boxes for nearby-candidate queries.
+/// A uniform grid of boxes for the region at a point (few, large boxes). Its cells are sized from the box's
+/// area, so it suits regions but not a rope's segments: along a curve a cell would hold a share of them that
+/// grows with their number.
 class Grid {
 public:
     void reset(const Point2& lo, const Point2& hi, std::size_t items) {
@@ -72,22 +75,6 @@ public:
         }
         const auto [x, y] = cellOf(p);
         return cells_[std::size_t(y) * nx_ + x];
-    }
-    /// Ids in all cells meeting the box (may repeat).
-    template <class F>
-    void forBox(const Point2& lo, const Point2& hi, F&& f) const {
-        if (cells_.empty()) {
-            return;
-        }
-        const auto [x0, y0] = cellOf(lo);
-        const auto [x1, y1] = cellOf(hi);
-        for (int y = y0; y <= y1; ++y) {
-            for (int x = x0; x <= x1; ++x) {
-                for (int id : cells_[std::size_t(y) * nx_ + x]) {
-                    f(id);
-                }
-            }
-        }
     }
 
 private:
@@ -172,6 +159,135 @@ struct Coverage {
     std::map<int, std::vector<int>> clothFaces;
 };
 
+/// The ground-plane box from lo to hi, for the bounding-volume trees.
+physics::Box boxOf(const Point2& lo, const Point2& hi) {
+    return {Vec3(lo.x(), lo.y(), 0.0), Vec3(hi.x(), hi.y(), 0.0)};
+}
+
+enum class PathMeets { No, Crosses, Touches };
+
+/// How the path from p to q meets the edge from a to b: crossing it properly, touching it (an end on the
+/// other or along the same line), or not at all.
+PathMeets pathMeetsEdge(const Point2& p, const Point2& q, const Point2& a, const Point2& b) {
+    const double d1 = cross(q - p, a - p);
+    const double d2 = cross(q - p, b - p);
+    const double d3 = cross(b - a, p - a);
+    const double d4 = cross(b - a, q - a);
+    const bool straddlesEdge = d1 == 0 || d2 == 0 || (d1 > 0) != (d2 > 0);
+    const bool straddlesPath = d3 == 0 || d4 == 0 || (d3 > 0) != (d4 > 0);
+    if (!straddlesEdge || !straddlesPath) {
+        return PathMeets::No;
+    }
+    return d1 != 0 && d2 != 0 && d3 != 0 && d4 != 0 ? PathMeets::Crosses : PathMeets::Touches;
+}
+
+/// A region's rings with their edges in a bounding-volume tree, for the tests that grow its layers. Each test
+/// looks at the boundary near it only: `insideRings` and a loop over every ring edge cost the whole boundary,
+/// and a rope's layer grows over every segment of its region, so a long rope cost its length squared.
+class RegionShape {
+public:
+    explicit RegionShape(const std::vector<std::vector<Point2>>& rings) : rings_(rings) {}
+
+    /// Whether p lies inside the rings, as `insideRings` says. Walks from the point tested last: p is inside
+    /// when that point was and an even number of edges cross the path between them (the tests come in order
+    /// along a rope or across a cloth, a short step apart); where the path touches an edge, casts the ray.
+    bool inside(const Point2& p) {
+        index();
+        if (last_) {
+            const Point2 from = last_->first;
+            bool crossesOdd = false, touches = false;
+            edgesNear(from.cwiseMin(p), from.cwiseMax(p), [&](const MapSegment& e) {
+                const PathMeets meets = pathMeetsEdge(from, p, e.a, e.b);
+                crossesOdd = crossesOdd != (meets == PathMeets::Crosses);
+                touches = touches || meets == PathMeets::Touches;
+            });
+            if (!touches) {
+                last_->first = p;
+                last_->second = last_->second != crossesOdd;
+                return last_->second;
+            }
+        }
+        last_ = std::pair(p, insideRings(rings_, p));
+        return last_->second;
+    }
+
+    /// Whether a small polygon (a triangle, a quad) and the region share interior points.
+    bool meetsPolygon(const std::vector<Point2>& poly) {
+        Point2 centroid = Point2::Zero();
+        Point2 lo = poly.front(), hi = poly.front();
+        for (const Point2& p : poly) {
+            centroid += p;
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        centroid /= double(poly.size());
+        if (inside(centroid)) {
+            return true;
+        }
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const Point2& a = poly[i];
+            const Point2& b = poly[(i + 1) % poly.size()];
+            for (const double f : {0.02, 0.5, 0.98}) {
+                if (inside(a + f * (centroid - a)) ||
+                    inside(0.5 * (a + b) + f * (centroid - 0.5 * (a + b)))) {
+                    return true;
+                }
+            }
+        }
+        bool crosses = false;
+        edgesNear(lo, hi, [&](const MapSegment& e) {
+            for (std::size_t j = 0; j < poly.size() && !crosses; ++j) {
+                crosses = segmentsCrossProperly(e.a, e.b, poly[j], poly[(j + 1) % poly.size()]);
+            }
+        });
+        return crosses;
+    }
+
+    /// Whether the disc of centre c and the radius meets the region.
+    bool meetsDisc(const Point2& c, double radius) {
+        if (inside(c)) {
+            return true;
+        }
+        bool near = false;
+        edgesNear(c - Point2::Constant(radius), c + Point2::Constant(radius),
+                  [&](const MapSegment& e) { near = near || distanceToSegment(c, e.a, e.b) < radius; });
+        return near;
+    }
+
+private:
+    /// The tree over the ring edges, built at the first test (most regions of a large map test nothing).
+    void index() {
+        if (indexed_) {
+            return;
+        }
+        indexed_ = true;
+        std::vector<physics::Box> boxes;
+        for (const std::vector<Point2>& ring : rings_) {
+            for (std::size_t i = 0; i < ring.size(); ++i) {
+                const Point2& a = ring[i];
+                const Point2& b = ring[(i + 1) % ring.size()];
+                edges_.push_back({a, b});
+                boxes.push_back(boxOf(a.cwiseMin(b), a.cwiseMax(b)));
+            }
+        }
+        tree_.build(boxes);
+    }
+
+    /// Calls `f(edge)` for every ring edge whose box meets the box from lo to hi.
+    template <class F>
+    void edgesNear(const Point2& lo, const Point2& hi, F&& f) {
+        index();
+        tree_.query(boxOf(lo, hi), [&](int e) { f(edges_[std::size_t(e)]); });
+    }
+
+    const std::vector<std::vector<Point2>>& rings_;
+    std::vector<MapSegment> edges_;
+    physics::BoxTree tree_;
+    bool indexed_ = false;
+    /// The point tested last and whether it is inside.
+    std::optional<std::pair<Point2, bool>> last_;
+};
+
 } // namespace
 
 struct ApparentLayers::Impl {
@@ -191,7 +307,9 @@ struct ApparentLayers::Impl {
     std::vector<MapSegment> segments;
     std::vector<SegmentOwner> owners;
     std::vector<Candidate> candidates;
-    Grid segmentGrid, candidateGrid;
+    /// The input segments and the candidates in bounding-volume trees: a query costs the depth of the tree
+    /// and the boxes that hold the point, whatever the size and the shape of the scene.
+    physics::BoxTree segmentTree, candidateTree;
     double tolerance = 1e-9;
 
     /// Section 4.1.1: the planar map, the regions and their layers, the list graph, the query indexes.
@@ -202,10 +320,10 @@ struct ApparentLayers::Impl {
     void collectObjects(const Scene& scene);
     void collectRope(int object, const Rope& rope);
     void collectCloth(int object, const Cloth& cloth);
-    /// The grid over the input segments, for finding the segments a map edge lies on.
-    void indexSegments(const Point2& lo, const Point2& hi);
-    /// The coverage candidates (rope quads, wedges and caps, cloth faces) and the grid over their boxes.
-    void indexCandidates(const Point2& lo, const Point2& hi);
+    /// The tree over the input segments, for finding the segments a map edge lies on.
+    void indexSegments();
+    /// The coverage candidates (rope quads, wedges and caps, cloth faces) and the tree over their boxes.
+    void indexCandidates();
     /// Add one rope's candidates and their boxes.
     void addRopeCandidates(int rope, std::vector<std::pair<Point2, Point2>>& boxes);
     /// Add one cloth's faces as candidates and their boxes.
@@ -219,15 +337,15 @@ struct ApparentLayers::Impl {
     /// Drop the build-time data that queries do not need.
     void dropBuildData();
     /// The layers at p, top first; with a region, each holds all its fractions that meet the region.
-    std::vector<Layer> layersAt(const Point2& p, const Region* region) const;
+    std::vector<Layer> layersAt(const Point2& p, RegionShape* region) const;
     /// The rope segments and cloth faces whose outlines cover p.
     Coverage coverageAt(const Point2& p) const;
     /// Append a cloth's laps at p; with a region, each grown to its connected part in the region.
     void appendClothLayers(const ClothData& cloth, std::vector<int> faces, const Point2& p,
-                           const Region* region, std::vector<Layer>& result) const;
+                           RegionShape* region, std::vector<Layer>& result) const;
     /// Replace each lap's faces by the connected part of the cloth within the region that holds them.
-    void growLapsInRegion(const ClothData& cloth, const Region& region, std::span<Layer> laps) const;
-    bool faceMeetsRegion(const ClothData& cloth, int face, const Region& region) const;
+    void growLapsInRegion(const ClothData& cloth, RegionShape& region, std::span<Layer> laps) const;
+    bool faceMeetsRegion(const ClothData& cloth, int face, RegionShape& region) const;
     void classifyEdges();
     LayerBoundary classifyLocally(const std::vector<Layer>& here, const std::vector<Layer>& there,
                                   std::size_t k, const std::vector<int>& on) const;
@@ -486,47 +604,9 @@ void ApparentLayers::Impl::collectCloth(int object, const Cloth& cloth) {
     cloths.push_back(std::move(d));
 }
 
-namespace {
-
-/// Whether a small polygon (a triangle, a quad) and a region share interior points.
-bool polygonMeetsRegion(const std::vector<Point2>& poly, const Region& region) {
-    Point2 centroid = Point2::Zero();
-    for (const Point2& p : poly) {
-        centroid += p;
-    }
-    centroid /= double(poly.size());
-    if (insideRings(region.rings, centroid)) {
-        return true;
-    }
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const Point2& a = poly[i];
-        const Point2& b = poly[(i + 1) % poly.size()];
-        for (const double f : {0.02, 0.5, 0.98}) {
-            if (insideRings(region.rings, a + f * (centroid - a)) ||
-                insideRings(region.rings, 0.5 * (a + b) + f * (centroid - 0.5 * (a + b)))) {
-                return true;
-            }
-        }
-    }
-    for (const auto& ring : region.rings) {
-        for (std::size_t i = 0; i < ring.size(); ++i) {
-            const Point2& p = ring[i];
-            const Point2& q = ring[(i + 1) % ring.size()];
-            for (std::size_t j = 0; j < poly.size(); ++j) {
-                if (segmentsCrossProperly(p, q, poly[j], poly[(j + 1) % poly.size()])) {
-                    return true;
-                }
-            }
-        }
-    }
-    return false;
-}
-
-} // namespace
-
-bool ApparentLayers::Impl::faceMeetsRegion(const ClothData& cloth, int face, const Region& region) const {
+bool ApparentLayers::Impl::faceMeetsRegion(const ClothData& cloth, int face, RegionShape& region) const {
     const Face& t = cloth.faces[face];
-    return polygonMeetsRegion({cloth.xy[t[0]], cloth.xy[t[1]], cloth.xy[t[2]]}, region);
+    return region.meetsPolygon({cloth.xy[t[0]], cloth.xy[t[1]], cloth.xy[t[2]]});
 }
 
 namespace {
@@ -603,14 +683,16 @@ void joinRunsWithinGap(const RopeData& r, std::vector<std::vector<int>>& runs) {
 }
 
 /// Whether the tube of segment k (its quad) meets the region.
-bool quadMeetsRegion(const RopeData& r, int k, const Region& region) {
+bool quadMeetsRegion(const RopeData& r, int k, RegionShape& region) {
     const int j = (k + 1) % int(r.centre.size());
-    return polygonMeetsRegion({r.leftOut[k], r.leftIn[j], r.rightIn[j], r.rightOut[k]}, region);
+    return region.meetsPolygon({r.leftOut[k], r.leftIn[j], r.rightIn[j], r.rightOut[k]});
 }
 
 /// Extend a run along the rope, both ways, over every segment whose tube meets the region.
-void extendRunInRegion(const RopeData& r, std::vector<int>& run, const Region& region) {
-    for (int k = run.front() - 1; int(run.size()) < r.segments; --k) {
+void extendRunInRegion(const RopeData& r, std::vector<int>& run, RegionShape& region) {
+    // Backwards into a vector of its own, put in front once: one at a time would move the run each time.
+    std::vector<int> before;
+    for (int k = run.front() - 1; int(before.size() + run.size()) < r.segments; --k) {
         if (!r.closed && k < 0) {
             break;
         }
@@ -618,8 +700,9 @@ void extendRunInRegion(const RopeData& r, std::vector<int>& run, const Region& r
         if (!quadMeetsRegion(r, w, region)) {
             break;
         }
-        run.insert(run.begin(), w);
+        before.push_back(w);
     }
+    run.insert(run.begin(), before.rbegin(), before.rend());
     for (int k = run.back() + 1; int(run.size()) < r.segments; ++k) {
         if (!r.closed && k >= r.segments) {
             break;
@@ -633,22 +716,12 @@ void extendRunInRegion(const RopeData& r, std::vector<int>& run, const Region& r
 }
 
 /// Whether the disc of sphere i meets the region.
-bool sphereMeetsRegion(const RopeData& r, int i, const Region& region) {
-    if (insideRings(region.rings, r.centre[i])) {
-        return true;
-    }
-    for (const auto& ring : region.rings) {
-        for (std::size_t e = 0; e < ring.size(); ++e) {
-            if (distanceToSegment(r.centre[i], ring[e], ring[(e + 1) % ring.size()]) < r.radius) {
-                return true;
-            }
-        }
-    }
-    return false;
+bool sphereMeetsRegion(const RopeData& r, int i, RegionShape& region) {
+    return region.meetsDisc(r.centre[i], r.radius);
 }
 
 /// The spheres of a run, ascending, and up to four beyond each end whose discs still meet the region.
-std::vector<int> spheresOfRun(const RopeData& r, const std::vector<int>& run, const Region* region) {
+std::vector<int> spheresOfRun(const RopeData& r, const std::vector<int>& run, RegionShape* region) {
     const int n = int(r.centre.size());
     std::set<int> spheres;
     for (int k : run) {
@@ -674,7 +747,7 @@ std::vector<int> spheresOfRun(const RopeData& r, const std::vector<int>& run, co
 }
 
 /// The layer of one run of a rope at s, grown along the rope within the region when there is one.
-Layer ropeLayer(const RopeData& r, std::vector<int> run, const Point2& s, const Region* region) {
+Layer ropeLayer(const RopeData& r, std::vector<int> run, const Point2& s, RegionShape* region) {
     // The run covers the sample; extend it along the rope to every segment whose tube meets the region, so
     // that neighbouring regions share the segments that cross their common edge.
     if (region) {
@@ -701,7 +774,7 @@ Layer ropeLayer(const RopeData& r, std::vector<int> run, const Point2& s, const 
 }
 
 /// Append the layers of a rope at s: one per run of its covering segments.
-void appendRopeLayers(const RopeData& r, std::vector<int> segs, const Point2& s, const Region* region,
+void appendRopeLayers(const RopeData& r, std::vector<int> segs, const Point2& s, RegionShape* region,
                       std::vector<Layer>& result) {
     std::sort(segs.begin(), segs.end());
     segs.erase(std::unique(segs.begin(), segs.end()), segs.end());
@@ -754,10 +827,10 @@ Layer clothLap(const ClothData& cl, const std::vector<int>& seed, const Point2& 
 }
 
 /// Whether a mesh edge from u to v passes through the inside of the region (tested at a few points).
-bool edgeInsideRegion(const Point2& u, const Point2& v, const Region& region) {
+bool edgeInsideRegion(const Point2& u, const Point2& v, RegionShape& region) {
     bool inside = false;
     for (const double t : {0.5, 0.25, 0.75, 0.05, 0.95}) {
-        inside = inside || insideRings(region.rings, u + t * (v - u));
+        inside = inside || region.inside(u + t * (v - u));
     }
     return inside;
 }
@@ -776,7 +849,7 @@ void sortTopFirst(std::vector<Layer>& layers) {
 
 Coverage ApparentLayers::Impl::coverageAt(const Point2& s) const {
     Coverage coverage;
-    for (int id : candidateGrid.at(s)) {
+    candidateTree.query(boxOf(s, s), [&](int id) {
         const Candidate& c = candidates[id];
         if (c.isRope()) {
             if (const std::optional<int> segment = segmentCovering(ropes[c.source], c, s)) {
@@ -785,11 +858,11 @@ Coverage ApparentLayers::Impl::coverageAt(const Point2& s) const {
         } else if (faceCovers(cloths[c.source], c.index, s)) {
             coverage.clothFaces[c.source].push_back(c.index);
         }
-    }
+    });
     return coverage;
 }
 
-void ApparentLayers::Impl::growLapsInRegion(const ClothData& cl, const Region& region,
+void ApparentLayers::Impl::growLapsInRegion(const ClothData& cl, RegionShape& region,
                                             std::span<Layer> laps) const {
     // Grow all laps of the object at once, breadth first, across mesh edges inside the region, so that laps
     // of one sheet that join somewhere (a spiral) still split the region's faces between them.
@@ -826,7 +899,7 @@ void ApparentLayers::Impl::growLapsInRegion(const ClothData& cl, const Region& r
 }
 
 void ApparentLayers::Impl::appendClothLayers(const ClothData& cl, std::vector<int> faces, const Point2& s,
-                                             const Region* region, std::vector<Layer>& result) const {
+                                             RegionShape* region, std::vector<Layer>& result) const {
     const std::size_t first = result.size();
     for (const auto& [group, seed] : lapsOfFaces(cl, std::move(faces))) {
         result.push_back(clothLap(cl, seed, s));
@@ -836,7 +909,7 @@ void ApparentLayers::Impl::appendClothLayers(const ClothData& cl, std::vector<in
     }
 }
 
-std::vector<Layer> ApparentLayers::Impl::layersAt(const Point2& s, const Region* region) const {
+std::vector<Layer> ApparentLayers::Impl::layersAt(const Point2& s, RegionShape* region) const {
     Coverage coverage = coverageAt(s);
     std::vector<Layer> result;
     for (auto& [rope, segs] : coverage.ropeSegments) {
@@ -943,7 +1016,7 @@ void ApparentLayers::Impl::classifyEdges() {
         const Point2 m = 0.5 * (edge.a + edge.b);
         // The input segments this edge lies on.
         std::vector<int> on;
-        segmentGrid.forBox(m, m, [&](int id) {
+        segmentTree.query(boxOf(m, m), [&](int id) {
             if (distanceToSegment(m, segments[id].a, segments[id].b) <= tolerance) {
                 on.push_back(id);
             }
@@ -1125,13 +1198,14 @@ void ApparentLayers::Impl::collectObjects(const Scene& scene) {
     }
 }
 
-void ApparentLayers::Impl::indexSegments(const Point2& lo, const Point2& hi) {
-    segmentGrid.reset(lo, hi, segments.size());
+void ApparentLayers::Impl::indexSegments() {
     const Point2 pad = Point2::Constant(2 * tolerance);
-    for (std::size_t i = 0; i < segments.size(); ++i) {
-        segmentGrid.insert(segments[i].a.cwiseMin(segments[i].b) - pad,
-                           segments[i].a.cwiseMax(segments[i].b) + pad, int(i));
+    std::vector<physics::Box> boxes;
+    boxes.reserve(segments.size());
+    for (const MapSegment& s : segments) {
+        boxes.push_back(boxOf(s.a.cwiseMin(s.b) - pad, s.a.cwiseMax(s.b) + pad));
     }
+    segmentTree.build(boxes);
 }
 
 void ApparentLayers::Impl::addRopeCandidates(int rope, std::vector<std::pair<Point2, Point2>>& boxes) {
@@ -1171,7 +1245,7 @@ void ApparentLayers::Impl::addClothCandidates(int cloth, std::vector<std::pair<P
     }
 }
 
-void ApparentLayers::Impl::indexCandidates(const Point2& lo, const Point2& hi) {
+void ApparentLayers::Impl::indexCandidates() {
     std::vector<std::pair<Point2, Point2>> boxes;
     for (std::size_t r = 0; r < ropes.size(); ++r) {
         addRopeCandidates(int(r), boxes);
@@ -1179,11 +1253,13 @@ void ApparentLayers::Impl::indexCandidates(const Point2& lo, const Point2& hi) {
     for (std::size_t c = 0; c < cloths.size(); ++c) {
         addClothCandidates(int(c), boxes);
     }
-    candidateGrid.reset(lo, hi, candidates.size());
     const Point2 pad = Point2::Constant(2 * tolerance);
-    for (std::size_t i = 0; i < candidates.size(); ++i) {
-        candidateGrid.insert(boxes[i].first - pad, boxes[i].second + pad, int(i));
+    std::vector<physics::Box> padded;
+    padded.reserve(boxes.size());
+    for (const auto& [lo, hi] : boxes) {
+        padded.push_back(boxOf(lo - pad, hi + pad));
     }
+    candidateTree.build(padded);
 }
 
 void ApparentLayers::Impl::findRegions(double minArea) {
@@ -1198,7 +1274,8 @@ void ApparentLayers::Impl::findRegions(double minArea) {
         region.area = face.area;
         region.rings = face.rings;
         region.sample = sampleOf(region.rings);
-        region.layers = layersAt(region.sample, &region);
+        RegionShape shape(region.rings);
+        region.layers = layersAt(region.sample, &shape);
         if (region.layers.empty()) {
             continue;
         }
@@ -1246,8 +1323,8 @@ void ApparentLayers::Impl::dropBuildData() {
     ropes.clear();
     cloths.clear();
     candidates.clear();
-    candidateGrid = {};
-    segmentGrid = {};
+    candidateTree = {};
+    segmentTree = {};
     segments.clear();
     owners.clear();
 }
@@ -1260,8 +1337,8 @@ void ApparentLayers::Impl::build(const Scene& scene) {
     const auto mapped = std::chrono::steady_clock::now();
     const auto [lo, hi] = segmentBounds(segments);
     tolerance = 1e-9 * std::max(1.0, (hi - lo).norm());
-    indexSegments(lo, hi);
-    indexCandidates(lo, hi);
+    indexSegments();
+    indexCandidates();
     findRegions(options.minRelativeArea * (hi - lo).squaredNorm());
     classifyEdges();
     buildListGraph();

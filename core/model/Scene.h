@@ -67,6 +67,14 @@ struct Cloth {
     /// When the scene file named a mesh file instead of listing vertices and faces: that name, relative to
     /// the scene file. Saving writes the vertices and faces inline (the scene may have moved them).
     std::string meshSource;
+    /// The cloth's rest shape, one point per vertex: the simulation holds its edges at their lengths here and
+    /// its shape matching to this shape, which a settled cloth (drawn out a little where it drapes, pressed
+    /// where it lies on something) no longer shows, as a rope's `spacing` is what its segments rest at. Each
+    /// settle records here what it held the cloth to; empty when not known (a cloth never settled), and the
+    /// simulation then takes the cloth as it finds it. Where it lies does not matter, only its shape.
+    std::vector<Vec3> restVertices;
+    /// The rest shape is known: one rest point per vertex.
+    bool knowsRest() const { return !restVertices.empty() && restVertices.size() == vertices.size(); }
 
     bool operator==(const Cloth&) const = default;
 };

@@ -180,6 +180,7 @@ struct Simulator::State {
     std::vector<int> chainBegin;   // per rope, first constraint; plus the end
     std::vector<char> taut; // per point: on a rope segment or cloth edge strained beyond what friction holds
     std::vector<Constraint> edges;               // cloth edges
+    std::vector<std::vector<Vec3>> clothRest;    // per object: a cloth's rest shape (its edges' lengths)
     std::vector<std::array<int, 3>> faces;       // global point indices
     std::vector<int> edgeFace;                   // a face adjacent to each cloth edge
     std::vector<int> faceLocal;                  // per face, its index in its cloth
@@ -613,8 +614,8 @@ int orderOfFaces(const Simulator::State& s, int f, int g, const Vec2& at) {
 namespace {
 
 /// The state back into the scene: the points of each object that moved, and the spacing a rope that moved
-/// rests at (what it is made of, for the next load). An object that did not move is left exactly as it was,
-/// so that an operation changes only what it moved.
+/// rests at and the rest shape of a cloth that moved (what each is made of, for the next load). An object
+/// that did not move is left exactly as it was, so that an operation changes only what it moved.
 void writeBack(const Simulator::State& s, Scene& scene) {
     std::vector<char> moved(scene.objects.size(), 0);
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
@@ -628,6 +629,12 @@ void writeBack(const Simulator::State& s, Scene& scene) {
     for (const RopeInfo& rope : s.ropes) {
         if (moved[std::size_t(rope.object)]) {
             scene.objects[std::size_t(rope.object)].rope().spacing = rope.spacing;
+        }
+    }
+    for (std::size_t k = 0; k < scene.objects.size() && k < s.clothRest.size(); ++k) {
+        SceneObject& o = scene.objects[k];
+        if (moved[k] && o.isCloth() && o.cloth().restVertices != s.clothRest[k]) {
+            o.cloth().restVertices = s.clothRest[k];
         }
     }
 }
@@ -796,6 +803,24 @@ void Simulator::captureRestShape(const Scene* rest, bool keepLengths) {
                 }
             }
         }
+    }
+    // A cloth rests in the shape it knows (Cloth::restVertices, the rest scene's when given): its edges at
+    // their lengths there, its clusters in that shape. Taken from a settled cloth instead, its drape would
+    // be its rest and each settle would let it sag further (a folded napkin settled again crept a quarter
+    // of its thickness, settled once more as far again). A cloth that knows none rests as it is now, and
+    // the simulation records that as its rest shape (writeBack): settled again, it is held to the same.
+    s.clothRest.assign(scene_.objects.size(), {});
+    for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
+        if (!scene_.objects[k].isCloth()) {
+            continue;
+        }
+        const bool fromRest = rest && State::signatureOf(*rest) == s.signature;
+        const Cloth& known = (fromRest ? rest->objects[k] : scene_.objects[k]).cloth();
+        const auto begin = restPositions.begin() + s.objectBegin[k];
+        if (known.knowsRest()) {
+            std::copy(known.restVertices.begin(), known.restVertices.end(), begin);
+        }
+        s.clothRest[k].assign(begin, restPositions.begin() + s.objectBegin[k + 1]);
     }
     s.capture(scene_, options_, restPositions, keepLengths);
     s.contactsStale = true;
@@ -1697,7 +1722,8 @@ double Simulator::sharpestBend() const {
     return worst;
 }
 
-double Simulator::relaxBends(double fraction, int iterations) {
+double Simulator::relaxBends(double fraction, int iterations,
+                             std::chrono::steady_clock::time_point deadline) {
     State& s = *state_;
     if (s.signature != State::signatureOf(scene_)) {
         captureRestShape();
@@ -1728,7 +1754,7 @@ double Simulator::relaxBends(double fraction, int iterations) {
     DragStep none;
     const double goal = relaxed.maxBend * 1.01;
     for (int it = 0; it < iterations; ++it) {
-        if (it % 8 == 0 && sharpestBend() <= goal) {
+        if (it % 8 == 0 && (sharpestBend() <= goal || std::chrono::steady_clock::now() > deadline)) {
             break;
         }
         solveBending(s, relaxed, none, it, true);
@@ -1795,11 +1821,31 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
     // cloth took three rounds of a second each to be found at rest again.
     const bool ropes = std::any_of(scene.objects.begin(), scene.objects.end(),
                                    [](const SceneObject& o) { return o.isRope(); });
+    // Where every point was when let go, and its size (0 for a fixture's, which never move): for the sleep.
+    std::vector<Vec3> letGo;
+    flatten(letGo);
+    std::vector<double> sizes;
+    for (const SceneObject& o : scene.objects) {
+        const double size = o.isRope() ? o.rope().radius : o.isCloth() ? o.cloth().thickness : 0.0;
+        sizes.insert(sizes.end(), o.pointCount(), size);
+    }
+    const auto restore = [&] {
+        std::size_t i = 0;
+        for (SceneObject& o : scene.objects) {
+            for (Vec3& p : o.points()) {
+                p = letGo[i++];
+            }
+        }
+    };
     const int rounds = ropes ? options.rounds : 0;
     int roundStart = 0;
     int relaxations = 0;
     double energy = 0.0;
     for (int round = 0; report.steps < maxSteps;) {
+        if (std::chrono::steady_clock::now() > options.deadline) {
+            report.timedOut = true;
+            break;
+        }
         sim.step();
         ++report.steps;
         report.finalMotion = sim.lastMotion();
@@ -1822,6 +1868,20 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
             report.finalMotion = std::min(report.finalMotion, std::sqrt(farthest) / window);
         }
         flatten(then);
+        if (report.steps == minSteps && minSteps > 0 && options.sleepDistance > 0) {
+            double farthest = 0.0;
+            for (std::size_t i = 0; i < then.size(); ++i) {
+                if (sizes[i] > 0) {
+                    farthest = std::max(farthest, (then[i] - letGo[i]).norm() / sizes[i]);
+                }
+            }
+            if (farthest < options.sleepDistance) {
+                restore();
+                report.converged = report.asleep = true;
+                report.finalMotion = 0.0;
+                break;
+            }
+        }
         const int inRound = report.steps - roundStart;
         const bool atRest = inRound >= minSteps && report.finalMotion < tolerance;
         // A kink that stays: friction holds a loop pulled tight over another strand (its static friction
@@ -1832,7 +1892,7 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
             (atRest || inRound >= std::max(1, options.relaxAfter)) && options.simulation.maxBend > 0 &&
             sim.sharpestBend() > 1.1 * options.simulation.maxBend) {
             ++relaxations;
-            sim.relaxBends();
+            sim.relaxBends(0.9, 3000, options.deadline);
             sim.reshape();
             roundStart = report.steps;
             energy = 0.0; // stopped: the next step's energy is no peak

@@ -10,6 +10,7 @@
 #include "model/Scene.h"
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -159,8 +160,11 @@ public:
     double sharpestBend() const;
     /// Round every rope bend sharper than `fraction` × maxBend, as a projection rather than a step: the bend
     /// limit, the rope lengths, the contacts without friction and the ground, until no bend is sharper or
-    /// `iterations` have passed. Velocities are stopped. Returns the sharpest bend left, as k·r.
-    double relaxBends(double fraction = 0.9, int iterations = 3000);
+    /// `iterations` have passed, or the clock passes `deadline`. Velocities are stopped. Returns the sharpest
+    /// bend left, as k·r.
+    double
+    relaxBends(double fraction = 0.9, int iterations = 3000,
+               std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
     /// Steps taken since construction.
     std::int64_t stepCount() const { return steps_; }
 
@@ -184,6 +188,17 @@ private:
     std::int64_t steps_ = 0;
 };
 
+/// The clock time `seconds` from now: the deadline of an operation with that time limit (none, the end of
+/// time, for 0, a negative or an infinite limit, or one too long to be told).
+inline std::chrono::steady_clock::time_point deadlineAfter(double seconds) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!(seconds > 0) || !(seconds < 1e9)) {
+        return std::chrono::steady_clock::time_point::max();
+    }
+    return now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(seconds));
+}
+
 /// When `settle` stops.
 struct SettleOptions {
     SimulationOptions simulation;
@@ -194,6 +209,16 @@ struct SettleOptions {
     int maxSteps = 2000;
     /// At least this many steps, so that a scene let go at rest gets time to start moving.
     int minSteps = 10;
+    /// Sleep: a scene whose every point stays within this fraction of its size (a rope's radius, a cloth's
+    /// thickness) of where it was over the first `minSteps` steps was at rest when let go. It is left
+    /// exactly as it was, as a physics engine lets an island sleep whose bodies stay under its threshold
+    /// (Box2D), instead of being stepped on until the motion of each step falls below `tolerance`: a
+    /// settled folded napkin, let go again, took 25 more steps to do so, and a cow hitch on its ring, whose
+    /// settle ends with the rope still easing round the ring by 0.002 r a step, 22. 0: never sleep.
+    double sleepDistance = 0.05;
+    /// Stop when the clock passes this (SettleReport::timedOut); the scene is then as the last step left
+    /// it. An operation that settles passes its own deadline, so that its limit covers the settle too.
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
     /// Times the rest shape is taken again once the scene is at rest (see settle), so that the result is at
     /// rest under its own shape as well. Scenes of cloth alone take none.
     int rounds = 3;
@@ -214,8 +239,13 @@ struct SettleOptions {
 };
 
 struct SettleReport {
-    /// True when the motion fell below the tolerance; false when the step limit was reached.
+    /// True when the motion fell below the tolerance (or the scene slept); false when the step limit or the
+    /// deadline was reached.
     bool converged = false;
+    /// The scene was at rest when let go (SettleOptions::sleepDistance) and was left as it was.
+    bool asleep = false;
+    /// The deadline passed before the scene came to rest.
+    bool timedOut = false;
     int steps = 0;
     /// The last step's largest motion of a point, in scene units.
     double finalMotion = 0.0;

@@ -65,10 +65,9 @@ nlohmann::json swapJson(const swap::SwapResult& result, bool counted) {
 }
 
 nlohmann::json settleJson(const physics::SettleReport& report) {
-    return {{"converged", report.converged},
-            {"steps", report.steps},
-            {"finalMotion", report.finalMotion},
-            {"milliseconds", report.milliseconds}};
+    return {{"converged", report.converged},     {"asleep", report.asleep},
+            {"timedOut", report.timedOut},       {"steps", report.steps},
+            {"finalMotion", report.finalMotion}, {"milliseconds", report.milliseconds}};
 }
 
 nlohmann::json dragJson(const Scene& scene, const drag::DragReport& report, drag::DragMode mode,

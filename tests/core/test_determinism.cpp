@@ -33,34 +33,36 @@ struct Expected {
     int steps;
 };
 
-// The settled examples: the hash of what saveScene writes, and the steps the settle took.
+// The settled examples: the hash of what saveScene writes, and the steps the settle took. Last changed by
+// issue 32: a cloth records its rest shape (restVertices, in the file), and an example already at rest
+// (most of the tying library's) sleeps at step 10 and is left as it was.
 const Expected expected[] = {
-    {"bowline-steps.ovu", 0xae59f6e5e8cfd8f2ull, 40},
-    {"cards.ovu", 0x6f06c393aa41d6c7ull, 30},
+    {"bowline-steps.ovu", 0x41fdb43c9daaeea1ull, 10},
+    {"cards.ovu", 0x97c0e8112486db24ull, 30},
     {"cinquefoil.ovu", 0x5673da275068afa4ull, 97},
-    {"clove-hitch-steps.ovu", 0x9cd7570bd5aa6972ull, 10},
-    {"cow-hitch-steps.ovu", 0x42f823542b7000a4ull, 46},
-    {"double-overhand-steps.ovu", 0x1802b091880fc890ull, 33},
-    {"figure-eight-loop-steps.ovu", 0x98ecd6be079770e5ull, 55},
-    {"figure-eight-steps.ovu", 0x7eaf92a308b891edull, 10},
+    {"clove-hitch-steps.ovu", 0x5d5edc889a2434e0ull, 10},
+    {"cow-hitch-steps.ovu", 0x5d7bc8930cd33dd4ull, 10},
+    {"double-overhand-steps.ovu", 0xd41aa369c19437f7ull, 10},
+    {"figure-eight-loop-steps.ovu", 0xbbdd03f3d2907a5bull, 10},
+    {"figure-eight-steps.ovu", 0xd4691ea4a843c685ull, 10},
     {"figure-eight.ovu", 0x614f1c456d017aa6ull, 72},
-    {"granny-knot-steps.ovu", 0xb51091e12c1a78ebull, 84},
+    {"granny-knot-steps.ovu", 0x9fc09829b0f1de52ull, 10},
     {"hopf-link.ovu", 0x79af9805da4b5e31ull, 95},
-    {"napkin-half.ovu", 0xb00f5f96e79ba98cull, 37},
-    {"napkin.ovu", 0x7084aa64825ea21full, 240},
-    {"overhand-steps.ovu", 0xfd281fb76dfaa14bull, 10},
+    {"napkin-half.ovu", 0x673d456df21e9bbcull, 37},
+    {"napkin.ovu", 0xe5083f2d3f011304ull, 240},
+    {"overhand-steps.ovu", 0xe2370793b5bf0054ull, 10},
     {"overhand.ovu", 0x763f6e63ad3b6d31ull, 97},
-    {"ribbon.ovu", 0xe1dde1274932a465ull, 70},
-    {"round-turn-steps.ovu", 0x8b6f60a7619e5550ull, 85},
-    {"scarf.ovu", 0x4ebf871b50dd09ebull, 79},
-    {"sheet-bend-steps.ovu", 0xbab006ad250e0341ull, 72},
-    {"spiral.ovu", 0xede8bf2251614956ull, 25},
-    {"square-knot-steps.ovu", 0x3709117ea36d80d1ull, 45},
+    {"ribbon.ovu", 0xfead4aaa9d39c05bull, 70},
+    {"round-turn-steps.ovu", 0xce5c17393b8deff4ull, 10},
+    {"scarf.ovu", 0x916139b112777aa4ull, 79},
+    {"sheet-bend-steps.ovu", 0xce5a9c492c26473full, 10},
+    {"spiral.ovu", 0x47f14dfc6db2bec9ull, 25},
+    {"square-knot-steps.ovu", 0xe3d75bb9be5ca65bull, 10},
     {"square-knot.ovu", 0x207e56bef44b0a36ull, 74},
-    {"stevedore-steps.ovu", 0x2d6402e13f7bd062ull, 10},
-    {"tie.ovu", 0x2ce5769346680c44ull, 83},
+    {"stevedore-steps.ovu", 0xd802158e554de574ull, 10},
+    {"tie.ovu", 0xfd2b258c4a626f4cull, 83},
     {"trefoil.ovu", 0x897db7efd6b7d38dull, 96},
-    {"two-half-hitches-steps.ovu", 0x60805b950484035bull, 97},
+    {"two-half-hitches-steps.ovu", 0x145eb90ae02c22b2ull, 10},
 };
 
 } // namespace
@@ -94,6 +96,38 @@ private Q_SLOTS:
                                .arg(e.hash, 16, 16, QChar('0'))
                                .arg(e.steps)));
         }
+    }
+
+    void aSettledExampleSettledAgainStaysAtRest_data() {
+        QTest::addColumn<QString>("example");
+        for (const Expected& e : expected) {
+            QTest::newRow(e.example) << QString::fromUtf8(e.example);
+        }
+    }
+    void aSettledExampleSettledAgainStaysAtRest() {
+        // Issue 32: rest is rest. An example settled, written and read back (as a user saves and opens it),
+        // then settled again, sleeps within ten steps and no point moves more than 0.05 of its size (a
+        // rope's radius, a cloth's thickness). Before, a cloth's drape became its rest shape and each settle
+        // let it sag further: the quartered napkin took 156 steps more and moved a quarter of its thickness.
+        QFETCH(QString, example);
+        Scene scene = test::loadExample(example.toStdString());
+        physics::settle(scene);
+        SceneLoadResult loaded = parseScene(serializeScene(scene), "settled.ovu");
+        QVERIFY2(loaded.ok(), loaded.error.c_str());
+        Scene again = std::move(*loaded.scene);
+        const Scene settled = again.clone();
+        const physics::SettleReport report = physics::settle(again);
+        QVERIFY(report.converged);
+        QVERIFY2(report.steps <= 10, qPrintable(QString("%1 steps").arg(report.steps)));
+        double farthest = 0.0;
+        for (std::size_t k = 0; k < again.objects.size(); ++k) {
+            const SceneObject& o = again.objects[k];
+            const double size = o.isRope() ? o.rope().radius : o.isCloth() ? o.cloth().thickness : 0.0;
+            for (std::size_t i = 0; size > 0 && i < o.pointCount(); ++i) {
+                farthest = std::max(farthest, (o.points()[i] - settled.objects[k].points()[i]).norm() / size);
+            }
+        }
+        QVERIFY2(farthest <= 0.05, qPrintable(QString("a point moved %1 of its size").arg(farthest)));
     }
 };
 

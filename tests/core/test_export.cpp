@@ -193,7 +193,8 @@ private Q_SLOTS:
         scene.objects.push_back(overhandRope("open", true, 8.0, "#c0392b"));
         SceneObject cloth;
         cloth.id = "sheet";
-        cloth.shape = Cloth{0.05, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 2}, {1, 3, 2}}, ""};
+        cloth.shape =
+            Cloth{0.05, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {{0, 1, 2}, {1, 3, 2}}, "", {}};
         scene.objects.push_back(cloth);
         std::string error;
         exporters::ExportOptions options;

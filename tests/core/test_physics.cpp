@@ -15,6 +15,7 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -201,8 +202,11 @@ private Q_SLOTS:
     void interpenetratingInputIsPushedApartGently();
     void settleIsDeterministic();
     void settleReportsTheStepLimit();
+    void settleStopsAtItsDeadline();
+    void settledSceneSleeps();
     void cliSettle();
     void cliSettleRejectsBadInput();
+    void cliSettleTimeLimit();
     void ropeDrapesOverARail();
     void ropeRoundAPostStaysRoundIt();
     void ropeRestsOnARingAndNothingEntersIt();
@@ -719,6 +723,53 @@ void TestPhysics::settleReportsTheStepLimit() {
 }
 
 namespace {
+/// A serpentine of `spheres` spheres held 3 radii above the ground: let go, it falls for a while.
+Scene fallingSerpentine(int spheres) {
+    Scene scene = test::serpentineRope(spheres);
+    for (Vec3& p : scene.objects.front().rope().points) {
+        p.z() += 3.0;
+    }
+    return scene;
+}
+} // namespace
+
+void TestPhysics::settleStopsAtItsDeadline() {
+    // The limit an operation gives its settle holds: the settle stops when the clock passes it and says so.
+    Scene unlimited = fallingSerpentine(3000);
+    const physics::SettleReport full = physics::settle(unlimited);
+    QVERIFY(full.converged && !full.timedOut);
+    Scene scene = fallingSerpentine(3000);
+    physics::SettleOptions options;
+    options.deadline = std::chrono::steady_clock::now(); // already passed: not one step
+    const physics::SettleReport report = physics::settle(scene, options);
+    QVERIFY(report.timedOut);
+    QVERIFY(!report.converged);
+    QCOMPARE(report.steps, 0);
+    QCOMPARE(serialized(scene), serialized(fallingSerpentine(3000)));
+    options.deadline = physics::deadlineAfter(0.05 * full.milliseconds / 1000.0);
+    const physics::SettleReport cut = physics::settle(scene, options);
+    QVERIFY(cut.timedOut);
+    QVERIFY2(cut.steps < full.steps, qPrintable(QString("%1 of %2 steps").arg(cut.steps).arg(full.steps)));
+}
+
+void TestPhysics::settledSceneSleeps() {
+    // A scene at rest, let go again, sleeps: it is left exactly as it was after the first ten steps. A scene
+    // that is not at rest (the rope over a crossing, let go in the air) does not.
+    Scene scene = drapedScene(0.5);
+    const physics::SettleReport first = physics::settle(scene);
+    QVERIFY(first.converged && !first.asleep && first.steps > 10);
+    const QByteArray settled = serialized(scene);
+    const physics::SettleReport again = physics::settle(scene);
+    QVERIFY(again.asleep && again.converged);
+    QCOMPARE(again.steps, 10);
+    QCOMPARE(serialized(scene), settled);
+    physics::SettleOptions awake;
+    awake.sleepDistance = 0; // no sleep: stepped until each step moves less than the tolerance
+    const physics::SettleReport stepped = physics::settle(scene, awake);
+    QVERIFY(stepped.converged && !stepped.asleep);
+}
+
+namespace {
 using Run = test::CliRun;
 using test::runCli;
 } // namespace
@@ -760,6 +811,25 @@ void TestPhysics::cliSettleRejectsBadInput() {
                   QStringLiteral("-3")});
     QCOMPARE(run.code, 2);
     QVERIFY(run.err.contains("--max-steps"));
+    QVERIFY(!QFile::exists(out));
+}
+
+void TestPhysics::cliSettleTimeLimit() {
+    // settle --time-limit: a settle that takes longer stops, says so and writes nothing (exit 1).
+    QTemporaryDir dir;
+    const QString in = dir.filePath(QStringLiteral("falling.ovu"));
+    const QString out = dir.filePath(QStringLiteral("out.ovu"));
+    QCOMPARE(QString::fromStdString(saveScene(fallingSerpentine(20000), in.toStdString())), QString());
+    Run run = runCli({QStringLiteral("settle"), in, QStringLiteral("-o"), out, QStringLiteral("--time-limit"),
+                      QStringLiteral("0.2")});
+    QCOMPARE(run.code, 1);
+    QVERIFY2(run.err.contains("took longer than 0.2 s"), run.err.constData());
+    QVERIFY(run.err.contains("nothing was written"));
+    QVERIFY(!QFile::exists(out));
+    run = runCli({QStringLiteral("settle"), in, QStringLiteral("-o"), out, QStringLiteral("--time-limit"),
+                  QStringLiteral("soon")});
+    QCOMPARE(run.code, 2);
+    QVERIFY(run.err.contains("--time-limit"));
     QVERIFY(!QFile::exists(out));
 }
 

@@ -289,6 +289,17 @@ private Q_SLOTS:
         row("face collinear", scene(R"({"kind": "cloth", "id": "c", "thickness": 0.1,
             "vertices": [[0,0,0],[1,0,0],[2,0,0]], "faces": [[0,1,2]]})"),
             "objects[0].faces[0]:", "zero area");
+        row("rest shape of another count", scene(R"({"kind": "cloth", "id": "c", "thickness": 0.1,
+            "vertices": [[0,0,0],[1,0,0],[0,1,0]], "faces": [[0,1,2]], "restVertices": [[0,0,0],[1,0,0]]})"),
+            "objects[0].restVertices:", "one rest point per vertex (3), got 2");
+        row("rest shape with an edge of no length", scene(R"({"kind": "cloth", "id": "c", "thickness": 0.1,
+            "vertices": [[0,0,0],[1,0,0],[0,1,0]], "faces": [[0,1,2]],
+            "restVertices": [[0,0,0],[0,0,0],[0,1,0]]})"),
+            "objects[0].restVertices[1]:", "rest points of vertices 0 and 1 coincide");
+        row("rest point not a point", scene(R"({"kind": "cloth", "id": "c", "thickness": 0.1,
+            "vertices": [[0,0,0],[1,0,0],[0,1,0]], "faces": [[0,1,2]],
+            "restVertices": [[0,0,0],[1,0],[0,1,0]]})"),
+            "objects[0].restVertices[1]:", "expected a point of 3 coordinates");
         row("no faces", scene(R"({"kind": "cloth", "id": "c", "thickness": 0.1,
             "vertices": [[0,0,0]], "faces": []})"),
             "objects[0]:", "at least one face");
@@ -499,6 +510,25 @@ private Q_SLOTS:
             "r.ovu");
         QVERIFY2(sparse.ok(), sparse.error.c_str());
         QCOMPARE(sparse.scene->objects[0].rope().spacing, 0.0);
+    }
+
+    void clothRestShapeSurvivesSaveAndLoad() {
+        // A settled cloth records the shape it rests in (what its edges are made of), and a file gives it
+        // back to the bit, so that settled again it is held to the same shape; a cloth never settled writes
+        // none.
+        Scene s = test::loadExample("napkin-half.ovu");
+        const std::vector<Vec3> made = s.objects[0].cloth().vertices;
+        QVERIFY(serializeScene(s).find("restVertices") == std::string::npos);
+        physics::SettleOptions quick;
+        quick.maxSteps = 20;
+        physics::settle(s, quick);
+        const Cloth& settled = s.objects[0].cloth();
+        QVERIFY(settled.knowsRest());
+        QVERIFY(settled.restVertices == made); // the shape it was let go in
+        QVERIFY(settled.vertices != made);
+        const auto parsed = parseScene(serializeScene(s), "mem.ovu");
+        QVERIFY2(parsed.ok(), parsed.error.c_str());
+        QVERIFY(sameBits(*parsed.scene, s));
     }
 
     void stepsSurviveSaveAndLoad() {

@@ -5,6 +5,7 @@
 #include "SwapTestProblems.h"
 #include "TestSupport.h"
 #include "check/SceneCheck.h"
+#include "io/SceneFormat.h"
 #include "knot/Identify.h"
 #include "layers/ApparentLayers.h"
 #include "physics/Simulator.h"
@@ -408,6 +409,21 @@ private Q_SLOTS:
             QVERIFY2(report.whole(), qPrintable(test::joined(report.problems(scene))));
             QCOMPARE(knot::identify(scene).linkingNumbers.at(0).value, 0);
         }
+    }
+
+    void quarteredNapkinSwapComesToRest() {
+        // Issue 32: the napkin folded in quarters, its four laps swapped at the corner, comes to rest within
+        // 300 steps (1,861 before) and, settled again, sleeps at once without moving.
+        Scene scene = loadExample("napkin.ovu");
+        const SwapResult result = layerSwap(scene, Vec2(0.5, 0.083));
+        QVERIFY2(result.ok, result.message.c_str());
+        QVERIFY(result.settle.converged);
+        QVERIFY2(result.settle.steps <= 300, qPrintable(QString("%1 steps").arg(result.settle.steps)));
+        const Scene swapped = scene.clone();
+        const physics::SettleReport again = physics::settle(scene);
+        QVERIFY(again.asleep);
+        QVERIFY(again.steps <= 10);
+        QCOMPARE(serializeScene(scene), serializeScene(swapped));
     }
 
     void spiralSwapReversesTheLaps() {
