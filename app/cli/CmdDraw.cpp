@@ -3,6 +3,7 @@
 
 #include "Cli.h"
 #include "drag/DrawRope.h"
+#include "io/Text.h"
 #include "model/RopeSketch.h"
 
 #include <cmath>
@@ -62,15 +63,27 @@ int runDraw(const Args& args) {
     for (std::size_t i = 1; i < stroke->size(); ++i) {
         length += ((*stroke)[i] - (*stroke)[i - 1]).norm();
     }
-    const double spheres = length / (0.5 * options.radius);
-    if (spheres > double(SceneLoadOptions{}.maxElements)) {
-        error("draw", "the rope would have " + std::to_string(std::llround(spheres)) +
-                          " spheres, more than the " + std::to_string(SceneLoadOptions{}.maxElements) +
-                          " a scene holds: draw a shorter stroke or a thicker rope");
+    double timeLimit = 60.0;
+    if (!secondsOption("draw", args, "time-limit", timeLimit)) {
         return BadInput;
     }
+    const auto deadline = physics::deadlineAfter(timeLimit);
     auto scene = loadOrReport("draw", args.positional[0]);
     if (!scene) {
+        return BadInput;
+    }
+    // Refused before anything is made: the rope with what the scene holds already within the elements a
+    // scene may have (a stroke 1e6 long made 4M spheres and ran on at 6.8 GB).
+    double elements = length / (0.5 * options.radius);
+    for (const SceneObject& o : scene->objects) {
+        elements += double(o.pointCount()) + (o.isCloth() ? double(o.cloth().faces.size()) : 0.0);
+    }
+    if (!(elements <= double(SceneLoadOptions{}.maxElements))) {
+        error("draw", "the rope would have " +
+                          std::to_string(std::llround(std::min(length / (0.5 * options.radius), 9e18))) +
+                          " spheres, and with what the scene holds more than the " +
+                          std::to_string(SceneLoadOptions{}.maxElements) +
+                          " elements a scene may have: draw a shorter stroke or a thicker rope");
         return BadInput;
     }
     LayRopeResult result = layRope(*scene, *stroke, options);
@@ -81,7 +94,13 @@ int runDraw(const Args& args) {
     }
     drag::DrawnRopeSettle settled;
     if (!args.flag("no-settle")) {
-        settled = drag::settleDrawnRope(result.scene, *scene);
+        settled = drag::settleDrawnRope(result.scene, *scene, deadline);
+        if (settled.settle.timedOut) {
+            error("draw", "the rope took longer than " + formatNumber(timeLimit) +
+                              " s to settle and was stopped after " + std::to_string(settled.settle.steps) +
+                              " steps; nothing was written (a longer --time-limit)");
+            return CannotDo;
+        }
         if (!settled.problems.empty()) {
             error("draw", "the rope would not rest physically whole, so nothing was written: " +
                               settled.problems.front());
@@ -118,13 +137,16 @@ const Registrar drawCommand{
      "Lay a new rope along a stroke, over what it crosses (or under it), and settle it, as the app's Draw "
      "rope "
      "tool does.",
-     "SCENE --stroke \"X,Y X,Y ...\" [--under] [--radius R] [--closed] [--no-settle] -o OUT [--json]",
+     "SCENE --stroke \"X,Y X,Y ...\" [--under] [--radius R] [--closed] [--no-settle] [--time-limit S] -o OUT "
+     "[--json]",
      {{"stroke", true, "the stroke's points in the top view, spaces between them", "\"X,Y X,Y ...\""},
       {"under", false, "pass under what the stroke crosses, lifting it (default: over)"},
       {"radius", true, "sphere radius of the new rope (default 0.5)", "R"},
       {"closed", false,
        "close the rope into a loop (it closes by itself when the stroke ends near its start)"},
       {"no-settle", false, "lay the rope but do not run the simulation"},
+      {"time-limit", true, "stop a settle that takes longer than this, writing nothing (default 60)",
+       "SECONDS"},
       {"output", true, "the changed scene (also -o)", "OUT"},
       {"json", false, "print the new rope's id and size as JSON"}},
      runDraw}};

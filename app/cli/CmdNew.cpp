@@ -42,6 +42,10 @@ int runNew(const Args& args) {
     if (!positiveOption("new", args, "radius", options.radius, maxSceneCoordinate)) {
         return BadInput;
     }
+    double timeLimit = 60.0;
+    if (!secondsOption("new", args, "time-limit", timeLimit)) {
+        return BadInput;
+    }
     const auto convention = conventionOption("new", args);
     if (!convention) {
         return BadInput;
@@ -57,6 +61,7 @@ int runNew(const Args& args) {
     if (*source == knot::KnotSource::Name) {
         options.name = *args.option("knot");
     }
+    options.deadline = physics::deadlineAfter(timeLimit);
     const knot::KnotLayoutResult laid = knot::layOutKnot(*read.code, options);
     if (!laid.scene) {
         error("new", "nothing was written: " + laid.error);
@@ -92,9 +97,8 @@ int runNew(const Args& args) {
 const Registrar newCommand{
     {"new",
      "Make a knot or link from its name or a code: closed ropes laid out from its diagram, settled.",
-     "(--knot NAME | --pd CODE | --dt CODE | --gauss CODE | --braid WORD) [--radius R] [--convention C] -o "
-     "OUT "
-     "[--json]",
+     "(--knot NAME | --pd CODE | --dt CODE | --gauss CODE | --braid WORD) [--radius R] [--convention C] "
+     "[--time-limit S] -o OUT [--json]",
      {{"knot", true,
        "a name: 7_4, 7_4* (mirror image), 3_1#4_1, 11n_34, 12a_1, trefoil, figure-eight, L2a1, Borromean "
        "rings, "
@@ -108,6 +112,8 @@ const Registrar newCommand{
       {"braid", true, "a braid word: {1,1,1} or 1,-2,1,-2 (i is the positive crossing σ_i)", "WORD"},
       {"radius", true, "sphere radius of the ropes (default 0.5)", "R"},
       {"convention", true, "which mirror image NAME means: knotatlas (default) or knotinfo", "NAME"},
+      {"time-limit", true, "stop a layout that takes longer than this, writing nothing (default 60)",
+       "SECONDS"},
       {"output", true, "the new scene (also -o)", "OUT"},
       {"json", false, "print crossings, components, size and settle as JSON"}},
      runNew}};

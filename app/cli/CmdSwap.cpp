@@ -52,15 +52,20 @@ int runSwap(const Args& args) {
             return BadInput;
         }
     }
-    if (!secondsOption("swap", args, "time-limit", options.timeLimitSeconds)) {
+    // --time-limit bounds the whole swap, its settle too (60 s by default); the search alone stops after 2 s
+    // unless the limit is shorter.
+    double timeLimit = 60.0;
+    if (!secondsOption("swap", args, "time-limit", timeLimit)) {
         return BadInput;
     }
+    options.timeLimitSeconds = std::min(options.timeLimitSeconds, timeLimit);
     options.countCombinations = args.flag("count");
     options.settle = !args.flag("no-settle");
     auto scene = loadOrReport("swap", args.positional[0]);
     if (!scene) {
         return BadInput;
     }
+    options.deadline = physics::deadlineAfter(timeLimit);
     const swap::SwapResult result = swap::layerSwap(*scene, *at, options);
     if (!result.ok) {
         error("swap", result.message);
@@ -96,7 +101,10 @@ const Registrar swapCommand{
       {"solver", true, "exact (default) or exhaustive (the paper's enumeration)", "NAME"},
       {"alternative", true, "take the K-th next best result (0 = best); cycles after the last", "K"},
       {"count", false, "also count all valid combinations"},
-      {"time-limit", true, "stop the search after this many seconds (default 2)", "SECONDS"},
+      {"time-limit", true,
+       "stop a swap (search and settle) that takes longer than this, changing nothing (default 60; the "
+       "search alone stops after 2)",
+       "SECONDS"},
       {"no-settle", false, "set depths but do not run the simulation"},
       {"json", false, "print one JSON object"}},
      runSwap}};

@@ -4,7 +4,8 @@
 
 namespace ou::drag {
 
-DrawnRopeSettle settleDrawnRope(Scene& laid, const Scene& before) {
+DrawnRopeSettle settleDrawnRope(Scene& laid, const Scene& before,
+                                std::chrono::steady_clock::time_point deadline) {
     DrawnRopeSettle result;
     // The rest shape, and what stretch is measured against: what was there as it was before (a rope or a
     // cloth passed under is lifted over the new rope, its segments up the ramps drawn out, which it must
@@ -15,7 +16,12 @@ DrawnRopeSettle settleDrawnRope(Scene& laid, const Scene& before) {
             rest.objects[k] = before.objects[k];
         }
     }
-    result.settle = physics::settle(laid, {}, &rest);
+    physics::SettleOptions options;
+    options.deadline = deadline;
+    result.settle = physics::settle(laid, options, &rest);
+    if (result.settle.timedOut) {
+        return result;
+    }
     if (check::checkScene(before).whole()) {
         const check::CheckReport report = check::checkScene(laid, {}, &rest);
         if (!report.whole()) {

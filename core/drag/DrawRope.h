@@ -21,6 +21,9 @@ struct DrawnRopeSettle {
 /// Settle `laid` (the scene with the new rope, as layRope made it) and check it: the objects that were there
 /// rest (and their stretch is measured) as in `before`, the scene before the rope was drawn; the new rope as
 /// laid. The rest of the check is as for any operation.
-DrawnRopeSettle settleDrawnRope(Scene& laid, const Scene& before);
+/// The settle stops when the clock passes `deadline` (settle.timedOut).
+DrawnRopeSettle settleDrawnRope(
+    Scene& laid, const Scene& before,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 } // namespace ou::drag

@@ -1493,7 +1493,13 @@ KnotLayoutResult layOutAt(const KnotCode& code, const KnotLayoutOptions& options
         return result;
     }
     if (options.settle) {
-        result.settle = physics::settle(scene);
+        physics::SettleOptions settle;
+        settle.deadline = options.deadline;
+        result.settle = physics::settle(scene, settle);
+        if (result.settle.timedOut) {
+            result.error = "the layout took longer than its time limit while the ropes settled";
+            return result;
+        }
         const check::CheckReport whole = check::checkScene(scene);
         if (!whole.whole()) {
             result.error = "the laid-out ropes did not settle whole (" + whole.problems(scene).front() + ")";

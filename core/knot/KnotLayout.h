@@ -23,6 +23,7 @@
 #include "model/Scene.h"
 #include "physics/Simulator.h"
 
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -80,6 +81,8 @@ struct KnotLayoutOptions {
     bool settle = true;
     /// The name of the first rope (the others are numbered after it); empty: "Knot".
     std::string name;
+    /// The layout stops when the clock passes this (its settles included) and gives no scene.
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 struct KnotLayoutResult {

@@ -1686,11 +1686,17 @@ void Simulator::step() {
     // The bend limit too: friction held the spheres of a kink pressed to the ground where they were, and the
     // kink stayed. And the sphere contacts last, so that a step ends with strands resting on each other
     // rather than a hair inside (the bends and lengths after them pressed an over-strand 1-2% into the one
-    // below). Twice: once, the contacts left the segment over the top of a crossing 4% long.
+    // below); rope on cloth too, without friction (friction there takes back what the lengths just put
+    // right: a thin rope lying over a folded napkin kept 7% of stretch, and without the faces here it
+    // rested 7% inside the cloth). Twice: once, the contacts left the segment over the top of a crossing 4%
+    // long.
+    SimulationOptions frictionless = options_;
+    frictionless.friction = 0.0;
     for (int pass = 0; pass < 2; ++pass) {
         solveDistances(s, drag, options_.solverIterations + pass, false);
         solveBending(s, options_, drag, options_.solverIterations + pass, true);
         solveSphereContacts(s, options_, drag);
+        solveFaceContacts(s, frictionless, drag, s.sphereFace, s.sphereFaceOrder, false);
         solveFixtureContacts(s, scene_, options_, drag);
     }
     // And the cloth edges that friction left stretched beyond what it holds (see applyGroundFriction): a
@@ -1701,6 +1707,8 @@ void Simulator::step() {
             projectDistance(s, c);
         }
     }
+    // The taut edges drew the cloth back into the rope resting on it: once more the rope on the cloth.
+    solveFaceContacts(s, frictionless, drag, s.sphereFace, s.sphereFaceOrder, false);
     solveGroundAndHeld(s, drag);
     lastMotion_ = updateVelocities(s, options_, drag);
     writeBack(s, scene_);

@@ -31,9 +31,11 @@ double thicknessOf(const Scene& scene, int object) {
 
 /// The one place where the simulation is called after a swap: the scene as it was before is the rest shape,
 /// and contacts are resolved towards the new order.
-physics::SettleReport settleScene(Scene& scene, const Scene& before, const physics::ContactOrder& order) {
+physics::SettleReport settleScene(Scene& scene, const Scene& before, const physics::ContactOrder& order,
+                                  Clock::time_point deadline) {
     physics::SettleOptions options;
     options.order = &order;
+    options.deadline = deadline;
     return physics::settle(scene, options, &before);
 }
 
@@ -523,6 +525,11 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
     start = Clock::now();
     SearchOptions searchOptions;
     searchOptions.timeLimitSeconds = options.timeLimitSeconds;
+    if (options.deadline != Clock::time_point::max()) {
+        searchOptions.timeLimitSeconds =
+            std::min(searchOptions.timeLimitSeconds,
+                     std::max(1e-9, std::chrono::duration<double>(options.deadline - Clock::now()).count()));
+    }
     searchOptions.cancel = options.cancel;
     SearchResult found;
     if (options.solver == Solver::Exact) {
@@ -551,7 +558,7 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
         return result;
     }
     if (found.status == SearchStatus::TimedOut) {
-        result.message = "the search took longer than " + std::to_string(options.timeLimitSeconds) +
+        result.message = "the search took longer than " + std::to_string(searchOptions.timeLimitSeconds) +
                          " s and was stopped; nothing changed (deactivate objects to make it smaller)";
         return result;
     }
@@ -593,9 +600,14 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
             newOrders[problem.regions[k].source] = found.orders[k];
         }
         const LayerOrder order(scene, apparent, newOrders);
-        result.settle = settleScene(changed, scene, order);
+        result.settle = settleScene(changed, scene, order, options.deadline);
         result.settled = true;
         result.timing.settleMs = msSince(start);
+        if (result.settle.timedOut) {
+            result.message = "the swap took longer than its time limit while the scene settled (after " +
+                             std::to_string(result.settle.steps) + " steps) and was stopped; nothing changed";
+            return result;
+        }
     }
     const auto& clicked = apparent.regions()[region];
     std::set<int> searched;

@@ -11,6 +11,7 @@
 #include "swap/Search.h"
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <string>
 
@@ -32,6 +33,8 @@ struct SwapOptions {
     double countTimeLimitSeconds = 2.0;
     /// Limit for the search, in seconds; beyond it the swap stops and changes nothing.
     double timeLimitSeconds = 2.0;
+    /// The whole swap (search and settle) stops when the clock passes this, and changes nothing.
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
     /// When set and it becomes true, the search stops and nothing changes (the app's Cancel button).
     const std::atomic<bool>* cancel = nullptr;
     /// Let the simulation settle the result.

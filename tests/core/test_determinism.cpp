@@ -35,7 +35,8 @@ struct Expected {
 
 // The settled examples: the hash of what saveScene writes, and the steps the settle took. Last changed by
 // issue 32: a cloth records its rest shape (restVertices, in the file), and an example already at rest
-// (most of the tying library's) sleeps at step 10 and is left as it was.
+// (most of the tying library's) sleeps at step 10 and is left as it was; each step's last passes take the
+// rope on cloth too, and the rope segments still drawn out by 3%.
 const Expected expected[] = {
     {"bowline-steps.ovu", 0x41fdb43c9daaeea1ull, 10},
     {"cards.ovu", 0x97c0e8112486db24ull, 30},
