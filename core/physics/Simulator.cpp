@@ -1129,7 +1129,7 @@ void solveSphereContacts(Simulator::State& s, const SimulationOptions& options, 
 /// Rope spheres (`interiorOnly` false) or cloth vertices (true) against cloth faces, with friction.
 void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, const DragStep& drag,
                        const std::vector<std::pair<int, int>>& contacts,
-                       const std::vector<signed char>& orders, bool interiorOnly) {
+                       const std::vector<signed char>& orders, bool interiorOnly, bool upperMoves = false) {
     const double mu = std::max(0.0, options.friction);
     for (std::size_t c = 0; c < contacts.size(); ++c) {
         const auto [p, f] = contacts[c];
@@ -1196,16 +1196,27 @@ void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, co
         if (distance >= minD) {
             continue;
         }
-        const double w = s.invMass[p] + bary[0] * bary[0] * s.invMass[F[0]] +
-                         bary[1] * bary[1] * s.invMass[F[1]] + bary[2] * bary[2] * s.invMass[F[2]];
+        // With `upperMoves`, a point resting on the face is lifted off it, the face holding; a point under a
+        // face is left (lifting the face could lift it into what lies on it).
+        const bool pointAbove = normal.z() >= 0;
+        if (upperMoves && !pointAbove) {
+            continue;
+        }
+        const double wp = upperMoves && !pointAbove ? 0.0 : s.invMass[p];
+        const std::array<double, 3> wf =
+            upperMoves && pointAbove
+                ? std::array<double, 3>{0.0, 0.0, 0.0}
+                : std::array<double, 3>{s.invMass[F[0]], s.invMass[F[1]], s.invMass[F[2]]};
+        const double w =
+            wp + bary[0] * bary[0] * wf[0] + bary[1] * bary[1] * wf[1] + bary[2] * bary[2] * wf[2];
         if (!(w > 0)) {
             continue;
         }
         const double depth = std::min(minD - distance, collisionLimit(s, options, p, F[0]));
         const double lambda = depth / w;
-        s.x[p] += normal * (lambda * s.invMass[p]);
+        s.x[p] += normal * (lambda * wp);
         for (int k = 0; k < 3; ++k) {
-            s.x[F[k]] -= normal * (lambda * bary[k] * s.invMass[F[k]]);
+            s.x[F[k]] -= normal * (lambda * bary[k] * wf[std::size_t(k)]);
         }
         Vec3 slide = s.x[p] - s.prev[p];
         for (int k = 0; k < 3; ++k) {
@@ -1213,9 +1224,9 @@ void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, co
         }
         const Vec3 tangent = slide - slide.dot(normal) * normal;
         const Vec3 stop = tangent * (frictionFraction(mu, tangent.norm(), depth) / w);
-        s.x[p] -= stop * s.invMass[p];
+        s.x[p] -= stop * wp;
         for (int k = 0; k < 3; ++k) {
-            s.x[F[k]] += stop * (bary[k] * s.invMass[F[k]]);
+            s.x[F[k]] += stop * (bary[k] * wf[std::size_t(k)]);
         }
     }
 }
@@ -1707,9 +1718,13 @@ void Simulator::step() {
             projectDistance(s, c);
         }
     }
-    // The taut edges drew the cloth back into the rope resting on it: once more the rope on the cloth.
+    // The taut edges drew the cloth back into the rope resting on it, and the ground lifted what the contacts
+    // pressed into it back into what lay on it: once more the rope on the cloth, the lower of the two
+    // holding and the upper lifted off it (a thin rope on a folded napkin, or a napkin on a thin rope, rested
+    // 2-3% inside the other), which lifts nothing into the ground.
     solveFaceContacts(s, frictionless, drag, s.sphereFace, s.sphereFaceOrder, false);
     solveGroundAndHeld(s, drag);
+    solveFaceContacts(s, frictionless, drag, s.sphereFace, s.sphereFaceOrder, false, true);
     lastMotion_ = updateVelocities(s, options_, drag);
     writeBack(s, scene_);
     ++steps_;

@@ -96,6 +96,26 @@ private Q_SLOTS:
         QVERIFY(loaded(dir.filePath("laid.ovu")).objects[1].rope().points == tool.points);
     }
 
+    void drawOverTheFoldedNapkinRestsWhole() {
+        // Issue 32: a thin rope (radius 0.05) drawn across the napkin folded in half rests on it whole, and
+        // the napkin with it (it was refused as stretched 6.9%, then as lying inside the cloth).
+        QTemporaryDir dir;
+        const QString napkin = QStringLiteral(OVERUNDER_EXAMPLES_DIR "/napkin-half.ovu");
+        const QString out = dir.filePath("over.ovu");
+        const Run r = cli({"draw", napkin, "--stroke", "-0.5,0.5 2.5,0.5", "--radius", "0.05", "-o", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Scene scene = loaded(out);
+        QCOMPARE(scene.objects.size(), std::size_t(2));
+        const check::CheckReport report = check::checkScene(scene);
+        QVERIFY2(report.whole(), qPrintable(test::joined(report.problems(scene))));
+        // On top of both layers where it crosses the napkin: the thickness of two layers under its radius.
+        double highest = 0.0;
+        for (const Vec3& p : scene.objects[1].rope().points) {
+            highest = std::max(highest, p.z());
+        }
+        QVERIFY2(highest > 0.05 + 2 * 0.02 - 0.005, qPrintable(QString::number(highest)));
+    }
+
     void drawUnderLiftsWhatItCrossesAndClosesWhenAsked() {
         QTemporaryDir dir;
         const QString out = dir.filePath("under.ovu");
