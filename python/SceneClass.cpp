@@ -264,22 +264,30 @@ then settle, as `overunder-cli drag` does. Returns its report. Raises OperationE
 was, when the result would not be physically whole or the time limit stops the drag.)")
         .def(
             "settle",
-            [](PyScene& s, int maxSteps, double tolerance) {
-                if (maxSteps < 1 || maxSteps > 10'000'000 || !(tolerance > 0)) {
-                    throw FormatError("max_steps is 1 to 10000000 and tolerance a positive number");
+            [](PyScene& s, int maxSteps, double tolerance, double timeLimit) {
+                if (maxSteps < 1 || maxSteps > 10'000'000 || !(tolerance > 0) || !(timeLimit > 0)) {
+                    throw FormatError(
+                        "max_steps is 1 to 10000000, tolerance and time_limit positive numbers");
                 }
                 physics::SettleOptions options;
                 options.maxSteps = maxSteps;
                 options.tolerance = tolerance;
+                options.deadline = physics::deadlineAfter(timeLimit);
                 physics::SettleReport result;
                 changeScene(*s.handle, [&](Scene& scene) {
                     result = physics::settle(scene, options);
-                    return true;
+                    return !result.timedOut; // stopped: the copy is dropped, the scene is as it was
                 });
+                if (result.timedOut) {
+                    throw OperationError("the settle took longer than the time limit and was stopped after " +
+                                         std::to_string(result.steps) + " steps; the scene is as it was");
+                }
                 return toPython(report::settleJson(result));
             },
-            py::arg("max_steps") = 2000, py::arg("tolerance") = 1e-3,
-            R"(Let the simulation bring the scene to rest. Returns converged, steps, finalMotion, milliseconds.)")
+            py::arg("max_steps") = 2000, py::arg("tolerance") = 1e-3, py::arg("time_limit") = 60.0,
+            R"(Let the simulation bring the scene to rest. Returns converged, asleep (it was at rest already and
+is left as it was), timedOut, steps, finalMotion, milliseconds. Raises OperationError, leaving the scene as it
+was, when the time limit (seconds) stops it.)")
         .def("check", &checkScene, py::arg("rest") = py::none(), py::arg("max_kr") = 0.6,
              py::arg("max_stretch") = 0.04, py::arg("tolerance") = 0.02,
              R"(Whether the scene is physically whole, as `overunder-cli check --json` reports it: "whole",

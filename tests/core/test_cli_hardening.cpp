@@ -163,6 +163,39 @@ private Q_SLOTS:
         QVERIFY2(r.code == 2 && r.err.contains("--time-limit"), qPrintable(r.err));
     }
 
+    void everyLongOperationStopsAtItsTimeLimit() {
+        // Issue 32: the limit covers all an operation does, its settle too; past it the operation says so,
+        // exits 1 and writes nothing. A rope of 30,000 spheres let go three radii above the ground settles
+        // for many seconds.
+        QTemporaryDir dir;
+        const QString falling = dir.filePath("falling.ovu");
+        Scene scene = test::serpentineRope(30000);
+        for (Vec3& p : scene.objects.front().rope().points) {
+            p.z() += 3.0;
+        }
+        QCOMPARE(QString::fromStdString(saveScene(scene, falling.toStdString())), QString());
+        const QString out = dir.filePath("out.ovu");
+        const struct {
+            QStringList args;
+            const char* said;
+        } cases[] = {
+            {{"drag", falling, "--object", "rope", "--fraction", "0", "--to", "-2,0", "--time-limit", "1"},
+             "was stopped while the scene settled"},
+            {{"draw", falling, "--stroke", "-5,-5 -5,50", "--time-limit", "0.5"}, "took longer than 0.5 s"},
+            {{"settle", falling, "--time-limit", "0.5"}, "took longer than 0.5 s"},
+            {{"swap", QStringLiteral(OVERUNDER_EXAMPLES_DIR "/napkin.ovu"), "--at", "0.5,0.083", "--time-limit",
+              "0.05"},
+             "while the scene settled"},
+            {{"new", "--knot", "10_43", "--time-limit", "0.01"}, "took longer than its time limit"},
+        };
+        for (const auto& c : cases) {
+            const Run r = cli(c.args + QStringList{"-o", out});
+            QVERIFY2(r.code == 1 && r.err.contains(c.said), qPrintable(c.args.join(' ') + ": " + r.err));
+            QVERIFY2(r.ms < 20000, qPrintable(c.args.join(' ') + QString(": %1 ms").arg(r.ms)));
+            QVERIFY(!QFile::exists(out));
+        }
+    }
+
     void aSwapTimeLimitTooLongForTheClockIsNoLimit() {
         // inf or 1e300 seconds overflowed the deadline, which then lay in the past.
         QTemporaryDir dir;

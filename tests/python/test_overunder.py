@@ -317,3 +317,24 @@ def test_first_calls_from_several_threads_at_once_do_not_deadlock():
         run = subprocess.run([sys.executable, "-c", FIRST_CALLS_FROM_THREADS, str(EXAMPLES / "trefoil.ovu")],
                              capture_output=True, text=True, env=env, timeout=120)
         assert run.returncode == 0 and run.stdout.strip() == "done", run.stderr
+
+
+def test_settle_sleeps_at_rest_and_stops_at_its_time_limit():
+    # Issue 32: a settled scene settled again is left as it was; a settle past its time limit raises and
+    # leaves the scene as it was.
+    scene = overunder.load(EXAMPLES / "napkin-half.ovu")
+    first = scene.settle()
+    assert first["converged"] and not first["asleep"]
+    settled = scene.to_json()
+    again = scene.settle()
+    assert again["asleep"] and again["steps"] == 10
+    assert scene.to_json() == settled
+    falling = overunder.load(EXAMPLES / "trefoil.ovu")
+    rope = falling.objects[0]
+    rope.points = rope.points + np.array([0.0, 0.0, 3.0])
+    lifted = falling.to_json()
+    with pytest.raises(overunder.OperationError, match="time limit"):
+        falling.settle(time_limit=1e-6)
+    assert falling.to_json() == lifted
+    with pytest.raises(overunder.FormatError):
+        falling.settle(time_limit=0)
