@@ -1059,8 +1059,13 @@ double collisionLimit(const Simulator::State& s, const SimulationOptions& option
     return options.maxCollisionCorrection * std::min(s.size[i], s.size[j]);
 }
 
-/// Contacts between rope spheres, with friction.
-void solveSphereContacts(Simulator::State& s, const SimulationOptions& options, const DragStep& drag) {
+/// Contacts between rope spheres, with friction. With `supported` (per point, see supportedSpheres), a
+/// supported sphere under a sphere of another object is never pushed down by it, as one on the ground: a
+/// rope laid across a knot rests on it instead of pressing the knot's over-strand between itself and the
+/// strand below (it was drawn out 4.8% there). Not within one rope: a knot's own crossings settled half as
+/// long again with it.
+void solveSphereContacts(Simulator::State& s, const SimulationOptions& options, const DragStep& drag,
+                         const std::vector<char>* supported = nullptr) {
     const double mu = std::max(0.0, options.friction);
     for (const auto& [i, j] : s.sphereSphere) {
         const double minD = s.contact[i] + s.contact[j];
@@ -1107,7 +1112,10 @@ void solveSphereContacts(Simulator::State& s, const SimulationOptions& options, 
         // A sphere resting on the ground cannot be pushed down into it: the one on top takes the whole
         // correction (pushed half way, the lower one came back up off the ground and left the pair a hair
         // inside each other at every step).
-        const auto onGround = [&](int k) { return s.x[k].z() <= s.contact[k] * 1.02; };
+        const bool across = s.object[i] != s.object[j];
+        const auto onGround = [&](int k) {
+            return s.x[k].z() <= s.contact[k] * 1.02 || (across && supported && (*supported)[std::size_t(k)]);
+        };
         const double wi = onGround(i) && normal.z() < -0.5 ? 0.0 : s.invMass[i];
         const double wj = onGround(j) && normal.z() > 0.5 ? 0.0 : s.invMass[j];
         const double w = wi + wj;
@@ -1124,6 +1132,35 @@ void solveSphereContacts(Simulator::State& s, const SimulationOptions& options, 
         s.x[i] -= stop * wi;
         s.x[j] += stop * wj;
     }
+}
+
+/// The spheres that rest on the ground or, through spheres resting on each other, on a sphere that does: a
+/// strand lying on one that lies on the ground is held up as the ground holds that one.
+std::vector<char> supportedSpheres(const Simulator::State& s) {
+    std::vector<char> supported(s.x.size(), 0);
+    for (std::size_t k = 0; k < s.x.size(); ++k) {
+        supported[k] = s.ropeOf[k] >= 0 && s.x[k].z() <= s.contact[k] * 1.02;
+    }
+    // A few sweeps: a stack of strands is rarely more than three deep.
+    for (int sweep = 0; sweep < 3; ++sweep) {
+        bool changed = false;
+        for (const auto& [i, j] : s.sphereSphere) {
+            const Vec3 d = s.x[i] - s.x[j];
+            const double reach = 1.02 * (s.contact[i] + s.contact[j]);
+            if (d.squaredNorm() > reach * reach || std::abs(d.z()) < 0.5 * d.norm()) {
+                continue;
+            }
+            const int upper = d.z() > 0 ? i : j, lower = d.z() > 0 ? j : i;
+            if (supported[std::size_t(lower)] && !supported[std::size_t(upper)]) {
+                supported[std::size_t(upper)] = 1;
+                changed = true;
+            }
+        }
+        if (!changed) {
+            break;
+        }
+    }
+    return supported;
 }
 
 /// Rope spheres (`interiorOnly` false) or cloth vertices (true) against cloth faces, with friction.
@@ -1697,16 +1734,18 @@ void Simulator::step() {
     // The bend limit too: friction held the spheres of a kink pressed to the ground where they were, and the
     // kink stayed. And the sphere contacts last, so that a step ends with strands resting on each other
     // rather than a hair inside (the bends and lengths after them pressed an over-strand 1-2% into the one
-    // below); rope on cloth too, without friction (friction there takes back what the lengths just put
+    // below; a sphere that rests through others on the ground is held as one on it, under another object);
+    // rope on cloth too, without friction (friction there takes back what the lengths just put
     // right: a thin rope lying over a folded napkin kept 7% of stretch, and without the faces here it
     // rested 7% inside the cloth). Twice: once, the contacts left the segment over the top of a crossing 4%
     // long.
     SimulationOptions frictionless = options_;
     frictionless.friction = 0.0;
+    const std::vector<char> supported = supportedSpheres(s);
     for (int pass = 0; pass < 2; ++pass) {
         solveDistances(s, drag, options_.solverIterations + pass, false);
         solveBending(s, options_, drag, options_.solverIterations + pass, true);
-        solveSphereContacts(s, options_, drag);
+        solveSphereContacts(s, options_, drag, &supported);
         solveFaceContacts(s, frictionless, drag, s.sphereFace, s.sphereFaceOrder, false);
         solveFixtureContacts(s, scene_, options_, drag);
     }

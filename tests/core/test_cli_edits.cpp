@@ -96,6 +96,31 @@ private Q_SLOTS:
         QVERIFY(loaded(dir.filePath("laid.ovu")).objects[1].rope().points == tool.points);
     }
 
+    void drawAcrossTheKnotLeavesItWhole() {
+        // Issue 32: a rope drawn right across the trefoil, over it or under it, rests whole, and the trefoil
+        // with it: it may move, not stretch (it was refused as stretched 4.8%, its over-strand pressed
+        // between the new rope and the strand below).
+        QTemporaryDir dir;
+        for (const bool under : {false, true}) {
+            const QString out = dir.filePath(under ? "under.ovu" : "over.ovu");
+            QStringList args{"draw", trefoil, "--stroke", "-12,0 -4,1 4,-1 12,0", "-o", out};
+            if (under) {
+                args << "--under";
+            }
+            const Run r = cli(args);
+            QVERIFY2(r.code == 0, qPrintable(r.err));
+            const Scene scene = loaded(out);
+            const auto [all, over] = crossingsOf(scene, 1);
+            QVERIFY2(all >= 2 && over == (under ? 0 : all),
+                     qPrintable(QString("%1 of %2 over").arg(over).arg(all)));
+            Scene before = loaded(trefoil);
+            before.objects.push_back(scene.objects[1]); // the new rope's rest: itself
+            const check::CheckReport report = check::checkScene(scene, {}, &before);
+            QVERIFY2(report.whole(), qPrintable(test::joined(report.problems(scene))));
+            QCOMPARE(QString::fromStdString(knot::identify(scene).summary()).left(9), QString("3_1 ⊔ 0_1"));
+        }
+    }
+
     void drawOverTheFoldedNapkinRestsWhole() {
         // Issue 32: a thin rope (radius 0.05) drawn across the napkin folded in half rests on it whole, and
         // the napkin with it (it was refused as stretched 6.9%, then as lying inside the cloth).

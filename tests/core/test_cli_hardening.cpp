@@ -166,7 +166,7 @@ private Q_SLOTS:
     void everyLongOperationStopsAtItsTimeLimit() {
         // Issue 32: the limit covers all an operation does, its settle too; past it the operation says so,
         // exits 1 and writes nothing. A rope of 30,000 spheres let go three radii above the ground settles
-        // for many seconds.
+        // for 45 s.
         QTemporaryDir dir;
         const QString falling = dir.filePath("falling.ovu");
         Scene scene = test::serpentineRope(30000);
@@ -179,12 +179,14 @@ private Q_SLOTS:
             QStringList args;
             const char* said;
         } cases[] = {
-            {{"drag", falling, "--object", "rope", "--fraction", "0", "--to", "-2,0", "--time-limit", "1"},
-             "was stopped while the scene settled"},
+            {{"drag", falling, "--object", "rope", "--fraction", "0", "--to", "-2,0", "--steps", "1",
+              "--time-limit", "5"},
+             "was stopped while the scene settled"}, // its one step takes a tenth of a second, its settle 45
+                                                     // s
             {{"draw", falling, "--stroke", "-5,-5 -5,50", "--time-limit", "0.5"}, "took longer than 0.5 s"},
             {{"settle", falling, "--time-limit", "0.5"}, "took longer than 0.5 s"},
-            {{"swap", QStringLiteral(OVERUNDER_EXAMPLES_DIR "/napkin.ovu"), "--at", "0.5,0.083", "--time-limit",
-              "0.05"},
+            {{"swap", QStringLiteral(OVERUNDER_EXAMPLES_DIR "/napkin.ovu"), "--at", "0.5,0.083",
+              "--time-limit", "0.05"},
              "while the scene settled"},
             {{"new", "--knot", "10_43", "--time-limit", "0.01"}, "took longer than its time limit"},
         };
