@@ -30,8 +30,11 @@ public:
     /// Block until the running work has finished (tests, closing the window).
     void wait();
 
-    /// How long work runs before the busy indicator shows, in milliseconds.
-    int indicatorDelay = 100;
+    /// How long work runs before the busy indicator shows, in milliseconds. Half a second: a swap or a
+    /// settle is done sooner, and showing the indicator redraws the window, which on a software renderer
+    /// costs a whole frame of the view (about 70 ms at 1400×900 on llvmpipe) and held back the result (at
+    /// 100 ms it showed during every swap, issue 32).
+    int indicatorDelay = 500;
 
 Q_SIGNALS:
     /// Show (true) or hide the busy indicator with a label.

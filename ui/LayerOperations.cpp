@@ -10,14 +10,15 @@
 namespace ou::ui {
 
 SwapOutcome swapLayersAt(const Scene& scene, const Vec2& point, int alternative,
-                         const std::atomic<bool>& cancel) {
+                         const std::atomic<bool>& cancel, SwapStage stage) {
     Scene changed = scene.clone();
     swap::SwapOptions options;
     options.alternative = alternative;
     options.cancel = &cancel;
+    options.settle = stage == SwapStage::Settled;
     // For "result 2 of 3", and to know when the cycle is back at the start; a count that takes longer than
     // a fifth of a second is left unknown (the cycle then wraps from the last to the best).
-    options.countCombinations = true;
+    options.countCombinations = stage == SwapStage::Settled;
     options.countTimeLimitSeconds = 0.2;
     const swap::SwapResult result = swap::layerSwap(changed, point, options);
     if (!result.ok || cancel.load()) {

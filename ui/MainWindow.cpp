@@ -47,6 +47,8 @@ namespace {
 
 const char* const sceneFilter = QT_TRANSLATE_NOOP("ou", "Overunder scenes (*.ovu);;All files (*)");
 constexpr int maxRecentFiles = 8;
+/// How long the view takes to show a settle's result moving into place, in milliseconds.
+constexpr int settleShownMs = 200;
 
 } // namespace
 
@@ -72,7 +74,12 @@ MainWindow::MainWindow(QWidget* parent)
         connect(tool, &Tool::hintChanged, this, &MainWindow::updateToolStatus);
         connect(tool, &Tool::message, this,
                 [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+        connect(tool, &Tool::interimChanged, viewport_, &Viewport::setInterim);
+        connect(tool, &Tool::settledFrom, viewport_,
+                [this](const std::vector<SceneObject>& from) { viewport_->easeFrom(from, settleShownMs); });
     }
+    connect(&tasks_, &BackgroundTask::finished, swapTool_, &SwapTool::runnerFinished);
+    connect(viewport_, &Viewport::interimDrawn, swapTool_, &SwapTool::interimDrawn);
 
     layerMap_ = new LayerMapOverlay(document_, this);
     layerIndex_ = new LayerIndex(document_, this);

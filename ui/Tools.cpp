@@ -4,6 +4,8 @@
 #include "drag/DrawRope.h"
 #include "model/RopeSketch.h"
 
+#include <QSemaphore>
+
 namespace ou::ui {
 
 // --- Swap -------------------------------------------------------------------------------------------------
@@ -19,60 +21,147 @@ void SwapTool::release(const ViewInput& input) {
     if (!input.ground) {
         return;
     }
-    const Vec2 point(input.ground->x(), input.ground->y());
-    QUndoStack* stack = document_->undoStack();
-    const QUndoCommand* top = stack->index() > 0 ? stack->command(stack->index() - 1) : nullptr;
-    // A click near the previous one, with nothing done in between, asks for the next alternative; after the
-    // last, the layers as they were; then the best again.
-    const double near = 0.25;
-    const bool again = lastPoint_ && top == lastCommand_ && (lastWasSwap_ || results_ >= 0) &&
-                       (point - *lastPoint_).norm() < near;
-    if (again && lastWasSwap_) {
-        stack->undo();
-        ++alternative_;
-        if (results_ >= 0 && alternative_ >= results_) {
-            // Past the last result: the layers as they were, the last of the cycle.
-            lastCommand_ = stack->index() > 0 ? stack->command(stack->index() - 1) : nullptr;
-            lastWasSwap_ = false;
-            Q_EMIT message(
-                tr("Layers as they were: result %1 of %1; click again for the best").arg(results_ + 1));
+    clicks_.emplace_back(input.ground->x(), input.ground->y());
+    startNext();
+}
+
+void SwapTool::runnerFinished(bool cancelled) {
+    if (cancelled && swapping_) {
+        swapping_ = false;
+        clicks_.clear();
+        Q_EMIT interimChanged(std::nullopt);
+        Q_EMIT message(tr("The swap was cancelled; nothing changed"));
+        return;
+    }
+    startNext();
+}
+
+/// What a swap's worker hands back: the layers at their new depths (shown at once), then the settled result.
+struct QueuedSwap {
+    std::optional<std::vector<SceneObject>> interim;
+    SwapOutcome settled;
+    /// Released once the view has shown the interim: the settle waits for it (at most a moment), so that on
+    /// a software renderer that frame is drawn with every core rather than against the settle.
+    QSemaphore shown;
+};
+
+namespace {
+
+/// How long the settle waits for the view to show the new layers, in milliseconds.
+constexpr int interimWaitMs = 250;
+
+} // namespace
+
+void SwapTool::interimDrawn() {
+    if (auto waiting = waiting_.lock()) {
+        waiting->shown.release();
+    }
+    waiting_.reset();
+}
+
+void SwapTool::startNext() {
+    while (!swapping_ && !clicks_.empty()) {
+        const Vec2 point = clicks_.front();
+        QUndoStack* stack = document_->undoStack();
+        const QUndoCommand* top = stack->index() > 0 ? stack->command(stack->index() - 1) : nullptr;
+        // A click near the previous one, with nothing done in between: where that swap had one valid result,
+        // this one swaps its result (a crossing swaps back; ten clicks are ten swaps); where it had more, it
+        // asks for the next of them, after the last the layers as they were, then the best again.
+        const double near = 0.25;
+        const bool again = lastPoint_ && top == lastCommand_ && (lastWasSwap_ || results_ >= 0) &&
+                           (point - *lastPoint_).norm() < near;
+        const bool cycle = again && lastWasSwap_ && results_ != 1;
+        const int alternative = cycle ? alternative_ + 1 : 0;
+        if (cycle) {
+            stack->undo();
+            if (results_ >= 0 && alternative >= results_) {
+                // Past the last result: the layers as they were, the last of the cycle.
+                clicks_.pop_front();
+                alternative_ = alternative;
+                lastCommand_ = stack->index() > 0 ? stack->command(stack->index() - 1) : nullptr;
+                lastWasSwap_ = false;
+                Q_EMIT message(
+                    tr("Layers as they were: result %1 of %1; click again for the best").arg(results_ + 1));
+                continue;
+            }
+        }
+        auto base = std::make_shared<const Scene>(document_->scene().clone());
+        auto outcome = std::make_shared<QueuedSwap>();
+        const int job = job_ + 1;
+        const bool started = runner_(
+            tr("Swapping layers"),
+            [this, base, outcome, point, alternative, job](const std::atomic<bool>& cancel) {
+                // The new layers first, to show at once; then the whole swap, settled and checked, from the
+                // same scene (the result is the core's, bit for bit, as `overunder-cli swap` gives it).
+                SwapOutcome depths = swapLayersAt(*base, point, alternative, cancel, SwapStage::Depths);
+                if (depths.scene) {
+                    outcome->interim = depths.scene->objects;
+                    std::weak_ptr<QueuedSwap> waiting = outcome;
+                    QMetaObject::invokeMethod(
+                        this,
+                        [this, job, waiting, objects = std::move(depths.scene->objects)] {
+                            if (swapping_ && job == job_) {
+                                waiting_ = waiting;
+                                Q_EMIT interimChanged(objects);
+                            }
+                        },
+                        Qt::QueuedConnection);
+                    outcome->shown.tryAcquire(1, interimWaitMs);
+                }
+                outcome->settled = swapLayersAt(*base, point, alternative, cancel, SwapStage::Settled);
+            },
+            [this, base, outcome, alternative] {
+                swapping_ = false;
+                SwapOutcome& result = outcome->settled;
+                if (!(document_->scene() == *base)) {
+                    // Undone or edited meanwhile: the result belongs to a scene that is gone.
+                    result.scene.reset();
+                    result.message = "the scene changed while the swap ran; nothing was swapped";
+                }
+                if (!result.scene) {
+                    Q_EMIT interimChanged(std::nullopt);
+                    Q_EMIT message(tr("Not swapped: %1").arg(QString::fromStdString(result.message)));
+                    lastCommand_ = nullptr;
+                    lastWasSwap_ = false;
+                    results_ = -1;
+                    startNext();
+                    return;
+                }
+                auto* command = new ReplaceScene(
+                    document_,
+                    alternative == 0 ? tr("Swap layers") : tr("Swap layers (%1)").arg(alternative + 1),
+                    std::move(*result.scene));
+                document_->undoStack()->push(command);
+                if (outcome->interim) {
+                    Q_EMIT settledFrom(*outcome->interim);
+                }
+                lastCommand_ = command;
+                lastWasSwap_ = true;
+                results_ = result.results;
+                Q_EMIT operationFinished(command->text());
+                // The layers as they were count as the last result of a cycle.
+                Q_EMIT message(results_ == 1 ? tr("Swapped; click again to swap back")
+                               : results_ >= 0
+                                   ? tr("Swapped: result %1 of %2; click again for the next")
+                                         .arg(alternative + 1)
+                                         .arg(results_ + 1)
+                                   : tr("Swapped: result %1; click again for the next").arg(alternative + 1));
+                startNext();
+            });
+        if (!started) {
+            // Another task runs (a drag's settle): the click waits for it (runnerFinished).
+            if (cycle) {
+                stack->redo();
+            }
+            Q_EMIT message(tr("The swap waits for the running task"));
             return;
         }
-    } else {
-        alternative_ = 0;
+        clicks_.pop_front();
+        swapping_ = true;
+        job_ = job;
+        alternative_ = alternative;
         lastPoint_ = point;
     }
-    auto scene = std::make_shared<Scene>(document_->scene().clone());
-    auto outcome = std::make_shared<SwapOutcome>();
-    const int alternative = alternative_;
-    runner_(
-        tr("Searching layer orders"),
-        [scene, outcome, point, alternative](const std::atomic<bool>& cancel) {
-            *outcome = swapLayersAt(*scene, point, alternative, cancel);
-        },
-        [this, outcome, alternative] {
-            if (!outcome->scene) {
-                Q_EMIT message(QString::fromStdString(outcome->message));
-                lastCommand_ = nullptr;
-                lastWasSwap_ = false;
-                results_ = -1;
-                return;
-            }
-            auto* command = new ReplaceScene(
-                document_, alternative == 0 ? tr("Swap layers") : tr("Swap layers (%1)").arg(alternative + 1),
-                std::move(*outcome->scene));
-            document_->undoStack()->push(command);
-            lastCommand_ = command;
-            lastWasSwap_ = true;
-            results_ = outcome->results;
-            Q_EMIT operationFinished(command->text());
-            // The layers as they were count as the last result of the cycle.
-            Q_EMIT message(results_ >= 0
-                               ? tr("Swapped: result %1 of %2; click again for the next")
-                                     .arg(alternative + 1)
-                                     .arg(results_ + 1)
-                               : tr("Swapped: result %1; click again for the next").arg(alternative + 1));
-        });
 }
 
 // --- Drag -------------------------------------------------------------------------------------------------

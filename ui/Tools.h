@@ -10,6 +10,7 @@
 #include <QObject>
 #include <QPointF>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -30,6 +31,8 @@ struct ViewInput {
 /// cancelled. Returns false when it cannot start now (another task is running).
 using BackgroundRunner = std::function<bool(
     const QString& label, std::function<void(const std::atomic<bool>&)> work, std::function<void()> done)>;
+
+struct QueuedSwap;
 
 class Tool : public QObject {
     Q_OBJECT
@@ -58,6 +61,11 @@ Q_SIGNALS:
     void message(const QString& text);
     /// An operation (a swap, a whole drag, a drawn rope) is complete and on the undo stack.
     void operationFinished(const QString& label);
+    /// Objects for the view to draw in place of the scene's until the scene changes (an operation's result
+    /// before it is done); nullopt: the scene again.
+    void interimChanged(const std::optional<std::vector<SceneObject>>& objects);
+    /// The scene has just been changed by a settle from these objects: the view shows it moving.
+    void settledFrom(const std::vector<SceneObject>& from);
 
 protected:
     /// A new number for the undo entries of one edit that merge (the edit and its settled result).
@@ -71,10 +79,12 @@ private:
     static int nextSerial_;
 };
 
-/// Swap: a click swaps the layers under the cursor; clicking again at the same place cycles the
-/// alternatives, best first, and after the last the layers as they were ("result 2 of 2" on a crossing of
-/// one valid result: the second click swaps back). The search runs through the background runner (off the
-/// UI thread, cancellable).
+/// Swap: a click swaps the layers under the cursor. Clicking again at the same place swaps the result again
+/// where it had one valid result (a crossing swaps back), and where it had more cycles them, best first,
+/// then the layers as they were. The swap runs through the background runner (off the UI thread,
+/// cancellable): the new layers are shown at their new depths at once, and the settle as it comes. Clicks
+/// made while a swap runs wait in order, each applied to the result of the one before; every swap is one
+/// undo entry holding its settled result.
 class SwapTool : public Tool {
     Q_OBJECT
 public:
@@ -82,9 +92,26 @@ public:
     QString name() const override { return tr("Swap"); }
     QString hint() const override;
     void release(const ViewInput& input) override;
+    /// No click waiting and no swap under way.
+    bool isIdle() const { return clicks_.empty() && !swapping_; }
+    /// The runner ended a task: when the user cancelled this tool's swap, the clicks waiting are dropped;
+    /// otherwise a click that waited for another task starts.
+    void runnerFinished(bool cancelled);
+    /// The view has drawn the interim objects (the new layers): the settle may go on.
+    void interimDrawn();
 
 private:
+    /// Start the swap of the first click waiting, unless one runs.
+    void startNext();
+    /// The swap whose settle waits for the view to show its new layers.
+    std::weak_ptr<QueuedSwap> waiting_;
+
     BackgroundRunner runner_;
+    /// Ground points of the clicks not yet started, oldest first.
+    std::deque<Vec2> clicks_;
+    bool swapping_ = false;
+    /// The swap under way (its interim picture arrives from the worker and is dropped once it is done).
+    int job_ = 0;
     std::optional<Vec2> lastPoint_;
     int alternative_ = 0;
     /// The entry the last click left on top of the undo stack: its swap, or (showing the layers as they

@@ -11,7 +11,8 @@
 
 namespace ou::ui {
 
-Viewport::Viewport(Document* document, QWidget* parent) : QOpenGLWidget(parent), document_(document) {
+Viewport::Viewport(Document* document, QWidget* parent)
+    : QOpenGLWidget(parent), document_(document), drawn_(&document->scene().objects) {
     QSurfaceFormat format = requestedFormat();
     format.setSamples(viewSamples());
     setFormat(format);
@@ -20,6 +21,12 @@ Viewport::Viewport(Document* document, QWidget* parent) : QOpenGLWidget(parent),
     setMinimumSize(320, 240);
     connect(document_, &Document::structureChanged, this, &Viewport::sceneChanged);
     connect(document_, &Document::objectChanged, this, &Viewport::sceneChanged);
+    connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
+        if (interimPainted_) {
+            interimPainted_ = false;
+            Q_EMIT interimDrawn();
+        }
+    });
 }
 
 Viewport::~Viewport() {
@@ -32,6 +39,12 @@ QSurfaceFormat Viewport::requestedFormat() {
     format.setProfile(QSurfaceFormat::CoreProfile);
     format.setDepthBufferSize(24);
     format.setSamples(4);
+    return format;
+}
+
+QSurfaceFormat Viewport::windowFormat() {
+    QSurfaceFormat format = requestedFormat();
+    format.setSamples(0);
     return format;
 }
 
@@ -108,8 +121,58 @@ void Viewport::setStepPreview(const std::optional<std::vector<SceneObject>>& obj
 }
 
 const Scene& Viewport::shownScene() const {
-    return stepPreview_ ? *stepPreview_ : document_->scene();
+    return stepPreview_ ? *stepPreview_ : transient_ ? *transient_ : document_->scene();
 }
+
+void Viewport::setInterim(const std::optional<std::vector<SceneObject>>& objects) {
+    easing_ = false;
+    if (objects) {
+        Scene interim;
+        interim.objects = *objects;
+        transient_ = std::move(interim);
+    } else if (!transient_) {
+        return;
+    } else {
+        transient_.reset();
+    }
+    sceneDirty_ = true;
+    update();
+}
+
+void Viewport::easeFrom(std::vector<SceneObject> from, int durationMs) {
+    const std::vector<SceneObject>& to = document_->scene().objects;
+    bool same = sameObjects(from, to) && durationMs > 0;
+    for (std::size_t i = 0; same && i < from.size(); ++i) {
+        same = from[i].pointCount() == to[i].pointCount();
+    }
+    if (!same) {
+        return;
+    }
+    easeFrom_ = std::move(from);
+    easeMs_ = durationMs;
+    easeClock_.start();
+    easing_ = true;
+    sceneDirty_ = true;
+    update();
+}
+
+namespace {
+
+/// The objects `to` with their points `s` of the way from where they were in `from` (0: there, 1: `to`).
+Scene between(const std::vector<SceneObject>& from, const std::vector<SceneObject>& to, double s) {
+    Scene scene;
+    scene.objects = to;
+    for (std::size_t i = 0; i < to.size(); ++i) {
+        std::vector<Vec3>& points = scene.objects[i].points();
+        const std::vector<Vec3>& start = from[i].points();
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            points[k] = start[k] + s * (points[k] - start[k]);
+        }
+    }
+    return scene;
+}
+
+} // namespace
 
 void Viewport::viewTop() {
     camera_.setTopView(shownScene().bounds());
@@ -135,6 +198,9 @@ void Viewport::setLayerMap(const QImage& image, const QRectF& area) {
 }
 
 void Viewport::sceneChanged() {
+    // The scene itself from now on: what was shown in its place belonged to the scene before.
+    transient_.reset();
+    easing_ = false;
     sceneDirty_ = true;
     if (hover_.object >= int(document_->scene().objects.size())) {
         hover_ = Hover{};
@@ -166,9 +232,24 @@ void Viewport::paintGL() {
         camera_.setTopView(document_->scene().bounds());
         fitPending_ = false;
     }
+    if (easing_) {
+        // Smoothstep: the motion starts and ends at rest.
+        const double t = std::min(1.0, double(easeClock_.elapsed()) / easeMs_);
+        if (t < 1.0) {
+            transient_ = between(easeFrom_, document_->scene().objects, t * t * (3.0 - 2.0 * t));
+            update(); // the next frame of the motion
+        } else {
+            transient_.reset();
+            easing_ = false;
+            easeFrom_.clear();
+        }
+        sceneDirty_ = true;
+    }
     if (sceneDirty_) {
         renderer_.setScene(shownScene());
+        drawn_ = &shownScene().objects;
         sceneDirty_ = false;
+        interimPainted_ = transient_ && !easing_ && !stepPreview_;
     }
     if (previewDirty_) {
         const std::optional<Rope> preview = tool_ != nullptr ? tool_->preview() : std::nullopt;
@@ -231,8 +312,8 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
         return;
     }
     if (event->button() == Qt::LeftButton && tool_ != nullptr) {
+        // No frame of its own: what the tool changes (the scene, its preview) asks for one.
         tool_->press(inputAt(event->position(), event->modifiers()));
-        update();
     }
 }
 
@@ -262,7 +343,6 @@ void Viewport::mouseReleaseEvent(QMouseEvent* event) {
     }
     if (event->button() == Qt::LeftButton && tool_ != nullptr) {
         tool_->release(inputAt(event->position(), event->modifiers()));
-        update();
     }
 }
 

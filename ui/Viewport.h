@@ -9,6 +9,7 @@
 #include "SceneRenderer.h"
 #include "Tools.h"
 
+#include <QElapsedTimer>
 #include <QOpenGLWidget>
 
 namespace ou::ui {
@@ -21,6 +22,12 @@ public:
 
     /// The surface format the view asks for: OpenGL 3.3 core, depth, 4× multisampling.
     static QSurfaceFormat requestedFormat();
+    /// The default surface format for the application (QSurfaceFormat::setDefaultFormat, before the
+    /// QApplication): the view's, without multisampling. The window that holds the view is composed with it
+    /// (its widgets and the view's picture, blitted), which needs no samples; with the view's 4× on llvmpipe
+    /// every frame of a 1400×900 window cost 72–92 ms instead of 48 (BM_AppFrame, issue 32). The view asks
+    /// for its own samples.
+    static QSurfaceFormat windowFormat();
     /// The multisampling the view uses: 4, but none on a software renderer (llvmpipe and the like fill
     /// every sample: frames two to five times slower). OVERUNDER_SAMPLES=N overrides. Needs a
     /// QGuiApplication; probed once.
@@ -44,8 +51,21 @@ public:
     /// scene again. Picking and tools still work on the scene.
     void setStepPreview(const std::optional<std::vector<SceneObject>>& objects);
     bool isPreviewingStep() const { return stepPreview_.has_value(); }
+    /// An operation's result shown before it is done (a swap's layers at their new depths while the settle
+    /// runs): drawn in place of the scene's objects until the scene changes; nullopt shows the scene again.
+    void setInterim(const std::optional<std::vector<SceneObject>>& objects);
+    /// The scene has just changed from `from` (the same objects, moved: a settle's result): draw it moving
+    /// there over `durationMs`, as the paper's prototype showed the physics live. Any other change of the
+    /// scene ends it.
+    void easeFrom(std::vector<SceneObject> from, int durationMs);
+    /// True while the view is drawing a change moving (easeFrom).
+    bool isEasing() const { return easing_; }
     /// What the view shows: the step previewed, or the scene. View ▸ Top, Orbit and Fit frame it.
     const Scene& shownScene() const;
+
+    /// The objects the last frame drew (the step previewed, or the scene); read it as the frame is swapped
+    /// (QOpenGLWidget::frameSwapped), before the scene changes again.
+    const std::vector<SceneObject>& drawnObjects() const { return *drawn_; }
 
     /// Empty when OpenGL started, otherwise why it did not.
     QString glError() const { return glError_; }
@@ -55,6 +75,8 @@ Q_SIGNALS:
     void hoverChanged(int layers, int object);
     /// Shift went down or up (the drag mode follows it).
     void underChanged(bool under);
+    /// A frame showing the interim objects (setInterim) is on the screen.
+    void interimDrawn();
 
 protected:
     void initializeGL() override;
@@ -84,6 +106,14 @@ private:
     Camera camera_;
     SceneRenderer renderer_;
     std::optional<Scene> stepPreview_;
+    /// What the view draws in place of the scene between an operation's click and its result (setInterim),
+    /// or a frame of the scene moving to its new shape (easeFrom).
+    std::optional<Scene> transient_;
+    std::vector<SceneObject> easeFrom_;
+    QElapsedTimer easeClock_;
+    int easeMs_ = 0;
+    bool easing_ = false;
+    bool interimPainted_ = false; ///< the last frame drew the interim objects
     bool sceneDirty_ = true;
     bool previewDirty_ = true;
     bool fitPending_ = true;
@@ -95,6 +125,7 @@ private:
     QRectF layerMapArea_;
     LayerIndex* layerIndex_ = nullptr;
     bool layerMapDirty_ = false;
+    const std::vector<SceneObject>* drawn_ = nullptr;
 };
 
 } // namespace ou::ui

@@ -8,7 +8,7 @@
 #include <QSurfaceFormat>
 
 int main(int argc, char* argv[]) {
-    QSurfaceFormat::setDefaultFormat(ou::ui::Viewport::requestedFormat());
+    QSurfaceFormat::setDefaultFormat(ou::ui::Viewport::windowFormat());
     QApplication app(argc, argv);
     QApplication::setApplicationName("Overunder");
     QApplication::setOrganizationName("Overunder");

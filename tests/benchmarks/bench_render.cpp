@@ -5,37 +5,17 @@
 // Run under a display: `xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/overunder-bench
 // --benchmark_filter=Render`.
 
+#include "BenchApplication.h"
 #include "OffscreenRenderer.h"
 #include "io/SceneFormat.h"
 #include "model/Picking.h"
 
 #include <QDir>
-#include <QGuiApplication>
 #include <benchmark/benchmark.h>
-#include <cstdlib>
 #include <memory>
 #include <random>
 
 namespace {
-
-/// The application object the offscreen context needs; nullptr when there is no display to talk to.
-QGuiApplication* guiApplication() {
-    // Never destroyed: Qt's own statics may be gone by the time a static destructor would run.
-    static QGuiApplication* app = nullptr;
-    static bool tried = false;
-    if (!tried) {
-        tried = true;
-        const bool display = std::getenv("DISPLAY") != nullptr || std::getenv("WAYLAND_DISPLAY") != nullptr ||
-                             std::getenv("QT_QPA_PLATFORM") != nullptr;
-        if (display) {
-            static int argc = 1;
-            static char name[] = "overunder-bench";
-            static char* argv[] = {name, nullptr};
-            app = new QGuiApplication(argc, argv);
-        }
-    }
-    return app;
-}
 
 std::optional<ou::Scene> example(const std::string& name) {
     if (name == "empty") {
@@ -46,7 +26,7 @@ std::optional<ou::Scene> example(const std::string& name) {
 }
 
 void renderFrame(benchmark::State& state, const std::string& name, bool edit, int samples = 0) {
-    if (guiApplication() == nullptr) {
+    if (ou::bench::application() == nullptr) {
         state.SkipWithError("no display: run under xvfb-run");
         return;
     }

@@ -114,7 +114,7 @@ private:
 
 int main(int argc, char* argv[]) {
     const bool child = argc > 1 && std::strcmp(argv[1], childFlag) == 0;
-    QSurfaceFormat::setDefaultFormat(Viewport::requestedFormat());
+    QSurfaceFormat::setDefaultFormat(Viewport::windowFormat());
     QApplication app(argc, argv);
     prepareApplication();
     if (child) {

@@ -52,7 +52,7 @@ private Q_SLOTS:
 int main(int argc, char* argv[]) {
     qputenv("QT_SCALE_FACTOR", "2");
     QStandardPaths::setTestModeEnabled(true);
-    QSurfaceFormat::setDefaultFormat(Viewport::requestedFormat());
+    QSurfaceFormat::setDefaultFormat(Viewport::windowFormat());
     QApplication app(argc, argv);
     TestHiDpi test;
     return QTest::qExec(&test, argc, argv);

@@ -22,6 +22,7 @@
 #include "io/SceneFormat.h"
 #include "knot/Identify.h"
 #include "knot/KnotLayout.h"
+#include "swap/LayerSwap.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -138,6 +139,46 @@ private:
 
     QPointF screenOf(const Vec3& world) { return window_->viewport()->camera().project(world); }
 
+    /// Until no swap is queued or running and the view has finished showing the last settle.
+    void waitForSwaps() {
+        QTRY_VERIFY_WITH_TIMEOUT(window_->swapTool()->isIdle() && !window_->tasks()->isRunning() &&
+                                     !window_->viewport()->isEasing(),
+                                 30000);
+        QCoreApplication::processEvents();
+    }
+
+    /// A left click on the view, as the user makes it, and its swap done.
+    void clickAndWait(QPointF at) {
+        sendMouse(window_->viewport(), QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+        sendMouse(window_->viewport(), QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+        waitForSwaps();
+    }
+
+    /// A knot as `overunder-cli new --knot NAME` lays it out.
+    static Scene knotNamed(const std::string& name) {
+        const knot::KnotReadResult read = knot::readKnot(knot::KnotSource::Name, name);
+        if (!read.code) {
+            return {};
+        }
+        knot::KnotLayoutResult laid = knot::layOutKnot(*read.code);
+        return laid.scene ? std::move(*laid.scene) : Scene{};
+    }
+
+    /// Whether the crossing nearest `at` has the same strand over in both scenes (of one rope each: the
+    /// strand by its place along the rope).
+    static bool sameHandsAt(const Scene& a, const Scene& b, const Vec2& at) {
+        const auto nearest = [&](const Scene& scene) {
+            const auto all = test::crossings(scene);
+            return *std::min_element(all.begin(), all.end(), [&](const auto& p, const auto& q) {
+                return (p.point - at).norm() < (q.point - at).norm();
+            });
+        };
+        const test::Crossing x = nearest(a), y = nearest(b);
+        const double n = double(a.objects[std::size_t(x.over.object)].pointCount());
+        const double d = std::abs(x.over.param - y.over.param);
+        return x.over.object == y.over.object && std::min(d, n - d) < 4.0;
+    }
+
 private Q_SLOTS:
     void clickAtATrefoilCrossingSwapsItAndUndoRestores() {
         openAndWait(trefoil);
@@ -182,36 +223,134 @@ private Q_SLOTS:
         QVERIFY(window_->document()->scene() == swapped);
     }
 
-    void clickingAgainCyclesBackToTheLayersAsTheyWere() {
-        // A trefoil crossing has one valid result: the first click swaps it ("result 1 of 2"), the second
-        // at the same place gives the layers as they were ("result 2 of 2"), the third swaps again.
+    void clickingAgainSwapsACrossingBack() {
+        // A trefoil crossing has one valid result: the first click swaps it, the second at the same place
+        // swaps the result back (a swap of its own, with its own undo entry); undo takes both back exactly.
         openAndWait(trefoil);
         window_->viewport()->viewTop();
         QCoreApplication::processEvents();
         const Scene original = window_->document()->scene().clone();
         const auto crossings = test::crossings(original);
-        const QPointF at = screenOf(Vec3(crossings[0].point.x(), crossings[0].point.y(), 0.0));
-        const auto click = [&] {
-            sendMouse(window_->viewport(), QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-            sendMouse(window_->viewport(), QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
-            window_->tasks()->wait();
-            QCoreApplication::processEvents();
-        };
+        const Vec2 point = crossings[0].point;
+        const QPointF at = screenOf(Vec3(point.x(), point.y(), 0.0));
         QUndoStack* stack = window_->document()->undoStack();
-        click();
+        clickAndWait(at);
         const Scene swapped = window_->document()->scene().clone();
-        QVERIFY(!(swapped == original));
-        QVERIFY2(window_->statusBar()->currentMessage().contains("result 1 of 2"),
+        QVERIFY(!sameHandsAt(swapped, original, point));
+        QVERIFY2(window_->statusBar()->currentMessage().contains("click again to swap back"),
                  qPrintable(window_->statusBar()->currentMessage()));
-        click();
-        QVERIFY(window_->document()->scene() == original);
-        QVERIFY2(window_->statusBar()->currentMessage().contains("result 2 of 2"),
-                 qPrintable(window_->statusBar()->currentMessage()));
-        QCOMPARE(stack->index(), 0);
-        click();
+        clickAndWait(at);
+        QVERIFY(sameHandsAt(window_->document()->scene(), original, point));
+        QCOMPARE(stack->count(), 2);
+        QCOMPARE(stack->command(1)->text(), QStringLiteral("Swap layers"));
+        stack->undo();
         QVERIFY(window_->document()->scene() == swapped);
+        stack->undo();
+        QVERIFY(window_->document()->scene() == original);
+    }
+
+    void tenFastClicksAreTenSwaps() {
+        // Issue 32: ten clicks 50 ms apart on one crossing of 8_17 are ten swaps, in order, each on the
+        // result of the one before (none lost while another runs): the crossing ends as ten swaps one by one
+        // in core leave it, with ten undo entries.
+        Scene knot = knotNamed("8_17");
+        // Each swap and its settle move the crossing a little (at the first crossing 0.18 after one, 0.71
+        // after five, the rope's radius being 0.5, and the sixth misses it): a crossing that ten swaps at one
+        // point all reach.
+        std::optional<Vec2> found;
+        Scene reference;
+        for (const test::Crossing& crossing : test::crossings(knot)) {
+            reference = knot.clone();
+            int swaps = 0;
+            while (swaps < 10 && swap::layerSwap(reference, crossing.point).ok) {
+                ++swaps;
+            }
+            if (swaps == 10) {
+                found = crossing.point;
+                break;
+            }
+        }
+        QVERIFY(found);
+        const Vec2 point = *found;
+        QVERIFY(window_->newSceneFrom(std::move(knot)));
+        QCoreApplication::processEvents();
+        const Scene original = window_->document()->scene().clone();
+        const QPoint at = screenOf(Vec3(point.x(), point.y(), 0.0)).toPoint();
+        for (int k = 0; k < 10; ++k) {
+            QTest::mouseClick(window_->viewport(), Qt::LeftButton, Qt::NoModifier, at);
+            QTest::qWait(50);
+        }
+        waitForSwaps();
+        QUndoStack* stack = window_->document()->undoStack();
+        QCOMPARE(stack->count(), 10);
+        for (int k = 0; k < stack->count(); ++k) {
+            QCOMPARE(stack->command(k)->text(), QStringLiteral("Swap layers"));
+        }
+        const Scene& after = window_->document()->scene();
+        QVERIFY(sameHandsAt(after, reference, point));
+        QVERIFY(sameHandsAt(after, original, point)); // an even number of swaps
+        // Every entry holds the settled result of its swap: undoing one by one alternates the crossing.
+        for (int k = 9; k >= 0; --k) {
+            stack->undo();
+            QCOMPARE(sameHandsAt(window_->document()->scene(), original, point), k % 2 == 0);
+        }
+        QVERIFY(window_->document()->scene() == original);
+    }
+
+    void theFirstFrameAfterAClickShowsTheSwappedLayers() {
+        // The view shows the swap at once, the layers at their new depths, and the settle after: the first
+        // frame that differs from the scene before shows the crossing swapped while the swap's entry (its
+        // settled result) is not yet on the undo stack, and a later frame shows the settled result.
+        Scene knot = knotNamed("8_17");
+        const Vec2 point = test::crossings(knot).front().point;
+        QVERIFY(window_->newSceneFrom(std::move(knot)));
+        QTest::qWait(100);
+        const Scene original = window_->document()->scene().clone();
+        QUndoStack* stack = window_->document()->undoStack();
+        struct Frame {
+            std::vector<SceneObject> objects;
+            int entries;
+        };
+        std::vector<Frame> frames;
+        Viewport* view = window_->viewport();
+        const auto connection = connect(view, &QOpenGLWidget::frameSwapped, this, [&] {
+            frames.push_back({view->drawnObjects(), stack->count()});
+        });
+        QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier,
+                          screenOf(Vec3(point.x(), point.y(), 0)).toPoint());
+        waitForSwaps();
+        QTest::qWait(100);
+        disconnect(connection);
         QCOMPARE(stack->count(), 1);
-        QCOMPARE(stack->command(0)->text(), QStringLiteral("Swap layers"));
+        const Scene& settled = window_->document()->scene();
+        const auto first = std::find_if(frames.begin(), frames.end(),
+                                        [&](const Frame& f) { return !(f.objects == original.objects); });
+        QVERIFY(first != frames.end());
+        Scene shown;
+        shown.objects = first->objects;
+        QVERIFY(!sameHandsAt(shown, original, point));
+        QVERIFY(sameHandsAt(shown, settled, point));
+        QCOMPARE(first->entries, 0);
+        QVERIFY(!(first->objects == settled.objects));
+        QVERIFY(
+            std::any_of(first, frames.end(), [&](const Frame& f) { return f.objects == settled.objects; }));
+        QVERIFY(frames.back().objects == settled.objects);
+        keep(view, "swap-settled");
+    }
+
+    void aRefusedSwapSaysSoAndChangesNothing() {
+        openAndWait(trefoil);
+        window_->viewport()->viewTop();
+        QCoreApplication::processEvents();
+        const Scene original = window_->document()->scene().clone();
+        // Bare ground, beside the rope: nothing to swap.
+        const Bounds bounds = original.bounds();
+        clickAndWait(screenOf(Vec3(bounds.max.x() + 1.0, bounds.max.y() + 1.0, 0.0)));
+        QVERIFY2(window_->statusBar()->currentMessage().contains("Not swapped: nothing to swap here"),
+                 qPrintable(window_->statusBar()->currentMessage()));
+        QCOMPARE(window_->document()->undoStack()->count(), 0);
+        QVERIFY(window_->document()->scene() == original);
+        QVERIFY(window_->viewport()->drawnObjects() == original.objects);
     }
 
     void initTestCase() {
@@ -219,7 +358,7 @@ private Q_SLOTS:
         // The census index the knot indicator makes goes to a folder of the test's, not the user's.
         QVERIFY(cache_.isValid());
         qputenv("XDG_CACHE_HOME", cache_.path().toUtf8());
-        QSurfaceFormat::setDefaultFormat(Viewport::requestedFormat());
+        QSurfaceFormat::setDefaultFormat(Viewport::windowFormat());
     }
 
     void init() {
