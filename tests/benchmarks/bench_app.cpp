@@ -6,15 +6,18 @@
 // `overunder-cli new --knot NAME` lays it (or on the napkin's largest region of two layers or more), timed
 // from the click to the first frame the view swaps that shows the swap (any change from the scene before),
 // and to the first frame that shows the settled result (the scene the undo entry holds). Counters: the
-// medians, swapped_ms and settled_ms, over the iterations (each starts from the scene as it was: the swap is
-// undone between them, with the knot indicator and the layer index left to finish).
+// medians, swapped_ms and settled_ms (the view shows the settle moving for 200 ms, included), and entry_ms
+// (the settled result on the undo stack), over the iterations (each starts from the scene as it was: the swap
+// is undone between them, with the knot indicator and the layer index left to finish).
 //
 // BM_AppFrame/<width>/<height>: one frame of the window with nothing changed (update() to the frame
 // swapped): what any picture costs at least; counter frame_ms, the median.
 //
-// BM_AppDragFollow: the Drag tool pulls a rope of the trefoil by synthesized mouse moves at 330 px/s (a move
-// every 10 ms); counters: the lag, in pixels, between the cursor and the dragged sphere as the frames show it
-// (median and the largest), over the frames of the drag.
+// BM_AppDragFollow/<example>: the Drag tool pulls the example's rope (overhand: 405 spheres;
+// figure-eight-loop-steps: 2,201) by its end, onwards, by
+// synthesized mouse moves at 330 px/s (a move every 10 ms, or as soon as the event loop is free); counters:
+// the lag, in pixels, between the cursor and the dragged sphere as each frame shows it (lag_px the median,
+// lag_max_px the largest, over the frames after the first tenth of a second), frames and moves a second.
 
 #include "BenchApplication.h"
 #include "KnotStatus.h"
@@ -29,11 +32,14 @@
 #include "ui/SceneProbe.h"
 
 #include <QElapsedTimer>
+#include <QMouseEvent>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 #include <algorithm>
 #include <benchmark/benchmark.h>
+#include <cmath>
 #include <functional>
 #include <memory>
 
@@ -187,15 +193,18 @@ void appSwap(benchmark::State& state, const std::string& name) {
     }
     const QPoint click = app.view().camera().project(Vec3(at->x(), at->y(), 0.0)).toPoint();
     QUndoStack* stack = app.window().document()->undoStack();
-    std::vector<double> swapped, settled;
+    std::vector<double> swapped, settled, results;
     int refused = 0;
     for (auto _ : state) {
         const std::vector<SceneObject> start = app.window().document()->scene().objects;
         const int entries = stack->index();
         FrameLog log(app.view());
+        double pushed = -1.0;
+        const auto entry = QObject::connect(stack, &QUndoStack::indexChanged, [&] { pushed = log.now(); });
         const double clicked = log.now();
         QTest::mouseClick(&app.view(), Qt::LeftButton, Qt::NoModifier, click);
         app.settle();
+        QObject::disconnect(entry);
         const std::vector<SceneObject> result = app.window().document()->scene().objects;
         const double shown = log.first(clicked, [&](const auto& objects) { return !(objects == start); });
         const double done = log.first(clicked, [&](const auto& objects) { return objects == result; });
@@ -205,6 +214,7 @@ void appSwap(benchmark::State& state, const std::string& name) {
         } else {
             swapped.push_back(shown - clicked);
             settled.push_back(done - clicked);
+            results.push_back(pushed - clicked);
             state.SetIterationTime(1e-3 * (done - clicked));
             stack->undo(); // the next click swaps the scene as it was
         }
@@ -212,7 +222,97 @@ void appSwap(benchmark::State& state, const std::string& name) {
     }
     state.counters["swapped_ms"] = median(swapped);
     state.counters["settled_ms"] = median(settled);
+    state.counters["entry_ms"] = median(results);
     state.counters["refused"] = refused;
+}
+
+void sendMouse(QWidget* widget, QEvent::Type type, QPointF pos, Qt::MouseButton button,
+               Qt::MouseButtons buttons) {
+    QMouseEvent event(type, pos, widget->mapToGlobal(pos), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(widget, &event);
+}
+
+/// The Drag tool pulls the trefoil's rightmost sphere to the right at 330 px/s for a second. The mouse
+/// moves as the window system delivers them: whenever the event loop is free, one move to where the cursor
+/// is then (the moves made while a frame is drawn are folded into one, as X's motion events are).
+void appDragFollow(benchmark::State& state, const std::string& name) {
+    if (bench::application() == nullptr) {
+        state.SkipWithError("no display: run under xvfb-run");
+        return;
+    }
+    std::optional<Scene> scene = loadScene(std::string(OVERUNDER_EXAMPLES_DIR "/") + name + ".ovu").scene;
+    if (!scene) {
+        state.SkipWithError("no scene");
+        return;
+    }
+    App app(std::move(*scene));
+    if (!app.ok()) {
+        state.SkipWithError("no window or no OpenGL");
+        return;
+    }
+    app.window().setTool(app.window().dragTool());
+    const Scene& now = app.window().document()->scene();
+    const std::vector<Vec3>& points = now.objects[0].points();
+    const int grabbed = int(points.size()) - 1;
+    ui::Camera& camera = app.view().camera();
+    const QPointF start = camera.project(points.back());
+    // Onwards along the end's own direction, so that the rope slides after it.
+    const QPointF behind = camera.project(points[points.size() - 5]);
+    const QPointF towards = (start - behind) / std::hypot((start - behind).x(), (start - behind).y());
+    constexpr double speed = 330.0; // px/s
+    constexpr double seconds = 1.0;
+    std::vector<double> lags;
+    double worst = 0.0;
+    int frames = 0, moves = 0;
+    for (auto _ : state) {
+        FrameLog log(app.view());
+        const double t0 = log.now();
+        const auto cursorAt = [&](double ms) {
+            return start + towards * (speed * std::min(seconds, 1e-3 * (ms - t0)));
+        };
+        std::vector<std::pair<double, double>> shown; // (frame time, lag in px)
+        const auto connection = QObject::connect(&app.view(), &QOpenGLWidget::frameSwapped, [&] {
+            const double t = log.now();
+            const std::vector<SceneObject>& drawn = app.view().drawnObjects();
+            if (!drawn.empty() && t > t0) {
+                const QPointF at = camera.project(drawn[0].points()[std::size_t(grabbed)]);
+                const QPointF d = at - cursorAt(t);
+                shown.emplace_back(t, std::hypot(d.x(), d.y()));
+            }
+        });
+        sendMouse(&app.view(), QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
+        QPointF last = start;
+        double lastMove = t0;
+        while (log.now() - t0 < 1e3 * seconds) {
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+            QThread::msleep(1); // not a busy wait: the renderer's threads need the cores
+            // A mouse that reports every 10 ms (100 Hz).
+            if (log.now() - lastMove >= 10.0) {
+                lastMove = log.now();
+                last = cursorAt(lastMove);
+                sendMouse(&app.view(), QEvent::MouseMove, last, Qt::NoButton, Qt::LeftButton);
+                ++moves;
+            }
+        }
+        QObject::disconnect(connection);
+        sendMouse(&app.view(), QEvent::MouseButtonRelease, last, Qt::LeftButton, Qt::NoButton);
+        // Over the drag, after its first tenth (the rope starts at rest under the cursor).
+        for (const auto& [t, lag] : shown) {
+            if (t - t0 > 100.0) {
+                lags.push_back(lag);
+                worst = std::max(worst, lag);
+                ++frames;
+            }
+        }
+        state.SetIterationTime(1e-3 * (log.now() - t0));
+        app.settle();
+        app.window().document()->undoStack()->undo();
+        app.settle();
+    }
+    state.counters["lag_px"] = median(lags);
+    state.counters["lag_max_px"] = worst;
+    state.counters["frames_per_s"] = double(frames) / (0.9 * seconds * double(state.iterations()));
+    state.counters["moves_per_s"] = double(moves) / (seconds * double(state.iterations()));
 }
 
 /// One frame of the window with nothing changed in the scene: update() to the frame swapped.
@@ -246,6 +346,13 @@ const bool registered = [] {
         ->Unit(benchmark::kMillisecond)
         ->UseManualTime()
         ->Iterations(15);
+    for (const std::string name : {"overhand", "figure-eight-loop-steps"}) {
+        benchmark::RegisterBenchmark(("BM_AppDragFollow/" + name).c_str(),
+                                     [name](benchmark::State& state) { appDragFollow(state, name); })
+            ->Unit(benchmark::kMillisecond)
+            ->UseManualTime()
+            ->Iterations(3);
+    }
     for (const std::string name : {"8_17", "10_43", "napkin"}) {
         benchmark::RegisterBenchmark(("BM_AppSwap/" + name).c_str(),
                                      [name](benchmark::State& state) { appSwap(state, name); })
