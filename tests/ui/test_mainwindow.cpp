@@ -79,6 +79,14 @@ void keep(QOpenGLWidget* view, const QString& name) {
     }
 }
 
+/// Save a picture of the whole window when OVERUNDER_TEST_IMAGES names a folder.
+void keepWindow(QWidget* window, const QString& name) {
+    const QByteArray folder = qgetenv("OVERUNDER_TEST_IMAGES");
+    if (!folder.isEmpty()) {
+        window->grab().save(QDir(QString::fromLocal8Bit(folder)).filePath(name + ".png"));
+    }
+}
+
 /// Points between two screen positions.
 std::vector<QPointF> line(QPointF a, QPointF b, int steps = 24) {
     std::vector<QPointF> points;
@@ -318,6 +326,12 @@ private Q_SLOTS:
         });
         QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier,
                           screenOf(Vec3(point.x(), point.y(), 0)).toPoint());
+        if (!qEnvironmentVariableIsEmpty("OVERUNDER_TEST_IMAGES")) {
+            // To look at: the window as the swap shows (the new layers, or the settle moving).
+            QTRY_VERIFY(std::any_of(frames.begin(), frames.end(),
+                                    [&](const Frame& f) { return !(f.objects == original.objects); }));
+            keepWindow(window_.get(), "swap-first-frame");
+        }
         waitForSwaps();
         QTest::qWait(100);
         disconnect(connection);
@@ -335,7 +349,7 @@ private Q_SLOTS:
         QVERIFY(
             std::any_of(first, frames.end(), [&](const Frame& f) { return f.objects == settled.objects; }));
         QVERIFY(frames.back().objects == settled.objects);
-        keep(view, "swap-settled");
+        keepWindow(window_.get(), "swap-settled");
     }
 
     void aRefusedSwapSaysSoAndChangesNothing() {
