@@ -11,7 +11,10 @@ namespace ou::ui {
 // --- Swap -------------------------------------------------------------------------------------------------
 
 SwapTool::SwapTool(Document* document, BackgroundRunner runner, QObject* parent)
-    : Tool(document, parent), runner_(std::move(runner)) {}
+    : Tool(document, parent), runner_(std::move(runner)) {
+    // Another scene (opened, or objects added or removed): the clicks waiting were made on the one before.
+    connect(document_, &Document::structureChanged, this, [this] { clicks_.clear(); });
+}
 
 QString SwapTool::hint() const {
     return tr("Click where layers overlap to swap the top two; click again to cycle the alternatives");

@@ -115,6 +115,7 @@ void Viewport::setStepPreview(const std::optional<std::vector<SceneObject>>& obj
         return;
     } else {
         stepPreview_.reset();
+        drawn_ = &document_->scene().objects; // what was drawn is gone; the next frame draws the scene
     }
     sceneDirty_ = true;
     update();
@@ -134,6 +135,7 @@ void Viewport::setInterim(const std::optional<std::vector<SceneObject>>& objects
         return;
     } else {
         transient_.reset();
+        drawn_ = &document_->scene().objects;
     }
     sceneDirty_ = true;
     update();
@@ -201,6 +203,9 @@ void Viewport::sceneChanged() {
     // The scene itself from now on: what was shown in its place belonged to the scene before.
     transient_.reset();
     easing_ = false;
+    if (!stepPreview_) {
+        drawn_ = &document_->scene().objects;
+    }
     sceneDirty_ = true;
     if (hover_.object >= int(document_->scene().objects.size())) {
         hover_ = Hover{};

@@ -63,8 +63,9 @@ public:
     /// What the view shows: the step previewed, or the scene. View ▸ Top, Orbit and Fit frame it.
     const Scene& shownScene() const;
 
-    /// The objects the last frame drew (the step previewed, or the scene); read it as the frame is swapped
-    /// (QOpenGLWidget::frameSwapped), before the scene changes again.
+    /// The objects the last frame drew (the step previewed, what stands in for the scene, or the scene);
+    /// read it as the frame is swapped (QOpenGLWidget::frameSwapped). Once what it drew is gone, the scene's
+    /// (which the next frame draws).
     const std::vector<SceneObject>& drawnObjects() const { return *drawn_; }
 
     /// Empty when OpenGL started, otherwise why it did not.
