@@ -2,6 +2,7 @@
 
 #include "SceneCommands.h"
 #include "drag/DrawRope.h"
+#include "knot/Diagram.h"
 #include "model/RopeSketch.h"
 
 #include <QSemaphore>
@@ -53,6 +54,17 @@ namespace {
 /// How long the settle waits for the view to show the new layers, in milliseconds.
 constexpr int interimWaitMs = 250;
 
+/// How far from a click the crossing it swapped may lie: two of the thickest rope's radii.
+double followReach(const Scene& scene) {
+    double radius = 0.0;
+    for (const SceneObject& o : scene.objects) {
+        if (o.isRope()) {
+            radius = std::max(radius, o.rope().radius);
+        }
+    }
+    return 2.0 * radius;
+}
+
 } // namespace
 
 void SwapTool::interimDrawn() {
@@ -74,6 +86,9 @@ void SwapTool::startNext() {
         const bool again = lastPoint_ && top == lastCommand_ && (lastWasSwap_ || results_ >= 0) &&
                            (point - *lastPoint_).norm() < near;
         const bool cycle = again && lastWasSwap_ && results_ != 1;
+        // Again at a crossing that the last swap's settle moved: at the same crossing where it lies now (it
+        // shifts a fifth of a radius or so a swap, and the fifth click at one point missed it).
+        const Vec2 target = again && !cycle && followed_ ? *followed_ : point;
         const int alternative = cycle ? alternative_ + 1 : 0;
         if (cycle) {
             stack->undo();
@@ -93,10 +108,10 @@ void SwapTool::startNext() {
         const int job = job_ + 1;
         const bool started = runner_(
             tr("Swapping layers"),
-            [this, base, outcome, point, alternative, job](const std::atomic<bool>& cancel) {
+            [this, base, outcome, target, alternative, job](const std::atomic<bool>& cancel) {
                 // The new layers first, to show at once; then the whole swap, settled and checked, from the
                 // same scene (the result is the core's, bit for bit, as `overunder-cli swap` gives it).
-                SwapOutcome depths = swapLayersAt(*base, point, alternative, cancel, SwapStage::Depths);
+                SwapOutcome depths = swapLayersAt(*base, target, alternative, cancel, SwapStage::Depths);
                 if (depths.scene) {
                     outcome->interim = depths.scene->objects;
                     std::weak_ptr<QueuedSwap> waiting = outcome;
@@ -111,9 +126,9 @@ void SwapTool::startNext() {
                         Qt::QueuedConnection);
                     outcome->shown.tryAcquire(1, interimWaitMs);
                 }
-                outcome->settled = swapLayersAt(*base, point, alternative, cancel, SwapStage::Settled);
+                outcome->settled = swapLayersAt(*base, target, alternative, cancel, SwapStage::Settled);
             },
-            [this, base, outcome, alternative] {
+            [this, base, outcome, target, alternative] {
                 swapping_ = false;
                 SwapOutcome& result = outcome->settled;
                 if (!(document_->scene() == *base)) {
@@ -122,6 +137,7 @@ void SwapTool::startNext() {
                     result.message = "the scene changed while the swap ran; nothing was swapped";
                 }
                 if (!result.scene) {
+                    followed_.reset();
                     Q_EMIT interimChanged(std::nullopt);
                     Q_EMIT message(tr("Not swapped: %1").arg(QString::fromStdString(result.message)));
                     lastCommand_ = nullptr;
@@ -135,6 +151,7 @@ void SwapTool::startNext() {
                     alternative == 0 ? tr("Swap layers") : tr("Swap layers (%1)").arg(alternative + 1),
                     std::move(*result.scene));
                 document_->undoStack()->push(command);
+                followed_ = knot::followCrossing(*base, target, document_->scene(), followReach(*base));
                 if (outcome->interim) {
                     Q_EMIT settledFrom(*outcome->interim);
                 }

@@ -113,6 +113,8 @@ private:
     /// The swap under way (its interim picture arrives from the worker and is dropped once it is done).
     int job_ = 0;
     std::optional<Vec2> lastPoint_;
+    /// Where the crossing the last swap was made at lies now, when it was a crossing of ropes.
+    std::optional<Vec2> followed_;
     int alternative_ = 0;
     /// The entry the last click left on top of the undo stack: its swap, or (showing the layers as they
     /// were) the entry before it.

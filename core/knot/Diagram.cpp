@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -723,6 +724,40 @@ Diagram buildDiagram(const std::vector<std::vector<Vec3>>& closedCurves) {
     builder.findCrossings();
     builder.orderPassages();
     return std::move(builder.diagram);
+}
+
+std::optional<Vec2> followCrossing(const Scene& before, const Vec2& at, const Scene& after, double reach) {
+    const Diagram was = buildDiagram(before);
+    const Crossing* clicked = nullptr;
+    for (const Crossing& c : was.crossings) {
+        const double d = (c.point - at).norm();
+        if (d <= reach && (!clicked || d < (clicked->point - at).norm())) {
+            clicked = &c;
+        }
+    }
+    if (!clicked) {
+        return std::nullopt;
+    }
+    // Along each strand, how far (in segments) a crossing of `now` lies from the clicked one; the two
+    // strands may have changed places over and under.
+    const auto along = [](const StrandPoint& a, const StrandPoint& b) {
+        return a.component != b.component ? std::numeric_limits<double>::infinity()
+                                          : std::abs((a.segment + a.t) - (b.segment + b.t));
+    };
+    const Diagram now = buildDiagram(after);
+    std::optional<Vec2> found;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Crossing& c : now.crossings) {
+        const double kept = along(c.over, clicked->over) + along(c.under, clicked->under);
+        const double swapped = along(c.over, clicked->under) + along(c.under, clicked->over);
+        const double d = std::min(kept, swapped);
+        if (d < best) {
+            best = d;
+            found = c.point;
+        }
+    }
+    constexpr double lost = 20.0; // segments: farther along, the strands cross elsewhere now
+    return best <= lost ? found : std::nullopt;
 }
 
 } // namespace ou::knot

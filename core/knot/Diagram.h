@@ -10,6 +10,7 @@
 
 #include "model/Scene.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,12 @@ bool inDiagram(const SceneObject& object, const DiagramOptions& options);
 
 /// Project the ropes of the scene and find the diagram.
 Diagram buildDiagram(const Scene& scene, const DiagramOptions& options = {});
+
+/// Where the crossing of ropes nearest `at` in `before` (within `reach` of it) lies in `after`, the same
+/// scene after an operation moved its ropes (a swap's settle shifts a crossing by a fifth of a radius or so):
+/// the crossing of the same two strands, nearest along both to where they crossed. None when no crossing lies
+/// within reach of `at` in `before`, or the two strands no longer cross.
+std::optional<Vec2> followCrossing(const Scene& before, const Vec2& at, const Scene& after, double reach);
 
 /// The diagram of closed plane curves given directly (each a polygon with a z per point); for tests and
 /// tools that do not start from a scene.

@@ -263,23 +263,19 @@ private Q_SLOTS:
         // in core leave it, with ten undo entries.
         Scene knot = knotNamed("8_17");
         // Each swap and its settle move the crossing a little (at the first crossing 0.18 after one, 0.71
-        // after five, the rope's radius being 0.5, and the sixth misses it): a crossing that ten swaps at one
-        // point all reach.
-        std::optional<Vec2> found;
-        Scene reference;
-        for (const test::Crossing& crossing : test::crossings(knot)) {
-            reference = knot.clone();
-            int swaps = 0;
-            while (swaps < 10 && swap::layerSwap(reference, crossing.point).ok) {
-                ++swaps;
-            }
-            if (swaps == 10) {
-                found = crossing.point;
-                break;
-            }
+        // after five, the rope's radius being 0.5, and the sixth click at one point missed it): the clicks
+        // follow the crossing, as ten swaps in core do, each at the crossing where the last one left it.
+        const Vec2 point = test::crossings(knot).front().point;
+        Scene reference = knot.clone();
+        Vec2 followed = point;
+        for (int k = 0; k < 10; ++k) {
+            const Scene before = reference.clone();
+            QVERIFY(swap::layerSwap(reference, followed).ok);
+            const std::optional<Vec2> next = knot::followCrossing(before, followed, reference, 1.0);
+            QVERIFY(next);
+            followed = *next;
         }
-        QVERIFY(found);
-        const Vec2 point = *found;
+        QVERIFY2((followed - point).norm() > 0.5, "the crossing should have moved: the test would not tell");
         QVERIFY(window_->newSceneFrom(std::move(knot)));
         QCoreApplication::processEvents();
         const Scene original = window_->document()->scene().clone();
