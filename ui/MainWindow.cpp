@@ -326,7 +326,8 @@ QList<ShortcutEntry> MainWindow::shortcuts() const {
         }
     }
     // What the view does with the mouse and the keys that are not menu entries.
-    entries.push_back({tr("Click"), tr("Swap tool: swap the two top layers; again: the next result")});
+    entries.push_back(
+        {tr("Click"), tr("Swap tool: swap the two top layers; again: swap back (or the next result)")});
     entries.push_back({tr("Drag"), tr("Drag tool: drag the point, over what it meets")});
     entries.push_back({tr("Shift+Drag"), tr("Drag or Draw rope: pass under what it meets")});
     entries.push_back({tr("Ctrl+Drag"), tr("Drag tool: move the whole object")});

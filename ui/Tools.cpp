@@ -17,7 +17,8 @@ SwapTool::SwapTool(Document* document, BackgroundRunner runner, QObject* parent)
 }
 
 QString SwapTool::hint() const {
-    return tr("Click where layers overlap to swap the top two; click again to cycle the alternatives");
+    return tr("Click where layers overlap to swap the top two; click again to swap back, or where there are "
+              "several results to cycle them");
 }
 
 void SwapTool::release(const ViewInput& input) {
