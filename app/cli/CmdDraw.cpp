@@ -79,8 +79,8 @@ int runDraw(const Args& args) {
         elements += double(o.pointCount()) + (o.isCloth() ? double(o.cloth().faces.size()) : 0.0);
     }
     if (!(elements <= double(SceneLoadOptions{}.maxElements))) {
-        error("draw", "the rope would have " +
-                          std::to_string(std::llround(std::min(length / (0.5 * options.radius), 9e18))) +
+        // As a number (2e+303 for a radius of 1e-300), never an integer cast that overflows.
+        error("draw", "the rope would have " + formatNumber(std::round(length / (0.5 * options.radius))) +
                           " spheres, and with what the scene holds more than the " +
                           std::to_string(SceneLoadOptions{}.maxElements) +
                           " elements a scene may have: draw a shorter stroke or a thicker rope");

@@ -660,6 +660,10 @@ std::string complementSignature(const regina::Link& link) {
 
 /// The table knot or connected sum a candidate names, as a Regina link; nullopt for census names.
 std::optional<regina::Link> candidateLink(const std::string& name) {
+    // Every factor named: "3_1#" or "#4_1" or "3_1##4_1" names no sum.
+    if (name.empty() || name.front() == '#' || name.back() == '#' || name.find("##") != std::string::npos) {
+        return std::nullopt;
+    }
     std::optional<regina::Link> result;
     std::istringstream in(name);
     std::string factor;

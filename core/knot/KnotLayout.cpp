@@ -32,7 +32,12 @@ struct Numbers {
 };
 
 Numbers numbersIn(const std::string& text, const std::string& allowedWords) {
+    // Read whole or refused: the brackets pair up ([1,2] but not {1,2 or 1]]), and no item between two
+    // separators is empty (1,,1 is not 1 1).
     Numbers n;
+    const auto at = [](std::size_t i) { return " at character " + std::to_string(i + 1); };
+    std::vector<std::pair<char, std::size_t>> open;
+    char last = 0; // what came before, spaces aside: 'n' a number, 's' a separator, 'o' an opening bracket
     std::size_t i = 0;
     while (i < text.size()) {
         const unsigned char ch = static_cast<unsigned char>(text[i]);
@@ -48,15 +53,44 @@ Numbers numbersIn(const std::string& text, const std::string& allowedWords) {
             }
             n.values.push_back(std::stoi(text.substr(i, end - i)));
             i = end;
-        } else if (std::isspace(ch) ||
-                   std::string_view(",;[](){}").find(char(ch)) != std::string_view::npos ||
-                   allowedWords.find(char(ch)) != std::string::npos) {
-            ++i;
-        } else {
-            n.error = "unexpected character '" + std::string(1, char(ch)) + "' at character " +
-                      std::to_string(i + 1);
+            last = 'n';
+            continue;
+        }
+        if (ch == ',' || ch == ';') {
+            if (last == 0 || last == 's' || last == 'o') {
+                n.error = "an empty item before the '" + std::string(1, char(ch)) + "'" + at(i);
+                return n;
+            }
+            last = 's';
+        } else if (ch == '[' || ch == '(' || ch == '{') {
+            open.emplace_back(char(ch), i);
+            last = 'o';
+        } else if (ch == ']' || ch == ')' || ch == '}') {
+            const char wanted = ch == ']' ? '[' : ch == ')' ? '(' : '{';
+            if (open.empty() || open.back().first != wanted) {
+                n.error = "the '" + std::string(1, char(ch)) + "'" + at(i) + " closes no '" +
+                          std::string(1, wanted) + "'";
+                return n;
+            }
+            if (last == 's') {
+                n.error = "an empty item before the '" + std::string(1, char(ch)) + "'" + at(i);
+                return n;
+            }
+            open.pop_back();
+            last = 'n';
+        } else if (allowedWords.find(char(ch)) != std::string::npos) {
+            last = 'n'; // a word of the code (PD[X[...]]) stands for an item
+        } else if (!std::isspace(ch)) {
+            n.error = "unexpected character '" + std::string(1, char(ch)) + "'" + at(i);
             return n;
         }
+        ++i;
+    }
+    if (!open.empty()) {
+        n.error =
+            "the '" + std::string(1, open.back().first) + "'" + at(open.back().second) + " is never closed";
+    } else if (last == 's') {
+        n.error = "the code ends in a separator";
     }
     return n;
 }

@@ -466,6 +466,29 @@ private Q_SLOTS:
         QTest::newRow("braid empty") << "braid"
                                      << "{}"
                                      << "the braid word is empty";
+        // Issue 34: a code is read whole or refused, naming the first thing wrong (these were read as the
+        // trefoil, the braid σ1³, the braid σ1² and the trefoil's DT code).
+        QTest::newRow("braid never closed") << "braid"
+                                            << "{1,1,1"
+                                            << "the '{' at character 1 is never closed";
+        QTest::newRow("braid empty item") << "braid"
+                                          << "1,,1"
+                                          << "an empty item before the ',' at character 3";
+        QTest::newRow("pd closes too often") << "pd"
+                                             << "[[1,5,2,4],[3,1,4,6],[5,3,6,2]]]]]"
+                                             << "the ']' at character 32 closes no '['";
+        QTest::newRow("dt never closed") << "dt"
+                                         << "[4,6,2"
+                                         << "the '[' at character 1 is never closed";
+        QTest::newRow("braid ends in a separator") << "braid"
+                                                   << "1,1,"
+                                                   << "ends in a separator";
+        QTest::newRow("pd brackets crossed") << "pd"
+                                             << "[[1,5,2,4),[3,1,4,6],[5,3,6,2]]"
+                                             << "the ')' at character 10 closes no '('";
+        QTest::newRow("sum with a missing factor") << "knot"
+                                                   << "3_1#"
+                                                   << "no knot or link is called";
         QTest::newRow("unknown name") << "knot"
                                       << "11_400"
                                       << "no knot or link is called";
