@@ -92,6 +92,12 @@ int runDraw(const Args& args) {
                           " (it needs at least two radii)");
         return CannotDo;
     }
+    if (options.closed && !result.scene.objects.back().rope().closed) {
+        error("draw", "--closed: the stroke is too short to close into a loop of radius " +
+                          formatNumber(options.radius) +
+                          " (a loop needs room to bend round); nothing was written");
+        return CannotDo;
+    }
     drag::DrawnRopeSettle settled;
     if (!args.flag("no-settle")) {
         settled = drag::settleDrawnRope(result.scene, *scene, deadline);

@@ -50,6 +50,13 @@ int runPin(const Args& args) {
         return BadInput;
     }
     SceneObject& o = scene->objects[*object];
+    if (o.isFixed()) {
+        // A fixture does not move: there is nothing to hold, and a pin on it would be a key the loader drops.
+        error("pin",
+              "'" + *id + "' is a fixed " + fixtureKindName(o.fixture().kind) +
+                  ": it never moves, so it has no points to pin (pin the rope or cloth that lies on it)");
+        return BadInput;
+    }
     for (const long long k : *indices) {
         if (!fractionInRange("pin", o, *id, k)) {
             return BadInput;

@@ -91,6 +91,10 @@ std::optional<Vec2> parsePoint2(const std::string& text) {
 }
 
 std::optional<double> parseNumber(const std::string& text) {
+    // Decimal only: std::stod also reads hexadecimal (0x10 as 16), which the whole-number options refuse.
+    if (text.find_first_of("xX") != std::string::npos) {
+        return std::nullopt;
+    }
     try {
         std::size_t used = 0;
         const double v = std::stod(text, &used);

@@ -172,6 +172,8 @@ private Q_SLOTS:
             {{"--stroke", "0,0 1e7,0"}, 2, "beyond"},
             {{"--stroke", "0,0 1000,0", "--radius", "1e-5"}, 2, "more than the 10000000"},
             {{"--stroke", "0,0 1,0", "--radius", "1e-300"}, 2, "would have 2e+300 spheres"},
+            {{"--stroke", "0,0 1,0", "--radius", "0x10"}, 2, "--radius"},
+            {{"--stroke", "0,0 1,0", "--closed"}, 1, "too short to close"},
             {{"--stroke", "0,0 5,0", "--radius", "-1"}, 2, "--radius"},
             {{"--stroke", "0,0 0.2,0"}, 1, "too short"},
             {{}, 2, "--stroke and -o are required"},

@@ -504,6 +504,16 @@ void TestDrag::cliPin() {
     run = runCli({QStringLiteral("pin"), out, QStringLiteral("--object"), QStringLiteral("dragged"),
                   QStringLiteral("--fraction"), QStringLiteral("1,"), QStringLiteral("-o"), out});
     QCOMPARE(run.code, 2);
+    // A fixture never moves: pinning it is refused (it said "1 pinned point(s)" and wrote a key the loader
+    // then dropped).
+    Scene withRail = twoRopes();
+    withRail.objects.push_back(test::fixtureObject("rail", test::rail(2.0, 0.3)));
+    QCOMPARE(QString::fromStdString(saveScene(withRail, in.toStdString())), QString());
+    run = runCli({QStringLiteral("pin"), in, QStringLiteral("--object"), QStringLiteral("rail"),
+                  QStringLiteral("--fraction"), QStringLiteral("0"), QStringLiteral("-o"), out});
+    QCOMPARE(run.code, 2);
+    QVERIFY2(run.err.contains("it never moves"), run.err.constData());
+    QCOMPARE(test::readTextFile(out).toUtf8(), kept);
 }
 
 void TestDrag::ropeEndOverOrUnderARail_data() {
