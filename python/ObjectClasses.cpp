@@ -72,9 +72,13 @@ void setPoints(const ObjectHandle& h, const Points& array, const char* what) {
         throw FormatError(std::string("a ") + fixtureKindName(o.fixture().kind) +
                           " is placed by its own values, not by points");
     }
-    if (points.size() < (o.isRope() ? 1u : 3u)) {
-        throw FormatError(std::string(what) +
-                          (o.isRope() ? " needs at least one point" : " needs at least three"));
+    // As the loader counts them, so that save() never writes a file load() refuses.
+    const std::size_t least = o.isRope() ? (o.rope().closed ? 3u : 2u) : 3u;
+    if (points.size() < least) {
+        throw FormatError(std::string(what) + " needs at least " + std::to_string(least) +
+                          (o.isRope()
+                               ? (o.rope().closed ? " points (a closed rope)" : " points (an open rope)")
+                               : " vertices"));
     }
     if (o.isCloth()) {
         for (const Face& f : o.cloth().faces) {

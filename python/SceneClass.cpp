@@ -4,6 +4,7 @@
 #include "Bindings.h"
 #include "export/Exporter.h"
 #include "io/SceneFormat.h"
+#include "io/Text.h"
 #include "knot/Codes.h"
 #include "report/JsonReports.h"
 
@@ -20,12 +21,39 @@ struct PyScene {
     SceneRef handle;
 };
 
+/// The first coordinate written through a NumPy view (which no setter sees) that the loader would refuse:
+/// one that is not finite or lies beyond the scene's span. Checked as the first step of every operation and
+/// every read of the whole scene: 1e308 written there crashed the interpreter in layers(), and a NaN made
+/// to_json() write `nan`.
+void checkPoints(const Scene& scene) {
+    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+        const SceneObject& o = scene.objects[k];
+        if (o.isFixed()) {
+            continue;
+        }
+        const auto& points = o.points();
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            for (int c = 0; c < 3; ++c) {
+                const double x = points[i][c];
+                if (!std::isfinite(x) || std::abs(x) > maxSceneCoordinate) {
+                    throw FormatError("objects[" + std::to_string(k) + "]." +
+                                      (o.isRope() ? "points" : "vertices") + "[" + std::to_string(i) + "][" +
+                                      std::to_string(c) + "]: expected a finite coordinate within " +
+                                      formatNumber(maxSceneCoordinate) + " of the origin, got " +
+                                      formatNumber(x) + "; nothing was done");
+                }
+            }
+        }
+    }
+}
+
 /// Run `operation` on a copy of the scene with the GIL released and the scene locked, then take the copy
 /// back as the scene (SceneHandle::adopt) unless the operation says no (returns false).
 template <class Operation>
 void changeScene(SceneHandle& h, Operation operation) {
     py::gil_scoped_release release;
     std::lock_guard lock(h.mutex);
+    checkPoints(h.scene);
     Scene copy = h.scene.clone();
     if (operation(copy)) {
         h.adopt(std::move(copy));
@@ -37,6 +65,7 @@ template <class F>
 auto readScene(SceneHandle& h, F f) {
     py::gil_scoped_release release;
     std::lock_guard lock(h.mutex);
+    checkPoints(h.scene);
     return f(static_cast<const Scene&>(h.scene));
 }
 

@@ -338,3 +338,32 @@ def test_settle_sleeps_at_rest_and_stops_at_its_time_limit():
     assert falling.to_json() == lifted
     with pytest.raises(overunder.FormatError):
         falling.settle(time_limit=0)
+
+
+def test_points_written_through_a_view_are_checked_before_each_operation():
+    # Issue 34, item 4: 1e308 written through the NumPy view crashed the interpreter in layers() and swap();
+    # a NaN made to_json() write `nan`. Every operation checks the points first and raises FormatError.
+    for bad in (1e308, float("nan"), float("inf")):
+        scene = overunder.load(EXAMPLES / "trefoil.ovu")
+        before = scene.objects[0].points.copy()
+        scene.objects[0].points[5, 2] = bad
+        for operation in (scene.layers, scene.to_json, scene.identify, scene.settle,
+                          lambda: scene.swap(-3.88, -2.17)):
+            with pytest.raises(overunder.FormatError, match=r"objects\[0\]\.points\[5\]\[2\]"):
+                operation()
+        scene.objects[0].points[5, 2] = before[5, 2]
+        assert np.array_equal(scene.objects[0].points, before)
+        json.loads(scene.to_json())  # whole again
+
+
+def test_a_rope_keeps_the_points_the_loader_needs(tmp_path):
+    # Issue 34, item 4: the setter took a one-point open rope, and save() then wrote a file load() refused.
+    scene = overunder.load(EXAMPLES / "overhand.ovu")
+    rope = scene.objects[0]
+    with pytest.raises(overunder.FormatError, match="at least 2 points"):
+        rope.points = rope.points[:1].copy()
+    closed = overunder.load(EXAMPLES / "trefoil.ovu").objects[0]
+    with pytest.raises(overunder.FormatError, match="at least 3 points"):
+        closed.points = closed.points[:2].copy()
+    scene.save(tmp_path / "kept.ovu")
+    overunder.load(tmp_path / "kept.ovu")
