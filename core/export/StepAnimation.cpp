@@ -36,6 +36,11 @@ protected:
         const int height = std::clamp(
             int(std::lround(detail::stepPictureHeight(sheet, width - 2.0 * margin, band) + 2.0 * margin)), 16,
             std::min(4 * width, 65535));
+        // The steps' pictures are held while the moves between them are painted one at a time.
+        if (!detail::picturesFit(sheet.steps.size() + 1, width, height, error_)) {
+            error_ = file.string() + ": " + error_;
+            return false;
+        }
         const QRectF box(margin, margin, width - 2.0 * margin, height - 2.0 * margin);
         const auto paint = [&](const detail::StepPicture& picture) {
             QImage image(width, height, QImage::Format_RGB32);

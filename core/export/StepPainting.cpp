@@ -369,6 +369,21 @@ Sheet prepareSheet(const Scene& scene, const StepSheetOptions& options) {
     return sheet;
 }
 
+bool picturesFit(std::size_t pictures, int width, int height, std::string& error) {
+    const double bytes = double(pictures) * double(width) * double(height) * 4.0;
+    if (bytes <= pictureMemoryLimit) {
+        return true;
+    }
+    const auto gb = [](double b) {
+        const double tenths = std::round(b / 1e8);
+        return std::to_string(int(tenths / 10)) + "." + std::to_string(int(std::fmod(tenths, 10.0)));
+    };
+    error = std::to_string(pictures) + " picture(s) of " + std::to_string(width) + " × " +
+            std::to_string(height) + " pixels would hold about " + gb(bytes) + " GB at once, more than the " +
+            gb(pictureMemoryLimit) + " GB an export may: a smaller width";
+    return false;
+}
+
 double textBandHeight(const Sheet& sheet, const StepText& text, double width) {
     const QFontMetricsF title(textFont(text.title, true)), caption(textFont(text.caption, false));
     double tallest = 0.0;

@@ -69,6 +69,14 @@ struct StepText {
     double caption = 16.0;
 };
 
+/// The most memory the pictures of one export may hold at once, in bytes (RGB32: 4 bytes a pixel).
+inline constexpr double pictureMemoryLimit = 1024.0 * 1024.0 * 1024.0;
+
+/// Whether `pictures` images of `width` × `height` pixels held at once fit pictureMemoryLimit; otherwise
+/// `error` says what they would take, checked before any is made (a GIF of 40 steps 20,000 pixels wide
+/// grew past 9.7 GB and then failed on a picture of 0 × 0).
+bool picturesFit(std::size_t pictures, int width, int height, std::string& error);
+
 /// The height the step number and the longest caption of the sheet take over the drawing in a box `width`
 /// wide (the same for every step, so that every drawing has one scale).
 double textBandHeight(const Sheet& sheet, const StepText& text, double width);

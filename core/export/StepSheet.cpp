@@ -111,6 +111,10 @@ protected:
         const int height = std::clamp(
             int(std::lround(detail::stepPictureHeight(sheet, width - 2.0 * margin, band) + 2.0 * margin)), 16,
             4 * width);
+        if (png_ && !detail::picturesFit(1, width, height, error_)) {
+            error_ = base.string() + ": " + error_;
+            return false;
+        }
         for (std::size_t i = 0; i < sheet.steps.size(); ++i) {
             // A base name without a suffix takes the format's ("steps" gives "steps-01.png").
             std::filesystem::path named = base;

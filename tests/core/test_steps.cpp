@@ -786,6 +786,15 @@ private Q_SLOTS:
         QCOMPARE(code, 2);
         std::tie(code, message) = run({"steps", scene, "--format", "gif", "--grid", "2x2", "-o", out});
         QCOMPARE(code, 2);
+        // Issue 34, item 11: pictures too large to hold are refused before any is made (a GIF 20,000
+        // pixels wide grew past 9.7 GB, then failed on a frame of 0 × 0), saying which limit.
+        for (const char* format : {"gif", "png"}) {
+            std::tie(code, message) = run({"steps", scene, "--format", format, "--width", "20000", "-o",
+                                           dir.filePath(QString("big.") + format)});
+            QCOMPARE(code, 1);
+            QVERIFY2(message.contains("pixels would hold about") && message.contains("a smaller width"),
+                     qPrintable(message));
+        }
         QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty()); // nothing written
         for (const char* format : {"gif", "html"}) {
             std::tie(code, message) = run({"steps", QString(OVERUNDER_EXAMPLES_DIR) + "/trefoil.ovu",
