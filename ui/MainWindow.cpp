@@ -715,6 +715,8 @@ void MainWindow::showError(const QString& message) {
     if (errorDialogs_) {
         // Window-modal but not blocking: the event loop (and the tests) go on.
         auto* box = new QMessageBox(QMessageBox::Warning, tr("Overunder"), message, QMessageBox::Ok, this);
+        // Plain text: the message quotes the file, and a file's <h1> or <img> must be shown, not drawn.
+        box->setTextFormat(Qt::PlainText);
         box->setAttribute(Qt::WA_DeleteOnClose);
         box->open();
     }

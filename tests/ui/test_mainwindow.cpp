@@ -35,6 +35,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
@@ -892,6 +893,26 @@ private Q_SLOTS:
         openAndWait(dir.filePath("missing.ovu"));
         QCOMPARE(errors.count(), 2);
         QVERIFY(window_->document()->scene() == before);
+    }
+
+    void errorDialogsShowTheFileAsText() {
+        // Issue 34, item 12: a message quoting the file is shown as plain text (an <h1> in a colour value was
+        // drawn as a heading, and the message lost the value).
+        QTemporaryDir dir;
+        const QString bad = dir.filePath("markup.ovu");
+        QFile file(bad);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"format": "overunder-scene", "version": 1, "objects": [{"kind": "rope", "id": "r",
+                       "color": "<h1>big</h1>", "radius": 1, "points": [[0, 0, 1], [1, 0, 1]]}]})");
+        file.close();
+        window_->setErrorDialogsEnabled(true);
+        openAndWait(bad);
+        window_->setErrorDialogsEnabled(false);
+        const auto boxes = window_->findChildren<QMessageBox*>();
+        QCOMPARE(boxes.size(), qsizetype(1));
+        QCOMPARE(boxes.front()->textFormat(), Qt::PlainText);
+        QVERIFY2(boxes.front()->text().contains("<h1>big</h1>"), qPrintable(boxes.front()->text()));
+        boxes.front()->close();
     }
 
     void viewDrawsTheScene() {
