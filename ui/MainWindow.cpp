@@ -46,6 +46,18 @@ namespace ou::ui {
 namespace {
 
 const char* const sceneFilter = QT_TRANSLATE_NOOP("ou", "Overunder scenes (*.ovu);;All files (*)");
+
+/// The file a scene is saved as, asked for: a name typed without a suffix takes `.ovu` (the dialog asks
+/// before replacing that file), so that File ▸ Open lists it. Empty when cancelled.
+QString askSceneFile(QWidget* parent, const QString& title, const QString& start) {
+    QFileDialog dialog(parent, title, start, QObject::tr(sceneFilter));
+    dialog.setAcceptMode(QFileDialog::AcceptSave);
+    dialog.setDefaultSuffix(QStringLiteral("ovu"));
+    if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) {
+        return {};
+    }
+    return dialog.selectedFiles().front();
+}
 constexpr int maxRecentFiles = 8;
 /// How long the view takes to show a settle's result moving into place, in milliseconds.
 constexpr int settleShownMs = 200;
@@ -157,8 +169,7 @@ void MainWindow::createActions() {
     QAction* saveAction = file->addAction(tr("&Save"), this, &MainWindow::save);
     saveAction->setShortcut(QKeySequence::Save);
     QAction* saveAsAction = file->addAction(tr("Save &As…"), this, [this] {
-        const QString path =
-            QFileDialog::getSaveFileName(this, tr("Save scene as"), document_->filePath(), tr(sceneFilter));
+        const QString path = askSceneFile(this, tr("Save scene as"), document_->filePath());
         if (!path.isEmpty()) {
             saveAs(path);
         }
@@ -689,7 +700,7 @@ void MainWindow::load(const QString& path, bool asCopy) {
 
 bool MainWindow::save() {
     if (document_->filePath().isEmpty()) {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save scene"), {}, tr(sceneFilter));
+        const QString path = askSceneFile(this, tr("Save scene"), {});
         return !path.isEmpty() && saveAs(path);
     }
     return saveAs(document_->filePath());

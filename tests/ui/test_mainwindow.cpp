@@ -24,10 +24,12 @@
 #include "knot/KnotLayout.h"
 #include "swap/LayerSwap.h"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QImageReader>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -44,6 +46,7 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QToolBar>
 #include <QTreeView>
 #include <QtTest>
@@ -893,6 +896,36 @@ private Q_SLOTS:
         openAndWait(dir.filePath("missing.ovu"));
         QCOMPARE(errors.count(), 2);
         QVERIFY(window_->document()->scene() == before);
+    }
+
+    void saveAsAddsTheSceneSuffix() {
+        // Issue 34, item 6: File ▸ Save As with a name typed without ".ovu" writes NAME.ovu, which File ▸
+        // Open lists (it wrote NAME, which the *.ovu filter hides).
+        openAndWait(trefoil);
+        QTemporaryDir dir;
+        QAction* saveAs = nullptr;
+        for (QAction* a : window_->findChildren<QAction*>()) {
+            if (a->text() == QStringLiteral("Save &As…")) {
+                saveAs = a;
+            }
+        }
+        QVERIFY(saveAs);
+        bool typed = false;
+        QTimer poll;
+        connect(&poll, &QTimer::timeout, this, [&] {
+            if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                poll.stop();
+                dialog->selectFile(dir.filePath("typed"));
+                static_cast<QDialog*>(dialog)->accept(); // QFileDialog::accept, which adds the suffix
+                typed = true;
+            }
+        });
+        poll.start(20);
+        saveAs->trigger();
+        QVERIFY(typed);
+        QVERIFY(QFile::exists(dir.filePath("typed.ovu")));
+        QVERIFY(!QFile::exists(dir.filePath("typed")));
+        QVERIFY(window_->document()->filePath().endsWith("typed.ovu"));
     }
 
     void errorDialogsShowTheFileAsText() {
