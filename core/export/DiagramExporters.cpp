@@ -262,13 +262,14 @@ std::unique_ptr<DiagramExporter> createDiagramExporter(const std::string& name) 
         return std::make_unique<TextExporter>("tikz", "TikZ picture for LaTeX (*.tikz *.tex)", "tikz");
     }
     if (name == "pd") {
-        return std::make_unique<TextExporter>("pd", "PD code (*.txt)", "txt");
+        // Each code its own suffix (all three were .txt, and one export replaced another's file).
+        return std::make_unique<TextExporter>("pd", "PD code (*.pd *.txt)", "pd");
     }
     if (name == "gauss") {
-        return std::make_unique<TextExporter>("gauss", "Gauss code (*.txt)", "txt");
+        return std::make_unique<TextExporter>("gauss", "Gauss code (*.gauss *.txt)", "gauss");
     }
     if (name == "dt") {
-        return std::make_unique<TextExporter>("dt", "DT code (*.txt)", "txt");
+        return std::make_unique<TextExporter>("dt", "DT code (*.dt *.txt)", "dt");
     }
     if (name == "obj") {
         return std::make_unique<TextExporter>("obj", "Wavefront OBJ of tubes and cloth (*.obj)", "obj");

@@ -716,7 +716,12 @@ private Q_SLOTS:
         ExportDiagramDialog dialog(window_->defaultExportPath("svg"));
         QVERIFY(dialog.fileField()->path().endsWith("/trefoil.svg"));
         dialog.formatBox()->setCurrentIndex(dialog.formatBox()->findData("pd"));
-        QVERIFY(dialog.fileField()->path().endsWith("/trefoil.txt"));
+        QVERIFY(dialog.fileField()->path().endsWith("/trefoil.pd"));
+        dialog.formatBox()->setCurrentIndex(dialog.formatBox()->findData("gauss"));
+        QVERIFY(dialog.fileField()->path().endsWith("/trefoil.gauss"));
+        dialog.formatBox()->setCurrentIndex(dialog.formatBox()->findData("dt"));
+        QVERIFY(dialog.fileField()->path().endsWith("/trefoil.dt"));
+        dialog.formatBox()->setCurrentIndex(dialog.formatBox()->findData("pd"));
         QVERIFY(!dialog.findChild<QCheckBox*>()->isEnabled());
         QCOMPARE(dialog.choice().format, std::string("pd"));
         dialog.formatBox()->setCurrentIndex(dialog.formatBox()->findData("tikz"));
