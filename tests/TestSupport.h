@@ -30,6 +30,12 @@ inline QString readTextFile(const QString& path) {
     return QString::fromUtf8(f.readAll());
 }
 
+/// Write `text` to the file at `path` (replacing it); false when it cannot be written whole.
+inline bool writeTextFile(const QString& path, const QByteArray& text) {
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(text) == text.size();
+}
+
 /// The golden file `name` under tests/data/`folder`.
 inline QString goldenPath(const QString& folder, const QString& name) {
     return QStringLiteral(OVERUNDER_TEST_DATA_DIR "/") + folder + "/" + name;

@@ -880,11 +880,8 @@ private Q_SLOTS:
 
         QTemporaryDir dir;
         const QString bad = dir.filePath("broken.ovu");
-        QFile file(bad);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write(R"({"format": "overunder-scene", "version": 1, "objects": [{"kind": "rope", "id": "r",
-                       "radius": -1, "points": [[0, 0, 0], [1, 0, 0]]}]})");
-        file.close();
+        QVERIFY(test::writeTextFile(bad, R"({"format": "overunder-scene", "version": 1, "objects": [
+            {"kind": "rope", "id": "r", "radius": -1, "points": [[0, 0, 0], [1, 0, 0]]}]})"));
         const std::string expected = loadScene(bad.toStdString()).error;
         QVERIFY(!expected.empty());
 
@@ -938,11 +935,8 @@ private Q_SLOTS:
         // drawn as a heading, and the message lost the value).
         QTemporaryDir dir;
         const QString bad = dir.filePath("markup.ovu");
-        QFile file(bad);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write(R"({"format": "overunder-scene", "version": 1, "objects": [{"kind": "rope", "id": "r",
-                       "color": "<h1>big</h1>", "radius": 1, "points": [[0, 0, 1], [1, 0, 1]]}]})");
-        file.close();
+        QVERIFY(test::writeTextFile(bad, R"({"format": "overunder-scene", "version": 1, "objects": [
+            {"kind": "rope", "id": "r", "color": "<h1>big</h1>", "radius": 1, "points": [[0, 0, 1], [1, 0, 1]]}]})"));
         window_->setErrorDialogsEnabled(true);
         openAndWait(bad);
         window_->setErrorDialogsEnabled(false);
