@@ -95,6 +95,10 @@ std::optional<std::size_t> objectOrReport(const std::string& command, const Scen
 bool fractionInRange(const std::string& command, const SceneObject& object, const std::string& id,
                      long long k);
 
+/// The --time-limit of a long operation (new, settle, swap, drag, draw) when none is given, in seconds: it
+/// bounds all the operation does, its settle too.
+inline constexpr double defaultTimeLimitSeconds = 60.0;
+
 /// `--name SECONDS`, a positive number, into `seconds` when given (--time-limit).
 bool secondsOption(const std::string& command, const Args& args, const char* name, double& seconds);
 

@@ -39,7 +39,7 @@ int runDrag(const Args& args) {
                           " scene units a scene may span");
         return BadInput;
     }
-    double timeLimit = 60.0;
+    double timeLimit = defaultTimeLimitSeconds;
     if (!secondsOption("drag", args, "time-limit", timeLimit)) {
         return BadInput;
     }

@@ -63,7 +63,7 @@ int runDraw(const Args& args) {
     for (std::size_t i = 1; i < stroke->size(); ++i) {
         length += ((*stroke)[i] - (*stroke)[i - 1]).norm();
     }
-    double timeLimit = 60.0;
+    double timeLimit = defaultTimeLimitSeconds;
     if (!secondsOption("draw", args, "time-limit", timeLimit)) {
         return BadInput;
     }

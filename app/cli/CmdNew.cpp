@@ -42,7 +42,7 @@ int runNew(const Args& args) {
     if (!positiveOption("new", args, "radius", options.radius, maxSceneCoordinate)) {
         return BadInput;
     }
-    double timeLimit = 60.0;
+    double timeLimit = defaultTimeLimitSeconds;
     if (!secondsOption("new", args, "time-limit", timeLimit)) {
         return BadInput;
     }

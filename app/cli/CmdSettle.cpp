@@ -32,7 +32,7 @@ int runSettle(const Args& args) {
     if (!positiveOption("settle", args, "tolerance", options.tolerance)) {
         return BadInput;
     }
-    double timeLimit = 60.0;
+    double timeLimit = defaultTimeLimitSeconds;
     if (!secondsOption("settle", args, "time-limit", timeLimit)) {
         return BadInput;
     }

@@ -54,7 +54,7 @@ int runSwap(const Args& args) {
     }
     // --time-limit bounds the whole swap, its settle too (60 s by default); the search alone stops after 2 s
     // unless the limit is shorter.
-    double timeLimit = 60.0;
+    double timeLimit = defaultTimeLimitSeconds;
     if (!secondsOption("swap", args, "time-limit", timeLimit)) {
         return BadInput;
     }
