@@ -1239,11 +1239,10 @@ void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, co
         if (upperMoves && !pointAbove) {
             continue;
         }
-        const double wp = upperMoves && !pointAbove ? 0.0 : s.invMass[p];
+        const double wp = s.invMass[p];
         const std::array<double, 3> wf =
-            upperMoves && pointAbove
-                ? std::array<double, 3>{0.0, 0.0, 0.0}
-                : std::array<double, 3>{s.invMass[F[0]], s.invMass[F[1]], s.invMass[F[2]]};
+            upperMoves ? std::array<double, 3>{0.0, 0.0, 0.0}
+                       : std::array<double, 3>{s.invMass[F[0]], s.invMass[F[1]], s.invMass[F[2]]};
         const double w =
             wp + bary[0] * bary[0] * wf[0] + bary[1] * bary[1] * wf[1] + bary[2] * bary[2] * wf[2];
         if (!(w > 0)) {
