@@ -4,7 +4,6 @@
 #include "Bindings.h"
 #include "export/Exporter.h"
 #include "io/SceneFormat.h"
-#include "io/Text.h"
 #include "knot/Codes.h"
 #include "report/JsonReports.h"
 
@@ -21,29 +20,12 @@ struct PyScene {
     SceneRef handle;
 };
 
-/// The first coordinate written through a NumPy view (which no setter sees) that the loader would refuse:
-/// one that is not finite or lies beyond the scene's span. Checked as the first step of every operation and
-/// every read of the whole scene: 1e308 written there crashed the interpreter in layers(), and a NaN made
-/// to_json() write `nan`.
+/// The scene's points as the loader would take them, or FormatError: points written through a NumPy view
+/// reach no setter (1e308 there crashed the interpreter in layers(), and a NaN made to_json() write `nan`).
+/// Checked as the first step of every operation and every read of the whole scene.
 void checkPoints(const Scene& scene) {
-    for (std::size_t k = 0; k < scene.objects.size(); ++k) {
-        const SceneObject& o = scene.objects[k];
-        if (o.isFixed()) {
-            continue;
-        }
-        const auto& points = o.points();
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            for (int c = 0; c < 3; ++c) {
-                const double x = points[i][c];
-                if (!std::isfinite(x) || std::abs(x) > maxSceneCoordinate) {
-                    throw FormatError("objects[" + std::to_string(k) + "]." +
-                                      (o.isRope() ? "points" : "vertices") + "[" + std::to_string(i) + "][" +
-                                      std::to_string(c) + "]: expected a finite coordinate within " +
-                                      formatNumber(maxSceneCoordinate) + " of the origin, got " +
-                                      formatNumber(x) + "; nothing was done");
-                }
-            }
-        }
+    if (const std::string problem = coordinateProblem(scene); !problem.empty()) {
+        throw FormatError(problem + "; nothing was done");
     }
 }
 

@@ -935,16 +935,32 @@ std::string serializeScene(const Scene& scene) {
     return out;
 }
 
-std::string saveScene(const Scene& scene, const std::filesystem::path& file) {
-    // Never a file the loader would refuse.
+std::string coordinateProblem(const Scene& scene) {
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
-        for (const Vec3& p : scene.objects[k].points()) {
-            if (!p.allFinite() || p.cwiseAbs().maxCoeff() > maxSceneCoordinate) {
-                return file.string() + ": not saved: objects[" + std::to_string(k) +
-                       "] has a point that is not finite or lies beyond " + formatNumber(maxSceneCoordinate) +
-                       " scene units";
+        const SceneObject& o = scene.objects[k];
+        const auto& points = o.points();
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            for (int c = 0; c < 3; ++c) {
+                const double x = points[i][c];
+                if (!std::isfinite(x) || std::abs(x) > maxSceneCoordinate) {
+                    return "objects[" + std::to_string(k) + "]." +
+                           (o.isRope()    ? "points"
+                            : o.isCloth() ? "vertices"
+                                          : "placing points") +
+                           "[" + std::to_string(i) + "][" + std::to_string(c) + "]: " + formatNumber(x) +
+                           " is not a finite coordinate within " + formatNumber(maxSceneCoordinate) +
+                           " scene units of the origin";
+                }
             }
         }
+    }
+    return {};
+}
+
+std::string saveScene(const Scene& scene, const std::filesystem::path& file) {
+    // Never a file the loader would refuse.
+    if (const std::string problem = coordinateProblem(scene); !problem.empty()) {
+        return file.string() + ": not saved: " + problem;
     }
     // A device, a FIFO or anything else that is not a regular file is written to directly: the save through
     // a temporary file and a rename would replace it by a regular file (-o /dev/null as root).

@@ -38,6 +38,12 @@ struct SceneLoadResult {
 /// refuses such a file and saveScene never writes one.
 constexpr double maxSceneCoordinate = 1e6;
 
+/// The first coordinate of the scene's points that the loader would refuse (not finite, or beyond
+/// maxSceneCoordinate), named by its JSON path ("objects[0].points[5][2]: ..."); empty when there is none.
+/// What saveScene refuses to write, and what the Python module checks before each operation (points written
+/// through a NumPy view reach no setter).
+std::string coordinateProblem(const Scene& scene);
+
 /// A colour as the format writes it: "#rrggbb".
 bool isSceneColor(const std::string& text);
 
