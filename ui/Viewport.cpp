@@ -106,16 +106,25 @@ void Viewport::setTool(Tool* tool) {
     update();
 }
 
-void Viewport::setStepPreview(const std::optional<std::vector<SceneObject>>& objects) {
+bool Viewport::replaceOverlay(std::optional<Scene>& overlay,
+                              const std::optional<std::vector<SceneObject>>& objects) {
     if (objects) {
-        Scene preview;
-        preview.objects = *objects;
-        stepPreview_ = std::move(preview);
-    } else if (!stepPreview_) {
+        Scene shown;
+        shown.objects = *objects;
+        overlay = std::move(shown);
+        return true;
+    }
+    if (!overlay) {
+        return false;
+    }
+    overlay.reset();
+    drawn_ = &document_->scene().objects; // what was drawn is gone; the next frame draws the scene
+    return true;
+}
+
+void Viewport::setStepPreview(const std::optional<std::vector<SceneObject>>& objects) {
+    if (!replaceOverlay(stepPreview_, objects)) {
         return;
-    } else {
-        stepPreview_.reset();
-        drawn_ = &document_->scene().objects; // what was drawn is gone; the next frame draws the scene
     }
     sceneDirty_ = true;
     update();
@@ -127,15 +136,8 @@ const Scene& Viewport::shownScene() const {
 
 void Viewport::setInterim(const std::optional<std::vector<SceneObject>>& objects) {
     easing_ = false;
-    if (objects) {
-        Scene interim;
-        interim.objects = *objects;
-        transient_ = std::move(interim);
-    } else if (!transient_) {
+    if (!replaceOverlay(transient_, objects)) {
         return;
-    } else {
-        transient_.reset();
-        drawn_ = &document_->scene().objects;
     }
     sceneDirty_ = true;
     update();

@@ -97,6 +97,10 @@ public:
     ViewInput inputAtCursor() const { return inputAt(lastPosition_, Qt::NoModifier); }
 
 private:
+    /// Put `objects` in `overlay` (the step preview or the interim) as a scene of their own, or clear it;
+    /// false when there was nothing to clear.
+    bool replaceOverlay(std::optional<Scene>& overlay,
+                        const std::optional<std::vector<SceneObject>>& objects);
     ViewInput inputAt(QPointF position, Qt::KeyboardModifiers modifiers) const;
     void updateHover(QPointF position);
     void sceneChanged();
