@@ -2,6 +2,7 @@
 # app, overunder.
 add_executable(overunder-cli
     cli/Checks.cpp
+    cli/CmdAdd.cpp
     cli/CmdCheck.cpp
     cli/CmdDrag.cpp
     cli/CmdDraw.cpp
@@ -10,6 +11,7 @@ add_executable(overunder-cli
     cli/CmdIdentify.cpp
     cli/CmdInfo.cpp
     cli/CmdLayers.cpp
+    cli/CmdLead.cpp
     cli/CmdNew.cpp
     cli/CmdPin.cpp
     cli/CmdSettle.cpp

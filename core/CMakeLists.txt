@@ -5,6 +5,7 @@ add_library(overunder_core STATIC
     check/SceneCheck.cpp check/SceneCheck.h
     drag/DrawRope.cpp drag/DrawRope.h
     drag/LayerDrag.cpp drag/LayerDrag.h
+    drag/Lead.cpp drag/Lead.h
     export/Bands.cpp export/Bands.h
     export/DiagramExporters.cpp export/Exporter.h
     export/GifWriter.cpp export/GifWriter.h

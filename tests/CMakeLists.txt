@@ -43,6 +43,7 @@ set(OVERUNDER_CORE_TESTS
     test_gif_writer
     test_knot
     test_layers
+    test_lead
     test_mesh_import
     test_new_knot
     test_orthogonal_drawing

@@ -3,6 +3,9 @@
 
 #include "Cli.h"
 
+#include <cmath>
+#include <sstream>
+
 namespace ou::cli {
 
 bool oneSceneFile(const std::string& command, const Args& args) {
@@ -90,6 +93,32 @@ std::optional<knot::NameConvention> conventionOption(const std::string& command,
         error(command, "--convention is knotatlas or knotinfo, not '" + name + "'");
     }
     return convention;
+}
+
+std::optional<std::vector<Vec3>> parseStroke(const std::string& text, std::size_t minPoints,
+                                             std::string& problem) {
+    std::vector<Vec3> points;
+    std::stringstream in(text);
+    std::string item;
+    while (in >> item) {
+        const auto p = parsePoint2(item);
+        if (!p) {
+            problem = "point " + std::to_string(points.size() + 1) + " '" + item + "' is not X,Y";
+            return std::nullopt;
+        }
+        if (std::abs(p->x()) > maxSceneCoordinate || std::abs(p->y()) > maxSceneCoordinate) {
+            problem = "point " + std::to_string(points.size() + 1) + " '" + item + "' lies beyond " +
+                      std::to_string(int(maxSceneCoordinate)) + " scene units";
+            return std::nullopt;
+        }
+        points.emplace_back(p->x(), p->y(), 0.0);
+    }
+    if (points.size() < minPoints) {
+        problem = "needs at least " + std::to_string(minPoints) + (minPoints == 1 ? " point" : " points") +
+                  " \"X,Y X,Y ...\"";
+        return std::nullopt;
+    }
+    return points;
 }
 
 } // namespace ou::cli

@@ -13,31 +13,6 @@
 namespace ou::cli {
 namespace {
 
-/// "X,Y X,Y ..." (spaces between the points, a comma inside each) as ground points.
-std::optional<std::vector<Vec3>> parseStroke(const std::string& text, std::string& problem) {
-    std::vector<Vec3> points;
-    std::stringstream in(text);
-    std::string item;
-    while (in >> item) {
-        const auto p = parsePoint2(item);
-        if (!p) {
-            problem = "point " + std::to_string(points.size() + 1) + " '" + item + "' is not X,Y";
-            return std::nullopt;
-        }
-        if (std::abs(p->x()) > maxSceneCoordinate || std::abs(p->y()) > maxSceneCoordinate) {
-            problem = "point " + std::to_string(points.size() + 1) + " '" + item + "' lies beyond " +
-                      std::to_string(int(maxSceneCoordinate)) + " scene units";
-            return std::nullopt;
-        }
-        points.emplace_back(p->x(), p->y(), 0.0);
-    }
-    if (points.size() < 2) {
-        problem = "a stroke needs at least two points \"X,Y X,Y ...\"";
-        return std::nullopt;
-    }
-    return points;
-}
-
 int runDraw(const Args& args) {
     if (!oneSceneFile("draw", args)) {
         return BadInput;
@@ -48,7 +23,7 @@ int runDraw(const Args& args) {
         return BadInput;
     }
     std::string problem;
-    const auto stroke = parseStroke(*strokeText, problem);
+    const auto stroke = parseStroke(*strokeText, 2, problem);
     if (!stroke) {
         error("draw", "--stroke: " + problem);
         return BadInput;

@@ -11,27 +11,6 @@ namespace ou {
 
 namespace {
 
-/// Height of a cloth's top surface above the ground point p, or -inf when p is outside it.
-double clothTopAt(const Cloth& cloth, const Vec2& p) {
-    double best = -std::numeric_limits<double>::infinity();
-    for (const Face& f : cloth.faces) {
-        const Vec3& a = cloth.vertices[std::size_t(f[0])];
-        const Vec3& b = cloth.vertices[std::size_t(f[1])];
-        const Vec3& c = cloth.vertices[std::size_t(f[2])];
-        const double det = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
-        if (std::abs(det) < 1e-15) {
-            continue;
-        }
-        const double u = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / det;
-        const double v = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / det;
-        if (u < 0.0 || v < 0.0 || u + v > 1.0) {
-            continue;
-        }
-        best = std::max(best, a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z()) + 0.5 * cloth.thickness);
-    }
-    return best;
-}
-
 /// Round the corners of an evenly spaced flat stroke until no turn is sharper than a rope of this radius
 /// bends (k·r 0.45, inside the simulation's limit of 0.5), keeping it evenly spaced: a corner drawn sharp
 /// would be rounded by the settle anyway, and its short chord read as the rope stretching there.
@@ -68,6 +47,26 @@ std::vector<Vec3> roundCorners(std::vector<Vec3> points, bool closed, double rad
 double restingHeight(double z, double R, double r, double d) {
     const double reach = R + r;
     return d < reach ? z + std::sqrt(reach * reach - d * d) : -std::numeric_limits<double>::infinity();
+}
+
+double clothTopAt(const Cloth& cloth, const Vec2& p) {
+    double best = -std::numeric_limits<double>::infinity();
+    for (const Face& f : cloth.faces) {
+        const Vec3& a = cloth.vertices[std::size_t(f[0])];
+        const Vec3& b = cloth.vertices[std::size_t(f[1])];
+        const Vec3& c = cloth.vertices[std::size_t(f[2])];
+        const double det = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+        if (std::abs(det) < 1e-15) {
+            continue;
+        }
+        const double u = ((p.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (p.y() - a.y())) / det;
+        const double v = ((b.x() - a.x()) * (p.y() - a.y()) - (p.x() - a.x()) * (b.y() - a.y())) / det;
+        if (u < 0.0 || v < 0.0 || u + v > 1.0) {
+            continue;
+        }
+        best = std::max(best, a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z()) + 0.5 * cloth.thickness);
+    }
+    return best;
 }
 
 void smoothUpwards(std::vector<Vec3>& points, bool closed, int passes, const std::vector<bool>& mask) {

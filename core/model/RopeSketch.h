@@ -38,6 +38,9 @@ Rope sketchRope(const Scene& scene, const std::vector<Vec3>& stroke, const LayRo
 /// with a horizontal offset `d`; -infinity when they do not touch.
 double restingHeight(double z, double R, double r, double d);
 
+/// Height of a cloth's top surface above the ground point `p`, or -infinity where `p` lies outside it.
+double clothTopAt(const Cloth& cloth, const Vec2& p);
+
 /// Smooth a height profile without lowering it (what was raised stays raised, the ramps get gentler).
 /// Only points with `mask[i]` true change; an empty mask means all.
 void smoothUpwards(std::vector<Vec3>& points, bool closed, int passes, const std::vector<bool>& mask = {});

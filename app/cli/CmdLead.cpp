@@ -1,0 +1,176 @@
+// overunder-cli lead: lead a rope's end along a path, laying rope where it goes and passing over (or under)
+// what it meets, as the app's Lead tool does (the same code, drag/Lead), then settle.
+
+#include "Cli.h"
+#include "drag/Lead.h"
+#include "report/JsonReports.h"
+
+#include <iostream>
+#include <sstream>
+
+namespace ou::cli {
+namespace {
+
+/// "K" or "K1,K2,..." as crossing numbers from 1.
+std::optional<std::set<int>> parseCrossingNumbers(const std::string& text) {
+    std::set<int> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        const auto v = parseWhole(item);
+        if (!v || *v < 1 || *v > 1'000'000) {
+            return std::nullopt;
+        }
+        out.insert(int(*v));
+    }
+    if (out.empty() || text.back() == ',') {
+        return std::nullopt;
+    }
+    return out;
+}
+
+std::string lengthText(double length) {
+    std::ostringstream out;
+    out.precision(3);
+    out << length;
+    return out.str();
+}
+
+int runLead(const Args& args) {
+    if (!oneSceneFile("lead", args)) {
+        return BadInput;
+    }
+    if (!requireOptions("lead", args, {"object", "end", "path", "output"})) {
+        return BadInput;
+    }
+    const std::string id = *args.option("object"), endText = *args.option("end");
+    const std::string output = *args.option("output");
+    if (endText != "first" && endText != "last") {
+        error("lead", "--end is first or last, not '" + endText + "'");
+        return BadInput;
+    }
+    std::string problem;
+    const auto stroke = parseStroke(*args.option("path"), 1, problem);
+    if (!stroke) {
+        error("lead", "--path: " + problem);
+        return BadInput;
+    }
+    std::set<int> under;
+    if (const auto u = args.option("under")) {
+        const auto numbers = parseCrossingNumbers(*u);
+        if (!numbers) {
+            error("lead", "--under needs crossing numbers from 1, K or K1,K2,..., not '" + *u + "'");
+            return BadInput;
+        }
+        under = *numbers;
+    }
+    double timeLimit = defaultTimeLimitSeconds;
+    if (!secondsOption("lead", args, "time-limit", timeLimit)) {
+        return BadInput;
+    }
+    auto scene = loadOrReport("lead", args.positional[0]);
+    if (!scene) {
+        return BadInput;
+    }
+    const auto object = objectOrReport("lead", *scene, id, args.positional[0]);
+    if (!object) {
+        return BadInput;
+    }
+    const SceneObject& o = scene->objects[*object];
+    if (!o.isRope() || o.rope().closed) {
+        error("lead", "'" + id + "' is " +
+                          (o.isRope() ? std::string("a closed rope: it has no end to lead")
+                                      : std::string("not a rope: only a rope's end is led")));
+        return BadInput;
+    }
+    if (o.rope().points.size() < 3) {
+        error("lead", "'" + id + "' is too short to lead (fewer than three spheres)");
+        return BadInput;
+    }
+    std::vector<Vec2> path;
+    for (const Vec3& p : *stroke) {
+        path.emplace_back(p.x(), p.y());
+    }
+    const drag::RopeEnd end = endText == "first" ? drag::RopeEnd::First : drag::RopeEnd::Last;
+    const drag::LeadReport report =
+        drag::leadAlong(*scene, int(*object), end, path, under, physics::deadlineAfter(timeLimit));
+    if (report.ranOut) {
+        error("lead", "the rope is too short for the path: the end laid " + lengthText(report.laidLength) +
+                          " scene units and the standing part had no more to give (it stops at its first "
+                          "pinned point or where it crosses something); nothing was written");
+        return CannotDo;
+    }
+    if (report.settle.timedOut) {
+        error("lead", "the settle after the lead took longer than " + lengthText(timeLimit) +
+                          " s and was stopped; nothing was written (a longer --time-limit)");
+        return CannotDo;
+    }
+    if (!report.problems.empty()) {
+        error("lead", "the lead failed and nothing was written: the result would not be physically whole (" +
+                          report.problems.front() + ")");
+        return CannotDo;
+    }
+    for (const int k : under) {
+        if (k > int(report.crossings.size())) {
+            error("lead", "--under names crossing " + std::to_string(k) + " but the end made only " +
+                              std::to_string(report.crossings.size()) + "; nothing was written");
+            return CannotDo;
+        }
+    }
+    if (const int code = saveOrReport("lead", *scene, output); code != Success) {
+        return code;
+    }
+    if (args.flag("json")) {
+        nlohmann::json crossings = nlohmann::json::array();
+        for (const drag::LeadCrossing& c : report.crossings) {
+            nlohmann::json j = {{"number", c.number},
+                                {"with", c.object},
+                                {"over", !c.under},
+                                {"under", c.under},
+                                {"at", {c.at.x(), c.at.y()}}};
+            if (c.sphere >= 0) {
+                j["sphere"] = c.sphere;
+            }
+            crossings.push_back(j);
+        }
+        printJson({{"file", args.positional[0]},
+                   {"output", output},
+                   {"object", id},
+                   {"end", endText},
+                   {"laid", report.laidLength},
+                   {"crossings", crossings},
+                   {"settle", report::settleJson(report.settle)}});
+    } else {
+        int unders = 0;
+        for (const drag::LeadCrossing& c : report.crossings) {
+            unders += c.under ? 1 : 0;
+        }
+        std::cout << "led the " << endText << " end of " << id << " " << lengthText(report.laidLength)
+                  << " scene units, making " << report.crossings.size() << " crossing(s) ("
+                  << report.crossings.size() - std::size_t(unders) << " over, " << unders << " under), then "
+                  << (report.settle.converged ? "settled" : "reached the step limit") << " after "
+                  << report.settle.steps << " steps; wrote " << output << "\n";
+    }
+    return Success;
+}
+
+const Registrar leadCommand{
+    {"lead",
+     "Lead a rope's end along a path: the rope lies where the end has been, passing over what it meets (or "
+     "under the crossings named), then settle.",
+     "SCENE --object ID --end first|last --path \"X,Y X,Y ...\" [--under K[,K...]] [--time-limit S] -o OUT "
+     "[--json]",
+     {{"object", true, "id of the rope", "ID"},
+      {"end", true, "which end is led: first or last", "first|last"},
+      {"path", true, "waypoints the end goes through in the top view, spaces between them",
+       "\"X,Y X,Y ...\""},
+      {"under", true, "the crossings (counted along the path from 1) that go under; the rest go over",
+       "K[,K...]"},
+      {"time-limit", true, "stop a settle that takes longer than this, changing nothing (default 60)",
+       "SECONDS"},
+      {"output", true, "the result (also -o)", "OUT"},
+      {"json", false, "print the crossings made and the settle as JSON"}},
+     runLead}};
+
+} // namespace
+} // namespace ou::cli
