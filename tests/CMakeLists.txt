@@ -67,6 +67,7 @@ set(OVERUNDER_UI_TESTS
     test_mainwindow
     test_render
     test_steps_dock
+    test_tying
 )
 foreach(name ${OVERUNDER_UI_TESTS})
     overunder_add_test(${name} SOURCES ui/${name}.cpp LIBS overunder::ui)

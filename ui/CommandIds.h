@@ -11,6 +11,9 @@ enum CommandId {
     SetObjectColorId,
     SetRopeRadiusId,
     SetClothThicknessId,
+    SetFixtureRadiusId,
+    /// A post's height or a ring's tube.
+    SetFixtureExtentId,
     /// The moves of one drag fold into one entry.
     DragSceneId,
     /// Renaming one step (typing in its caption).

@@ -81,8 +81,13 @@ MainWindow::MainWindow(QWidget* parent)
     swapTool_ = new SwapTool(document_, runner, this);
     dragTool_ = new DragTool(document_, runner, this);
     drawRopeTool_ = new DrawRopeTool(document_, runner, this);
-    for (Tool* tool :
-         {static_cast<Tool*>(swapTool_), static_cast<Tool*>(dragTool_), static_cast<Tool*>(drawRopeTool_)}) {
+    leadTool_ = new LeadTool(document_, runner, this);
+    tools_ = {swapTool_, dragTool_, drawRopeTool_, leadTool_};
+    for (const FixtureKind kind : {FixtureKind::Post, FixtureKind::Rod, FixtureKind::Ring}) {
+        insertTools_[std::size_t(kind)] = new InsertFixtureTool(document_, kind, this);
+        tools_.push_back(insertTools_[std::size_t(kind)]);
+    }
+    for (Tool* tool : tools_) {
         connect(tool, &Tool::hintChanged, this, &MainWindow::updateToolStatus);
         connect(tool, &Tool::message, this,
                 [this](const QString& text) { statusBar()->showMessage(text, 6000); });
@@ -267,7 +272,19 @@ void MainWindow::createActions() {
     addTool(swapTool_, "S");
     addTool(dragTool_, "D");
     addTool(drawRopeTool_, "R");
+    addTool(leadTool_, "E");
     toolbar->addSeparator();
+
+    // Insert ▸ Post, Rail, Ring: tools of the view, checked in the one group with the others.
+    QMenu* insert = menuBar()->addMenu(tr("&Insert"));
+    for (InsertFixtureTool* tool : insertTools_) {
+        QAction* action = insert->addAction(tool->name());
+        action->setCheckable(true);
+        action->setData(QVariant::fromValue(static_cast<QObject*>(tool)));
+        action->setToolTip(tool->hint());
+        toolActions_->addAction(action);
+        connect(action, &QAction::triggered, this, [this, tool] { setTool(tool); });
+    }
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* top = view->addAction(tr("&Top"), viewport_, &Viewport::viewTop);
@@ -440,8 +457,7 @@ void MainWindow::createDocks() {
     // Any edit of the scene shows the scene again.
     connect(document_, &Document::structureChanged, steps_, &StepsDock::clearPreview);
     connect(document_, &Document::objectChanged, steps_, &StepsDock::clearPreview);
-    for (Tool* tool :
-         {static_cast<Tool*>(swapTool_), static_cast<Tool*>(dragTool_), static_cast<Tool*>(drawRopeTool_)}) {
+    for (Tool* tool : tools_) {
         connect(tool, &Tool::operationFinished, steps_, &StepsDock::operationFinished);
     }
 
@@ -552,6 +568,7 @@ void MainWindow::setUnder(bool under) {
     under_ = under;
     modeLabel_->setText(under ? tr("Mode: under") : tr("Mode: over"));
     dragTool_->setUnder(under);
+    leadTool_->setUnder(under);
 }
 
 void MainWindow::updateLayerLegend(int maxLayers) {

@@ -10,6 +10,7 @@
 
 #include <QMainWindow>
 #include <QMessageBox>
+#include <array>
 #include <functional>
 
 class QAction;
@@ -27,6 +28,8 @@ namespace ou::ui {
 class Autosave;
 class DragTool;
 class DrawRopeTool;
+class InsertFixtureTool;
+class LeadTool;
 class KnotStatus;
 class LayerMapOverlay;
 class LayerIndex;
@@ -69,6 +72,9 @@ public:
     SwapTool* swapTool() { return swapTool_; }
     DragTool* dragTool() { return dragTool_; }
     DrawRopeTool* drawRopeTool() { return drawRopeTool_; }
+    LeadTool* leadTool() { return leadTool_; }
+    /// Insert ▸ Post, Rail, Ring.
+    InsertFixtureTool* insertTool(FixtureKind kind) { return insertTools_[std::size_t(kind)]; }
     StepsDock* stepsDock() { return steps_; }
     QAction* pinAction() { return pinAction_; }
     /// File > Export Steps: the step sheet (PDF) or one PNG or SVG per step. Returns an empty string or the
@@ -158,6 +164,10 @@ private:
     SwapTool* swapTool_ = nullptr;
     DragTool* dragTool_ = nullptr;
     DrawRopeTool* drawRopeTool_ = nullptr;
+    LeadTool* leadTool_ = nullptr;
+    std::array<InsertFixtureTool*, 3> insertTools_{};
+    /// Every tool of the view.
+    std::vector<Tool*> tools_;
     Tool* tool_ = nullptr;
     BackgroundTask tasks_;
 

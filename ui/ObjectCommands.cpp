@@ -115,6 +115,37 @@ QUndoCommand* thicknessCommand(Document* document, std::size_t index, double thi
                 [&](SceneObject& o) { o.cloth().thickness = thickness; });
 }
 
+QUndoCommand* fixtureRadiusCommand(Document* document, std::size_t index, double radius) {
+    if (index >= document->scene().objects.size() || !document->scene().objects[index].isFixed() ||
+        !(radius > 0.0)) {
+        return nullptr;
+    }
+    const Fixture& f = document->scene().objects[index].fixture();
+    if (f.kind == FixtureKind::Ring && !(f.tube < radius)) {
+        return nullptr;
+    }
+    return edit(document, index, SetFixtureRadiusId,
+                QCoreApplication::translate("ou", "Radius of %1").arg(label(document, index)), true,
+                [&](SceneObject& o) { o.fixture().radius = radius; });
+}
+
+QUndoCommand* fixtureExtentCommand(Document* document, std::size_t index, double extent) {
+    if (index >= document->scene().objects.size() || !document->scene().objects[index].isFixed() ||
+        !(extent > 0.0)) {
+        return nullptr;
+    }
+    const Fixture& f = document->scene().objects[index].fixture();
+    if (f.kind == FixtureKind::Rod || (f.kind == FixtureKind::Ring && !(extent < f.radius))) {
+        return nullptr;
+    }
+    const bool post = f.kind == FixtureKind::Post;
+    return edit(document, index, SetFixtureExtentId,
+                (post ? QCoreApplication::translate("ou", "Height of %1")
+                      : QCoreApplication::translate("ou", "Tube of %1"))
+                    .arg(label(document, index)),
+                true, [&](SceneObject& o) { (post ? o.fixture().height : o.fixture().tube) = extent; });
+}
+
 RemoveObjects::RemoveObjects(Document* document, std::vector<std::size_t> indices)
     : document_(document), indices_(std::move(indices)) {
     std::sort(indices_.begin(), indices_.end());

@@ -43,6 +43,10 @@ QUndoCommand* activityCommand(Document* document, std::size_t index, bool active
 QUndoCommand* colorCommand(Document* document, std::size_t index, const std::string& color);
 QUndoCommand* radiusCommand(Document* document, std::size_t index, double radius);
 QUndoCommand* thicknessCommand(Document* document, std::size_t index, double thickness);
+/// A fixture's radius (a post's or rod's; a ring's, from its centre to its tube's, above its tube), and a
+/// post's height or a ring's tube (below its radius); nullptr for a size the format would refuse.
+QUndoCommand* fixtureRadiusCommand(Document* document, std::size_t index, double radius);
+QUndoCommand* fixtureExtentCommand(Document* document, std::size_t index, double extent);
 
 /// Remove objects; the command owns them until it is undone or destroyed.
 class RemoveObjects : public QUndoCommand {

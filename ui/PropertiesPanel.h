@@ -1,6 +1,7 @@
 #pragma once
 
-// The Properties dock: the size of the selected object (rope radius, cloth thickness), its colour, and the
+// The Properties dock: the size of the selected object (rope radius, cloth thickness, a fixture's radius and
+// height or tube), its colour, and the
 // radius of the next rope drawn. Each edit pushes an undo command; turning a spin box merges into one.
 
 #include "Document.h"
@@ -23,6 +24,8 @@ public:
     double newRopeRadius() const;
 
     QDoubleSpinBox* sizeSpinBox() const { return size_; }
+    /// A post's height or a ring's tube (hidden for other objects).
+    QDoubleSpinBox* extentSpinBox() const { return extent_; }
 
 Q_SIGNALS:
     void newRopeRadiusChanged(double radius);
@@ -37,6 +40,8 @@ private:
     QLabel* title_;
     QLabel* sizeLabel_;
     QDoubleSpinBox* size_;
+    QLabel* extentLabel_;
+    QDoubleSpinBox* extent_;
     QPushButton* color_;
     QDoubleSpinBox* newRadius_;
     bool refreshing_ = false;

@@ -1,8 +1,10 @@
 #include "Tools.h"
 
 #include "SceneCommands.h"
+#include "check/SceneCheck.h"
 #include "drag/DrawRope.h"
 #include "knot/Diagram.h"
+#include "knot/Drawing.h"
 #include "model/RopeSketch.h"
 
 #include <QSemaphore>
@@ -212,7 +214,7 @@ QString DragTool::hint() const {
             .arg(QString::fromStdString(session_->description()));
     }
     return tr("Drag a rope or a cloth's edge to pull it; Ctrl (or a cloth's interior) moves it whole; Shift "
-              "passes under; Alt-click pins a point in place (again to let go)");
+              "passes under; P over a point holds it in place (P again lets go)");
 }
 
 void DragTool::press(const ViewInput& input) {
@@ -336,10 +338,10 @@ bool DragTool::togglePinAt(const ViewInput& input) {
     object.setPinned(point, !pinned);
     const QString what = pinned ? tr("Unpin") : tr("Pin");
     document_->undoStack()->push(new ReplaceScene(document_, what, std::move(changed)));
-    Q_EMIT message(pinned ? tr("%1 let go at point %2").arg(QString::fromStdString(object.name)).arg(point)
-                          : tr("%1 held at point %2; Alt-click it (or press P over it) again to let go")
-                                .arg(QString::fromStdString(object.name))
-                                .arg(point));
+    Q_EMIT message(pinned ? tr("%1 is free to move there again").arg(QString::fromStdString(object.name))
+                          : tr("%1 is held there, as a hand holds it to the table; press P over it again to "
+                               "let go")
+                                .arg(QString::fromStdString(object.name)));
     return true;
 }
 
@@ -354,6 +356,323 @@ bool DragTool::cancel() {
     }
     moved_ = false;
     Q_EMIT hintChanged();
+    return true;
+}
+
+// --- Lead -------------------------------------------------------------------------------------------------
+
+/// A lead under way: the scene it leads in (the view shows copies of it) and the lead itself.
+struct LeadTool::Session {
+    Scene scene;
+    std::unique_ptr<drag::Lead> lead;
+    std::string rope;
+};
+
+LeadTool::LeadTool(Document* document, BackgroundRunner runner, QObject* parent)
+    : Tool(document, parent), runner_(std::move(runner)) {}
+
+QString LeadTool::hint() const {
+    if (session_) {
+        return under_
+                   ? tr("Leading %1: crossings made now pass under (release Shift to pass over); Escape "
+                        "cancels")
+                         .arg(QString::fromStdString(session_->rope))
+                   : tr("Leading %1: crossings made now pass over (hold Shift to pass under); Escape cancels")
+                         .arg(QString::fromStdString(session_->rope));
+    }
+    return tr("Press on a rope's end and move: the rope lies where the end goes, the standing part comes "
+              "in; Shift passes under; P holds a point so the rope comes in no further");
+}
+
+void LeadTool::press(const ViewInput& input) {
+    if (!input.ground) {
+        return;
+    }
+    const Scene& scene = document_->scene();
+    const Vec2 ground(input.ground->x(), input.ground->y());
+    // The rope end under the cursor: a picked sphere near an end, or the nearest end within a diameter of
+    // the ground point.
+    int object = -1;
+    drag::RopeEnd end = drag::RopeEnd::Last;
+    const std::optional<PickHit> hit = pick(scene, input.ray);
+    auto nearEnd = [&](int k, int sphere) {
+        const Rope& rope = scene.objects[std::size_t(k)].rope();
+        const int reach = int(std::ceil(3.0 * rope.radius / rope.restSpacing()));
+        if (sphere <= reach) {
+            end = drag::RopeEnd::First;
+            return true;
+        }
+        if (sphere >= int(rope.points.size()) - 1 - reach) {
+            end = drag::RopeEnd::Last;
+            return true;
+        }
+        return false;
+    };
+    if (hit && scene.objects[std::size_t(hit->object)].isRope()) {
+        const SceneObject& o = scene.objects[std::size_t(hit->object)];
+        if (o.rope().closed) {
+            Q_EMIT message(
+                tr("%1 is a closed loop: it has no end to lead").arg(QString::fromStdString(o.name)));
+            return;
+        }
+        if (!nearEnd(hit->object, hit->fraction)) {
+            Q_EMIT message(
+                tr("Press on one of the ends of %1 to lead it").arg(QString::fromStdString(o.name)));
+            return;
+        }
+        object = hit->object;
+    } else {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < scene.objects.size(); ++k) {
+            const SceneObject& o = scene.objects[k];
+            if (!o.isRope() || o.rope().closed || !o.visible || o.rope().points.size() < 3) {
+                continue;
+            }
+            for (const bool first : {true, false}) {
+                const Vec3& p = first ? o.rope().points.front() : o.rope().points.back();
+                const double d = (Vec2(p.x(), p.y()) - ground).norm();
+                if (d < 2.0 * o.rope().radius && d < best) {
+                    best = d;
+                    object = int(k);
+                    end = first ? drag::RopeEnd::First : drag::RopeEnd::Last;
+                }
+            }
+        }
+        if (object < 0) {
+            Q_EMIT message(tr("Nothing to lead here: press on a rope's end"));
+            return;
+        }
+    }
+    if (!scene.objects[std::size_t(object)].active) {
+        Q_EMIT message(tr("%1 is inactive; activate it in the outliner to lead it")
+                           .arg(QString::fromStdString(scene.objects[std::size_t(object)].name)));
+        return;
+    }
+    auto session = std::make_shared<Session>();
+    session->scene = scene.clone();
+    try {
+        session->lead = std::make_unique<drag::Lead>(session->scene, object, end);
+    } catch (const std::invalid_argument& e) {
+        Q_EMIT message(QString::fromStdString(e.what()));
+        return;
+    }
+    session->rope = scene.objects[std::size_t(object)].name;
+    session_ = std::move(session);
+    under_ = input.modifiers & Qt::ShiftModifier;
+    session_->lead->setMode(under_ ? drag::DragMode::Under : drag::DragMode::Over);
+    moved_ = false;
+    toldRanOut_ = false;
+    crossingsTold_ = 0;
+    before_ = scene.clone();
+    serial_ = newEditSerial();
+    Q_EMIT hintChanged();
+}
+
+void LeadTool::apply(const Vec2& target) {
+    drag::Lead& lead = *session_->lead;
+    lead.moveTo(target);
+    // Shown, not yet an undo entry: the entry is pushed once, at release (as a drag's).
+    document_->replaceSceneForCommand(session_->scene.clone());
+    moved_ = true;
+    if (lead.crossings().size() > crossingsTold_) {
+        crossingsTold_ = lead.crossings().size();
+        const drag::LeadCrossing& c = lead.crossings().back();
+        const SceneObject* other = session_->scene.find(c.object);
+        const QString what = other ? QString::fromStdString(other->name) : QString::fromStdString(c.object);
+        Q_EMIT message(c.under ? tr("Crossing %1: under %2").arg(c.number).arg(what)
+                               : tr("Crossing %1: over %2").arg(c.number).arg(what));
+    }
+    if (lead.ranOut() && !toldRanOut_) {
+        toldRanOut_ = true;
+        Q_EMIT message(
+            tr("The rope is used up: the standing part has no more to give here (it comes in up to "
+               "where it is held or crosses something)"));
+    }
+}
+
+void LeadTool::move(const ViewInput& input) {
+    if (!session_ || !input.ground) {
+        return;
+    }
+    setUnder(input.modifiers & Qt::ShiftModifier);
+    apply(Vec2(input.ground->x(), input.ground->y()));
+}
+
+void LeadTool::setUnder(bool under) {
+    if (!session_ || under == under_) {
+        return;
+    }
+    under_ = under;
+    session_->lead->setMode(under ? drag::DragMode::Under : drag::DragMode::Over);
+    Q_EMIT hintChanged();
+}
+
+void LeadTool::release(const ViewInput& input) {
+    if (!session_) {
+        return;
+    }
+    if (input.ground) {
+        setUnder(input.modifiers & Qt::ShiftModifier);
+        apply(Vec2(input.ground->x(), input.ground->y()));
+    }
+    std::shared_ptr<Session> session = std::move(session_);
+    Q_EMIT hintChanged();
+    if (!moved_ || session->lead->laidLength() <= 0.0) {
+        if (moved_) {
+            document_->replaceSceneForCommand(std::move(before_));
+        }
+        moved_ = false;
+        return;
+    }
+    // The lead's one undo entry, from the scene before it to the scene as led.
+    Scene led = document_->scene().clone();
+    document_->replaceSceneForCommand(std::move(before_));
+    document_->undoStack()->push(new ReplaceScene(document_, tr("Lead"), std::move(led), serial_));
+    moved_ = false;
+    const int serial = serial_;
+    const bool started = runner_(
+        tr("Settling"), [session](const std::atomic<bool>&) { session->lead->finish(); },
+        [this, serial, session] {
+            if (!isTopEntryOf(serial)) {
+                return; // undone or followed by another edit meanwhile
+            }
+            document_->undoStack()->push(
+                new ReplaceScene(document_, tr("Lead"), session->scene.clone(), serial));
+            Q_EMIT operationFinished(tr("Lead"));
+            if (!session->lead->problems().empty()) {
+                Q_EMIT message(
+                    tr("The rope does not rest physically whole after the lead: %1. Edit ▸ Undo takes "
+                       "it back.")
+                        .arg(QString::fromStdString(session->lead->problems().front())));
+            }
+        });
+    if (!started) {
+        Q_EMIT operationFinished(tr("Lead")); // led, not settled: the runner is busy
+    }
+}
+
+bool LeadTool::cancel() {
+    if (!session_) {
+        return false;
+    }
+    session_.reset();
+    if (moved_) {
+        document_->replaceSceneForCommand(std::move(before_));
+    }
+    moved_ = false;
+    Q_EMIT hintChanged();
+    return true;
+}
+
+// --- Insert fixtures ---------------------------------------------------------------------------------------
+
+InsertFixtureTool::InsertFixtureTool(Document* document, FixtureKind kind, QObject* parent)
+    : Tool(document, parent), kind_(kind) {}
+
+QString InsertFixtureTool::name() const {
+    return kind_ == FixtureKind::Post ? tr("Post") : kind_ == FixtureKind::Rod ? tr("Rail") : tr("Ring");
+}
+
+QString InsertFixtureTool::hint() const {
+    switch (kind_) {
+    case FixtureKind::Post:
+        return tr("Click to place a post; drag from its centre to size it");
+    case FixtureKind::Rod:
+        return tr("Drag from one end of the rail to the other (a click places one across the view)");
+    case FixtureKind::Ring:
+        return tr("Click to place a ring; drag from its centre to size it");
+    }
+    return {};
+}
+
+Fixture InsertFixtureTool::fixtureFor(FixtureKind kind, const Vec2& at, const Vec2& to, double ropeRadius) {
+    const double r = ropeRadius > 0.0 ? ropeRadius : 0.5;
+    const double dragged = (to - at).norm();
+    Fixture f;
+    f.kind = kind;
+    switch (kind) {
+    case FixtureKind::Post:
+        f.points = {Vec3(at.x(), at.y(), 0.0)};
+        f.radius = dragged > r ? dragged : 5.0 * r;
+        f.height = std::max(12.0 * r, 1.5 * f.radius);
+        break;
+    case FixtureKind::Rod: {
+        f.radius = 1.6 * r;
+        const double height = 6.0 * r;
+        const Vec2 b = dragged > 4.0 * r ? to : at + Vec2(0.0, 30.0 * r);
+        const Vec2 a = dragged > 4.0 * r ? at : at - Vec2(0.0, 30.0 * r);
+        f.points = {Vec3(a.x(), a.y(), height), Vec3(b.x(), b.y(), height)};
+        break;
+    }
+    case FixtureKind::Ring:
+        f.tube = 1.2 * r;
+        f.radius = dragged > 2.0 * f.tube ? dragged : 12.0 * r;
+        f.normal = Vec3::UnitZ();
+        f.points = {Vec3(at.x(), at.y(), 4.0 * r)};
+        break;
+    }
+    return f;
+}
+
+void InsertFixtureTool::showPreview(const Vec2& to) {
+    std::vector<SceneObject> objects = document_->scene().objects;
+    SceneObject o;
+    o.id = "preview";
+    o.name = name().toStdString();
+    o.color = "#9a9a9a";
+    o.shape = fixtureFor(kind_, at_, to, knot::largestRopeRadius(document_->scene()));
+    objects.push_back(std::move(o));
+    Q_EMIT interimChanged(objects);
+}
+
+void InsertFixtureTool::press(const ViewInput& input) {
+    if (!input.ground) {
+        return;
+    }
+    at_ = Vec2(input.ground->x(), input.ground->y());
+    placing_ = true;
+    showPreview(at_);
+}
+
+void InsertFixtureTool::move(const ViewInput& input) {
+    if (placing_ && input.ground) {
+        showPreview(Vec2(input.ground->x(), input.ground->y()));
+    }
+}
+
+void InsertFixtureTool::release(const ViewInput& input) {
+    if (!placing_) {
+        return;
+    }
+    placing_ = false;
+    Q_EMIT interimChanged(std::nullopt);
+    const Vec2 to = input.ground ? Vec2(input.ground->x(), input.ground->y()) : at_;
+    const Scene& scene = document_->scene();
+    Scene after = scene.clone();
+    SceneObject o;
+    const FixtureKind kind = kind_;
+    o.id = after.uniqueId(fixtureKindName(kind));
+    o.name = name().toStdString();
+    o.color = "#9a9a9a";
+    o.shape = fixtureFor(kind, at_, to, knot::largestRopeRadius(scene));
+    after.objects.push_back(std::move(o));
+    if (const std::vector<std::string> problems = check::problemsIntroduced(after, scene);
+        !problems.empty()) {
+        Q_EMIT message(tr("The %1 would pass through what is there (%2): place it on free ground")
+                           .arg(name().toLower(), QString::fromStdString(problems.front())));
+        return;
+    }
+    const QString label = tr("Insert %1").arg(name());
+    document_->undoStack()->push(new ReplaceScene(document_, label, std::move(after)));
+    Q_EMIT operationFinished(label);
+}
+
+bool InsertFixtureTool::cancel() {
+    if (!placing_) {
+        return false;
+    }
+    placing_ = false;
+    Q_EMIT interimChanged(std::nullopt);
     return true;
 }
 

@@ -5,6 +5,7 @@
 
 #include "Document.h"
 #include "LayerOperations.h"
+#include "drag/Lead.h"
 #include "model/Picking.h"
 
 #include <QObject>
@@ -152,6 +153,65 @@ private:
     bool moved_ = false; ///< the scene shows the drag (not yet on the undo stack)
     Scene before_;       ///< the scene when the drag began
     int serial_ = 0;
+};
+
+/// Lead: press on a rope's end and move; the end goes where the mouse goes and the rope lies where the end
+/// has been (drag/Lead): the rope already laid stays put, the standing part slides in along its own line.
+/// Where the end meets rope already lying there it passes over, or under while Shift is held. Release
+/// settles (off the UI thread); one undo entry per lead; Escape restores the scene from before it.
+class LeadTool : public Tool {
+    Q_OBJECT
+public:
+    LeadTool(Document* document, BackgroundRunner runner, QObject* parent = nullptr);
+    QString name() const override { return tr("Lead"); }
+    QString hint() const override;
+    void press(const ViewInput& input) override;
+    void move(const ViewInput& input) override;
+    void release(const ViewInput& input) override;
+    bool cancel() override;
+    bool busy() const override { return session_ != nullptr; }
+    /// Shift changed while leading: the crossings made from now on pass under (or over).
+    void setUnder(bool under);
+
+    struct Session;
+
+private:
+    void apply(const Vec2& target);
+
+    BackgroundRunner runner_;
+    std::shared_ptr<Session> session_;
+    bool under_ = false;
+    bool moved_ = false;
+    bool toldRanOut_ = false;
+    std::size_t crossingsTold_ = 0;
+    Scene before_;
+    int serial_ = 0;
+};
+
+/// Insert ▸ Post, Rail, Ring: press to place, drag to size (a post's or ring's radius; a rail from where
+/// the press was to where the release is), release to add it as one undo entry. Sizes follow the thickest
+/// rope in the scene. A fixture that would pass through a rope or a cloth is refused.
+class InsertFixtureTool : public Tool {
+    Q_OBJECT
+public:
+    InsertFixtureTool(Document* document, FixtureKind kind, QObject* parent = nullptr);
+    QString name() const override;
+    QString hint() const override;
+    void press(const ViewInput& input) override;
+    void move(const ViewInput& input) override;
+    void release(const ViewInput& input) override;
+    bool cancel() override;
+    bool busy() const override { return placing_; }
+
+    /// The fixture a press at `at` and a release at `to` place, with sizes for ropes of `ropeRadius`.
+    static Fixture fixtureFor(FixtureKind kind, const Vec2& at, const Vec2& to, double ropeRadius);
+
+private:
+    void showPreview(const Vec2& to);
+
+    FixtureKind kind_;
+    bool placing_ = false;
+    Vec2 at_ = Vec2::Zero();
 };
 
 /// Draw rope: sketch a stroke on the ground; it becomes a rope resampled at its spacing, over what it

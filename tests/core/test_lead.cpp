@@ -3,6 +3,7 @@
 // it twice; what was laid stays where it lies; a crossing made under lifts what it passes under; a rope too
 // short for the path changes nothing.
 
+#include "LeadPaths.h"
 #include "RopeChecks.h"
 #include "TestSupport.h"
 #include "check/SceneCheck.h"
@@ -25,101 +26,11 @@ using namespace ou::testing;
 namespace {
 
 const double r = 0.5;
-/// The tightest turn the end takes (k·r 0.45).
-const double turnRadius = r / 0.45;
 
 /// A straight rope on the ground from `from` to `to` (its last sphere, the end that is led), spheres half a
 /// radius apart.
 SceneObject straightRope(const std::string& id, const Vec2& from, const Vec2& to) {
     return ropeObject(id, straight({from.x(), from.y(), r}, {to.x(), to.y(), r}, 0.5 * r), r);
-}
-
-double pathLength(const std::vector<Vec2>& path) {
-    double length = 0;
-    for (std::size_t i = 1; i < path.size(); ++i) {
-        length += (path[i] - path[i - 1]).norm();
-    }
-    return length;
-}
-
-/// The crossings the end makes along `path` (leaving from `start`): counted in the order the end reaches
-/// them (each crossing's second passage), and those of them that an alternating diagram passes under (the
-/// passages along the path alternate over, under, over, ...).
-std::set<int> alternatingUnders(const Vec2& start, const std::vector<Vec2>& path, int& made) {
-    std::vector<Vec3> points{Vec3(start.x(), start.y(), 0)};
-    for (const Vec2& p : path) {
-        points.emplace_back(p.x(), p.y(), 0);
-    }
-    Scene scene;
-    scene.objects.push_back(ropeObject("path", points, r));
-    std::vector<double> passages, second;
-    for (const Crossing& c : crossings(scene)) {
-        passages.push_back(c.arcA);
-        passages.push_back(c.arcB);
-        second.push_back(std::max(c.arcA, c.arcB));
-    }
-    std::sort(passages.begin(), passages.end());
-    std::sort(second.begin(), second.end());
-    std::set<int> under;
-    for (std::size_t k = 0; k < second.size(); ++k) {
-        const auto at = std::lower_bound(passages.begin(), passages.end(), second[k]) - passages.begin();
-        if (at % 2 == 1) {
-            under.insert(int(k) + 1);
-        }
-    }
-    made = int(second.size());
-    return under;
-}
-
-/// A scene with one straight rope and the path that leads its end along the diagram `new` draws for `name`:
-/// from a point on the outside of the diagram (its rightmost), once round, and out again to the right
-/// before it closes, so that both ends lie outside.
-struct LeadPlan {
-    Scene scene;
-    std::vector<Vec2> path;
-};
-
-LeadPlan planAlongDiagram(const std::string& name) {
-    const knot::KnotReadResult read = knot::readKnot(knot::KnotSource::Name, name);
-    if (!read.code) {
-        qFatal("%s", read.error.c_str());
-    }
-    knot::KnotLayoutOptions options;
-    options.radius = r;
-    const knot::KnotLayoutResult layout = knot::layOutKnot(*read.code, options);
-    if (!layout.scene) {
-        qFatal("%s", layout.error.c_str());
-    }
-    std::vector<Vec2> curve;
-    for (const Vec3& p : layout.scene->objects.front().rope().points) {
-        curve.emplace_back(2.0 * p.x(), 2.0 * p.y()); // drawn out, so that the lead need not turn as tight
-    }
-    // Start at the rightmost point, going up (counterclockwise there).
-    const auto c = std::size_t(std::max_element(curve.begin(), curve.end(),
-                                                [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); }) -
-                               curve.begin());
-    std::rotate(curve.begin(), curve.begin() + std::ptrdiff_t(c), curve.end());
-    if (curve[1].y() < curve[0].y()) {
-        std::reverse(curve.begin() + 1, curve.end());
-    }
-    const Vec2 start = curve.front();
-    // The standing part comes in from the right, below the start, its end turning up into the diagram.
-    const Vec2 end = start + Vec2(1.5 * turnRadius, -1.5 * turnRadius);
-    // Round the diagram, stopping short of the start: once the curve is well below the standing part.
-    std::size_t stop = curve.size() - 1;
-    double back = 0;
-    while (stop > curve.size() / 2 && (back < 8 * r || curve[stop].y() > end.y() - 3 * r)) {
-        back += (curve[stop] - curve[stop - 1]).norm();
-        --stop;
-    }
-    LeadPlan plan;
-    plan.path.assign(curve.begin(), curve.begin() + std::ptrdiff_t(stop) + 1);
-    const Vec2 last = plan.path.back();
-    plan.path.emplace_back(last.x() + 2 * turnRadius, last.y() - turnRadius);
-    plan.path.emplace_back(start.x() + 12 * r, last.y() - turnRadius);
-    const double needed = pathLength(plan.path) + 12 * r;
-    plan.scene.objects.push_back(straightRope("rope", end + Vec2(needed + 20 * r, 0), end));
-    return plan;
 }
 
 std::string withoutMirror(std::string name) {
@@ -144,15 +55,14 @@ private Q_SLOTS:
 
     void ledAlongAnAlternatingDiagramIsThatKnot() {
         QFETCH(QString, knot);
-        LeadPlan plan = planAlongDiagram(knot.toStdString());
-        const Vec2 start = plan.scene.objects[0].rope().points.back().head<2>();
-        int expected = 0;
-        const std::set<int> under = alternatingUnders(start, plan.path, expected);
+        test::LeadPlan plan = test::planAlongDiagram(knot.toStdString(), r);
+        const std::vector<test::PathCrossing> expected = test::alternatingCrossings(plan.path);
+        const std::set<int> under = test::underNumbers(expected);
         const Scene before = plan.scene.clone();
         const drag::LeadReport report = drag::leadAlong(plan.scene, 0, drag::RopeEnd::Last, plan.path, under);
         QVERIFY2(!report.ranOut, "the rope was long enough for the path");
         QVERIFY2(report.problems.empty(), qPrintable(test::joined(report.problems)));
-        QCOMPARE(int(report.crossings.size()), expected);
+        QCOMPARE(report.crossings.size(), expected.size());
         QVERIFY(!(plan.scene == before));
         const check::CheckReport whole = check::checkScene(plan.scene);
         QVERIFY2(whole.whole(), qPrintable(test::joined(whole.problems(plan.scene))));

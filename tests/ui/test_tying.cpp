@@ -1,0 +1,316 @@
+// Tying a knot of one's own in the main window, by mouse (Xvfb, a real OpenGL view): the Lead tool chosen
+// from the toolbar, a rope's end led along a path with Shift held where it passes under, a post placed with
+// Insert ▸ Post and sized in the Properties dock. Each knot ends as identify names it, whole; Escape and Undo
+// restore the scene; each lead is one undo entry and one recorded step.
+
+#include "LeadPaths.h"
+#include "MainWindow.h"
+#include "PropertiesPanel.h"
+#include "StepsDock.h"
+#include "TestSupport.h"
+#include "Tools.h"
+#include "Viewport.h"
+#include "check/SceneCheck.h"
+#include "knot/Identify.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QMenuBar>
+#include <QMouseEvent>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolBar>
+#include <QTreeView>
+#include <QUndoStack>
+#include <cmath>
+#include <numbers>
+
+using namespace ou;
+using namespace ou::ui;
+
+namespace {
+
+const double r = 0.5;
+
+void sendMouse(QWidget* widget, QEvent::Type type, QPointF pos, Qt::MouseButton button,
+               Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
+    QMouseEvent event(type, pos, widget->mapToGlobal(pos), button, buttons, modifiers);
+    QApplication::sendEvent(widget, &event);
+}
+
+std::string withoutMirror(std::string name) {
+    if (!name.empty() && name.back() == '*') {
+        name.pop_back();
+    }
+    return name;
+}
+
+/// Waypoints every `step` along the path, each with where along the path it lies.
+std::vector<std::pair<Vec2, double>> densePath(const std::vector<Vec2>& path, double step) {
+    std::vector<std::pair<Vec2, double>> out{{path.front(), 0.0}};
+    double arc = 0;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+        const double length = (path[i] - path[i - 1]).norm();
+        const int n = std::max(1, int(std::ceil(length / step)));
+        for (int k = 1; k <= n; ++k) {
+            out.emplace_back(path[i - 1] + (path[i] - path[i - 1]) * (double(k) / n), arc + length * k / n);
+        }
+        arc += length;
+    }
+    return out;
+}
+
+/// A spiral of two turns round a post at the origin, from radius `outer` to `inner`, starting below it and
+/// going counterclockwise, then straight down and out across both turns.
+std::vector<Vec2> twiceRound(double outer, double inner) {
+    std::vector<Vec2> path;
+    for (int k = 0; k <= 160; ++k) {
+        const double t = k / 160.0, angle = -std::numbers::pi / 2 + 4 * std::numbers::pi * t;
+        const double radius = outer - (outer - inner) * t;
+        path.emplace_back(radius * std::cos(angle), radius * std::sin(angle));
+    }
+    path.emplace_back(0.6, -outer - 8.0);
+    return path;
+}
+
+} // namespace
+
+class TestTying : public QObject {
+    Q_OBJECT
+private:
+    std::unique_ptr<MainWindow> window_;
+    QTemporaryDir cache_;
+
+    void showScene(Scene scene) {
+        window_->document()->reset(std::move(scene), {});
+        window_->viewport()->viewTop();
+        QCoreApplication::processEvents();
+    }
+
+    QPointF screenOf(const Vec2& world, double z = 0.0) {
+        return window_->viewport()->camera().project(Vec3(world.x(), world.y(), z));
+    }
+
+    /// Click the toolbar's button for the tool named `name`, as a person does.
+    void chooseTool(const QString& name) {
+        auto* toolbar = window_->findChild<QToolBar*>("mainToolbar");
+        QVERIFY(toolbar != nullptr);
+        for (QAction* action : toolbar->actions()) {
+            if (action->text() == name) {
+                QWidget* button = toolbar->widgetForAction(action);
+                QVERIFY(button != nullptr);
+                QTest::mouseClick(button, Qt::LeftButton);
+                return;
+            }
+        }
+        QFAIL(qPrintable(QStringLiteral("no toolbar button %1").arg(name)));
+    }
+
+    /// Lead the end at the path's first point along it by mouse, Shift held from a little before each
+    /// crossing in `under` (arcs along the path) to a little after; then wait for the settle.
+    void leadByMouse(const std::vector<Vec2>& path, const std::vector<double>& under, double before = 8 * r) {
+        QWidget* view = window_->viewport();
+        const auto points = densePath(path, 0.5 * r);
+        sendMouse(view, QEvent::MouseButtonPress, screenOf(points.front().first, r), Qt::LeftButton,
+                  Qt::LeftButton);
+        Qt::KeyboardModifiers modifiers = Qt::NoModifier;
+        for (std::size_t i = 1; i < points.size(); ++i) {
+            const double arc = points[i].second;
+            modifiers = std::any_of(under.begin(), under.end(),
+                                    [&](double at) { return arc > at - before && arc < at + 3 * r; })
+                            ? Qt::ShiftModifier
+                            : Qt::NoModifier;
+            sendMouse(view, QEvent::MouseMove, screenOf(points[i].first), Qt::NoButton, Qt::LeftButton,
+                      modifiers);
+        }
+        sendMouse(view, QEvent::MouseButtonRelease, screenOf(points.back().first), Qt::LeftButton,
+                  Qt::NoButton, modifiers);
+        window_->tasks()->wait();
+        QCoreApplication::processEvents();
+    }
+
+    /// Save a picture of the window when OVERUNDER_TEST_IMAGES names a folder.
+    void keep(const QString& name) {
+        const QByteArray folder = qgetenv("OVERUNDER_TEST_IMAGES");
+        if (!folder.isEmpty()) {
+            window_->grab().save(QDir(QString::fromLocal8Bit(folder)).filePath(name + ".png"));
+        }
+    }
+
+private Q_SLOTS:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(cache_.isValid());
+        qputenv("XDG_CACHE_HOME", cache_.path().toUtf8());
+        QSurfaceFormat::setDefaultFormat(Viewport::windowFormat());
+    }
+
+    void init() {
+        QSettings().remove("window");
+        window_ = std::make_unique<MainWindow>();
+        window_->setErrorDialogsEnabled(false);
+        window_->setUnsavedChangesHandler([] { return QMessageBox::Discard; });
+        window_->resize(1200, 800);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    }
+
+    void cleanup() { window_.reset(); }
+
+    void anOverhandKnotTiedWithLeadFromAStraightRope() {
+        test::LeadPlan plan = test::planAlongDiagram("3_1", r);
+        std::vector<double> under;
+        for (const test::PathCrossing& c : test::alternatingCrossings(plan.path)) {
+            if (c.under) {
+                under.push_back(c.arc);
+            }
+        }
+        QVERIFY(!under.empty());
+        showScene(plan.scene.clone());
+        window_->stepsDock()->setAutoRecord(true);
+        chooseTool(QStringLiteral("Lead"));
+        QVERIFY(window_->viewport()->tool() == static_cast<Tool*>(window_->leadTool()));
+        QUndoStack* undo = window_->document()->undoStack();
+        const int entries = undo->count();
+        leadByMouse(plan.path, under);
+        window_->viewport()->viewFit();
+        keep("overhand-led");
+        const Scene& scene = window_->document()->scene();
+        // The lead and its settle: one entry; then the step it recorded.
+        QCOMPARE(undo->count(), entries + 2);
+        QCOMPARE(undo->text(entries), QStringLiteral("Lead"));
+        QCOMPARE(int(scene.steps.size()), 1);
+        const check::CheckReport report = check::checkScene(scene);
+        QVERIFY2(report.whole(), qPrintable(test::joined(report.problems(scene))));
+        QCOMPARE(QString::fromStdString(withoutMirror(knot::identify(scene).knot)), QStringLiteral("3_1"));
+        undo->undo();
+        undo->undo();
+        QVERIFY(window_->document()->scene().objects == plan.scene.objects);
+    }
+
+    void escapeCancelsALead() {
+        test::LeadPlan plan = test::planAlongDiagram("3_1", r);
+        showScene(plan.scene.clone());
+        chooseTool(QStringLiteral("Lead"));
+        QWidget* view = window_->viewport();
+        const auto points = densePath(plan.path, 0.5 * r);
+        sendMouse(view, QEvent::MouseButtonPress, screenOf(points.front().first, r), Qt::LeftButton,
+                  Qt::LeftButton);
+        for (std::size_t i = 1; i < points.size() / 2; ++i) {
+            sendMouse(view, QEvent::MouseMove, screenOf(points[i].first), Qt::NoButton, Qt::LeftButton);
+        }
+        QVERIFY(!(window_->document()->scene().objects == plan.scene.objects)); // the lead is shown
+        QTest::keyClick(view, Qt::Key_Escape);
+        sendMouse(view, QEvent::MouseButtonRelease, screenOf(points[points.size() / 2].first), Qt::LeftButton,
+                  Qt::NoButton);
+        window_->tasks()->wait();
+        QVERIFY(window_->document()->scene().objects == plan.scene.objects);
+        QCOMPARE(window_->document()->undoStack()->count(), 0);
+    }
+
+    void aPressAwayFromAnEndLeadsNothing() {
+        test::LeadPlan plan = test::planAlongDiagram("3_1", r);
+        showScene(plan.scene.clone());
+        chooseTool(QStringLiteral("Lead"));
+        const Vec3 middle = plan.scene.objects[0].rope().points[40];
+        QWidget* view = window_->viewport();
+        const QPointF at = screenOf(middle.head<2>(), r);
+        sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+        sendMouse(view, QEvent::MouseMove, at + QPointF(0, -80), Qt::NoButton, Qt::LeftButton);
+        sendMouse(view, QEvent::MouseButtonRelease, at + QPointF(0, -80), Qt::LeftButton, Qt::NoButton);
+        QVERIFY(window_->document()->scene().objects == plan.scene.objects);
+        QVERIFY(window_->statusBar()->currentMessage().contains("ends"));
+    }
+
+    void aCloveHitchRoundAPostPlacedWithInsertPost() {
+        Scene start;
+        start.objects.push_back(test::ropeObject(
+            "rope", resampleEvenly({Vec3(-120, -7.5, r), Vec3(0, -7.5, r)}, false, 0.5 * r), r));
+        showScene(start.clone());
+        // Insert ▸ Post, then a click where it stands.
+        QMenu* insert = nullptr;
+        for (QAction* a : window_->menuBar()->actions()) {
+            if (a->text().remove('&') == QStringLiteral("Insert")) {
+                insert = a->menu();
+            }
+        }
+        QVERIFY(insert != nullptr);
+        QAction* postAction = nullptr;
+        for (QAction* a : insert->actions()) {
+            if (a->text() == QStringLiteral("Post")) {
+                postAction = a;
+            }
+        }
+        QVERIFY(postAction != nullptr);
+        postAction->trigger();
+        QWidget* view = window_->viewport();
+        const QPointF at = screenOf({0, 0});
+        sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+        sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+        QCOMPARE(int(window_->document()->scene().objects.size()), 2);
+        const SceneObject& post = window_->document()->scene().objects[1];
+        QVERIFY(post.isFixed() && post.fixture().kind == FixtureKind::Post);
+        QVERIFY((post.fixture().points[0].head<2>()).norm() < 0.5);
+        // Its radius set in the Properties dock, as a person types it.
+        // Selected in the outliner by a click on its row.
+        QTreeView* outliner = window_->outliner();
+        const QRect row = outliner->visualRect(outliner->model()->index(1, 0));
+        QTest::mouseClick(outliner->viewport(), Qt::LeftButton, {}, row.center());
+        QDoubleSpinBox* size = window_->findChild<PropertiesPanel*>()->sizeSpinBox();
+        QVERIFY(size->isEnabled());
+        size->setValue(2.0);
+        QCOMPARE(window_->document()->scene().objects[1].fixture().radius, 2.0);
+        // Twice round it, the end tucked under the outer turn on its way out.
+        chooseTool(QStringLiteral("Lead"));
+        std::vector<Vec2> path{Vec2(0, -7.5)};
+        const std::vector<Vec2> round = twiceRound(7.5, 3.2);
+        path.insert(path.end(), round.begin(), round.end());
+        const std::vector<test::PathCrossing> crossings = test::alternatingCrossings(path);
+        QCOMPARE(int(crossings.size()), 2);
+        leadByMouse(path, {crossings[1].arc}, 3 * r);
+        window_->viewport()->viewFit();
+        keep("clove-hitch-led");
+        const Scene& scene = window_->document()->scene();
+        const check::CheckReport report = check::checkScene(scene);
+        QVERIFY2(report.whole(), qPrintable(test::joined(report.problems(scene))));
+        const knot::KnotIdentification id = knot::identify(scene);
+        QCOMPARE(int(id.fixtureLinking.size()), 1);
+        QCOMPARE(std::abs(id.fixtureLinking.front().value), 2);
+        // The clove hitch of the tying library is the same link with its post.
+        const knot::KnotIdentification library = knot::identify(test::loadExample("clove-hitch-steps"));
+        QCOMPARE(id.components, library.components);
+        QCOMPARE(id.simplifiedCrossings, library.simplifiedCrossings);
+        // Undo takes the lead back, then the post.
+        window_->document()->undoStack()->undo();
+        QCOMPARE(int(window_->document()->scene().objects.size()), 2);
+        window_->document()->undoStack()->undo(); // the radius
+        window_->document()->undoStack()->undo(); // the post
+        QVERIFY(window_->document()->scene().objects == start.objects);
+    }
+
+    void aPostThroughARopeIsRefused() {
+        Scene start;
+        start.objects.push_back(
+            test::ropeObject("rope", resampleEvenly({Vec3(-20, 0, r), Vec3(20, 0, r)}, false, 0.5 * r), r));
+        showScene(start.clone());
+        for (QAction* a : window_->menuBar()->findChildren<QAction*>()) {
+            if (a->text() == QStringLiteral("Post")) {
+                a->trigger();
+            }
+        }
+        QWidget* view = window_->viewport();
+        const QPointF at = screenOf({0, 0});
+        sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+        sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+        QVERIFY(window_->document()->scene().objects == start.objects);
+        QVERIFY2(window_->statusBar()->currentMessage().contains("pass through"),
+                 qPrintable(window_->statusBar()->currentMessage()));
+    }
+};
+
+QTEST_MAIN(TestTying)
+#include "test_tying.moc"
