@@ -114,7 +114,9 @@ std::optional<std::vector<Vec3>> parseStroke(const std::string& text, std::size_
         points.emplace_back(p->x(), p->y(), 0.0);
     }
     if (points.size() < minPoints) {
-        problem = "needs at least " + std::to_string(minPoints) + (minPoints == 1 ? " point" : " points") +
+        const char* const words[] = {"no", "one point", "two points", "three points"};
+        problem = "needs at least " +
+                  (minPoints < 4 ? std::string(words[minPoints]) : std::to_string(minPoints) + " points") +
                   " \"X,Y X,Y ...\"";
         return std::nullopt;
     }
