@@ -17,6 +17,7 @@ add_library(overunder_core STATIC
     export/StepsPage.cpp
     export/TextFormats.cpp export/TextFormats.h
     io/MeshImport.cpp io/MeshImport.h
+    io/PlaceFixture.cpp io/PlaceFixture.h
     io/SceneFormat.cpp io/SceneFormat.h
     io/Text.cpp io/Text.h
     knot/Codes.cpp knot/Codes.h

@@ -3,6 +3,7 @@
 
 #include "Bindings.h"
 #include "export/Exporter.h"
+#include "io/PlaceFixture.h"
 #include "io/SceneFormat.h"
 #include "knot/Codes.h"
 #include "report/JsonReports.h"
@@ -176,6 +177,85 @@ py::object dragFraction(PyScene& s, const std::string& id, long long fraction, s
     return toPython(json);
 }
 
+py::object leadEnd(PyScene& s, const std::string& id, const std::string& end,
+                   const std::vector<std::pair<double, double>>& path, const std::vector<int>& under,
+                   double timeLimit) {
+    if (end != "first" && end != "last") {
+        throw FormatError("end is \"first\" or \"last\", not \"" + end + "\"");
+    }
+    std::vector<Vec2> points;
+    for (const auto& [x, y] : path) {
+        const Vec2 p(x, y);
+        if (!p.allFinite() || p.cwiseAbs().maxCoeff() > maxSceneCoordinate) {
+            throw FormatError("each point of the path must be two finite numbers within 1e6 of the origin");
+        }
+        points.push_back(p);
+    }
+    if (points.empty() || !(timeLimit > 0)) {
+        throw FormatError(
+            "the path needs at least one point, and time_limit is a positive number of seconds");
+    }
+    std::set<int> unders;
+    for (const int k : under) {
+        if (k < 1) {
+            throw FormatError("under lists crossing numbers from 1");
+        }
+        unders.insert(k);
+    }
+    drag::LeadReport result;
+    std::string refused, bad;
+    changeScene(*s.handle, [&](Scene& scene) {
+        const auto object = scene.indexOf(id);
+        if (!object) {
+            bad = "no object with id '" + id + "' in the scene";
+            return false;
+        }
+        const SceneObject& o = scene.objects[*object];
+        if (!o.isRope() || o.rope().closed || o.rope().points.size() < 3) {
+            bad = "'" + id + "' is not an open rope of three spheres or more: only a rope's end is led";
+            return false;
+        }
+        result =
+            drag::leadAlong(scene, int(*object), end == "first" ? drag::RopeEnd::First : drag::RopeEnd::Last,
+                            points, unders, physics::deadlineAfter(timeLimit));
+        if (result.ranOut) {
+            refused = "the rope is too short for the path; the scene is unchanged";
+        } else if (result.settle.timedOut) {
+            refused = "the settle after the lead took longer than the time limit; the scene is unchanged";
+        } else if (!result.problems.empty()) {
+            refused = "the result would not be physically whole (" + result.problems.front() +
+                      "); the scene is unchanged";
+        } else if (!unders.empty() && *unders.rbegin() > int(result.crossings.size())) {
+            refused = "under names crossing " + std::to_string(*unders.rbegin()) + " but the end made only " +
+                      std::to_string(result.crossings.size()) + "; the scene is unchanged";
+        }
+        return refused.empty();
+    });
+    if (!bad.empty()) {
+        throw FormatError(bad);
+    }
+    if (!refused.empty()) {
+        throw OperationError(refused);
+    }
+    return toPython(report::leadJson(result));
+}
+
+std::string addFixture(PyScene& s, const Fixture& fixture, const std::optional<std::string>& id,
+                       const std::optional<std::string>& name) {
+    PlacedFixture placed;
+    changeScene(*s.handle, [&](Scene& scene) {
+        placed = placeFixture(scene, fixture, id, name);
+        return !placed.id.empty();
+    });
+    if (placed.id.empty()) {
+        if (placed.passesThrough) {
+            throw OperationError(placed.error + "; the scene is unchanged");
+        }
+        throw FormatError(placed.error);
+    }
+    return placed.id;
+}
+
 py::object checkScene(PyScene& s, const py::object& rest, double maxKr, double maxStretch, double tolerance) {
     check::CheckOptions options;
     if (!(maxKr >= 0 && maxKr <= 100) || !(maxStretch >= 0 && maxStretch <= 10) ||
@@ -273,6 +353,63 @@ where fewer than two layers lie or no physically whole result is found.)")
 to `to` = (x, y), passing over what it meets (under with under=True), the whole object with intact=True,
 then settle, as `overunder-cli drag` does. Returns its report. Raises OperationError, leaving the scene as it
 was, when the result would not be physically whole or the time limit stops the drag.)")
+        .def("lead", &leadEnd, py::arg("object_id"), py::kw_only(), py::arg("end") = "last", py::arg("path"),
+             py::arg("under") = std::vector<int>{}, py::arg("time_limit") = 60.0,
+             R"(Lead the `end` ("first" or "last") of the open rope `object_id` along `path`, a list of (x, y)
+waypoints in the top view: the rope lies where the end has been, the standing part sliding in along its own
+line; the crossings the end makes are numbered from 1 along the path, those in `under` pass under and the
+rest over; then settle, as `overunder-cli lead` does. Returns laid, crossings (number, with, over, under,
+at, sphere) and settle. Raises OperationError, leaving the scene as it was, when the rope is too short for
+the path or the result would not be physically whole.)")
+        .def(
+            "add_post",
+            [](PyScene& s, std::pair<double, double> at, double radius, double height,
+               const std::optional<std::string>& id, const std::optional<std::string>& name) {
+                Fixture f;
+                f.kind = FixtureKind::Post;
+                f.points = {Vec3(at.first, at.second, 0.0)};
+                f.radius = radius;
+                f.height = height;
+                return addFixture(s, f, id, name);
+            },
+            py::arg("at"), py::kw_only(), py::arg("radius"), py::arg("height"), py::arg("id") = py::none(),
+            py::arg("name") = py::none(),
+            R"(Place a post standing on the ground at `at` = (x, y), as `overunder-cli add --post` does. Returns
+its id. Raises FormatError for sizes the format refuses, OperationError (the scene unchanged) where it would
+pass through a rope or a cloth.)")
+        .def(
+            "add_rod",
+            [](PyScene& s, std::tuple<double, double, double> from, std::tuple<double, double, double> to,
+               double radius, const std::optional<std::string>& id, const std::optional<std::string>& name) {
+                Fixture f;
+                f.kind = FixtureKind::Rod;
+                f.points = {Vec3(std::get<0>(from), std::get<1>(from), std::get<2>(from)),
+                            Vec3(std::get<0>(to), std::get<1>(to), std::get<2>(to))};
+                f.radius = radius;
+                return addFixture(s, f, id, name);
+            },
+            py::arg("start"), py::arg("end"), py::kw_only(), py::arg("radius"), py::arg("id") = py::none(),
+            py::arg("name") = py::none(),
+            R"(Place a rod (a rail or a bar) between the points `start` and `end` = (x, y, z), as
+`overunder-cli add --rod` does. Returns its id; raises as add_post does.)")
+        .def(
+            "add_ring",
+            [](PyScene& s, std::tuple<double, double, double> center,
+               std::tuple<double, double, double> normal, double radius, double tube,
+               const std::optional<std::string>& id, const std::optional<std::string>& name) {
+                Fixture f;
+                f.kind = FixtureKind::Ring;
+                f.points = {Vec3(std::get<0>(center), std::get<1>(center), std::get<2>(center))};
+                const Vec3 n(std::get<0>(normal), std::get<1>(normal), std::get<2>(normal));
+                f.normal = n.norm() > 0.0 ? Vec3(n.normalized()) : n;
+                f.radius = radius;
+                f.tube = tube;
+                return addFixture(s, f, id, name);
+            },
+            py::arg("center"), py::kw_only(), py::arg("normal") = std::make_tuple(0.0, 0.0, 1.0),
+            py::arg("radius"), py::arg("tube"), py::arg("id") = py::none(), py::arg("name") = py::none(),
+            R"(Place a ring centred at `center` = (x, y, z), its plane across `normal`, as `overunder-cli add
+--ring` does. Returns its id; raises as add_post does.)")
         .def(
             "settle",
             [](PyScene& s, int maxSteps, double tolerance, double timeLimit) {

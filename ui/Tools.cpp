@@ -1,8 +1,8 @@
 #include "Tools.h"
 
 #include "SceneCommands.h"
-#include "check/SceneCheck.h"
 #include "drag/DrawRope.h"
+#include "io/PlaceFixture.h"
 #include "knot/Diagram.h"
 #include "knot/Drawing.h"
 #include "model/RopeSketch.h"
@@ -647,19 +647,15 @@ void InsertFixtureTool::release(const ViewInput& input) {
     placing_ = false;
     Q_EMIT interimChanged(std::nullopt);
     const Vec2 to = input.ground ? Vec2(input.ground->x(), input.ground->y()) : at_;
-    const Scene& scene = document_->scene();
-    Scene after = scene.clone();
-    SceneObject o;
-    const FixtureKind kind = kind_;
-    o.id = after.uniqueId(fixtureKindName(kind));
-    o.name = name().toStdString();
-    o.color = "#9a9a9a";
-    o.shape = fixtureFor(kind, at_, to, knot::largestRopeRadius(scene));
-    after.objects.push_back(std::move(o));
-    if (const std::vector<std::string> problems = check::problemsIntroduced(after, scene);
-        !problems.empty()) {
-        Q_EMIT message(tr("The %1 would pass through what is there (%2): place it on free ground")
-                           .arg(name().toLower(), QString::fromStdString(problems.front())));
+    Scene after = document_->scene().clone();
+    const PlacedFixture placed =
+        placeFixture(after, fixtureFor(kind_, at_, to, knot::largestRopeRadius(after)), std::nullopt,
+                     name().toStdString());
+    if (placed.id.empty()) {
+        Q_EMIT message(
+            placed.passesThrough
+                ? tr("The %1 would pass through what is there: place it on free ground").arg(name().toLower())
+                : QString::fromStdString(placed.error));
         return;
     }
     const QString label = tr("Insert %1").arg(name());

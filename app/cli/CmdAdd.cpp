@@ -2,8 +2,7 @@
 // in the app.
 
 #include "Cli.h"
-#include "check/SceneCheck.h"
-#include "model/Fixture.h"
+#include "io/PlaceFixture.h"
 
 #include <iostream>
 #include <sstream>
@@ -113,41 +112,19 @@ int runAdd(const Args& args) {
     if (!scene) {
         return BadInput;
     }
-    const Scene before = scene->clone();
-    SceneObject object;
-    const char* kind = fixtureKindName(fixture->kind);
-    object.id = args.option("id").value_or(scene->uniqueId(kind));
-    if (object.id.empty() || scene->find(object.id)) {
-        error("add", "the scene already has an object '" + object.id + "': give another --id");
-        return BadInput;
-    }
-    object.name = args.option("name").value_or(object.id);
-    object.color = "#8a8f98";
-    object.shape = *fixture;
-    scene->objects.push_back(std::move(object));
-    // What the loader checks, by the loader itself: sizes, a ring's tube inside its radius, the coordinates.
-    const SceneLoadResult reread = parseScene(serializeScene(*scene), output);
-    if (!reread.ok()) {
-        const std::string message = reread.error.substr(reread.error.find(": ") + 2);
-        error("add", "the " + std::string(kind) + " cannot be placed: " + message);
-        return BadInput;
-    }
-    // A fixture placed through a rope or a cloth would leave the scene not whole.
-    if (const auto problems = check::problemsIntroduced(*scene, before); !problems.empty()) {
-        error("add", "the " + std::string(kind) + " would pass through what is there (" + problems.front() +
-                         "); nothing was written");
-        return CannotDo;
+    const PlacedFixture placed = placeFixture(*scene, *fixture, args.option("id"), args.option("name"));
+    if (placed.id.empty()) {
+        error("add", placed.error + (placed.passesThrough ? "; nothing was written" : ""));
+        return placed.passesThrough ? CannotDo : BadInput;
     }
     if (const int code = saveOrReport("add", *scene, output); code != Success) {
         return code;
     }
+    const char* kind = fixtureKindName(fixture->kind);
     if (args.flag("json")) {
-        printJson({{"file", args.positional[0]},
-                   {"output", output},
-                   {"id", scene->objects.back().id},
-                   {"kind", kind}});
+        printJson({{"file", args.positional[0]}, {"output", output}, {"id", placed.id}, {"kind", kind}});
     } else {
-        std::cout << "added " << kind << " " << scene->objects.back().id << "; wrote " << output << "\n";
+        std::cout << "added " << kind << " " << placed.id << "; wrote " << output << "\n";
     }
     return Success;
 }

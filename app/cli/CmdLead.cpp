@@ -121,25 +121,12 @@ int runLead(const Args& args) {
         return code;
     }
     if (args.flag("json")) {
-        nlohmann::json crossings = nlohmann::json::array();
-        for (const drag::LeadCrossing& c : report.crossings) {
-            nlohmann::json j = {{"number", c.number},
-                                {"with", c.object},
-                                {"over", !c.under},
-                                {"under", c.under},
-                                {"at", {c.at.x(), c.at.y()}}};
-            if (c.sphere >= 0) {
-                j["sphere"] = c.sphere;
-            }
-            crossings.push_back(j);
-        }
-        printJson({{"file", args.positional[0]},
-                   {"output", output},
-                   {"object", id},
-                   {"end", endText},
-                   {"laid", report.laidLength},
-                   {"crossings", crossings},
-                   {"settle", report::settleJson(report.settle)}});
+        nlohmann::json j = report::leadJson(report);
+        j["file"] = args.positional[0];
+        j["output"] = output;
+        j["object"] = id;
+        j["end"] = endText;
+        printJson(j);
     } else {
         int unders = 0;
         for (const drag::LeadCrossing& c : report.crossings) {

@@ -80,6 +80,22 @@ nlohmann::json dragJson(const Scene& scene, const drag::DragReport& report, drag
             {"settle", settleJson(report.settle)}};
 }
 
+nlohmann::json leadJson(const drag::LeadReport& report) {
+    nlohmann::json crossings = nlohmann::json::array();
+    for (const drag::LeadCrossing& c : report.crossings) {
+        nlohmann::json j = {{"number", c.number},
+                            {"with", c.object},
+                            {"over", !c.under},
+                            {"under", c.under},
+                            {"at", {c.at.x(), c.at.y()}}};
+        if (c.sphere >= 0) {
+            j["sphere"] = c.sphere;
+        }
+        crossings.push_back(j);
+    }
+    return {{"laid", report.laidLength}, {"crossings", crossings}, {"settle", settleJson(report.settle)}};
+}
+
 nlohmann::json checkJson(const Scene& scene, const check::CheckReport& report) {
     const auto id = [&](int k) { return scene.objects[std::size_t(k)].id; };
     nlohmann::json ropes = nlohmann::json::array(), cloths = nlohmann::json::array();

@@ -5,6 +5,7 @@
 
 #include "check/SceneCheck.h"
 #include "drag/LayerDrag.h"
+#include "drag/Lead.h"
 #include "knot/Identify.h"
 #include "layers/ApparentLayers.h"
 #include "model/Scene.h"
@@ -26,6 +27,9 @@ nlohmann::json settleJson(const physics::SettleReport& report);
 
 /// A drag: mode, intact, drag steps, the last bounds (object id and fraction) and the settle.
 nlohmann::json dragJson(const Scene& scene, const drag::DragReport& report, drag::DragMode mode, bool intact);
+
+/// A lead: the length laid, each crossing made (number, with what, over or under, where) and the settle.
+nlohmann::json leadJson(const drag::LeadReport& report);
 
 /// The whole-scene check: whole, the problems in words, per-object figures, each kind of intersection, the
 /// limits used.

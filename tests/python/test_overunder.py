@@ -367,3 +367,40 @@ def test_a_rope_keeps_the_points_the_loader_needs(tmp_path):
         closed.points = closed.points[:2].copy()
     scene.save(tmp_path / "kept.ovu")
     overunder.load(tmp_path / "kept.ovu")
+
+
+def straight_rope_scene(start, end, radius=0.5):
+    """A scene of one straight rope on the ground from `start` to `end` (its last sphere), spheres r/2 apart."""
+    (x0, y0), (x1, y1) = start, end
+    n = int(np.ceil(np.hypot(x1 - x0, y1 - y0) / (0.5 * radius)))
+    points = [[x0 + (x1 - x0) * i / n, y0 + (y1 - y0) * i / n, radius] for i in range(n + 1)]
+    text = json.dumps({"format": "overunder-scene", "version": 1,
+                       "objects": [{"kind": "rope", "id": "rope", "radius": radius, "closed": False,
+                                    "points": points}]})
+    return overunder.Scene.from_json(text)
+
+
+def test_lead_round_a_post_goes_round_it():
+    scene = straight_rope_scene((-80, -4), (0, -4))
+    post = scene.add_post((0, 0), radius=1.0, height=3.0)
+    assert post == "post-1"
+    with pytest.raises(overunder.OperationError, match="pass through"):
+        scene.add_post((-10, -4), radius=1.0, height=3.0)
+    with pytest.raises(overunder.FormatError, match="tube"):
+        scene.add_ring((0, 20, 3), radius=2.0, tube=3.0)
+    path = [(4 * np.cos(a), 4 * np.sin(a)) for a in np.linspace(-np.pi / 2, 1.5 * np.pi, 81)] + [(1, -12)]
+    report = scene.lead("rope", end="last", path=path, under=[1])
+    assert [c["under"] for c in report["crossings"]] == [True]
+    assert report["crossings"][0]["with"] == "rope"
+    assert report["laid"] > 2 * np.pi * 4
+    turns = scene.identify()["fixtures"]
+    assert [abs(t["linking_number"]) for t in turns if t["fixture"] == "post-1"] == [1]
+    assert scene.add_rod((10, -10, 3), (10, 10, 3), radius=0.5) == "rod-1"
+    before = scene.to_json()
+    with pytest.raises(overunder.OperationError, match="too short"):
+        scene.lead("rope", path=[(-200, 0), (-200, 200)])
+    assert scene.to_json() == before
+    with pytest.raises(overunder.FormatError):
+        scene.lead("rope", end="middle", path=[(0, 0)])
+    with pytest.raises(overunder.FormatError):
+        scene.lead("rope", path=[(float("nan"), 0)])
