@@ -2,9 +2,15 @@
 // lying in a serpentine, the dragged end passing over a strand: projecting the fractions into the 2D grid,
 // the layer lists at the current and the target position, the bounds and the depth. The simulation step is
 // BM_SimStep.
+//
+// BM_LeadStep/N: one step of the Lead tool (a mouse move of a quarter of the rope's radius, a few pixels) on
+// a rope of N spheres lying in a serpentine, its end led across the rows it lies in: the end's new trail
+// point, its height over what it crosses, the crossings it makes (over), and the spheres put back on the
+// rope's line.
 
 #include "TestScenes.h"
 #include "drag/LayerDrag.h"
+#include "drag/Lead.h"
 
 #include <benchmark/benchmark.h>
 
@@ -40,5 +46,30 @@ void dragStepRope(benchmark::State& state) {
 
 const auto* registered = benchmark::RegisterBenchmark("BM_DragStep/rope", dragStepRope) -> Arg(1000)
                              -> Arg(5000) -> Unit(benchmark::kMillisecond);
+
+void leadStep(benchmark::State& state) {
+    const Scene start = test::serpentineRope(static_cast<int>(state.range(0)));
+    Scene scene = start.clone();
+    auto lead = std::make_unique<drag::Lead>(scene, 0, drag::RopeEnd::Last);
+    Vec2 target = lead->endPoint();
+    const Vec2 across(0.0, -1.0); // down across the serpentine's rows
+    long crossings = 0;
+    for (auto _ : state) {
+        target += 0.125 * across;
+        if (!lead->moveTo(target) && lead->ranOut()) {
+            state.PauseTiming();
+            crossings += long(lead->crossings().size());
+            scene = start.clone();
+            lead = std::make_unique<drag::Lead>(scene, 0, drag::RopeEnd::Last);
+            target = lead->endPoint();
+            state.ResumeTiming();
+        }
+    }
+    crossings += long(lead->crossings().size());
+    state.counters["crossings"] = double(crossings);
+}
+
+const auto* lead = benchmark::RegisterBenchmark("BM_LeadStep", leadStep) -> Arg(1000) -> Arg(10000)
+                       -> Unit(benchmark::kMicrosecond);
 
 } // namespace
