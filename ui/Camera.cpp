@@ -76,8 +76,10 @@ void Camera::setOrbitView(const Bounds& bounds) {
 void Camera::fit(const Bounds& bounds) {
     Bounds b = bounds;
     if (b.empty()) {
-        b.add(Vec3(-5, -5, 0));
-        b.add(Vec3(5, 5, 0));
+        // An empty scene: a view 60 units across, 60 diameters of a rope of the default radius (0.5), the
+        // room a knot of the tying library takes, so that a first stroke across it lays a rope, not a stub.
+        b.add(Vec3(-30, -30, 0));
+        b.add(Vec3(30, 30, 0));
     }
     const Vec3 centre = 0.5 * (b.min + b.max);
     target_ = toQt(centre);

@@ -23,7 +23,7 @@ public:
     void setViewportSize(QSize size) { size_ = size.isEmpty() ? QSize(1, 1) : size; }
     QSize viewportSize() const { return size_; }
 
-    /// The top view: orthographic, straight down, framing `bounds` (or the unit square when empty).
+    /// The top view: orthographic, straight down, framing `bounds` (or 60 units round the origin when empty).
     void setTopView(const Bounds& bounds);
     /// A perspective three-quarter view that frames `bounds`.
     void setOrbitView(const Bounds& bounds);

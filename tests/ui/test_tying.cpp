@@ -292,6 +292,28 @@ private Q_SLOTS:
         QVERIFY(window_->document()->scene().objects == start.objects);
     }
 
+    void aStrokeAcrossAnEmptySceneLaysAUsefulRope() {
+        // A new, empty scene: a stroke across most of the view lays a rope tens of diameters long, not a
+        // stub of ten.
+        showScene(Scene{});
+        chooseTool(QStringLiteral("Draw rope"));
+        QWidget* view = window_->viewport();
+        const QPointF from(0.1 * view->width(), 0.5 * view->height()),
+            to(0.9 * view->width(), 0.5 * view->height());
+        sendMouse(view, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+        for (int k = 1; k <= 40; ++k) {
+            sendMouse(view, QEvent::MouseMove, from + (to - from) * (k / 40.0), Qt::NoButton, Qt::LeftButton);
+        }
+        sendMouse(view, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+        window_->tasks()->wait();
+        QCoreApplication::processEvents();
+        const Scene& scene = window_->document()->scene();
+        QCOMPARE(int(scene.objects.size()), 1);
+        const Rope& rope = scene.objects[0].rope();
+        QVERIFY2(rope.length() > 40 * 2 * rope.radius,
+                 qPrintable(QStringLiteral("%1 diameters").arg(rope.length() / (2 * rope.radius))));
+    }
+
     void aPostThroughARopeIsRefused() {
         Scene start;
         start.objects.push_back(
