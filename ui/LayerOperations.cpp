@@ -16,6 +16,7 @@ SwapOutcome swapLayersAt(const Scene& scene, const Vec2& point, int alternative,
     options.alternative = alternative;
     options.cancel = &cancel;
     options.settle = stage == SwapStage::Settled;
+    options.wording = check::Wording::Plain;
     // For "result 2 of 3", and to know when the cycle is back at the start; a count that takes longer than
     // a fifth of a second is left unknown (the cycle then wraps from the last to the best).
     options.countCombinations = stage == SwapStage::Settled;
@@ -35,7 +36,7 @@ namespace {
 class LayerDragSession : public DragSession {
 public:
     LayerDragSession(const Scene& scene, int object, int point, bool intact)
-        : working_(scene.clone()), intact_(intact) {
+        : working_(scene.clone()), start_(scene.clone()), intact_(intact) {
         drag::LayerDragOptions options;
         options.intact = intact;
         drag_ = std::make_unique<drag::LayerDrag>(working_, object, point, options);
@@ -59,16 +60,20 @@ public:
 
     Scene finish() override {
         drag_->finish();
+        if (!drag_->problems().empty()) {
+            // The same problems, in a user's words.
+            const auto plain = check::problemsIntroduced(working_, start_, check::Wording::Plain);
+            problem_ = plain.empty() ? drag_->problems().front() : plain.front();
+        }
         return working_.clone();
     }
 
     std::string description() const override { return intact_ ? "moving it whole" : "pulling it"; }
-    std::string problem() const override {
-        return drag_->problems().empty() ? std::string() : drag_->problems().front();
-    }
+    std::string problem() const override { return problem_; }
 
 private:
-    Scene working_;
+    Scene working_, start_;
+    std::string problem_;
     std::unique_ptr<drag::LayerDrag> drag_;
     bool intact_;
     double stepLength_ = 0.125;
@@ -104,7 +109,7 @@ public:
 
     Scene finish() override {
         physics::settle(working_);
-        problems_ = check::problemsIntroduced(working_, start_);
+        problems_ = check::problemsIntroduced(working_, start_, check::Wording::Plain);
         return working_.clone();
     }
 

@@ -50,7 +50,7 @@ public:
     /// Describes the kind of drag for the status bar.
     virtual std::string description() const = 0;
     /// After finish(): why the result is not physically whole (the whole-scene check against the scene the
-    /// drag began with, when that one was whole), or empty.
+    /// drag began with, when that one was whole), in a user's words, or empty.
     virtual std::string problem() const { return {}; }
 };
 

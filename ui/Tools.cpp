@@ -539,11 +539,11 @@ void LeadTool::release(const ViewInput& input) {
             document_->undoStack()->push(
                 new ReplaceScene(document_, tr("Lead"), session->scene.clone(), serial));
             Q_EMIT operationFinished(tr("Lead"));
-            if (!session->lead->problems().empty()) {
+            if (!session->lead->problemsInWords().empty()) {
                 Q_EMIT message(
                     tr("The rope does not rest physically whole after the lead: %1. Edit ▸ Undo takes "
                        "it back.")
-                        .arg(QString::fromStdString(session->lead->problems().front())));
+                        .arg(QString::fromStdString(session->lead->problemsInWords().front())));
             }
         });
     if (!started) {
@@ -741,7 +741,7 @@ void DrawRopeTool::release(const ViewInput& input) {
     const bool started = runner_(
         tr("Settling"),
         [before, settled, problems](const std::atomic<bool>&) {
-            *problems = drag::settleDrawnRope(*settled, *before).problems;
+            *problems = drag::settleDrawnRope(*settled, *before).problemsInWords;
         },
         [this, label, serial, settled, problems] {
             if (!isTopEntryOf(serial)) {

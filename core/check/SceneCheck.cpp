@@ -507,7 +507,10 @@ bool CheckReport::whole() const {
     return true;
 }
 
-std::vector<std::string> CheckReport::problems(const Scene& scene) const {
+std::vector<std::string> CheckReport::problems(const Scene& scene, Wording wording) const {
+    if (wording == Wording::Plain) {
+        return plainProblems(scene);
+    }
     std::vector<std::string> out;
     const auto id = [&](int k) { return scene.objects[std::size_t(k)].id; };
     for (const RopeReport& r : ropes) {
@@ -558,14 +561,56 @@ std::vector<std::string> CheckReport::problems(const Scene& scene) const {
     return out;
 }
 
-std::vector<std::string> problemsIntroduced(const Scene& after, const Scene& before) {
+std::vector<std::string> CheckReport::plainProblems(const Scene& scene) const {
+    std::vector<std::string> out;
+    const auto name = [&](int k) { return scene.objects[std::size_t(k)].name; };
+    for (const RopeReport& r : ropes) {
+        if (r.largestCurvature > options.maxCurvature) {
+            out.push_back(name(r.object) + " would bend tighter there than a rope can");
+        }
+        if (r.stretch && std::abs(*r.stretch) > options.maxStretch) {
+            out.push_back(name(r.object) + (*r.stretch > 0 ? " would be pulled " : " would be pushed ") +
+                          percent(std::abs(*r.stretch)) + (*r.stretch > 0 ? " longer" : " shorter") +
+                          " than it is (a rope gives " + percent(options.maxStretch) + " at most)");
+        }
+    }
+    for (const ClothReport& c : cloths) {
+        if (c.stretch && std::abs(*c.stretch) > options.maxStretch) {
+            out.push_back(name(c.object) + " would be stretched " + percent(std::abs(*c.stretch)) +
+                          " (cloth gives " + percent(options.maxStretch) + " at most)");
+        }
+    }
+    if (!spherePairs.empty()) {
+        const SpherePair& p = spherePairs.front();
+        out.push_back(p.objectA == p.objectB
+                          ? name(p.objectA) + " would pass through itself"
+                          : name(p.objectA) + " and " + name(p.objectB) + " would pass through each other");
+    }
+    if (!sphereFaces.empty()) {
+        const SphereFace& p = sphereFaces.front();
+        out.push_back(name(p.rope) + " would pass through " + name(p.cloth));
+    }
+    for (const PointInFixture& p : inFixtures) {
+        out.push_back(name(p.object) + " would pass into " + name(p.fixture));
+    }
+    if (!facePairs.empty()) {
+        const FacePair& p = facePairs.front();
+        out.push_back(p.objectA == p.objectB
+                          ? name(p.objectA) + " would pass through itself"
+                          : name(p.objectA) + " and " + name(p.objectB) + " would pass through each other");
+    }
+    return out;
+}
+
+std::vector<std::string> problemsIntroduced(const Scene& after, const Scene& before, Wording wording) {
     const CheckReport report = checkScene(after, {}, &before);
     if (report.whole() || !checkScene(before).whole()) {
         return {};
     }
-    std::vector<std::string> problems = report.problems(after);
+    std::vector<std::string> problems = report.problems(after, wording);
     if (problems.empty()) {
-        problems.emplace_back("not physically whole");
+        problems.emplace_back(wording == Wording::Plain ? "it would not be physically whole"
+                                                        : "not physically whole");
     }
     return problems;
 }

@@ -76,6 +76,9 @@ struct ClothReport {
     int edgeA = -1, edgeB = -1;
 };
 
+/// How a problem is told: with its figures (k·r, percentages, sphere numbers), or in a user's words.
+enum class Wording { Figures, Plain };
+
 struct CheckReport {
     std::vector<RopeReport> ropes;
     std::vector<ClothReport> cloths;
@@ -89,8 +92,13 @@ struct CheckReport {
 
     /// No interpenetration, no crossing faces, every bend and stretch within the limits.
     bool whole() const;
-    /// What fails, in one sentence per kind of failure (empty when whole), naming objects by their ids.
-    std::vector<std::string> problems(const Scene& scene) const;
+    /// What fails, in one sentence per kind of failure (empty when whole): with the figures, naming objects
+    /// by their ids (the CLI, the logs), or in plain words naming them by their names (the app's status bar:
+    /// "Rope would bend tighter there than a rope can").
+    std::vector<std::string> problems(const Scene& scene, Wording wording = Wording::Figures) const;
+
+private:
+    std::vector<std::string> plainProblems(const Scene& scene) const;
 };
 
 /// Check a scene. `rest`, when given, must have the same objects with the same numbers of points (see
@@ -100,7 +108,8 @@ CheckReport checkScene(const Scene& scene, const CheckOptions& options = {}, con
 /// What an operation broke: the problems of `after` (its stretch measured against `before`) when `before`
 /// itself was whole, one sentence each; empty when `after` is whole or `before` was not. The rule by which
 /// the swap and the drag refuse a result.
-std::vector<std::string> problemsIntroduced(const Scene& after, const Scene& before);
+std::vector<std::string> problemsIntroduced(const Scene& after, const Scene& before,
+                                            Wording wording = Wording::Figures);
 
 /// Whether `rest` can serve as the rest scene of `scene`: the same kinds of object in the same order with the
 /// same numbers of points (and the same faces). Empty when it can; else what differs.

@@ -26,6 +26,7 @@ DrawnRopeSettle settleDrawnRope(Scene& laid, const Scene& before,
         const check::CheckReport report = check::checkScene(laid, {}, &rest);
         if (!report.whole()) {
             result.problems = report.problems(laid);
+            result.problemsInWords = report.problems(laid, check::Wording::Plain);
         }
     }
     return result;

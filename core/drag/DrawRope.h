@@ -16,6 +16,8 @@ struct DrawnRopeSettle {
     /// What is wrong with the settled scene, one sentence each; empty when it is whole, or when the scene
     /// before the rope was drawn was not whole itself (a drawing does not answer for it).
     std::vector<std::string> problems;
+    /// The same, in a user's words (check::Wording::Plain), for the app's status bar.
+    std::vector<std::string> problemsInWords;
 };
 
 /// Settle `laid` (the scene with the new rope, as layRope made it) and check it: the objects that were there

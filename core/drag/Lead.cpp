@@ -425,6 +425,7 @@ void Lead::cancel() {
 
 physics::SettleReport Lead::finish(std::chrono::steady_clock::time_point deadline) {
     problems_.clear();
+    problemsInWords_.clear();
     // What stretch is measured against: the scene as led (the led rope's spheres keep their spacing along
     // its line; what was passed under is lifted, its segments up the ramps drawn out).
     const Scene rest = scene_.clone();
@@ -438,6 +439,7 @@ physics::SettleReport Lead::finish(std::chrono::steady_clock::time_point deadlin
         const check::CheckReport report = check::checkScene(scene_, {}, &rest);
         if (!report.whole()) {
             problems_ = report.problems(scene_);
+            problemsInWords_ = report.problems(scene_, check::Wording::Plain);
         }
     }
     return settle;

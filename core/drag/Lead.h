@@ -74,6 +74,8 @@ public:
     physics::SettleReport
     finish(std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
     const std::vector<std::string>& problems() const { return problems_; }
+    /// The same, in a user's words (check::Wording::Plain), for the app's status bar.
+    const std::vector<std::string>& problemsInWords() const { return problemsInWords_; }
 
 private:
     /// One step of the end's trail, at most a rope spacing long, towards `target`; false when it cannot.
@@ -122,7 +124,7 @@ private:
     /// The crossings the end is in now (indices into crossings_), and whether it passes under one.
     std::vector<int> active_;
     bool underNow_ = false;
-    std::vector<std::string> problems_;
+    std::vector<std::string> problems_, problemsInWords_;
 };
 
 /// What `leadAlong` did.

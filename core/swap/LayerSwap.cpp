@@ -624,7 +624,8 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
         // The whole scene as a person sees it: a result that is not physically whole (a kink, strands or
         // cloth passing through each other, a stretched rope or cloth) is refused, unless the scene was not
         // whole before either.
-        if (const auto problems = check::problemsIntroduced(changed, scene); !problems.empty()) {
+        if (const auto problems = check::problemsIntroduced(changed, scene, options.wording);
+            !problems.empty()) {
             result.message =
                 "the swap failed and nothing changed: the result would not be physically whole (" +
                 problems.front() + ")";

@@ -4,6 +4,7 @@
 // above the top one, with the least change elsewhere; depths follow by least squares (section 4.1.3) and the
 // simulation settles the result. The scene is changed only when the result checks out.
 
+#include "check/SceneCheck.h"
 #include "layers/ApparentLayers.h"
 #include "model/Scene.h"
 #include "physics/Simulator.h"
@@ -40,6 +41,9 @@ struct SwapOptions {
     /// Let the simulation settle the result.
     bool settle = true;
     layers::LayerOptions layerOptions;
+    /// How a result that is not physically whole is told in the message: with its figures (the CLI) or in a
+    /// user's words (the app).
+    check::Wording wording = check::Wording::Figures;
 };
 
 struct SwapTiming {

@@ -68,6 +68,8 @@ private Q_SLOTS:
         QCOMPARE(report.spherePairs.front().objectA, 0);
         QCOMPARE(report.spherePairs.front().objectB, 1);
         QVERIFY(std::abs(report.spherePairs.front().depth - 0.1) < 0.02);
+        QCOMPARE(QString::fromStdString(report.problems(scene, check::Wording::Plain).front()),
+                 QStringLiteral("a and b would pass through each other"));
         // Lifted to rest on it: whole. Chain neighbours of one rope touch by construction and never count.
         for (Vec3& p : scene.objects[1].rope().points) {
             p.z() = 3 * r;
@@ -90,6 +92,15 @@ private Q_SLOTS:
         QVERIFY(std::abs(report.ropes[0].largestCurvature - 0.5 * std::numbers::pi / spacing * r) < 1e-6);
         QCOMPARE(report.ropes[0].at, corner);
         QVERIFY(problemsOf(scene, report).contains("bends too sharply"));
+        // In a user's words for the app: by its name, without k·r or sphere numbers.
+        scene.objects[0].name = "Working rope";
+        const std::vector<std::string> plain = report.problems(scene, check::Wording::Plain);
+        QVERIFY(!plain.empty());
+        for (const std::string& p : plain) {
+            QVERIFY2(p.find("k·r") == std::string::npos && p.find("sphere") == std::string::npos, p.c_str());
+        }
+        QCOMPARE(QString::fromStdString(plain.front()),
+                 QStringLiteral("Working rope would bend tighter there than a rope can"));
         // The same corner round a circle of radius 2r has k·r 0.5: whole.
         std::vector<Vec3> round;
         for (int i = 0; i <= 40; ++i) {
