@@ -72,13 +72,14 @@ protected:
             if (i + 1 == scene.steps.size()) {
                 break;
             }
-            // The move to the next step, titled as that step: it is what the step's caption tells.
+            // The move to the next step keeps this step's title and caption: each caption is shown with its
+            // own picture, and changes when the next step's picture is there.
             for (int k = 1; ok && k <= frames; ++k) {
                 const double t = double(k) / double(frames + 1);
                 const auto objects = steps::interpolate(scene.steps[i], scene.steps[i + 1], t);
-                const detail::StepPicture& next = sheet.steps[i + 1];
-                ok =
-                    gif.addFrame(paint(detail::pictureOf(sheet, objects, next.title, next.caption)), between);
+                const detail::StepPicture& shown = sheet.steps[i];
+                ok = gif.addFrame(paint(detail::pictureOf(sheet, objects, shown.title, shown.caption)),
+                                  between);
             }
         }
         if (!ok || !gif.finish()) {

@@ -51,6 +51,74 @@ double ease(double t) {
     return t * t * (3.0 - 2.0 * t);
 }
 
+/// How far a rope slid along its own line between two steps, in spheres, as a rope does whose end is led on
+/// (drag/Lead): m > 0 when sphere i of `b` lies where sphere i + m of `a` lay (the last end led), m < 0 when
+/// sphere i lies where sphere i + m lay (the first end led), for the part of the rope both steps share,
+/// within half a radius (the settle after a lead moves a rope a little). 0 when it did not slide so.
+int slideBetween(const Rope& a, const Rope& b) {
+    const std::size_t n = a.points.size();
+    if (a.closed || b.closed || n != b.points.size() || n < 8) {
+        return 0;
+    }
+    const double tolerance = 0.5 * std::min(a.radius, b.radius);
+    // Nine in ten of the shared spheres (sampled) where the slide puts them: the settle after a lead may move
+    // a strand it passed over or under by more than that.
+    const auto fits = [&](std::size_t m, bool last) {
+        const std::size_t stride = std::max<std::size_t>(1, (n - m) / 256);
+        const std::size_t samples = (n - m + stride - 1) / stride, allowed = samples / 10;
+        std::size_t off = 0;
+        for (std::size_t i = 0; i + m < n; i += stride) {
+            const Vec3& moved = last ? b.points[i] : b.points[i + m];
+            const Vec3& was = last ? a.points[i + m] : a.points[i];
+            if ((moved - was).norm() > tolerance && ++off > allowed) {
+                return false;
+            }
+        }
+        return true;
+    };
+    if (fits(0, true)) {
+        return 0; // it did not slide (or moved too little to tell)
+    }
+    for (std::size_t m = 1; m + n / 4 < n; ++m) {
+        if (fits(m, true)) {
+            return int(m);
+        }
+        if (fits(m, false)) {
+            return -int(m);
+        }
+    }
+    return 0;
+}
+
+/// The rope between two steps at eased time `w` when it slid `m` spheres along its own line (slideBetween):
+/// every sphere moves along the line the rope lies on, the old line and then the new end's trail, as it was
+/// led; what the settle after the lead moved is blended in on the way.
+std::vector<Vec3> slid(const Rope& a, const Rope& b, int m, double w) {
+    const std::size_t n = a.points.size(), k = std::size_t(std::abs(m));
+    // The line the rope moved along, from its first point, and where sphere i of `a` and of `b` lie on it.
+    std::vector<Vec3> line;
+    std::size_t startA = 0, startB = 0;
+    if (m > 0) {
+        line = a.points;
+        line.insert(line.end(), b.points.end() - std::ptrdiff_t(k), b.points.end());
+        startB = k;
+    } else {
+        line.assign(b.points.begin(), b.points.begin() + std::ptrdiff_t(k));
+        line.insert(line.end(), a.points.begin(), a.points.end());
+        startA = k;
+    }
+    std::vector<Vec3> out(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double u = (1.0 - w) * double(startA + i) + w * double(startB + i);
+        const std::size_t j = std::min(std::size_t(u), line.size() - 2);
+        const double f = std::clamp(u - double(j), 0.0, 1.0);
+        const Vec3 on = line[j] + f * (line[j + 1] - line[j]);
+        // Where the line puts the sphere at the end, against where step b has it.
+        out[i] = on + w * (b.points[i] - line[startB + i]);
+    }
+    return out;
+}
+
 } // namespace
 
 std::vector<SceneObject> interpolate(const TyingStep& from, const TyingStep& to, double t) {
@@ -73,8 +141,13 @@ std::vector<SceneObject> interpolate(const TyingStep& from, const TyingStep& to,
         }
         SceneObject mixed = target;
         if (target.isRope()) {
-            const std::vector<Vec3> a = stations(source->rope(), target.rope().points.size());
             Rope& r = mixed.rope();
+            if (const int m = slideBetween(source->rope(), target.rope()); m != 0) {
+                r.points = slid(source->rope(), target.rope(), m, w);
+                result.push_back(std::move(mixed));
+                continue;
+            }
+            const std::vector<Vec3> a = stations(source->rope(), target.rope().points.size());
             for (std::size_t i = 0; i < r.points.size(); ++i) {
                 r.points[i] = (1.0 - w) * a[i] + w * target.rope().points[i];
             }

@@ -15,9 +15,10 @@ namespace ou::steps {
 TyingStep capture(const Scene& scene, std::string caption);
 
 /// The objects between two steps at t in [0, 1] (0 gives `from`, 1 gives `to`), for replay. Objects are
-/// matched by id; rope and cloth points move along straight lines with an ease-in-out, ropes whose sphere
-/// counts differ are matched by arc length; an object present in only one step appears or disappears
-/// half-way.
+/// matched by id, with an ease-in-out. A rope that slid along its own line between the steps (its end led
+/// on, as the Lead tool lays rope) moves along that line as it was led, so that it passes through nothing it
+/// did not pass through when led; other rope and cloth points move along straight lines, ropes whose sphere
+/// counts differ matched by arc length; an object present in only one step appears or disappears half-way.
 std::vector<SceneObject> interpolate(const TyingStep& from, const TyingStep& to, double t);
 
 /// Where a strand goes between one step and the next, for the arrows of a step sheet.

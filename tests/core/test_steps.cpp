@@ -2,6 +2,7 @@
 
 #include "TestSupport.h"
 #include "check/SceneCheck.h"
+#include "drag/Lead.h"
 #include "export/Exporter.h"
 #include "io/SceneFormat.h"
 #include "knot/Identify.h"
@@ -18,6 +19,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUrl>
+#include <numbers>
 
 using namespace ou;
 
@@ -245,6 +247,62 @@ private Q_SLOTS:
         // Bad t never produces garbage.
         QVERIFY(steps::interpolate(a, b, std::nan("")) == a.objects);
         QVERIFY(steps::interpolate(a, b, 7.0) == b.objects);
+    }
+
+    void aLedRopeMovesAlongItsLineBetweenSteps() {
+        // A straight rope whose end is led round a loop and over its standing part: between the two steps
+        // the rope slides along its line as it was led (every sphere on the old line or the end's trail), not
+        // across the loop as a blend of the two pictures would cut it.
+        const double r = 0.5;
+        Scene scene;
+        SceneObject o;
+        o.id = o.name = "rope";
+        Rope rope;
+        rope.radius = r;
+        for (int i = 0; i <= 480; ++i) {
+            rope.points.emplace_back(120.0 - 0.25 * i, 0.0, r);
+        }
+        o.shape = rope;
+        scene.objects.push_back(o);
+        const TyingStep a = steps::capture(scene, "straight");
+        std::vector<Vec2> loop;
+        for (int k = 0; k <= 60; ++k) {
+            const double angle = -std::numbers::pi / 2 - 2 * std::numbers::pi * k / 60.0;
+            loop.emplace_back(-6 + 6 * std::cos(angle) + 0.05 * k, 6 + 6 * std::sin(angle));
+        }
+        loop.emplace_back(4, -8);
+        const drag::LeadReport led = drag::leadAlong(scene, 0, drag::RopeEnd::Last, loop);
+        QVERIFY2(!led.ranOut && led.problems.empty(), qPrintable(test::joined(led.problems)));
+        const TyingStep b = steps::capture(scene, "looped");
+        // The line the rope was led along: its old line and the new (the trail), in the top view.
+        std::vector<Vec3> line = a.objects[0].rope().points;
+        const Rope& after = b.objects[0].rope();
+        line.insert(line.end(), after.points.begin(), after.points.end());
+        const auto offLine = [&](const std::vector<Vec3>& points) {
+            double worst = 0;
+            for (const Vec3& p : points) {
+                double nearest = std::numeric_limits<double>::infinity();
+                for (const Vec3& q : line) {
+                    nearest = std::min(nearest, (p - q).head<2>().norm());
+                }
+                worst = std::max(worst, nearest);
+            }
+            return worst;
+        };
+        for (const double t : {0.25, 0.5, 0.75}) {
+            const auto between = steps::interpolate(a, b, t);
+            QVERIFY2(
+                offLine(between[0].rope().points) < r,
+                qPrintable(
+                    QStringLiteral("t %1: %2 off the line").arg(t).arg(offLine(between[0].rope().points))));
+        }
+        QVERIFY(steps::interpolate(a, b, 1.0) == b.objects);
+        // A blend of the two pictures would have cut across the loop.
+        std::vector<Vec3> blend;
+        for (std::size_t i = 0; i < after.points.size(); ++i) {
+            blend.push_back(0.5 * (a.objects[0].rope().points[i] + after.points[i]));
+        }
+        QVERIFY(offLine(blend) > 2 * r);
     }
 
     void ropesWithDifferentSphereCountsMatchByArcLength() {
