@@ -27,6 +27,7 @@
 #include <QTreeView>
 #include <QUndoStack>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 using namespace ou;
@@ -113,17 +114,21 @@ private:
     /// Lead the end at the path's first point along it by mouse, Shift held from a little before each
     /// crossing in `under` (arcs along the path) to a little after; then wait for the settle.
     void leadByMouse(const std::vector<Vec2>& path, const std::vector<double>& under, double before = 8 * r) {
+        leadByMouse(path, [&](double arc) {
+            return std::any_of(under.begin(), under.end(),
+                               [&](double at) { return arc > at - before && arc < at + 3 * r; });
+        });
+    }
+
+    /// The same, Shift held wherever `shift` says (by where along the path the mouse is).
+    void leadByMouse(const std::vector<Vec2>& path, const std::function<bool(double)>& shift) {
         QWidget* view = window_->viewport();
         const auto points = densePath(path, 0.5 * r);
         sendMouse(view, QEvent::MouseButtonPress, screenOf(points.front().first, r), Qt::LeftButton,
                   Qt::LeftButton);
         Qt::KeyboardModifiers modifiers = Qt::NoModifier;
         for (std::size_t i = 1; i < points.size(); ++i) {
-            const double arc = points[i].second;
-            modifiers = std::any_of(under.begin(), under.end(),
-                                    [&](double at) { return arc > at - before && arc < at + 3 * r; })
-                            ? Qt::ShiftModifier
-                            : Qt::NoModifier;
+            modifiers = shift(points[i].second) ? Qt::ShiftModifier : Qt::NoModifier;
             sendMouse(view, QEvent::MouseMove, screenOf(points[i].first), Qt::NoButton, Qt::LeftButton,
                       modifiers);
         }
@@ -171,6 +176,7 @@ private Q_SLOTS:
         }
         QVERIFY(!under.empty());
         showScene(plan.scene.clone());
+        window_->stepsDock()->addStep();
         window_->stepsDock()->setAutoRecord(true);
         chooseTool(QStringLiteral("Lead"));
         QVERIFY(window_->viewport()->tool() == static_cast<Tool*>(window_->leadTool()));
@@ -183,13 +189,113 @@ private Q_SLOTS:
         // The lead and its settle: one entry; then the step it recorded.
         QCOMPARE(undo->count(), entries + 2);
         QCOMPARE(undo->text(entries), QStringLiteral("Lead"));
-        QCOMPARE(int(scene.steps.size()), 1);
+        QCOMPARE(int(scene.steps.size()), 2);
         const check::CheckReport report = check::checkScene(scene);
         QVERIFY2(report.whole(), qPrintable(test::joined(report.problems(scene))));
         QCOMPARE(QString::fromStdString(withoutMirror(knot::identify(scene).knot)), QStringLiteral("3_1"));
+        // The recorded steps (the straight rope, added by hand, and the lead) export a sheet whose pictures
+        // fill their cells: the rope's ink spans most of each picture, centred.
+        QTemporaryDir dir;
+        QVERIFY(window_->saveAs(dir.filePath("overhand.ovu")));
+        const test::CliRun run = test::runCli(
+            {"steps", dir.filePath("overhand.ovu"), "--format", "png", "-o", dir.filePath("step.png")});
+        QVERIFY2(run.code == 0, run.err.constData());
+        for (const QString& name : {QStringLiteral("step-01.png"), QStringLiteral("step-02.png")}) {
+            const QImage image(dir.filePath(name));
+            QVERIFY2(!image.isNull(), qPrintable(name));
+            // The ink: pixels well away from white, below the caption band (the top fifth).
+            QRect ink;
+            for (int y = image.height() / 5; y < image.height(); ++y) {
+                for (int x = 0; x < image.width(); ++x) {
+                    if (qGray(image.pixel(x, y)) < 200) {
+                        ink |= QRect(x, y, 1, 1);
+                    }
+                }
+            }
+            const double span =
+                std::max(double(ink.width()) / image.width(), double(ink.height()) / (0.8 * image.height()));
+            QVERIFY2(span > 0.6,
+                     qPrintable(QStringLiteral("%1: the rope spans %2 of its picture").arg(name).arg(span)));
+            QVERIFY2(std::abs(ink.center().x() - 0.5 * image.width()) < 0.2 * image.width(),
+                     qPrintable(QStringLiteral("%1: the rope's centre is at x %2 of %3")
+                                    .arg(name)
+                                    .arg(ink.center().x())
+                                    .arg(image.width())));
+        }
         undo->undo();
         undo->undo();
         QVERIFY(window_->document()->scene().objects == plan.scene.objects);
+        QCOMPARE(int(window_->document()->scene().steps.size()), 1);
+    }
+
+    void aBowlineTiedWithLead() {
+        // The bowline's shape as the tying library ends it, drawn out half as large again round the knot: the
+        // mouse follows it from the standing part to the working end, holding Shift before each crossing the
+        // end makes where the library's rope passes under. The rope led is a straight one of the app's own.
+        const Scene library = test::loadExample("bowline-steps");
+        const Rope& knotted = library.objects[0].rope();
+        const std::size_t from = knotted.points.size() - 31; // on the standing part, before the knot
+        Vec2 centre = Vec2::Zero();
+        for (std::size_t i = 0; i <= from; ++i) {
+            centre += knotted.points[i].head<2>();
+        }
+        centre /= double(from + 1);
+        std::vector<Vec3> shape; // the path, with the library's heights
+        for (std::size_t i = from + 1; i-- > 0;) {
+            const Vec3& p = knotted.points[i];
+            const Vec2 q = centre + 1.5 * (p.head<2>() - centre);
+            shape.emplace_back(q.x(), q.y(), p.z());
+        }
+        std::vector<Vec2> path;
+        for (const Vec3& p : shape) {
+            path.push_back(p.head<2>());
+        }
+        // Where the end makes a crossing (the second passage), and whether it passes under there.
+        std::vector<std::pair<double, bool>> made;
+        std::vector<double> arc(shape.size(), 0.0);
+        for (std::size_t i = 1; i < shape.size(); ++i) {
+            arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
+        }
+        for (std::size_t a = 0; a + 1 < path.size(); ++a) {
+            for (std::size_t b = a + 2; b + 1 < path.size(); ++b) {
+                const Vec2 u = path[a + 1] - path[a], v = path[b + 1] - path[b], w = path[b] - path[a];
+                const double den = u.x() * v.y() - u.y() * v.x();
+                if (std::abs(den) < 1e-15) {
+                    continue;
+                }
+                const double s = (w.x() * v.y() - w.y() * v.x()) / den,
+                             t = (w.x() * u.y() - w.y() * u.x()) / den;
+                if (s >= 0 && s < 1 && t >= 0 && t < 1) {
+                    const double za = shape[a].z() + s * (shape[a + 1].z() - shape[a].z());
+                    const double zb = shape[b].z() + t * (shape[b + 1].z() - shape[b].z());
+                    made.emplace_back(arc[b] + t * v.norm(), zb < za);
+                }
+            }
+        }
+        std::sort(made.begin(), made.end());
+        QVERIFY(made.size() >= 6);
+        // The straight rope: its end where the path starts, lying back along the path's first direction.
+        const Vec2 start = path.front(), back = (path.front() - path[4]).normalized();
+        const Vec2 far = start + (arc.back() + 40.0) * back;
+        Scene scene;
+        scene.objects.push_back(test::ropeObject(
+            "rope",
+            resampleEvenly({Vec3(far.x(), far.y(), r), Vec3(start.x(), start.y(), r)}, false, 0.5 * r), r));
+        showScene(std::move(scene));
+        chooseTool(QStringLiteral("Lead"));
+        // Shift while the next crossing ahead is one to pass under: a crossing's mode is taken where the end
+        // first meets the strand, between the crossing before and this one.
+        leadByMouse(path, [&](double at) {
+            const auto next = std::lower_bound(made.begin(), made.end(), std::make_pair(at, false));
+            return next != made.end() && next->second;
+        });
+        window_->viewport()->viewFit();
+        keep("bowline-led");
+        const Scene& led = window_->document()->scene();
+        const check::CheckReport report = check::checkScene(led);
+        QVERIFY2(report.whole(), qPrintable(test::joined(report.problems(led))));
+        QCOMPARE(QString::fromStdString(knot::identify(led).knot),
+                 QString::fromStdString(knot::identify(library).knot));
     }
 
     void escapeCancelsALead() {
