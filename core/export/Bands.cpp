@@ -150,6 +150,46 @@ std::optional<OverPassage> overPassage(const std::vector<BandStrand>& strands,
     return found;
 }
 
+/// Where the halo at crossing `c` may paint: the bands of the strands other than `over` near it, widened by
+/// the outline and the halo (where the broken strand's ends reach). Never the over-strand's own band where it
+/// bends back near the crossing: a halo there cut a white crescent into it.
+QPainterPath haloRegion(const std::vector<BandStrand>& strands, std::size_t over, const QPointF& c,
+                        double radius, double width) {
+    QPainterPath region;
+    region.setFillRule(Qt::WindingFill);
+    QPainterPathStroker stroker;
+    stroker.setWidth(width);
+    stroker.setCapStyle(Qt::RoundCap);
+    stroker.setJoinStyle(Qt::RoundJoin);
+    for (std::size_t k = 0; k < strands.size(); ++k) {
+        const auto& p = strands[k].points;
+        if (k == over || p.empty()) {
+            continue;
+        }
+        // Each run of points near the crossing, with one point either side.
+        std::size_t i = 0;
+        while (i < p.size()) {
+            while (i < p.size() && distance(p[i], c) > radius) {
+                ++i;
+            }
+            if (i == p.size()) {
+                break;
+            }
+            const std::size_t from = i > 0 ? i - 1 : 0;
+            while (i < p.size() && distance(p[i], c) <= radius) {
+                ++i;
+            }
+            const std::size_t to = std::min(i, p.size() - 1);
+            QPainterPath run = pathThrough(p, from, to);
+            if (from == to) {
+                run.lineTo(p[to] + QPointF(1e-3, 0.0));
+            }
+            region = region.united(stroker.createStroke(run));
+        }
+    }
+    return region;
+}
+
 } // namespace
 
 std::pair<QColor, QColor> bandFills(const QColor& color, bool working) {
@@ -201,13 +241,23 @@ void paintBands(QPainter& painter, const std::vector<BandStrand>& strands,
             continue;
         }
         const BandStrand halo = stretch(s, along[over->strand], a, b);
-        painter.setPen(QPen(style.background, style.width + 2.0 * (style.outline + style.halo), Qt::SolidLine,
-                            Qt::FlatCap, Qt::RoundJoin));
+        const double haloWidth = style.width + 2.0 * (style.outline + style.halo);
+        // Only over the strands it separates the over-strand from; the over-strand is painted again there.
+        const double regionRadius = reach + style.width, regionWidth = haloWidth + 2.0 * style.halo;
+        painter.save();
+        painter.setClipPath(haloRegion(strands, over->strand, c, regionRadius, regionWidth));
+        painter.setPen(QPen(style.background, haloWidth, Qt::SolidLine, Qt::FlatCap, Qt::RoundJoin));
         painter.setBrush(Qt::NoBrush);
         painter.drawPath(pathThrough(halo.points, 0, halo.points.size() - 1));
+        // Each layer reaches past the one before, so that no soft edge of one is left uncovered by the next.
+        painter.setClipPath(
+            haloRegion(strands, over->strand, c, regionRadius, regionWidth + 4.0 * style.outline));
         strokeOutline(painter, stretch(s, along[over->strand], a - overlap, b + overlap), style, Qt::FlatCap);
+        painter.setClipPath(
+            haloRegion(strands, over->strand, c, regionRadius, regionWidth + 8.0 * style.outline));
         strokeFills(painter, stretch(s, along[over->strand], a - 2.0 * overlap, b + 2.0 * overlap), style,
                     false);
+        painter.restore();
     }
     painter.restore();
 }

@@ -2,6 +2,7 @@
 
 #include "KnotScenes.h"
 #include "TestSupport.h"
+#include "export/Bands.h"
 #include "export/Exporter.h"
 #include "io/SceneFormat.h"
 #include "knot/Diagram.h"
@@ -12,6 +13,7 @@
 #include <QtCore/QXmlStreamReader>
 #include <QtGui/QGuiApplication>
 #include <QtGui/QImage>
+#include <QtGui/QPainter>
 #include <QtTest/QtTest>
 
 using namespace ou;
@@ -59,6 +61,49 @@ class TestExport : public QObject {
     Q_OBJECT
 
 private Q_SLOTS:
+    void bandsLeaveAGapOnlyUnderTheStrandOver() {
+        // A hairpin (a strand bent back round a turn as tight as its width) passing over a straight strand
+        // broken under it, just before the turn: the white gap separates the broken strand's ends from the
+        // hairpin, and never cuts into the hairpin's own band where it comes back (a white crescent at a
+        // tight bend of the overhand's step sheet).
+        const double w = 20.0, turn = 0.6 * w, x0 = 300.0, y0 = 200.0, cross = 295.0;
+        exporters::detail::BandStyle style;
+        style.width = w;
+        style.outline = 2.0;
+        style.halo = 3.2;
+        std::vector<QPointF> hairpin;
+        for (int i = 0; i <= 40; ++i) {
+            hairpin.emplace_back(x0 - 200.0 + 5.0 * i, y0);
+        }
+        for (int i = 1; i < 20; ++i) {
+            const double a = M_PI / 2 - M_PI * i / 20.0;
+            hairpin.emplace_back(x0 + turn * std::cos(a), y0 + turn - turn * std::sin(a));
+        }
+        for (int i = 0; i <= 40; ++i) {
+            hairpin.emplace_back(x0 - 5.0 * i, y0 + 2.0 * turn);
+        }
+        // The broken strand: vertical at x = cross, from above, stopping short of the hairpin's upper leg.
+        const double stop = 0.5 * w + style.outline + 0.5 * style.halo;
+        const std::vector<exporters::detail::BandStrand> strands{
+            {QColor("#2980b9"), hairpin, {}, 0.0},
+            {QColor("#c0392b"), {QPointF(cross, 60), QPointF(cross, y0 - stop)}, {}, 0.0}};
+        QImage image(400, 400, QImage::Format_RGB32);
+        image.fill(Qt::white);
+        QPainter painter(&image);
+        exporters::detail::paintBands(painter, strands, {QPointF(cross, y0)}, style);
+        painter.end();
+        // From the hairpin's upper leg down through its lower leg, below the crossing and towards the turn:
+        // band and outline, never the page's white.
+        for (double x = x0 - 60; x <= x0 - 4; x += 2) {
+            for (double y = y0 + 0.5 * w; y <= y0 + 2.0 * turn + 0.4 * w; y += 1) {
+                QVERIFY2(qGray(image.pixel(int(x), int(y))) < 240,
+                         qPrintable(QStringLiteral("white at (%1, %2)").arg(x).arg(y)));
+            }
+        }
+        // The gap is there: white between the broken strand's end and the hairpin's outline.
+        QCOMPARE(image.pixel(int(cross), int(y0 - 0.5 * w - style.outline - 0.5)), QColor(Qt::white).rgb());
+    }
+
     void everyFormatIsRegistered() {
         for (const std::string& name : exporters::diagramExporterNames()) {
             const auto e = exporters::createDiagramExporter(name);
