@@ -588,7 +588,7 @@ figure_eight_loop() {
             if [[ $t == *:u ]]; then drag "$scene" rope-1 0 "${t%:u}" --under; else drag "$scene" rope-1 0 "$t"; fi
         done
     }
-    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 2201 -48 502 0'
+    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 2801 -48 652 0'
     step "$scene" "A straight rope; the working end is on the left"
     drags "$scene" -48,20 -42,26 -28,26 -22,20
     drag "$scene" rope-1 0 -22,-10
@@ -602,40 +602,45 @@ figure_eight_loop() {
     drags "$scene" -34,-24 -36.5,-28 -39,-33 -40,-39 -38,-45 -33.5,-49 -28,-49.5 -23.5,-46 -21.5,-40 -22.5,-34 \
         -25.5,-29.5 -29,-26.5 -31.5,-23 -32,-18
     step "$scene" "Lead the end down and round into the eye"
-    follow "$scene" -31.99,-13.32 -31.95,-10.87 -31.80,-8.53 -31.47,-5.72 -31.61,-3.25 -31.71,-0.81:u -31.69,1.53 \
-        -31.43,3.72 -30.82,5.62 -29.80,7.04 -28.46,7.83 -27.05,7.88 -25.98,7.17 -22.48,5.27
-    step "$scene" "Bring the end back up beside itself, under the loop"
-    follow "$scene" -19.76,7.04 -18.11,8.12 -16.28,8.68 -14.36,8.69 -12.47,8.16 -10.64,7.13 -9.37,6.19 \
-        -8.66,4.34:u -8.29,2.20 -8.21,-0.07 -8.37,-2.36 -8.78,-4.55 -9.48,-6.55 -10.54,-8.20 \
-        -11.92,-9.35 -13.53,-9.88 -15.23,-9.73 -16.89,-8.93 -18.43,-7.57 -19.91,-5.79 -21.48,-3.77 \
-        -23.38,-1.73 -25.97,0.03 -24.21,2.07
-    step "$scene" "Follow it over, round behind the standing part and the lower loop"
-    follow "$scene" -22.33,4.13 -20.68,7.05 -20.33,9.94:u -20.53,12.77 -21.14,15.49 -22.16,18.10 -23.61,20.55 \
-        -25.53,22.73 -27.88,24.47 -30.56,25.66 -33.41,26.25 -36.33,26.23 -39.18,25.61 -41.84,24.39 \
-        -44.18,22.61 -46.07,20.37 -47.43,17.80 -48.25,15.03 -48.51,12.15 -48.18,9.26 -47.24,6.48 \
-        -45.70,3.97 -43.72,1.90 -41.62,0.24 -39.73,-1.20
-    step "$scene" "Up under the crossing, round the top loop and over the legs"
-    follow "$scene" -39.66,-2.74 -39.01,-3.92 -38.46,-5.14 -38.01,-6.40 -37.67,-7.70 -37.41,-9.04 -37.25,-10.41 \
-        -37.15,-11.82 -37.07,-13.53 -34.11,-16.00 -31.35,-14.25 -30.81,-12.07 -30.74,-10.54 -30.68,-9.04 \
-        -30.60,-7.55 -30.52,-6.08 -30.42,-4.63 -30.27,-3.22 -30.06,-1.88 -29.74,-0.62 -29.31,0.51 -27.70,-0.61:u \
-        -25.53,-1.43 -23.79,-1.38 -22.24,-1.32:u -20.64,-1.20 -18.99,-0.96 -17.31,-0.54 -15.58,0.19 -13.88,1.46 \
-        -12.81,3.17 -11.94,5.20:u -11.35,6.78 -10.15,6.24 -8.95,5.57 -7.73,4.82 -6.49,4.02 -5.20,3.19 -3.87,2.37 \
-        -2.47,1.60 -1.03,0.89 0.47,0.26 12,-1.5 24,-1.5
-    step "$scene" "Round the bottom of the knot beside the standing part and out alongside it: the figure-eight loop"
-    check "$scene" figure-eight-loop-steps "0_1" --crossings 16
+    # Then the end follows its own rope back, beside it, out of the knot (examples/follow_back.py: each
+    # crossing it makes passes over or under as the strand it follows does), lead by lead, in four steps.
+    local captions=("Bring the end back up beside itself, under the loop"
+        "Follow it over, round behind the standing part and the lower loop"
+        "Up under the crossing, round the top loop and over the legs"
+        "Round the bottom of the knot beside the standing part and out alongside it: the figure-eight loop")
+    local leads path under k step=0
+    mapfile -t leads < <(python3 examples/follow_back.py "$scene" rope-1 --until 0 \
+        --cuts "-22.18,5.56 -24.14,2.08 -39.73,-1.2")
+    for ((k = 0; k + 2 < ${#leads[@]}; k += 3)); do
+        path=${leads[k]} under=${leads[k + 1]}
+        if [[ $under == all ]]; then
+            "$CLI" lead "$scene" --object rope-1 --end first --path "$path" --under all -o "$WORK/next.ovu" >/dev/null
+        else
+            "$CLI" lead "$scene" --object rope-1 --end first --path "$path" -o "$WORK/next.ovu" >/dev/null
+        fi
+        mv "$WORK/next.ovu" "$scene"
+        if [[ ${leads[k + 2]} == step ]]; then
+            step "$scene" "${captions[step]}"
+            step=$((step + 1))
+        fi
+    done
+    check "$scene" figure-eight-loop-steps "0_1" --crossings 16 --halves 4_1
 }
 
-# check SCENE NAME "KNOTS" [--round FIXTURE N] [--crossings N]: the last step must be one of KNOTS (the ropes
-# by themselves: with the fixed objects taken out of a copy), the ropes' linking number with FIXTURE ±N (the
-# turns round it), and the whole diagram (fixtures in) N crossings where asked (a tuck that slipped out can
-# leave the name as it was); then it becomes $OUT/NAME.ovu.
+# check SCENE NAME "KNOTS" [--round FIXTURE N] [--crossings N] [--halves KNOT]: the last step must be one of
+# KNOTS (the ropes by themselves: with the fixed objects taken out of a copy), the ropes' linking number with
+# FIXTURE ±N (the turns round it), the whole diagram (fixtures in) N crossings where asked (a tuck that slipped
+# out can leave the name as it was), and for a loop knot tied by following it back (--halves), each half of
+# the rope, cut at its lowest point (the eye's bottom), KNOT by itself: the strand followed back must pass over
+# and under as the one it follows; then it becomes $OUT/NAME.ovu.
 check() {
-    local scene=$1 name=$2 knots=$3 fixture="" turns="" crossings="" id knot
+    local scene=$1 name=$2 knots=$3 fixture="" turns="" crossings="" halves="" id knot
     shift 3
     while (($#)); do
         case $1 in
         --round) fixture=$2 turns=$3 && shift 3 ;;
         --crossings) crossings=$2 && shift 2 ;;
+        --halves) halves=$2 && shift 2 ;;
         *) echo "check: unknown option $1" >&2 && return 2 ;;
         esac
     done
@@ -670,6 +675,27 @@ print(",".join(str(abs(f["linking_number"])) for f in report["fixtures"] if f["f
             return 1
         fi
         knot+=", $crossings crossings"
+    fi
+    if [[ -n $halves ]]; then
+        python3 -c 'import json, sys
+scene = json.load(open(sys.argv[1]))
+rope = next(o for o in scene["objects"] if o["kind"] == "rope")
+points = rope["points"]
+cut = min(range(len(points)), key=lambda i: points[i][1])
+for half, part in (("first", points[: cut + 1]), ("second", points[cut:])):
+    piece = dict(rope, points=part)
+    piece.pop("pinned", None)
+    json.dump({"format": "overunder-scene", "version": 1, "objects": [piece]}, open(sys.argv[2] + "-" + half + ".ovu", "w"))' \
+            "$scene" "$WORK/half"
+        local half found
+        for half in first second; do
+            found=$("$CLI" identify "$WORK/half-$half.ovu" --json | python3 -c 'import json, sys; print(json.load(sys.stdin)["knot"])')
+            if [[ $found != "$halves" ]]; then
+                echo "make_steps_examples.sh: $name's $half half is $found, not $halves; nothing written" >&2
+                return 1
+            fi
+        done
+        knot+=", each half $halves"
     fi
     cp "$scene" "$OUT/$name.ovu"
     echo "$OUT/$name.ovu: $knot"

@@ -56,10 +56,13 @@ int runLead(const Args& args) {
         return BadInput;
     }
     std::set<int> under;
-    if (const auto u = args.option("under")) {
+    bool allUnder = false;
+    if (const auto u = args.option("under"); u && *u == "all") {
+        allUnder = true;
+    } else if (u) {
         const auto numbers = parseCrossingNumbers(*u);
         if (!numbers) {
-            error("lead", "--under needs crossing numbers from 1, K or K1,K2,..., not '" + *u + "'");
+            error("lead", "--under needs crossing numbers from 1, K or K1,K2,..., or all, not '" + *u + "'");
             return BadInput;
         }
         under = *numbers;
@@ -93,7 +96,8 @@ int runLead(const Args& args) {
     }
     const drag::RopeEnd end = endText == "first" ? drag::RopeEnd::First : drag::RopeEnd::Last;
     const drag::LeadReport report =
-        drag::leadAlong(*scene, int(*object), end, path, under, physics::deadlineAfter(timeLimit));
+        drag::leadAlong(*scene, int(*object), end, path, under, physics::deadlineAfter(timeLimit),
+                        allUnder ? drag::DragMode::Under : drag::DragMode::Over);
     if (report.ranOut) {
         error("lead", "the rope is too short for the path: the end laid " + lengthText(report.laidLength) +
                           " scene units and the standing part had no more to give (it stops at its first "
@@ -145,14 +149,15 @@ const Registrar leadCommand{
     {"lead",
      "Lead a rope's end along a path: the rope lies where the end has been, passing over what it meets (or "
      "under the crossings named), then settle.",
-     "SCENE --object ID --end first|last --path \"X,Y X,Y ...\" [--under K[,K...]] [--time-limit S] -o OUT "
+     "SCENE --object ID --end first|last --path \"X,Y X,Y ...\" [--under K[,K...]|all] [--time-limit S] -o OUT "
      "[--json]",
      {{"object", true, "id of the rope", "ID"},
       {"end", true, "which end is led: first or last", "first|last"},
       {"path", true, "waypoints the end goes through in the top view, spaces between them",
        "\"X,Y X,Y ...\""},
-      {"under", true, "the crossings (counted along the path from 1) that go under; the rest go over",
-       "K[,K...]"},
+      {"under", true,
+       "the crossings (counted along the path from 1) that go under, or all of them; the rest go over",
+       "K[,K...]|all"},
       {"time-limit", true, "stop a settle that takes longer than this, changing nothing (default 60)",
        "SECONDS"},
       {"output", true, "the result (also -o)", "OUT"},

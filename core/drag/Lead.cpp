@@ -20,6 +20,9 @@ constexpr double kTurn = 0.45;
 /// Rope within this many radii of the end, along the rope, is the end's own neighbourhood, never a crossing:
 /// the end turning as sharply as it can comes back within a diameter of itself only 11.7 radii on.
 constexpr double kOwnReach = 4.0;
+/// A strand the end touches again within this many radii of trail after it last touched it is the crossing it
+/// made there still (a trail running on beside a strand it crossed), not a new one.
+constexpr double kRegrip = 8.0;
 
 double cross2(const Vec2& a, const Vec2& b) {
     return a.x() * b.y() - a.y() * b.x();
@@ -198,7 +201,11 @@ double Lead::heightAt(const Vec2& p) {
     // What lies under p: each rope sphere (the led rope's own line beyond the end's neighbourhood), cloth
     // and fixture, with the height at which the new point would rest on it.
     struct Item {
-        int object, sphere;
+        int object;
+        /// Where on the strand: the point of the led rope's own line (which does not slide along as the
+        /// spheres do), or the sphere of another rope; -1 for a cloth or a fixture.
+        int key;
+        int sphere;
         double rest, distance;
     };
     std::vector<Item> items;
@@ -208,7 +215,7 @@ double Lead::heightAt(const Vec2& p) {
         }
         const double d = (xy(line_[j]) - p).norm();
         if (d < 2.0 * r) {
-            items.push_back({object_, sphereAt(arc_[j]), restingHeight(line_[j].z(), r, r, d), d});
+            items.push_back({object_, int(j), sphereAt(arc_[j]), restingHeight(line_[j].z(), r, r, d), d});
         }
     }
     double fixtures = r; // resting on the fixtures alone (nothing lifts them)
@@ -223,42 +230,39 @@ double Lead::heightAt(const Vec2& p) {
                 const double d = (xy(rope.points[i]) - p).norm();
                 if (d < r + rope.radius) {
                     items.push_back(
-                        {int(k), int(i), restingHeight(rope.points[i].z(), rope.radius, r, d), d});
+                        {int(k), int(i), int(i), restingHeight(rope.points[i].z(), rope.radius, r, d), d});
                 }
             }
         } else if (other.isCloth()) {
             const double top = clothTopAt(other.cloth(), p);
             if (top > -1e300) {
-                items.push_back({int(k), -1, top + r, r});
+                items.push_back({int(k), -1, -1, top + r, r});
             }
         } else if (const auto z = restHeightOver(other.fixture(), p, r)) {
-            items.push_back({int(k), -1, *z, r});
+            items.push_back({int(k), -1, -1, *z, r});
             fixtures = std::max(fixtures, *z);
         }
     }
-    // Each item belongs to a crossing the end is in already (the same object, near the same sphere: one
-    // strand) or starts a new one, counted along the lead.
+    // Each item belongs to a crossing the end is in already, or met within the last few radii of trail (the
+    // same object, near the same place on it: one strand, which a trail running on beside it may leave and
+    // touch again), or starts a new one, counted along the lead.
+    const double here = arc_.back();
     const int reach = int(std::ceil(4.0 * r / spacing_)) + 2;
+    const auto sameStrand = [&](const Active& a, const Item& item) {
+        return a.object == item.object &&
+               (item.key < 0 || (item.key >= a.lo - reach && item.key <= a.hi + reach));
+    };
     std::vector<int> active, itemCrossing(items.size(), -1);
     for (std::size_t m = 0; m < items.size(); ++m) {
         const Item& item = items[m];
         int found = -1;
-        for (const int c : active_) {
+        for (int c = int(crossings_.size()) - 1; c >= 0 && found < 0; --c) {
             const Active& a = activeRanges_[std::size_t(c)];
-            if (a.object == item.object &&
-                (item.sphere < 0 || (item.sphere >= a.lo - reach && item.sphere <= a.hi + reach))) {
-                found = c;
-                break;
+            if (a.lastArc < here - kRegrip * r) {
+                break; // crossings are met in order along the trail: the older ones are older still
             }
-        }
-        if (found < 0) {
-            for (const int c : active) {
-                const Active& a = activeRanges_[std::size_t(c)];
-                if (a.object == item.object &&
-                    (item.sphere < 0 || (item.sphere >= a.lo - reach && item.sphere <= a.hi + reach))) {
-                    found = c;
-                    break;
-                }
+            if (sameStrand(a, item)) {
+                found = c;
             }
         }
         if (found < 0) {
@@ -270,14 +274,15 @@ double Lead::heightAt(const Vec2& p) {
                              !scene_.objects[std::size_t(item.object)].isFixed();
             crossing.at = p;
             crossings_.push_back(crossing);
-            activeRanges_.push_back({item.object, item.sphere, item.sphere});
+            activeRanges_.push_back({item.object, item.key, item.key, here});
             found = int(crossings_.size()) - 1;
         }
         Active& a = activeRanges_[std::size_t(found)];
-        if (item.sphere >= 0) {
-            a.lo = std::min(a.lo, item.sphere);
-            a.hi = std::max(a.hi, item.sphere);
+        if (item.key >= 0) {
+            a.lo = std::min(a.lo, item.key);
+            a.hi = std::max(a.hi, item.key);
         }
+        a.lastArc = here;
         itemCrossing[m] = found;
         if (std::find(active.begin(), active.end(), found) == active.end()) {
             active.push_back(found);
@@ -329,7 +334,7 @@ void Lead::liftOver(const Vec2& p, double z, const std::vector<int>& lifted) {
         }
         const double d = (xy(line_[j]) - p).norm();
         const double h = restingHeight(z, r, r, d);
-        if (h > line_[j].z() && passedUnder(object_, sphereAt(arc_[j]))) {
+        if (h > line_[j].z() && passedUnder(object_, int(j))) {
             line_[j].z() = h;
             lo = std::min(lo, j);
             hi = std::max(hi, j);
@@ -446,10 +451,11 @@ physics::SettleReport Lead::finish(std::chrono::steady_clock::time_point deadlin
 }
 
 LeadReport leadAlong(Scene& scene, int object, RopeEnd end, const std::vector<Vec2>& path,
-                     const std::set<int>& under, std::chrono::steady_clock::time_point deadline) {
+                     const std::set<int>& under, std::chrono::steady_clock::time_point deadline, DragMode mode) {
     LeadReport report;
     Lead lead(scene, object, end);
     lead.setUnder(under);
+    lead.setMode(mode);
     const bool reached = lead.follow(path);
     report.crossings = lead.crossings();
     report.laidLength = lead.laidLength();

@@ -114,10 +114,12 @@ private:
     std::vector<double> along_;
     Vec2 heading_ = Vec2::UnitX();
     bool ranOut_ = false;
-    /// The strand each crossing met: its object and the range of spheres the end passed (-1 for a cloth or
-    /// a fixture).
+    /// The strand each crossing met: its object, the range of it the end passed (points of the led rope's own
+    /// line, spheres of another rope; -1 for a cloth or a fixture), and how far along the trail the end last
+    /// touched it.
     struct Active {
         int object, lo, hi;
+        double lastArc;
     };
     std::vector<LeadCrossing> crossings_;
     std::vector<Active> activeRanges_; ///< one per crossing
@@ -139,11 +141,12 @@ struct LeadReport {
 };
 
 /// Lead the `end` of rope `object` along `path` (top view), making the crossings numbered in `under` under
-/// and the rest over, then settle and check. The scene is changed only when the result is whole and the rope
-/// reached the end of the path. Throws std::invalid_argument as Lead does.
+/// and the rest as `mode` says (over, or all under), then settle and check. The scene is changed only when the
+/// result is whole and the rope reached the end of the path. Throws std::invalid_argument as Lead does.
 LeadReport
 leadAlong(Scene& scene, int object, RopeEnd end, const std::vector<Vec2>& path,
           const std::set<int>& under = {},
-          std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
+          std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(),
+          DragMode mode = DragMode::Over);
 
 } // namespace ou::drag

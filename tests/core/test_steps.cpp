@@ -305,6 +305,30 @@ private Q_SLOTS:
         QVERIFY(offLine(blend) > 2 * r);
     }
 
+    void theFigureEightLoopIsFollowedThroughOverAndUnderAsItsStrand() {
+        // A loop knot tied by following it back: each half of the rope, cut at the eye's bottom (its lowest
+        // point), is the knot by itself. The follow-through strand once went over where it must go under at
+        // two of the four doubled crossings, and its half was the unknot.
+        const Scene s = example("figure-eight-loop-steps.ovu");
+        const Rope& rope = s.objects[0].rope();
+        const auto lowest = std::min_element(rope.points.begin(), rope.points.end(),
+                                             [](const Vec3& a, const Vec3& b) { return a.y() < b.y(); });
+        const std::ptrdiff_t cut = lowest - rope.points.begin();
+        for (const bool first : {true, false}) {
+            Scene half;
+            SceneObject o = s.objects[0];
+            o.pinned.clear();
+            o.rope().points = first ? std::vector<Vec3>(rope.points.begin(), lowest + 1)
+                                    : std::vector<Vec3>(lowest, rope.points.end());
+            half.objects.push_back(std::move(o));
+            const knot::KnotIdentification id = knot::identify(half);
+            QVERIFY2(id.knot == "4_1", qPrintable(QStringLiteral("the %1 half (cut at sphere %2) is %3")
+                                                      .arg(first ? "follow-through" : "standing")
+                                                      .arg(cut)
+                                                      .arg(QString::fromStdString(id.knot))));
+        }
+    }
+
     void ropesWithDifferentSphereCountsMatchByArcLength() {
         TyingStep a, b;
         SceneObject o;
