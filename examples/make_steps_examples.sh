@@ -588,7 +588,7 @@ figure_eight_loop() {
             if [[ $t == *:u ]]; then drag "$scene" rope-1 0 "${t%:u}" --under; else drag "$scene" rope-1 0 "$t"; fi
         done
     }
-    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 2801 -48 652 0'
+    straight_scene "$scene" 'rope-1 "Rope" "#2980b9" 2401 -48 552 0'
     step "$scene" "A straight rope; the working end is on the left"
     drags "$scene" -48,20 -42,26 -28,26 -22,20
     drag "$scene" rope-1 0 -22,-10

@@ -44,7 +44,7 @@ const Expected expected[] = {
     {"clove-hitch-steps.ovu", 0x5d5edc889a2434e0ull, 10},
     {"cow-hitch-steps.ovu", 0x5d7bc8930cd33dd4ull, 10},
     {"double-overhand-steps.ovu", 0xd41aa369c19437f7ull, 10},
-    {"figure-eight-loop-steps.ovu", 0x1584a634d5086f92ull, 10},
+    {"figure-eight-loop-steps.ovu", 0x19adcbc5f429be6cull, 10},
     {"figure-eight-steps.ovu", 0xd4691ea4a843c685ull, 10},
     {"figure-eight.ovu", 0x614f1c456d017aa6ull, 72},
     {"granny-knot-steps.ovu", 0x9fc09829b0f1de52ull, 10},
