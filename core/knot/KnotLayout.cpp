@@ -1,6 +1,7 @@
 #include "knot/KnotLayout.h"
 
 #include "check/SceneCheck.h"
+#include "knot/Identify.h"
 #include "knot/OrthogonalDrawing.h"
 #include "knot/ReginaLink.h"
 #include "model/UnionFind.h"
@@ -11,10 +12,13 @@
 #include <cctype>
 #include <cmath>
 #include <complex>
+#include <condition_variable>
 #include <map>
+#include <mutex>
 #include <numbers>
 #include <numeric>
 #include <set>
+#include <thread>
 #include <unordered_map>
 #include <utilities/randutils.h>
 
@@ -1260,17 +1264,42 @@ double layoutWidth(const KnotCode& code) {
 /// crossing number: a non-minimal diagram lays out with a small loop or clasp that sets the scale). The
 /// search may reflect the diagram (Regina says so): where the HOMFLY-PT polynomial changed, the result is
 /// reflected back, so that 7_5 stays 7_5 and not its mirror image.
-void simplifyTowards(regina::Link& link, int fewest) {
+bool simplifyTowards(
+    regina::Link& link, int fewest,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max()) {
     if (int(link.size()) <= fewest) {
-        return;
+        return true;
     }
     const auto homfly = link.homfly();
-    for (int round = 0; round < 8 && int(link.size()) > fewest; ++round) {
+    bool stopped = false;
+    for (int round = 0; round < 8 && int(link.size()) > fewest && !stopped; ++round) {
         bool smaller = false;
         for (const int height : {1, 2, 3}) {
-            if (link.simplifyExhaustive(height)) {
+            // The search polls its tracker; a watcher cancels it when the clock passes the deadline.
+            regina::ProgressTrackerOpen tracker;
+            std::mutex mutex;
+            std::condition_variable finished;
+            bool done = false;
+            std::thread watcher([&] {
+                std::unique_lock lock(mutex);
+                if (!finished.wait_until(lock, deadline, [&] { return done; })) {
+                    tracker.cancel();
+                }
+            });
+            const bool simpler = link.simplifyExhaustive(height, 1, &tracker);
+            {
+                std::lock_guard lock(mutex);
+                done = true;
+            }
+            finished.notify_one();
+            watcher.join();
+            if (simpler) {
                 link.intelligentSimplify();
                 smaller = true;
+                break;
+            }
+            if (tracker.isCancelled()) {
+                stopped = true;
                 break;
             }
         }
@@ -1281,6 +1310,46 @@ void simplifyTowards(regina::Link& link, int fewest) {
     if (link.homfly() != homfly) {
         link.reflect();
     }
+    return !stopped;
+}
+
+/// A knot diagram that is reduced (no crossing that a circle meeting the diagram only there would cut off)
+/// and alternating: minimal, by Kauffman, Murasugi and Thistlethwaite (the Tait conjecture).
+bool reducedAlternating(const regina::Link& link) {
+    if (link.countComponents() != 1 || link.size() == 0) {
+        return false;
+    }
+    std::vector<std::size_t> sequence;
+    std::vector<int> levels;
+    const regina::StrandRef start = link.component(0);
+    regina::StrandRef s = start;
+    do {
+        sequence.push_back(s.crossing()->index());
+        levels.push_back(s.strand());
+        s = s.next();
+    } while (s != start);
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+        if (levels[i] == levels[(i + 1) % levels.size()]) {
+            return false;
+        }
+    }
+    // Nugatory: no other crossing is met exactly once between the crossing's two passages.
+    for (std::size_t i = 0; i < sequence.size(); ++i) {
+        const std::size_t j =
+            std::size_t(std::find(sequence.begin() + std::ptrdiff_t(i) + 1, sequence.end(), sequence[i]) -
+                        sequence.begin());
+        if (j == sequence.size()) {
+            continue; // the second passage, met already
+        }
+        std::map<std::size_t, int> between;
+        for (std::size_t k = i + 1; k < j; ++k) {
+            ++between[sequence[k]];
+        }
+        if (std::none_of(between.begin(), between.end(), [](const auto& b) { return b.second == 1; })) {
+            return false;
+        }
+    }
+    return true;
 }
 
 /// The crossing number a name gives ("10_34", "7_4*", "11n_34", "13ah_0001", "3_1#4_1", "L6a4"), or −1.
@@ -1614,11 +1683,29 @@ KnotLayoutResult tidyKnot(const Scene& scene, const DiagramOptions& diagram,
     regina::Link link = detail::toRegina(d);
     regina::RandomEngine::reseedWithDefault();
     link.intelligentSimplify();
-    if (link.size() <= 12 && link.countComponents() == 1) {
-        // The greedy moves stop at a local minimum; a small knot is worth the exhaustive search.
-        simplifyTowards(link, 0);
+    KnotLayoutResult::Minimal minimal = KnotLayoutResult::Minimal::NotKnown;
+    if (link.size() == 0 || reducedAlternating(link)) {
+        minimal = KnotLayoutResult::Minimal::Proved;
+    } else if (link.countComponents() == 1) {
+        // As many crossings as the table's knot: nothing to search for.
+        const KnotIdentification id = identify(d);
+        if (id.inTable && crossingsInName(id.knot) == int(link.size())) {
+            minimal = KnotLayoutResult::Minimal::Proved;
+        } else if (link.size() <= 12) {
+            // The greedy moves stop at a local minimum; a small knot is worth the exhaustive search, for as
+            // long as it is given.
+            const auto limit = std::chrono::steady_clock::now() +
+                               std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(std::max(0.0, options.searchSeconds)));
+            if (simplifyTowards(link, 0, std::min(limit, options.deadline))) {
+                minimal = KnotLayoutResult::Minimal::Searched;
+            }
+        }
     }
-    return layOutKnot(codeOf(link), options);
+    KnotLayoutResult result = layOutKnot(codeOf(link), options);
+    result.crossings = int(link.size());
+    result.minimal = minimal;
+    return result;
 }
 
 } // namespace ou::knot

@@ -83,6 +83,9 @@ struct KnotLayoutOptions {
     std::string name;
     /// The layout stops when the clock passes this (its settles included) and gives no scene.
     std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+    /// tidyKnot: the longest its exhaustive search for a smaller diagram runs, in seconds (within the
+    /// deadline); the diagram reached by then is laid out.
+    double searchSeconds = 5.0;
 };
 
 struct KnotLayoutResult {
@@ -92,6 +95,11 @@ struct KnotLayoutResult {
     std::string error;
     /// The settle that followed the layout (when `settle`).
     physics::SettleReport settle;
+    /// tidyKnot: the crossings of the diagram drawn, and how it knows there is none smaller: proved
+    /// (reduced and alternating, or as many crossings as the table's knot has), searched (Regina's exhaustive
+    /// search found none), or not known (the search was stopped at its time limit).
+    int crossings = -1;
+    enum class Minimal { Proved, Searched, NotKnown } minimal = Minimal::NotKnown;
 };
 
 /// The diagram's plane graph: a vertex per crossing (crossing k is vertex k − 1 of the code's numbering from
@@ -105,9 +113,11 @@ PlaneRotation planeRotation(const KnotCode& code);
 KnotLayoutResult layOutKnot(const KnotCode& code, const KnotLayoutOptions& options = {});
 
 /// The knot or link of a scene's ropes drawn tidily: its diagram (the ropes closed as `diagram` says)
-/// simplified by Regina's moves (down to the crossing number where they get there) and laid out as
-/// `layOutKnot` does, so that a messy working rope still gives a clean, minimal diagram. The ropes take
-/// `options.radius`; the result is centred on the origin.
+/// simplified by Regina's greedy moves, then, for a knot of at most 12 crossings whose diagram is not yet
+/// known to be minimal (a reduced alternating diagram is, by Kauffman, Murasugi and Thistlethwaite; so is one
+/// with as many crossings as the table's knot it is), Regina's exhaustive search for `options.searchSeconds`;
+/// laid out as `layOutKnot` does, so that a messy working rope still gives a clean, minimal diagram. The
+/// ropes take `options.radius`; the result is centred on the origin.
 KnotLayoutResult tidyKnot(const Scene& scene, const DiagramOptions& diagram = {},
                           const KnotLayoutOptions& options = {});
 
