@@ -10,13 +10,13 @@ add_library(overunder_core STATIC
     export/DiagramExporters.cpp export/Exporter.h
     export/GifWriter.cpp export/GifWriter.h
     export/Picture.cpp export/Picture.h
-    export/SaveFile.cpp export/SaveFile.h
     export/StepAnimation.cpp
     export/StepPainting.cpp export/StepPainting.h
     export/StepSheet.cpp
     export/StepsPage.cpp
     export/TextFormats.cpp export/TextFormats.h
     io/MeshImport.cpp io/MeshImport.h
+    io/OutputFile.cpp io/OutputFile.h
     io/PlaceFixture.cpp io/PlaceFixture.h
     io/SceneFormat.cpp io/SceneFormat.h
     io/Text.cpp io/Text.h

@@ -40,6 +40,7 @@ set(OVERUNDER_CORE_TESTS
     test_determinism
     test_drag
     test_export
+    test_full_disk
     test_gif_writer
     test_knot
     test_layers

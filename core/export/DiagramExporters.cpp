@@ -3,11 +3,12 @@
 #include "export/Bands.h"
 #include "export/Exporter.h"
 #include "export/Picture.h"
-#include "export/SaveFile.h"
 #include "export/TextFormats.h"
+#include "io/OutputFile.h"
 #include "knot/Drawing.h"
 #include "knot/KnotLayout.h"
 
+#include <QtCore/QBuffer>
 #include <QtGui/QGuiApplication>
 #include <QtGui/QImage>
 #include <QtGui/QPageSize>
@@ -42,15 +43,8 @@ protected:
             error_ = reason;
             return false;
         }
-        QSaveFile out;
-        if (!detail::openSave(out, file, error_)) {
-            return false;
-        }
-        if (out.write(text.data(), qint64(text.size())) != qint64(text.size())) {
-            error_ = file.string() + ": cannot write: " + out.errorString().toStdString();
-            return false;
-        }
-        return detail::commitSave(out, file, error_);
+        error_ = io::writeFile(file, text);
+        return error_.empty();
     }
 
 private:
@@ -139,10 +133,9 @@ bool TextExporter::writeBandSvg(const Scene& scene, const std::filesystem::path&
         return false;
     }
     const detail::Picture p = detail::layOut(scene, options, double(options.imageWidth));
-    QSaveFile out;
-    if (!detail::openSave(out, file, error_)) {
-        return false;
-    }
+    // Painted into memory, then written and checked in one piece.
+    QBuffer out;
+    out.open(QIODevice::WriteOnly);
     QSvgGenerator svg;
     svg.setOutputDevice(&out);
     const QSize size(int(std::lround(p.width)), std::max(1, int(std::lround(p.height))));
@@ -154,7 +147,8 @@ bool TextExporter::writeBandSvg(const Scene& scene, const std::filesystem::path&
     QPainter painter(&svg);
     paint(painter, p, DrawingStyle::Band);
     painter.end();
-    return detail::commitSave(out, file, error_);
+    error_ = io::writeFile(file, out.data());
+    return error_.empty();
 }
 
 class PainterExporter : public DiagramExporter {
@@ -181,10 +175,9 @@ protected:
             return false;
         }
         const detail::Picture p = detail::layOut(scene, options, double(options.imageWidth));
-        QSaveFile out;
-        if (!detail::openSave(out, file, error_)) {
-            return false;
-        }
+        // Painted into memory, then written and checked in one piece.
+        QBuffer out;
+        out.open(QIODevice::WriteOnly);
         if (pdf_) {
             // One point per page unit: the page is as large as the picture.
             QPdfWriter writer(&out);
@@ -209,7 +202,8 @@ protected:
                 return false;
             }
         }
-        return detail::commitSave(out, file, error_);
+        error_ = io::writeFile(file, out.data());
+        return error_.empty();
     }
 
 private:

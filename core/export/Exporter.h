@@ -131,8 +131,16 @@ protected:
 class StepsExporter : public FileFormat {
 public:
     /// Write the scene's steps. On failure returns false with the reason in errorString() (no steps, bad
-    /// options, a file that cannot be written); the files not yet written are then untouched.
+    /// options, a file that cannot be written); no file is then changed (the files of one write are
+    /// replaced all or none).
     bool write(const Scene& scene, const std::filesystem::path& file, const StepSheetOptions& options);
+    /// The files a write of `steps` steps to `file` would write (one for a sheet, one per step for
+    /// images): what to ask about before replacing them.
+    virtual std::vector<std::filesystem::path> filesFor(const std::filesystem::path& file,
+                                                        std::size_t steps) const {
+        (void)steps;
+        return {file};
+    }
     /// The files the last write wrote, in order (one for a sheet, one per step for images).
     const std::vector<std::filesystem::path>& writtenFiles() const { return written_; }
 

@@ -3,8 +3,8 @@
 
 #include "export/Exporter.h"
 #include "export/GifWriter.h"
-#include "export/SaveFile.h"
 #include "export/StepPainting.h"
+#include "io/OutputFile.h"
 
 #include <QtGui/QPainter>
 #include <algorithm>
@@ -57,10 +57,13 @@ protected:
         }
         const std::vector<QRgb> palette = gifPalette(held, detail::sheetColors(sheet));
 
-        QSaveFile out;
-        if (!detail::openSave(out, file, error_)) {
+        // Streamed to the file, every write checked (the frames of a long tying need not fit in memory).
+        io::OutputFile output(file);
+        if (!output.open()) {
+            error_ = output.errorString();
             return false;
         }
+        io::OutputDevice out(output);
         GifWriter gif(out, width, height, palette);
         const int hold = int(std::lround(100.0 * options.holdSeconds));
         const int frames = options.framesBetweenSteps;
@@ -83,11 +86,14 @@ protected:
             }
         }
         if (!ok || !gif.finish()) {
-            out.cancelWriting();
-            error_ = file.string() + ": " + gif.errorString();
+            // The file's own message when the disk refused (it names the file and the reason).
+            error_ = !output.errorString().empty() ? output.errorString()
+                                                   : file.string() + ": " + gif.errorString();
+            output.discard();
             return false;
         }
-        if (!detail::commitSave(out, file, error_)) {
+        if (!output.commit()) {
+            error_ = output.errorString();
             return false;
         }
         written_.push_back(file);

@@ -4,10 +4,11 @@
 // StepsPage.cpp.
 
 #include "export/Exporter.h"
-#include "export/SaveFile.h"
 #include "export/StepPainting.h"
+#include "io/OutputFile.h"
 #include "knot/Drawing.h"
 
+#include <QtCore/QBuffer>
 #include <QtGui/QImage>
 #include <QtGui/QPainter>
 #include <QtGui/QPdfWriter>
@@ -49,10 +50,9 @@ protected:
             // Landscape for a grid wider than tall, or for one wide diagram a page; portrait otherwise.
             grid.landscape = grid.columns * grid.rows == 1 ? frame.x() > frame.y() : grid.columns > grid.rows;
         }
-        QSaveFile out;
-        if (!detail::openSave(out, file, error_)) {
-            return false;
-        }
+        // Painted into memory, then written and checked in one piece.
+        QBuffer out;
+        out.open(QIODevice::WriteOnly);
         {
             QPdfWriter writer(&out);
             writer.setPageSize(QPageSize(QPageSize::A4));
@@ -82,7 +82,8 @@ protected:
             }
             painter.end();
         }
-        if (!detail::commitSave(out, file, error_)) {
+        error_ = io::writeFile(file, out.data());
+        if (!error_.empty()) {
             return false;
         }
         written_.push_back(file);
@@ -99,6 +100,19 @@ public:
         return png_ ? "PNG image per step (*.png)" : "SVG diagram per step (*.svg)";
     }
     std::string suffix() const override { return name(); }
+    std::vector<std::filesystem::path> filesFor(const std::filesystem::path& base,
+                                                std::size_t steps) const override {
+        // A base name without a suffix takes the format's ("steps" gives "steps-01.png").
+        std::filesystem::path named = base;
+        if (!named.has_extension()) {
+            named.replace_extension(suffix());
+        }
+        std::vector<std::filesystem::path> files;
+        for (std::size_t i = 0; i < steps; ++i) {
+            files.push_back(stepFileName(named, i, steps));
+        }
+        return files;
+    }
 
 protected:
     bool writeSteps(const Scene& scene, const std::filesystem::path& base,
@@ -115,17 +129,20 @@ protected:
             error_ = base.string() + ": " + error_;
             return false;
         }
+        // All or nothing: every picture is written to its temporary before any file is replaced.
+        io::OutputFiles outputs;
+        const std::vector<std::filesystem::path> files = filesFor(base, sheet.steps.size());
         for (std::size_t i = 0; i < sheet.steps.size(); ++i) {
-            // A base name without a suffix takes the format's ("steps" gives "steps-01.png").
-            std::filesystem::path named = base;
-            if (!named.has_extension()) {
-                named.replace_extension(suffix());
-            }
-            const std::filesystem::path file = stepFileName(named, i, sheet.steps.size());
-            QSaveFile out;
-            if (!detail::openSave(out, file, error_)) {
+            const std::filesystem::path& file = files[i];
+            io::OutputFile* output = outputs.add(file);
+            if (!output) {
+                error_ = outputs.errorString();
                 return false;
             }
+            // Each picture is encoded in memory (an encoder's failure cannot leave half a file, nor print
+            // its own message), then written and checked.
+            QBuffer out;
+            out.open(QIODevice::WriteOnly);
             const QRectF box(margin, margin, width - 2.0 * margin, height - 2.0 * margin);
             if (png_) {
                 QImage image(width, height, QImage::Format_ARGB32_Premultiplied);
@@ -134,7 +151,6 @@ protected:
                 detail::paintStep(painter, sheet, sheet.steps[i], box, text, band);
                 painter.end();
                 if (!image.save(&out, "PNG")) {
-                    out.cancelWriting();
                     error_ = file.string() + ": cannot encode the PNG image";
                     return false;
                 }
@@ -150,11 +166,19 @@ protected:
                 detail::paintStep(painter, sheet, sheet.steps[i], box, text, band);
                 painter.end();
             }
-            if (!detail::commitSave(out, file, error_)) {
+            const QByteArray& bytes = out.data();
+            // Finished at once (synced and closed): a long tying does not hold a descriptor per step.
+            if (!output->write(std::string_view(bytes.constData(), std::size_t(bytes.size()))) ||
+                !output->finish()) {
+                error_ = output->errorString();
                 return false;
             }
-            written_.push_back(file);
         }
+        if (!outputs.commit()) {
+            error_ = outputs.errorString();
+            return false;
+        }
+        written_ = files;
         return true;
     }
 

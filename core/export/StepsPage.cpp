@@ -4,9 +4,9 @@
 // The page asks the network for nothing.
 
 #include "export/Exporter.h"
-#include "export/SaveFile.h"
 #include "export/StepPainting.h"
 #include "export/TextFormats.h"
+#include "io/OutputFile.h"
 #include "model/Fixture.h"
 #include "steps/TyingSteps.h"
 
@@ -335,15 +335,8 @@ protected:
                            *three + "\n</script>\n<script>\n" + *orbit +
                            "\n</script>\n<script>\nconst OVERUNDER_STEPS = " + json +
                            ";\n</script>\n<script>" + pageScript + "</script>\n</body>\n</html>\n";
-        QSaveFile out;
-        if (!detail::openSave(out, file, error_)) {
-            return false;
-        }
-        if (out.write(page.data(), qint64(page.size())) != qint64(page.size())) {
-            error_ = file.string() + ": cannot write: " + out.errorString().toStdString();
-            return false;
-        }
-        if (!detail::commitSave(out, file, error_)) {
+        error_ = io::writeFile(file, page);
+        if (!error_.empty()) {
             return false;
         }
         written_.push_back(file);

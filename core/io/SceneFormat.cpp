@@ -1,12 +1,10 @@
 #include "io/SceneFormat.h"
 
 #include "io/MeshImport.h"
+#include "io/OutputFile.h"
 #include "io/Text.h"
 #include "model/Polyline.h"
 
-#include <QFile>
-#include <QSaveFile>
-#include <QString>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -962,36 +960,9 @@ std::string saveScene(const Scene& scene, const std::filesystem::path& file) {
     if (const std::string problem = coordinateProblem(scene); !problem.empty()) {
         return file.string() + ": not saved: " + problem;
     }
-    // A device, a FIFO or anything else that is not a regular file is written to directly: the save through
-    // a temporary file and a rename would replace it by a regular file (-o /dev/null as root).
-    std::error_code ec;
-    const auto status = std::filesystem::status(file, ec);
-    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-        if (std::filesystem::is_directory(status)) {
-            return file.string() + ": cannot write: it is a folder";
-        }
-        const std::string text = serializeScene(scene);
-        QFile out(QString::fromStdString(file.string()));
-        if (!out.open(QIODevice::WriteOnly) ||
-            out.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
-            !out.flush()) {
-            return file.string() + ": cannot write: " + out.errorString().toStdString();
-        }
-        return {};
-    }
-    const std::string text = serializeScene(scene);
-    QSaveFile out(QString::fromStdString(file.string()));
-    if (!out.open(QIODevice::WriteOnly)) {
-        return file.string() + ": cannot write: " + out.errorString().toStdString();
-    }
-    if (out.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size())) {
-        out.cancelWriting();
-        return file.string() + ": cannot write: " + out.errorString().toStdString();
-    }
-    if (!out.commit()) {
-        return file.string() + ": cannot save: " + out.errorString().toStdString();
-    }
-    return {};
+    // Through the one writer: a device, a FIFO or a folder is refused and left as it is; the old file stays
+    // whole until the new one is.
+    return io::writeFile(file, serializeScene(scene));
 }
 
 } // namespace ou

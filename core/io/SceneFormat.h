@@ -58,8 +58,9 @@ SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& f
 /// parsing them gives the same bits.
 std::string serializeScene(const Scene& scene);
 
-/// Write the scene through a temporary file and a rename, so a failed save never damages the old file.
-/// Returns an empty string on success, otherwise the message.
+/// Write the scene through io::OutputFile (a temporary file, checked, then renamed), so a failed save never
+/// damages the old file; a target that is not a regular file is refused. Returns an empty string on success,
+/// otherwise the message (naming the file and the system's reason).
 std::string saveScene(const Scene& scene, const std::filesystem::path& file);
 
 /// The newest format version this reads; files with a newer version are refused. Version 2 adds the fixed

@@ -1,5 +1,6 @@
 #include "knot/Identify.h"
 
+#include "io/OutputFile.h"
 #include "knot/Invariants.h"
 #include "knot/KnotTableData.h"
 #include "knot/ReginaLink.h"
@@ -18,7 +19,6 @@
 #include <snappea/snappeatriangulation.h>
 #include <sstream>
 #include <triangulation/dim3.h>
-#include <unistd.h>
 #include <unordered_map>
 
 namespace ou::knot {
@@ -424,33 +424,19 @@ std::optional<regina::Link> linkOfSignature(const std::string& signature) {
     }
 }
 
-/// Written to a temporary file and renamed over the old one; a folder that cannot be written is no error
-/// (the index is then made again by the next process).
+/// Written through io::OutputFile (the old index stays whole until the new one is); a folder that cannot be
+/// written is no error (the index is then made again by the next process).
 void writeIndex(const std::filesystem::path& path, const std::string& key,
                 const std::vector<IndexedKnot>& knots) {
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
-    const std::filesystem::path temporary = path.string() + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(temporary);
-        if (!out) {
-            return;
-        }
-        out << indexHeader << key << "\n";
-        for (const IndexedKnot& k : knots) {
-            out << k.name << '\t' << k.jones << '\t' << k.signature << '\n';
-        }
-        out << indexTrailer << knots.size() << '\n';
-        out.close(); // so that an error of the last write is seen
-        if (!out) {
-            std::filesystem::remove(temporary, ec);
-            return;
-        }
+    std::ostringstream out;
+    out << indexHeader << key << "\n";
+    for (const IndexedKnot& k : knots) {
+        out << k.name << '\t' << k.jones << '\t' << k.signature << '\n';
     }
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) {
-        std::filesystem::remove(temporary, ec);
-    }
+    out << indexTrailer << knots.size() << '\n';
+    io::writeFile(path, out.str());
 }
 
 /// The census index of one crossing number: from memory, from the cache folder, or made from the census

@@ -118,14 +118,17 @@ private Q_SLOTS:
         QVERIFY2(r.ms < 8000, qPrintable(QString("%1 ms").arg(r.ms)));
     }
 
-    void savingToADeviceWritesToItAndNeverReplacesIt() {
-        // As root, -o /dev/null turned the device into a regular file (the save renames a temporary file).
-        const Run r = cli({"settle", trefoil, "-o", "/dev/null"});
-        QCOMPARE(r.code, 0);
-        QVERIFY(std::filesystem::is_character_file("/dev/null"));
-        const Run full = cli({"settle", trefoil, "-o", "/dev/full"});
-        QVERIFY2(full.code != 0 && full.code != -2 && full.err.contains("/dev/full"), qPrintable(full.err));
-        QVERIFY(std::filesystem::is_character_file("/dev/full"));
+    void savingToADeviceIsRefusedAndNeverReplacesIt() {
+        // As root, -o /dev/null turned the device into a regular file (the save renames a temporary file);
+        // writing through to it said nothing had been lost when nothing was kept. A target that is not a
+        // regular file is refused before anything is written, and stays what it was.
+        for (const char* device : {"/dev/null", "/dev/full"}) {
+            const Run r = cli({"settle", trefoil, "-o", device});
+            QVERIFY2(r.code == 1 &&
+                         r.err.contains(QString(device) + ": cannot write: it is not a regular file"),
+                     qPrintable(r.err));
+            QVERIFY(std::filesystem::is_character_file(device));
+        }
     }
 
     void warningsNameTheFileEvenWhenTheLoadIsRefused() {

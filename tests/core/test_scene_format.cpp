@@ -592,12 +592,16 @@ private Q_SLOTS:
     }
 
     void savingNeverReplacesADeviceAndNeverWritesWhatCannotBeRead() {
-        // -o /dev/null writes to the device (a save through a temporary file and a rename made it a
-        // regular file, as root); a scene with a point beyond the limit is not written at all.
+        // -o /dev/null is refused and the device stays a device (a save through a temporary file and a
+        // rename made it a regular file, as root); a scene with a point beyond the limit is not written at
+        // all.
         Scene s = test::loadExample("trefoil.ovu");
-        QCOMPARE(QString::fromStdString(saveScene(s, "/dev/null")), QString());
-        QVERIFY(!std::filesystem::is_regular_file("/dev/null"));
-        QVERIFY(std::filesystem::is_character_file("/dev/null"));
+        for (const char* device : {"/dev/null", "/dev/full"}) {
+            const QString refused = QString::fromStdString(saveScene(s, device));
+            QVERIFY2(refused.startsWith(device) && refused.contains("is not a regular file"),
+                     qPrintable(refused));
+            QVERIFY(std::filesystem::is_character_file(device));
+        }
         QTemporaryDir dir;
         const std::filesystem::path file = dir.filePath("t.ovu").toStdString();
         QCOMPARE(QString::fromStdString(saveScene(s, file)), QString());
@@ -607,7 +611,9 @@ private Q_SLOTS:
         QVERIFY2(QString::fromStdString(refused).contains("not saved"), refused.c_str());
         QCOMPARE(std::filesystem::file_size(file), before);
         QVERIFY(loadScene(file).ok());
-        QVERIFY(!saveScene(s, dir.path().toStdString()).empty()); // a folder
+        const std::string folder = saveScene(test::loadExample("trefoil.ovu"), dir.path().toStdString());
+        QVERIFY2(QString::fromStdString(folder).contains("is not a regular file (a folder)"), folder.c_str());
+        QVERIFY(std::filesystem::is_directory(dir.path().toStdString()));
     }
 
     void missingFileAndFolder() {
