@@ -773,7 +773,8 @@ void MainWindow::updateRecentMenu() {
 }
 
 bool MainWindow::offerRecovery() {
-    std::optional<Autosave::Recovered> recovered = autosave_->pending();
+    // Only a file whose window is gone, claimed by this one: no other window is offered it.
+    std::optional<Autosave::Recovered> recovered = autosave_->claim();
     if (!recovered) {
         return false;
     }
@@ -787,11 +788,15 @@ bool MainWindow::offerRecovery() {
                          : QMessageBox::question(this, tr("Restore unsaved changes"), question,
                                                  QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
     if (answer != QMessageBox::Yes) {
-        autosave_->discard();
+        autosave_->releaseClaim();
         return false;
     }
     selectedIds_.clear();
     document_->restore(std::move(recovered->scene), recovered->originalPath);
+    // The restored work is this window's to protect now: its own recovery file first, then the claimed one
+    // goes.
+    autosave_->saveNow();
+    autosave_->releaseClaim();
     viewport_->viewTop();
     updateTitle();
     statusBar()->showMessage(tr("Restored the unsaved changes to %1; save them to keep them").arg(name),

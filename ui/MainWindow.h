@@ -99,8 +99,9 @@ public:
     void setUnsavedChangesHandler(std::function<QMessageBox::StandardButton()> handler) {
         unsavedChangesHandler_ = std::move(handler);
     }
-    /// After a session that did not end cleanly: offer the scene its autosave kept (Restore or Discard, or
-    /// what the recovery handler answers: Yes restores). Returns true when it was restored.
+    /// After a window that did not end cleanly (a crash, a kill): offer the scene its autosave kept (Restore
+    /// or Discard, or what the recovery handler answers: Yes restores). Only a window that is gone is
+    /// offered, and only to one window, once (Autosave::claim). Returns true when it was restored.
     bool offerRecovery();
     void setRecoveryHandler(std::function<QMessageBox::StandardButton(const QString& question)> handler) {
         recoveryHandler_ = std::move(handler);

@@ -1,6 +1,7 @@
 // Nothing lost when the app is killed: a process runs the app's main window on a scene, edits it and waits
-// for its autosave; the test kills that process with SIGKILL (no close, no destructors, no flush), then a new
-// window in the same data folder, as the next start of the app, offers the edit back.
+// for its autosave; while it runs, a window of another process is never offered its work; the test kills it
+// with SIGKILL (no close, no destructors, no flush), then a new window in the same data folder, as the next
+// start of the app, offers the edit back, once, to one window.
 
 #include "Autosave.h"
 #include "MainWindow.h"
@@ -36,7 +37,8 @@ void prepareApplication() {
 }
 
 /// The process that is killed: the window as the app makes it, the trefoil opened and renamed (an unsaved
-/// change), its autosave every 100 ms; it prints "saved" once the recovery file is written, then runs on.
+/// change), its autosave every 100 ms; it prints "saved PATH" once its recovery file PATH is written, then
+/// runs on.
 int runChild() {
     MainWindow window;
     window.setErrorDialogsEnabled(false);
@@ -49,7 +51,7 @@ int runChild() {
     QTimer poll;
     QObject::connect(&poll, &QTimer::timeout, [&] {
         if (QFileInfo::exists(window.autosave()->recoveryFile())) {
-            std::printf("saved\n");
+            std::printf("saved %s\n", qPrintable(window.autosave()->recoveryFile()));
             std::fflush(stdout);
             poll.stop();
         }
@@ -79,7 +81,28 @@ private Q_SLOTS:
         child.start(QCoreApplication::applicationFilePath(), {QString::fromLatin1(childFlag)});
         QVERIFY(child.waitForStarted(10000));
         QByteArray said;
-        QTRY_VERIFY_WITH_TIMEOUT((said += child.readAllStandardOutput()).contains("saved"), 60000);
+        QTRY_VERIFY_WITH_TIMEOUT((said += child.readAllStandardOutput()).contains('\n'), 60000);
+        QVERIFY2(said.startsWith("saved "), said.constData());
+        const QString recovery = QString::fromLocal8Bit(said.mid(6).trimmed());
+        QVERIFY2(QFileInfo::exists(recovery), qPrintable(recovery));
+
+        // Another window while the first runs: two windows shared one recovery file, and the second offered
+        // to restore the first one's work ("did not close properly") while it was still open.
+        {
+            MainWindow other;
+            other.setErrorDialogsEnabled(false);
+            other.setUnsavedChangesHandler([] { return QMessageBox::Discard; });
+            bool asked = false;
+            other.setRecoveryHandler([&](const QString&) {
+                asked = true;
+                return QMessageBox::No;
+            });
+            QVERIFY(!other.offerRecovery());
+            QVERIFY(!asked);
+            QVERIFY(other.autosave()->recoveryFile() != recovery);
+        }
+        QVERIFY(QFileInfo::exists(recovery)); // still the live window's
+
         child.kill(); // SIGKILL
         QVERIFY(child.waitForFinished(10000));
         QCOMPARE(child.exitStatus(), QProcess::CrashExit);
@@ -88,7 +111,6 @@ private Q_SLOTS:
         MainWindow window;
         window.setErrorDialogsEnabled(false);
         window.setUnsavedChangesHandler([] { return QMessageBox::Discard; });
-        const QString recovery = window.autosave()->recoveryFile();
         QVERIFY2(QFileInfo::exists(recovery), qPrintable(recovery));
         QVERIFY(loadScene(recovery.toStdString()).ok());
         QString asked;
@@ -105,6 +127,17 @@ private Q_SLOTS:
         Scene original = std::move(*loadScene(trefoil.toStdString()).scene);
         original.objects[0].name = editedName;
         QVERIFY(window.document()->scene() == original);
+        // Taken by this window: its own recovery file keeps the work now, and the killed one's is gone, so
+        // no other window is offered it again.
+        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(QFileInfo::exists(window.autosave()->recoveryFile()));
+        {
+            MainWindow third;
+            third.setErrorDialogsEnabled(false);
+            third.setUnsavedChangesHandler([] { return QMessageBox::Discard; });
+            third.setRecoveryHandler([](const QString&) { return QMessageBox::Yes; });
+            QVERIFY(!third.offerRecovery());
+        }
         window.autosave()->discard();
     }
 

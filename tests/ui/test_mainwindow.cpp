@@ -373,6 +373,13 @@ private Q_SLOTS:
         QVERIFY(cache_.isValid());
         qputenv("XDG_CACHE_HOME", cache_.path().toUtf8());
         QSurfaceFormat::setDefaultFormat(Viewport::windowFormat());
+        // No recovery file left by a run that crashed: it would be offered (the test mode's data folder
+        // stays between runs).
+        for (const QString& leftover : QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                                           .entryList({QStringLiteral("recovery*")}, QDir::Files)) {
+            QFile::remove(
+                QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(leftover));
+        }
     }
 
     void init() {
@@ -1055,8 +1062,8 @@ private Q_SLOTS:
     }
 
     void aFailedSaveSaysSoAndKeepsTheSceneUnsaved() {
-        // Disk full (/dev/full, written directly as every device is) or a folder that does not exist: the
-        // message names the file, the document stays modified, the old file is as it was.
+        // A device (/dev/full: refused, as every target that is not a regular file) or a folder that does
+        // not exist: the message names the file, the document stays modified, the old file is as it was.
         QTemporaryDir dir;
         const QString file = dir.filePath("mine.ovu");
         QVERIFY(QFile::copy(trefoil, file));
@@ -1077,6 +1084,14 @@ private Q_SLOTS:
         QCOMPARE(original.readAll(), before);
     }
 
+    /// A second window of this process, as a test makes one beside window_.
+    static std::unique_ptr<MainWindow> anotherWindow() {
+        auto w = std::make_unique<MainWindow>();
+        w->setErrorDialogsEnabled(false);
+        w->setUnsavedChangesHandler([] { return QMessageBox::Discard; });
+        return w;
+    }
+
     void autosaveKeepsWhatACrashWouldLose() {
         // The window is destroyed without closing, as a kill leaves it: its autosave is found by the next.
         window_->autosave()->discard();
@@ -1092,6 +1107,20 @@ private Q_SLOTS:
             const SceneLoadResult kept = loadScene(recovery.toStdString());
             QVERIFY(kept.ok() && *kept.scene == edited);
         }
+        {
+            // A second window while this one lives: its work is not offered (two windows shared one
+            // recovery file, and the second offered the first one's work while it was still open).
+            const auto second = anotherWindow();
+            bool asked = false;
+            second->setRecoveryHandler([&](const QString&) {
+                asked = true;
+                return QMessageBox::No;
+            });
+            QVERIFY(!second->offerRecovery());
+            QVERIFY(!asked);
+            QVERIFY(second->autosave()->recoveryFile() != recovery);
+        }
+        QVERIFY(QFileInfo::exists(recovery));
         window_.reset(); // no close event: what a crash does
         QVERIFY(QFileInfo::exists(recovery));
 
@@ -1107,23 +1136,38 @@ private Q_SLOTS:
         QVERIFY(window_->document()->isModified()); // recovered, not saved
         QVERIFY(window_->windowTitle().startsWith("trefoil.ovu"));
         QCOMPARE(window_->document()->filePath(), QFileInfo(trefoil).absoluteFilePath());
+        // Offered once: the window that took it keeps it in its own recovery file; no other is offered it.
+        QVERIFY(!QFileInfo::exists(recovery));
+        const QString mine = window_->autosave()->recoveryFile();
+        QVERIFY(QFileInfo::exists(mine));
+        QVERIFY(!anotherWindow()->offerRecovery());
         // Saving it keeps it and leaves nothing to recover.
         QTemporaryDir dir;
         QVERIFY(window_->saveAs(dir.filePath("kept.ovu")));
         QVERIFY(!window_->document()->isModified());
-        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(!QFileInfo::exists(mine));
 
-        // Declined, it is gone; a clean exit leaves none either.
-        window_->autosave()->setInterval(50);
-        window_->document()->undoStack()->push(renameCommand(window_->document(), 0, "Again"));
-        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(recovery), 5000);
+        // Declined, a gone window's file is gone too.
+        QString orphan;
+        {
+            const auto gone = anotherWindow();
+            gone->autosave()->setInterval(50);
+            gone->openFile(trefoil);
+            gone->tasks()->wait();
+            gone->document()->undoStack()->push(renameCommand(gone->document(), 0, "Again"));
+            orphan = gone->autosave()->recoveryFile();
+            QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(orphan), 5000);
+        }
+        QVERIFY(QFileInfo::exists(orphan));
         window_->setRecoveryHandler([](const QString&) { return QMessageBox::No; });
         QVERIFY(!window_->offerRecovery());
-        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(!QFileInfo::exists(orphan));
+        // A clean exit leaves none either.
+        window_->autosave()->setInterval(50);
         window_->document()->undoStack()->push(renameCommand(window_->document(), 0, "Once more"));
-        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(recovery), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(mine), 5000);
         QVERIFY(window_->close());
-        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(!QFileInfo::exists(mine));
     }
 
     void aDragKeepsTheSelectionAndItsEntryHoldsOnlyTheDraggedRope() {
