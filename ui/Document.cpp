@@ -17,6 +17,7 @@ void Document::reset(Scene scene, const QString& filePath) {
     scene_ = std::move(scene);
     filePath_ = filePath;
     undoStack_.setClean();
+    Q_EMIT sceneReset();
     Q_EMIT structureChanged();
     Q_EMIT stepsChanged();
     Q_EMIT filePathChanged(filePath_);

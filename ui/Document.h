@@ -48,6 +48,9 @@ public:
     void setStepsForCommand(std::vector<TyingStep> steps);
 
 Q_SIGNALS:
+    /// Another scene: a file opened, a new or a recovered scene (reset). Emitted first, before the scene's
+    /// other signals; what belonged to the scene before (a selected step) belongs to it no more.
+    void sceneReset();
     /// The objects were added, removed or replaced: anything indexed by object must be rebuilt.
     void structureChanged();
     /// One object changed: its name, flags or colour, and its shape when `geometry` is true.

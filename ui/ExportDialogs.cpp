@@ -64,7 +64,9 @@ FileField::FileField(const QString& path, QWidget* parent)
     auto* browse = new QPushButton(tr("Browse…"), this);
     layout->addWidget(browse);
     connect(browse, &QPushButton::clicked, this, [this] {
-        const QString chosen = QFileDialog::getSaveFileName(this, tr("Export to"), this->path(), filter_);
+        // The export itself asks before it replaces a file (every file it would write): not the dialog too.
+        const QString chosen = QFileDialog::getSaveFileName(this, tr("Export to"), this->path(), filter_,
+                                                            nullptr, QFileDialog::DontConfirmOverwrite);
         if (!chosen.isEmpty()) {
             setPath(chosen);
         }

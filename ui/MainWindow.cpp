@@ -397,6 +397,8 @@ QString MainWindow::exportDiagram(const DiagramExport& choice) {
         message = "unknown format '" + choice.format + "'";
     } else if (choice.path.isEmpty()) {
         message = "choose a file to export to";
+    } else if (!mayReplace({choice.path.toStdString()})) {
+        return tr("Not exported: the existing files are kept");
     } else {
         QApplication::setOverrideCursor(Qt::WaitCursor);
         if (!exporter->write(document_->scene(), choice.path.toStdString(), choice.options)) {
@@ -736,6 +738,31 @@ bool MainWindow::saveAs(const QString& path) {
     return true;
 }
 
+bool MainWindow::mayReplace(const std::vector<std::filesystem::path>& files) {
+    QStringList existing;
+    for (const std::filesystem::path& f : files) {
+        if (QFileInfo::exists(QString::fromStdString(f.string()))) {
+            existing.push_back(QFileInfo(QString::fromStdString(f.string())).fileName());
+        }
+    }
+    if (existing.isEmpty()) {
+        return true;
+    }
+    const QString question = existing.size() == 1 ? tr("%1 already exists. Replace it?").arg(existing.front())
+                                                  : tr("%1 and %n other file(s) already exist. Replace them?",
+                                                       nullptr, int(existing.size() - 1))
+                                                        .arg(existing.front());
+    const QMessageBox::StandardButton answer =
+        replaceHandler_ ? replaceHandler_(question)
+                        : QMessageBox::question(this, tr("Replace files"), question,
+                                                QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+    if (answer != QMessageBox::Yes) {
+        statusBar()->showMessage(tr("Not exported: the existing files are kept"), 4000);
+        return false;
+    }
+    return true;
+}
+
 void MainWindow::showError(const QString& message) {
     lastError_ = message;
     statusBar()->showMessage(message, 10000);
@@ -939,6 +966,8 @@ QString MainWindow::exportSteps(const StepsExport& choice) {
             choice.path.toStdString() +
             ": choose a .pdf, .png or .svg file name for a step sheet, .gif for an animation or .html for "
             "a 3D page";
+    } else if (!mayReplace(exporter->filesFor(file, document_->scene().steps.size()))) {
+        return tr("Not exported: the existing files are kept");
     } else if (!exporter->write(document_->scene(), file, choice.options)) {
         message = exporter->errorString();
     }

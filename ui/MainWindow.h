@@ -107,6 +107,11 @@ public:
         recoveryHandler_ = std::move(handler);
     }
     Autosave* autosave() { return autosave_; }
+    /// When set, used instead of the question an export asks before it replaces files that exist (tests);
+    /// Yes replaces them, any other answer leaves them as they are and exports nothing.
+    void setReplaceHandler(std::function<QMessageBox::StandardButton(const QString& question)> handler) {
+        replaceHandler_ = std::move(handler);
+    }
     /// When false, errors are not shown in a message box, only emitted and written to the status bar.
     void setErrorDialogsEnabled(bool enabled) { errorDialogs_ = enabled; }
 
@@ -138,6 +143,8 @@ private:
     void createDocks();
     void createStatusBar();
     bool maybeSave();
+    /// Ask before an export replaces `files` that exist; true when none exists or the user says Yes.
+    bool mayReplace(const std::vector<std::filesystem::path>& files);
     void showError(const QString& message);
     void addRecentFile(const QString& path);
     void updateRecentMenu();
@@ -194,6 +201,7 @@ private:
     bool errorDialogs_ = true;
     std::function<QMessageBox::StandardButton()> unsavedChangesHandler_;
     std::function<QMessageBox::StandardButton(const QString&)> recoveryHandler_;
+    std::function<QMessageBox::StandardButton(const QString&)> replaceHandler_;
     Autosave* autosave_ = nullptr;
 };
 

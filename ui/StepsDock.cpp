@@ -12,6 +12,7 @@
 #include <QStyledItemDelegate>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 namespace ou::ui {
@@ -29,10 +30,11 @@ QToolButton* button(QWidget* parent, const QString& text, const QString& tip, QS
     b->setAutoRaise(true);
     return b;
 }
-/// Each step shown with its number ("2. Make a loop"); the caption alone is edited.
+/// Each step shown with its number ("2. Make a loop"); the caption alone is edited. A long caption wraps to
+/// the list's width rather than being cut off.
 class NumberedDelegate : public QStyledItemDelegate {
 public:
-    using QStyledItemDelegate::QStyledItemDelegate;
+    explicit NumberedDelegate(QListWidget* list) : QStyledItemDelegate(list), list_(list) {}
 
     /// The text the list shows for a row.
     QString shownText(const QModelIndex& index) const {
@@ -41,11 +43,27 @@ public:
         return option.text;
     }
 
+    QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override {
+        QStyleOptionViewItem o = option;
+        initStyleOption(&o, index);
+        // The text's own margins (the style's, about 3 px a side) and a little air between the steps.
+        const int margin = list_->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, list_) + 1;
+        const int width = std::max(40, list_->viewport()->width() - 2 * margin - 4);
+        const QRect text =
+            o.fontMetrics.boundingRect(QRect(0, 0, width, 100000), Qt::TextWordWrap | Qt::AlignLeft, o.text);
+        return {width, text.height() + 2 * margin + 2};
+    }
+
 protected:
     void initStyleOption(QStyleOptionViewItem* option, const QModelIndex& index) const override {
         QStyledItemDelegate::initStyleOption(option, index);
         option->text = QStringLiteral("%1. %2").arg(index.row() + 1).arg(option->text);
+        option->features |= QStyleOptionViewItem::WrapText;
+        option->textElideMode = Qt::ElideNone;
     }
+
+private:
+    QListWidget* list_;
 };
 
 } // namespace
@@ -73,6 +91,11 @@ StepsDock::StepsDock(Document* document, QWidget* parent) : QWidget(parent), doc
     list_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     list_->setToolTip(tr("Double-click a step to edit its caption; select it to see it in the view"));
     list_->setItemDelegate(new NumberedDelegate(list_));
+    // Captions wrap to the dock's width (and wrap anew when it is resized).
+    list_->setWordWrap(true);
+    list_->setTextElideMode(Qt::ElideNone);
+    list_->setResizeMode(QListView::Adjust);
+    list_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     layout->addWidget(list_, 1);
 
     record_ = new QCheckBox(tr("Record a step after every operation"), this);
@@ -107,6 +130,7 @@ StepsDock::StepsDock(Document* document, QWidget* parent) : QWidget(parent), doc
     });
     connect(list_, &QListWidget::itemSelectionChanged, this, &StepsDock::selectionChanged);
     connect(list_, &QListWidget::itemChanged, this, &StepsDock::itemEdited);
+    connect(document_, &Document::sceneReset, this, &StepsDock::forgetSelection);
     connect(document_, &Document::stepsChanged, this, &StepsDock::rebuild);
     connect(document_, &Document::structureChanged, this, &StepsDock::updateButtons);
     timer_.setInterval(frameMilliseconds);
@@ -127,12 +151,35 @@ QString StepsDock::displayedText(int row) const {
 }
 
 int StepsDock::selectedRow() const {
+    // Only a step the list shows selected, and only while the list is the document's steps.
     const auto items = list_->selectedItems();
-    return items.isEmpty() ? -1 : list_->row(items.first());
+    const int row = items.isEmpty() ? -1 : list_->row(items.first());
+    return row >= 0 && std::size_t(list_->count()) == document_->scene().steps.size() ? row : -1;
+}
+
+void StepsDock::selectStep(int row) {
+    if (row < 0 || row >= list_->count()) {
+        list_->clearSelection();
+        list_->setCurrentRow(-1);
+        return;
+    }
+    list_->setCurrentRow(row);
+    list_->scrollToItem(list_->item(row));
+}
+
+void StepsDock::forgetSelection() {
+    clearPreview();
+    rebuilding_ = true;
+    list_->clear(); // the steps of the new scene follow (stepsChanged), none of them selected
+    rebuilding_ = false;
+    position_ = 0.0;
+    updateButtons();
 }
 
 void StepsDock::rebuild() {
-    const int keep = selectedRow();
+    // The row selected before the steps changed (the list is not the document's steps any more).
+    const auto selected = list_->selectedItems();
+    const int keep = selected.isEmpty() ? -1 : list_->row(selected.first());
     rebuilding_ = true;
     list_->clear();
     const auto& steps = document_->scene().steps;

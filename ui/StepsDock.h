@@ -3,7 +3,9 @@
 // The Steps dock: the scene's tying steps as a numbered list with editable captions; add, replace,
 // delete and reorder steps (all through the undo stack); record a step after every completed operation; and
 // replay the steps as an animation with play/pause, speed and a slider. Selecting a step, or replaying, shows
-// it in the view as a preview: the scene itself is not changed.
+// it in the view as a preview: the scene itself is not changed. The selection belongs to the document:
+// another scene (a file opened, a new one) starts with none, and Replace and Delete act only on the step the
+// list shows selected.
 
 #include "Document.h"
 
@@ -36,6 +38,10 @@ public:
     int shownStep() const { return previewing_ ? shownStep_ : -1; }
     /// The text the list shows for step `row`: its number and caption ("2. Make a loop").
     QString displayedText(int row) const;
+    /// The step selected in the list, or −1: what Replace and Delete act on.
+    int selectedStep() const { return selectedRow(); }
+    /// Select step `row` (−1: none), as a click on it does.
+    void selectStep(int row);
     /// Seconds per transition at speed 1.
     static constexpr double secondsPerStep = 1.5;
 
@@ -61,6 +67,8 @@ Q_SIGNALS:
 
 private:
     void rebuild();
+    /// Another scene: no step of it is selected or shown.
+    void forgetSelection();
     void selectionChanged();
     void itemEdited(QListWidgetItem* item);
     void tick();

@@ -48,6 +48,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
 #include <QTreeView>
 #include <QtTest>
 #include <algorithm>
@@ -792,6 +793,108 @@ private Q_SLOTS:
         // The last step's edits undone: no steps, greyed again.
         window_->document()->reset(test::loadExample("trefoil.ovu"), {});
         QVERIFY(!exportSteps->isEnabled());
+    }
+
+    void anExportAsksBeforeReplacingAFile() {
+        // Export Diagram overwrote without asking. Every export asks when a file it writes exists: declined,
+        // the old file is as it was and nothing is written; accepted, it is replaced.
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/overhand-steps.ovu"));
+        QTemporaryDir dir;
+        const QByteArray old = "the user's own file\n";
+        const auto writeOld = [&](const QString& file) {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly) && f.write(old) == old.size());
+        };
+        const auto contents = [](const QString& file) {
+            QFile f(file);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        QStringList asked;
+        QMessageBox::StandardButton answer = QMessageBox::No;
+        window_->setReplaceHandler([&](const QString& question) {
+            asked << question;
+            return answer;
+        });
+        DiagramExport diagram;
+        diagram.format = "pd";
+        diagram.path = dir.filePath("knot.pd");
+        QCOMPARE(window_->exportDiagram(diagram), QString()); // a new file: no question
+        QVERIFY(asked.isEmpty());
+        writeOld(diagram.path);
+        QVERIFY(!window_->exportDiagram(diagram).isEmpty());
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked.front().contains("knot.pd"), qPrintable(asked.front()));
+        QCOMPARE(contents(diagram.path), old);
+
+        // The step pictures: one of the numbered files exists, the question names it, none is written.
+        StepsExport pictures;
+        pictures.format = "png";
+        pictures.path = dir.filePath("st.png");
+        writeOld(dir.filePath("st-02.png"));
+        asked.clear();
+        QVERIFY(!window_->exportSteps(pictures).isEmpty());
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked.front().contains("st-02.png"), qPrintable(asked.front()));
+        QCOMPARE(contents(dir.filePath("st-02.png")), old);
+        QVERIFY(!QFileInfo::exists(dir.filePath("st-01.png")));
+        for (const char* format : {"pdf", "gif", "html"}) {
+            StepsExport sheet;
+            sheet.format = format;
+            sheet.options.framesBetweenSteps = 5;
+            sheet.options.imageWidth = 200;
+            sheet.path = dir.filePath(QStringLiteral("sheet.") + format);
+            writeOld(sheet.path);
+            asked.clear();
+            QVERIFY(!window_->exportSteps(sheet).isEmpty());
+            QCOMPARE(asked.size(), 1);
+            QCOMPARE(contents(sheet.path), old);
+        }
+
+        answer = QMessageBox::Yes;
+        QCOMPARE(window_->exportDiagram(diagram), QString());
+        QVERIFY(contents(diagram.path).startsWith("PD"));
+        QCOMPARE(window_->exportSteps(pictures), QString());
+        QVERIFY(contents(dir.filePath("st-02.png")).startsWith("\x89PNG"));
+    }
+
+    void theStepSelectionBelongsToTheDocument() {
+        // Open the clove hitch, select step 3, open the bowline: step 3 stayed highlighted and Replace wrote
+        // the finished bowline over the bowline's step 3 (issue 33).
+        StepsDock* steps = window_->stepsDock();
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/clove-hitch-steps.ovu"));
+        steps->selectStep(2);
+        QCOMPARE(steps->selectedStep(), 2);
+        QCOMPARE(steps->shownStep(), 2);
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/bowline-steps.ovu"));
+        QCOMPARE(steps->selectedStep(), -1);
+        QCOMPARE(steps->shownStep(), -1);
+        auto* list = steps->findChild<QListWidget*>();
+        QVERIFY(list && list->selectedItems().isEmpty());
+        int greyed = 0;
+        for (QToolButton* b : steps->findChildren<QToolButton*>()) {
+            if (b->text() == "Replace" || b->text() == "Delete") {
+                QVERIFY2(!b->isEnabled(), qPrintable(b->text()));
+                ++greyed;
+            }
+        }
+        QCOMPARE(greyed, 2);
+        const std::vector<TyingStep> before = window_->document()->scene().steps;
+        const int entries = window_->document()->undoStack()->count();
+        steps->replaceSelected();
+        steps->deleteSelected();
+        QVERIFY(window_->document()->scene().steps == before);
+        QCOMPARE(window_->document()->undoStack()->count(), entries);
+        // A new document has none either; a step picked in it is its own and is replaced.
+        steps->selectStep(1);
+        QCOMPARE(steps->selectedStep(), 1);
+        window_->newScene();
+        QCOMPARE(steps->selectedStep(), -1);
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/bowline-steps.ovu"));
+        steps->selectStep(2);
+        window_->document()->undoStack()->push(renameCommand(window_->document(), 0, "Changed"));
+        steps->replaceSelected();
+        QVERIFY(window_->document()->scene().steps[2].objects == window_->document()->scene().objects);
+        QVERIFY(window_->document()->scene().steps[3].objects == before[3].objects);
     }
 
     void theWindowComesBackAsItWasLeft() {

@@ -53,6 +53,31 @@ class TestStepsDock : public QObject {
     Q_OBJECT
 
 private Q_SLOTS:
+private Q_SLOTS:
+    void longCaptionsWrap() {
+        // A caption longer than the dock is wide was cut off: it wraps, and wraps anew when the dock is
+        // resized.
+        Document document;
+        document.reset(example("overhand-steps.ovu"), {});
+        StepsDock dock(&document);
+        auto* list = dock.findChild<QListWidget*>();
+        QVERIFY(list);
+        const QString caption = QStringLiteral("Bring the working end round behind the standing part, then "
+                                               "up through the loop from underneath, and pull both ends");
+        list->item(0)->setText(caption); // as the user edits it (one undo entry)
+        QCOMPARE(QString::fromStdString(document.scene().steps[0].caption), caption);
+        dock.resize(220, 500);
+        dock.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dock));
+        const int line = list->fontMetrics().height();
+        const QRect narrow = list->visualItemRect(list->item(0));
+        QVERIFY2(narrow.height() >= 3 * line,
+                 qPrintable(QString("%1 px, a line %2").arg(narrow.height()).arg(line)));
+        QVERIFY(narrow.right() <= list->viewport()->width()); // nothing beyond the edge
+        dock.resize(1400, 500);
+        QTRY_VERIFY(list->visualItemRect(list->item(0)).height() < narrow.height());
+    }
+
     void addRenameMoveDeleteUndoRedo() {
         Document document;
         document.reset(example("trefoil.ovu"), {});
