@@ -329,7 +329,14 @@ from above when it lies face up), checked as a scene file is. Add it to a scene 
             "thickness",
             [](const ClothHandle& h) { return with(h, [](SceneObject& o) { return o.cloth().thickness; }); },
             [](const ClothHandle& h, double t) {
-                with(h, [&](SceneObject& o) { o.cloth().thickness = positiveSize(t, "thickness"); });
+                with(h, [&](SceneObject& o) {
+                    const double thickness = positiveSize(t, "thickness");
+                    if (const std::string problem = clothThicknessProblem(o.cloth(), thickness);
+                        !problem.empty()) {
+                        throw FormatError(problem);
+                    }
+                    o.cloth().thickness = thickness;
+                });
             },
             "The thickness, in scene units.")
         .def(

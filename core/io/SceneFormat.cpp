@@ -503,6 +503,9 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
         }
         cloth.thickness = positiveNumber(object["thickness"], member(path, "thickness"));
         readCloth(object, path, sceneFile, cloth, budget);
+        if (const std::string problem = clothThicknessProblem(cloth, cloth.thickness); !problem.empty()) {
+            fail(member(path, "thickness"), problem);
+        }
         if (object.contains("restVertices")) {
             const Json& rest = array(object, "restVertices", path);
             const std::string rpath = member(path, "restVertices");
@@ -951,6 +954,26 @@ std::string coordinateProblem(const Scene& scene) {
                 }
             }
         }
+    }
+    return {};
+}
+
+std::string clothThicknessProblem(const Cloth& cloth, double thickness) {
+    if (!(thickness > 0) || !std::isfinite(thickness)) {
+        return "the thickness must be a positive number, not " + formatNumber(thickness);
+    }
+    if (cloth.vertices.empty()) {
+        return {};
+    }
+    Vec3 low = cloth.vertices.front(), high = low;
+    for (const Vec3& v : cloth.vertices) {
+        low = low.cwiseMin(v);
+        high = high.cwiseMax(v);
+    }
+    const double extent = (high - low).norm();
+    if (thickness > extent) {
+        return "the thickness " + formatNumber(thickness) + " is more than the cloth's own extent " +
+               formatNumber(extent) + " (the limit: a cloth is at most as thick as it is wide)";
     }
     return {};
 }

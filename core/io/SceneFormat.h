@@ -44,6 +44,11 @@ constexpr double maxSceneCoordinate = 1e6;
 /// through a NumPy view reach no setter).
 std::string coordinateProblem(const Scene& scene);
 
+/// Why a cloth may not have `thickness` (it is not positive, or it is thicker than the cloth is wide: more
+/// than the diagonal of its vertices' bounding box, where layers and contacts mean nothing and a settle runs
+/// unbounded); empty when it may. Asked by the loader and by every setter of a cloth's thickness.
+std::string clothThicknessProblem(const Cloth& cloth, double thickness);
+
 /// A colour as the format writes it: "#rrggbb".
 bool isSceneColor(const std::string& text);
 

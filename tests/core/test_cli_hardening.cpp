@@ -131,6 +131,34 @@ private Q_SLOTS:
         }
     }
 
+    void hugePicturesAndThickClothAreRefusedAtOnce() {
+        // Issue 34, item 11: a GIF 20,000 pixels wide of a 40-step tying grew past 9.7 GB; a cloth of
+        // thickness 1e6 was read and settled for 35 s. Both are refused at once, saying which limit.
+        QTemporaryDir dir;
+        Scene many = test::loadExample("overhand-steps.ovu");
+        while (many.steps.size() < 40) {
+            many.steps.push_back(many.steps[many.steps.size() % 7]);
+        }
+        const QString file = dir.filePath("forty.ovu");
+        QCOMPARE(QString::fromStdString(saveScene(many, file.toStdString())), QString());
+        const Run gif =
+            cli({"steps", file, "--format", "gif", "--width", "20000", "-o", dir.filePath("a.gif")});
+        QVERIFY2(gif.code == 1 && gif.err.contains("41 picture(s) of 20000") &&
+                     gif.err.contains("more than the 1.1 GB an export may"),
+                 qPrintable(gif.err));
+        QVERIFY2(gif.ms < 5000, qPrintable(QString("%1 ms").arg(gif.ms)));
+        QVERIFY(!QFileInfo::exists(dir.filePath("a.gif")));
+
+        const QString thick = dir.filePath("thick.ovu");
+        write(thick, R"({"format": "overunder-scene", "version": 1, "objects": [{"kind": "cloth", "id": "c",
+            "thickness": 1e6, "vertices": [[0,0,0.5],[1,0,0.5],[0,1,0.5]], "faces": [[0,1,2]]}]})");
+        const Run settle = cli({"settle", thick, "-o", dir.filePath("out.ovu")});
+        QVERIFY2(settle.code == 2 && settle.err.contains("objects[0].thickness") &&
+                     settle.err.contains("a cloth is at most as thick as it is wide"),
+                 qPrintable(settle.err));
+        QVERIFY2(settle.ms < 5000, qPrintable(QString("%1 ms").arg(settle.ms)));
+    }
+
     void warningsNameTheFileEvenWhenTheLoadIsRefused() {
         QTemporaryDir dir;
         const QString file = dir.filePath("bad.ovu");

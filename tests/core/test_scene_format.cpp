@@ -255,6 +255,11 @@ private Q_SLOTS:
         row("thickness zero", scene(R"({"kind": "cloth", "id": "c", "thickness": 0,
             "vertices": [[0,0,0],[1,0,0],[0,1,0]], "faces": [[0,1,2]]})"),
             "objects[0].thickness:", "must be greater than 0");
+        // Issue 34, item 11: a cloth 1e6 thick on a 1-unit mesh was read, and its settle ran 35 s to "point
+        // not finite".
+        row("thickness beyond the cloth", scene(R"({"kind": "cloth", "id": "c", "thickness": 1e6,
+            "vertices": [[0,0,0],[1,0,0],[0,1,0]], "faces": [[0,1,2]]})"),
+            "objects[0].thickness:", "more than the cloth's own extent 1.41421");
         row("coordinate string",
             scene(R"({"kind": "rope", "id": "r", "radius": 1, "points": [[0,0,1],[1,0,1],[2,"x",1]]})"),
             "objects[0].points[2][1]:", "expected a number, got a string");

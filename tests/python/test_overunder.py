@@ -404,3 +404,16 @@ def test_lead_round_a_post_goes_round_it():
         scene.lead("rope", end="middle", path=[(0, 0)])
     with pytest.raises(overunder.FormatError):
         scene.lead("rope", path=[(float("nan"), 0)])
+
+
+def test_a_cloth_is_never_thicker_than_it_is_wide():
+    # Issue 34, item 11: a cloth of thickness 1e6 was taken, and its settle ran 35 s to "point not finite".
+    # The setter and the constructor refuse it as the loader does, saying which limit.
+    scene = overunder.load(EXAMPLES / "napkin.ovu")
+    cloth = scene.objects[0]
+    kept = cloth.thickness
+    with pytest.raises(overunder.FormatError, match="at most as thick as it is wide"):
+        cloth.thickness = 1e6
+    assert cloth.thickness == kept
+    with pytest.raises(overunder.FormatError, match="at most as thick as it is wide"):
+        overunder.Cloth(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float), np.array([[0, 1, 2]]), 1e6)
