@@ -978,14 +978,34 @@ std::string clothThicknessProblem(const Cloth& cloth, double thickness) {
     return {};
 }
 
+std::string saveProblem(const Scene& scene, std::string* text) {
+    if (std::string problem = coordinateProblem(scene); !problem.empty()) {
+        return problem;
+    }
+    // Read back as load() reads it: what no single field shows (points written through a view that now
+    // coincide, so that an open rope has one point left) is found as the loader finds it.
+    std::string written = serializeScene(scene);
+    const SceneLoadResult back = parseScene(written, "scene"); // the loader's own limits, too
+
+    if (!back.ok()) {
+        const std::string prefix = "scene: ";
+        return back.error.starts_with(prefix) ? back.error.substr(prefix.size()) : back.error;
+    }
+    if (text) {
+        *text = std::move(written);
+    }
+    return {};
+}
+
 std::string saveScene(const Scene& scene, const std::filesystem::path& file) {
     // Never a file the loader would refuse.
-    if (const std::string problem = coordinateProblem(scene); !problem.empty()) {
+    std::string text;
+    if (const std::string problem = saveProblem(scene, &text); !problem.empty()) {
         return file.string() + ": not saved: " + problem;
     }
     // Through the one writer: a device, a FIFO or a folder is refused and left as it is; the old file stays
     // whole until the new one is.
-    return io::writeFile(file, serializeScene(scene));
+    return io::writeFile(file, text);
 }
 
 } // namespace ou

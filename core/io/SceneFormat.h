@@ -63,6 +63,11 @@ SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& f
 /// parsing them gives the same bits.
 std::string serializeScene(const Scene& scene);
 
+/// Why `scene` may not be saved: a coordinate the loader refuses (coordinateProblem), or anything else that
+/// would make the file unreadable, found by reading the text back as load() does (the points of an open rope
+/// written through a view until they coincide). Empty when it may be; `text` then receives the format text.
+std::string saveProblem(const Scene& scene, std::string* text = nullptr);
+
 /// Write the scene through io::OutputFile (a temporary file, checked, then renamed), so a failed save never
 /// damages the old file; a target that is not a regular file is refused. Returns an empty string on success,
 /// otherwise the message (naming the file and the system's reason).

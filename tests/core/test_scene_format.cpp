@@ -616,6 +616,17 @@ private Q_SLOTS:
         QVERIFY2(QString::fromStdString(refused).contains("not saved"), refused.c_str());
         QCOMPARE(std::filesystem::file_size(file), before);
         QVERIFY(loadScene(file).ok());
+        // Points that each pass the check but that the loader refuses together (an open rope's, made to
+        // coincide through a Python view): not written either.
+        Scene same = test::loadExample("overhand.ovu");
+        for (Vec3& p : same.objects[0].rope().points) {
+            p = same.objects[0].rope().points[0];
+        }
+        const std::string unreadable = saveScene(same, file);
+        QVERIFY2(
+            QString::fromStdString(unreadable).contains("not saved: objects[0].points: an open rope needs"),
+            unreadable.c_str());
+        QCOMPARE(std::filesystem::file_size(file), before);
         const std::string folder = saveScene(test::loadExample("trefoil.ovu"), dir.path().toStdString());
         QVERIFY2(QString::fromStdString(folder).contains("is not a regular file (a folder)"), folder.c_str());
         QVERIFY(std::filesystem::is_directory(dir.path().toStdString()));

@@ -417,3 +417,14 @@ def test_a_cloth_is_never_thicker_than_it_is_wide():
     assert cloth.thickness == kept
     with pytest.raises(overunder.FormatError, match="at most as thick as it is wide"):
         overunder.Cloth(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float), np.array([[0, 1, 2]]), 1e6)
+
+
+def test_save_never_writes_what_load_refuses(tmp_path):
+    # Issue 34, item 4: points written through the view until an open rope's coincide passed every check, and
+    # save() wrote a file that load() refused. save() reads its text back as load() does first.
+    scene = overunder.load(EXAMPLES / "overhand.ovu")
+    scene.objects[0].points[:] = scene.objects[0].points[0]
+    with pytest.raises(overunder.OperationError, match="not saved: .*at least 2 distinct points"):
+        scene.save(tmp_path / "never.ovu")
+    assert not (tmp_path / "never.ovu").exists()
+    assert list(tmp_path.iterdir()) == []
