@@ -879,9 +879,10 @@ void LayerDrag::noteFixturesPassedOver(const DepthDecision& decision, const Vec2
         }
         const Vec2 along = span.normalized(), p = chain.points[i].head<2>();
         const Vec2 at = p + along * (target - p).dot(along);
-        const bool known = std::any_of(overFixtures_.begin(), overFixtures_.end(), [&](const auto& c) {
-            return c.fixture == fixture && std::abs((at - c.at).dot(c.along)) < radius;
-        });
+        const bool known =
+            std::any_of(overFixtures_.begin(), overFixtures_.end(), [&, fixture = fixture](const auto& c) {
+                return c.fixture == fixture && std::abs((at - c.at).dot(c.along)) < radius;
+            });
         if (!known) {
             overFixtures_.push_back({fixture, at, along});
         }
