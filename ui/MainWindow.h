@@ -99,13 +99,19 @@ public:
     void setUnsavedChangesHandler(std::function<QMessageBox::StandardButton()> handler) {
         unsavedChangesHandler_ = std::move(handler);
     }
-    /// After a session that did not end cleanly: offer the scene its autosave kept (Restore or Discard, or
-    /// what the recovery handler answers: Yes restores). Returns true when it was restored.
+    /// After a window that did not end cleanly (a crash, a kill): offer the scene its autosave kept (Restore
+    /// or Discard, or what the recovery handler answers: Yes restores). Only a window that is gone is
+    /// offered, and only to one window, once (Autosave::claim). Returns true when it was restored.
     bool offerRecovery();
     void setRecoveryHandler(std::function<QMessageBox::StandardButton(const QString& question)> handler) {
         recoveryHandler_ = std::move(handler);
     }
     Autosave* autosave() { return autosave_; }
+    /// When set, used instead of the question an export asks before it replaces files that exist (tests);
+    /// Yes replaces them, any other answer leaves them as they are and exports nothing.
+    void setReplaceHandler(std::function<QMessageBox::StandardButton(const QString& question)> handler) {
+        replaceHandler_ = std::move(handler);
+    }
     /// When false, errors are not shown in a message box, only emitted and written to the status bar.
     void setErrorDialogsEnabled(bool enabled) { errorDialogs_ = enabled; }
 
@@ -137,6 +143,8 @@ private:
     void createDocks();
     void createStatusBar();
     bool maybeSave();
+    /// Ask before an export replaces `files` that exist; true when none exists or the user says Yes.
+    bool mayReplace(const std::vector<std::filesystem::path>& files);
     void showError(const QString& message);
     void addRecentFile(const QString& path);
     void updateRecentMenu();
@@ -193,6 +201,7 @@ private:
     bool errorDialogs_ = true;
     std::function<QMessageBox::StandardButton()> unsavedChangesHandler_;
     std::function<QMessageBox::StandardButton(const QString&)> recoveryHandler_;
+    std::function<QMessageBox::StandardButton(const QString&)> replaceHandler_;
     Autosave* autosave_ = nullptr;
 };
 

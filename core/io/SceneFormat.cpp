@@ -1,12 +1,10 @@
 #include "io/SceneFormat.h"
 
 #include "io/MeshImport.h"
+#include "io/OutputFile.h"
 #include "io/Text.h"
 #include "model/Polyline.h"
 
-#include <QFile>
-#include <QSaveFile>
-#include <QString>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -505,6 +503,9 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
         }
         cloth.thickness = positiveNumber(object["thickness"], member(path, "thickness"));
         readCloth(object, path, sceneFile, cloth, budget);
+        if (const std::string problem = clothThicknessProblem(cloth, cloth.thickness); !problem.empty()) {
+            fail(member(path, "thickness"), problem);
+        }
         if (object.contains("restVertices")) {
             const Json& rest = array(object, "restVertices", path);
             const std::string rpath = member(path, "restVertices");
@@ -957,41 +958,54 @@ std::string coordinateProblem(const Scene& scene) {
     return {};
 }
 
-std::string saveScene(const Scene& scene, const std::filesystem::path& file) {
-    // Never a file the loader would refuse.
-    if (const std::string problem = coordinateProblem(scene); !problem.empty()) {
-        return file.string() + ": not saved: " + problem;
+std::string clothThicknessProblem(const Cloth& cloth, double thickness) {
+    if (!(thickness > 0) || !std::isfinite(thickness)) {
+        return "the thickness must be a positive number, not " + formatNumber(thickness);
     }
-    // A device, a FIFO or anything else that is not a regular file is written to directly: the save through
-    // a temporary file and a rename would replace it by a regular file (-o /dev/null as root).
-    std::error_code ec;
-    const auto status = std::filesystem::status(file, ec);
-    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-        if (std::filesystem::is_directory(status)) {
-            return file.string() + ": cannot write: it is a folder";
-        }
-        const std::string text = serializeScene(scene);
-        QFile out(QString::fromStdString(file.string()));
-        if (!out.open(QIODevice::WriteOnly) ||
-            out.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
-            !out.flush()) {
-            return file.string() + ": cannot write: " + out.errorString().toStdString();
-        }
+    if (cloth.vertices.empty()) {
         return {};
     }
-    const std::string text = serializeScene(scene);
-    QSaveFile out(QString::fromStdString(file.string()));
-    if (!out.open(QIODevice::WriteOnly)) {
-        return file.string() + ": cannot write: " + out.errorString().toStdString();
+    Vec3 low = cloth.vertices.front(), high = low;
+    for (const Vec3& v : cloth.vertices) {
+        low = low.cwiseMin(v);
+        high = high.cwiseMax(v);
     }
-    if (out.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size())) {
-        out.cancelWriting();
-        return file.string() + ": cannot write: " + out.errorString().toStdString();
-    }
-    if (!out.commit()) {
-        return file.string() + ": cannot save: " + out.errorString().toStdString();
+    const double extent = (high - low).norm();
+    if (thickness > extent) {
+        return "the thickness " + formatNumber(thickness) + " is more than the cloth's own extent " +
+               formatNumber(extent) + " (the limit: a cloth is at most as thick as it is wide)";
     }
     return {};
+}
+
+std::string saveProblem(const Scene& scene, std::string* text) {
+    if (std::string problem = coordinateProblem(scene); !problem.empty()) {
+        return problem;
+    }
+    // Read back as load() reads it: what no single field shows (points written through a view that now
+    // coincide, so that an open rope has one point left) is found as the loader finds it.
+    std::string written = serializeScene(scene);
+    const SceneLoadResult back = parseScene(written, "scene"); // the loader's own limits, too
+
+    if (!back.ok()) {
+        const std::string prefix = "scene: ";
+        return back.error.starts_with(prefix) ? back.error.substr(prefix.size()) : back.error;
+    }
+    if (text) {
+        *text = std::move(written);
+    }
+    return {};
+}
+
+std::string saveScene(const Scene& scene, const std::filesystem::path& file) {
+    // Never a file the loader would refuse.
+    std::string text;
+    if (const std::string problem = saveProblem(scene, &text); !problem.empty()) {
+        return file.string() + ": not saved: " + problem;
+    }
+    // Through the one writer: a device, a FIFO or a folder is refused and left as it is; the old file stays
+    // whole until the new one is.
+    return io::writeFile(file, text);
 }
 
 } // namespace ou

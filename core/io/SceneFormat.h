@@ -44,6 +44,11 @@ constexpr double maxSceneCoordinate = 1e6;
 /// through a NumPy view reach no setter).
 std::string coordinateProblem(const Scene& scene);
 
+/// Why a cloth may not have `thickness` (it is not positive, or it is thicker than the cloth is wide: more
+/// than the diagonal of its vertices' bounding box, where layers and contacts mean nothing and a settle runs
+/// unbounded); empty when it may. Asked by the loader and by every setter of a cloth's thickness.
+std::string clothThicknessProblem(const Cloth& cloth, double thickness);
+
 /// A colour as the format writes it: "#rrggbb".
 bool isSceneColor(const std::string& text);
 
@@ -58,8 +63,14 @@ SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& f
 /// parsing them gives the same bits.
 std::string serializeScene(const Scene& scene);
 
-/// Write the scene through a temporary file and a rename, so a failed save never damages the old file.
-/// Returns an empty string on success, otherwise the message.
+/// Why `scene` may not be saved: a coordinate the loader refuses (coordinateProblem), or anything else that
+/// would make the file unreadable, found by reading the text back as load() does (the points of an open rope
+/// written through a view until they coincide). Empty when it may be; `text` then receives the format text.
+std::string saveProblem(const Scene& scene, std::string* text = nullptr);
+
+/// Write the scene through io::OutputFile (a temporary file, checked, then renamed), so a failed save never
+/// damages the old file; a target that is not a regular file is refused. Returns an empty string on success,
+/// otherwise the message (naming the file and the system's reason).
 std::string saveScene(const Scene& scene, const std::filesystem::path& file);
 
 /// The newest format version this reads; files with a newer version are refused. Version 2 adds the fixed

@@ -255,6 +255,11 @@ private Q_SLOTS:
         row("thickness zero", scene(R"({"kind": "cloth", "id": "c", "thickness": 0,
             "vertices": [[0,0,0],[1,0,0],[0,1,0]], "faces": [[0,1,2]]})"),
             "objects[0].thickness:", "must be greater than 0");
+        // Issue 34, item 11: a cloth 1e6 thick on a 1-unit mesh was read, and its settle ran 35 s to "point
+        // not finite".
+        row("thickness beyond the cloth", scene(R"({"kind": "cloth", "id": "c", "thickness": 1e6,
+            "vertices": [[0,0,0],[1,0,0],[0,1,0]], "faces": [[0,1,2]]})"),
+            "objects[0].thickness:", "more than the cloth's own extent 1.41421");
         row("coordinate string",
             scene(R"({"kind": "rope", "id": "r", "radius": 1, "points": [[0,0,1],[1,0,1],[2,"x",1]]})"),
             "objects[0].points[2][1]:", "expected a number, got a string");
@@ -592,12 +597,16 @@ private Q_SLOTS:
     }
 
     void savingNeverReplacesADeviceAndNeverWritesWhatCannotBeRead() {
-        // -o /dev/null writes to the device (a save through a temporary file and a rename made it a
-        // regular file, as root); a scene with a point beyond the limit is not written at all.
+        // -o /dev/null is refused and the device stays a device (a save through a temporary file and a
+        // rename made it a regular file, as root); a scene with a point beyond the limit is not written at
+        // all.
         Scene s = test::loadExample("trefoil.ovu");
-        QCOMPARE(QString::fromStdString(saveScene(s, "/dev/null")), QString());
-        QVERIFY(!std::filesystem::is_regular_file("/dev/null"));
-        QVERIFY(std::filesystem::is_character_file("/dev/null"));
+        for (const char* device : {"/dev/null", "/dev/full"}) {
+            const QString refused = QString::fromStdString(saveScene(s, device));
+            QVERIFY2(refused.startsWith(device) && refused.contains("is not a regular file"),
+                     qPrintable(refused));
+            QVERIFY(std::filesystem::is_character_file(device));
+        }
         QTemporaryDir dir;
         const std::filesystem::path file = dir.filePath("t.ovu").toStdString();
         QCOMPARE(QString::fromStdString(saveScene(s, file)), QString());
@@ -607,7 +616,20 @@ private Q_SLOTS:
         QVERIFY2(QString::fromStdString(refused).contains("not saved"), refused.c_str());
         QCOMPARE(std::filesystem::file_size(file), before);
         QVERIFY(loadScene(file).ok());
-        QVERIFY(!saveScene(s, dir.path().toStdString()).empty()); // a folder
+        // Points that each pass the check but that the loader refuses together (an open rope's, made to
+        // coincide through a Python view): not written either.
+        Scene same = test::loadExample("overhand.ovu");
+        for (Vec3& p : same.objects[0].rope().points) {
+            p = same.objects[0].rope().points[0];
+        }
+        const std::string unreadable = saveScene(same, file);
+        QVERIFY2(
+            QString::fromStdString(unreadable).contains("not saved: objects[0].points: an open rope needs"),
+            unreadable.c_str());
+        QCOMPARE(std::filesystem::file_size(file), before);
+        const std::string folder = saveScene(test::loadExample("trefoil.ovu"), dir.path().toStdString());
+        QVERIFY2(QString::fromStdString(folder).contains("is not a regular file (a folder)"), folder.c_str());
+        QVERIFY(std::filesystem::is_directory(dir.path().toStdString()));
     }
 
     void missingFileAndFolder() {

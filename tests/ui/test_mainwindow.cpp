@@ -48,6 +48,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
 #include <QTreeView>
 #include <QtTest>
 #include <algorithm>
@@ -373,6 +374,13 @@ private Q_SLOTS:
         QVERIFY(cache_.isValid());
         qputenv("XDG_CACHE_HOME", cache_.path().toUtf8());
         QSurfaceFormat::setDefaultFormat(Viewport::windowFormat());
+        // No recovery file left by a run that crashed: it would be offered (the test mode's data folder
+        // stays between runs).
+        for (const QString& leftover : QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                                           .entryList({QStringLiteral("recovery*")}, QDir::Files)) {
+            QFile::remove(
+                QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(leftover));
+        }
     }
 
     void init() {
@@ -787,6 +795,108 @@ private Q_SLOTS:
         QVERIFY(!exportSteps->isEnabled());
     }
 
+    void anExportAsksBeforeReplacingAFile() {
+        // Export Diagram overwrote without asking. Every export asks when a file it writes exists: declined,
+        // the old file is as it was and nothing is written; accepted, it is replaced.
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/overhand-steps.ovu"));
+        QTemporaryDir dir;
+        const QByteArray old = "the user's own file\n";
+        const auto writeOld = [&](const QString& file) {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly) && f.write(old) == old.size());
+        };
+        const auto contents = [](const QString& file) {
+            QFile f(file);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        QStringList asked;
+        QMessageBox::StandardButton answer = QMessageBox::No;
+        window_->setReplaceHandler([&](const QString& question) {
+            asked << question;
+            return answer;
+        });
+        DiagramExport diagram;
+        diagram.format = "pd";
+        diagram.path = dir.filePath("knot.pd");
+        QCOMPARE(window_->exportDiagram(diagram), QString()); // a new file: no question
+        QVERIFY(asked.isEmpty());
+        writeOld(diagram.path);
+        QVERIFY(!window_->exportDiagram(diagram).isEmpty());
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked.front().contains("knot.pd"), qPrintable(asked.front()));
+        QCOMPARE(contents(diagram.path), old);
+
+        // The step pictures: one of the numbered files exists, the question names it, none is written.
+        StepsExport pictures;
+        pictures.format = "png";
+        pictures.path = dir.filePath("st.png");
+        writeOld(dir.filePath("st-02.png"));
+        asked.clear();
+        QVERIFY(!window_->exportSteps(pictures).isEmpty());
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked.front().contains("st-02.png"), qPrintable(asked.front()));
+        QCOMPARE(contents(dir.filePath("st-02.png")), old);
+        QVERIFY(!QFileInfo::exists(dir.filePath("st-01.png")));
+        for (const char* format : {"pdf", "gif", "html"}) {
+            StepsExport sheet;
+            sheet.format = format;
+            sheet.options.framesBetweenSteps = 5;
+            sheet.options.imageWidth = 200;
+            sheet.path = dir.filePath(QStringLiteral("sheet.") + format);
+            writeOld(sheet.path);
+            asked.clear();
+            QVERIFY(!window_->exportSteps(sheet).isEmpty());
+            QCOMPARE(asked.size(), 1);
+            QCOMPARE(contents(sheet.path), old);
+        }
+
+        answer = QMessageBox::Yes;
+        QCOMPARE(window_->exportDiagram(diagram), QString());
+        QVERIFY(contents(diagram.path).startsWith("PD"));
+        QCOMPARE(window_->exportSteps(pictures), QString());
+        QVERIFY(contents(dir.filePath("st-02.png")).startsWith("\x89PNG"));
+    }
+
+    void theStepSelectionBelongsToTheDocument() {
+        // Open the clove hitch, select step 3, open the bowline: step 3 stayed highlighted and Replace wrote
+        // the finished bowline over the bowline's step 3 (issue 33).
+        StepsDock* steps = window_->stepsDock();
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/clove-hitch-steps.ovu"));
+        steps->selectStep(2);
+        QCOMPARE(steps->selectedStep(), 2);
+        QCOMPARE(steps->shownStep(), 2);
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/bowline-steps.ovu"));
+        QCOMPARE(steps->selectedStep(), -1);
+        QCOMPARE(steps->shownStep(), -1);
+        auto* list = steps->findChild<QListWidget*>();
+        QVERIFY(list && list->selectedItems().isEmpty());
+        int greyed = 0;
+        for (QToolButton* b : steps->findChildren<QToolButton*>()) {
+            if (b->text() == "Replace" || b->text() == "Delete") {
+                QVERIFY2(!b->isEnabled(), qPrintable(b->text()));
+                ++greyed;
+            }
+        }
+        QCOMPARE(greyed, 2);
+        const std::vector<TyingStep> before = window_->document()->scene().steps;
+        const int entries = window_->document()->undoStack()->count();
+        steps->replaceSelected();
+        steps->deleteSelected();
+        QVERIFY(window_->document()->scene().steps == before);
+        QCOMPARE(window_->document()->undoStack()->count(), entries);
+        // A new document has none either; a step picked in it is its own and is replaced.
+        steps->selectStep(1);
+        QCOMPARE(steps->selectedStep(), 1);
+        window_->newScene();
+        QCOMPARE(steps->selectedStep(), -1);
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/bowline-steps.ovu"));
+        steps->selectStep(2);
+        window_->document()->undoStack()->push(renameCommand(window_->document(), 0, "Changed"));
+        steps->replaceSelected();
+        QVERIFY(window_->document()->scene().steps[2].objects == window_->document()->scene().objects);
+        QVERIFY(window_->document()->scene().steps[3].objects == before[3].objects);
+    }
+
     void theWindowComesBackAsItWasLeft() {
         window_->resize(1000, 700);
         auto* outliner = window_->findChild<QDockWidget*>("outlinerDock");
@@ -1055,8 +1165,8 @@ private Q_SLOTS:
     }
 
     void aFailedSaveSaysSoAndKeepsTheSceneUnsaved() {
-        // Disk full (/dev/full, written directly as every device is) or a folder that does not exist: the
-        // message names the file, the document stays modified, the old file is as it was.
+        // A device (/dev/full: refused, as every target that is not a regular file) or a folder that does
+        // not exist: the message names the file, the document stays modified, the old file is as it was.
         QTemporaryDir dir;
         const QString file = dir.filePath("mine.ovu");
         QVERIFY(QFile::copy(trefoil, file));
@@ -1077,6 +1187,14 @@ private Q_SLOTS:
         QCOMPARE(original.readAll(), before);
     }
 
+    /// A second window of this process, as a test makes one beside window_.
+    static std::unique_ptr<MainWindow> anotherWindow() {
+        auto w = std::make_unique<MainWindow>();
+        w->setErrorDialogsEnabled(false);
+        w->setUnsavedChangesHandler([] { return QMessageBox::Discard; });
+        return w;
+    }
+
     void autosaveKeepsWhatACrashWouldLose() {
         // The window is destroyed without closing, as a kill leaves it: its autosave is found by the next.
         window_->autosave()->discard();
@@ -1092,6 +1210,20 @@ private Q_SLOTS:
             const SceneLoadResult kept = loadScene(recovery.toStdString());
             QVERIFY(kept.ok() && *kept.scene == edited);
         }
+        {
+            // A second window while this one lives: its work is not offered (two windows shared one
+            // recovery file, and the second offered the first one's work while it was still open).
+            const auto second = anotherWindow();
+            bool asked = false;
+            second->setRecoveryHandler([&](const QString&) {
+                asked = true;
+                return QMessageBox::No;
+            });
+            QVERIFY(!second->offerRecovery());
+            QVERIFY(!asked);
+            QVERIFY(second->autosave()->recoveryFile() != recovery);
+        }
+        QVERIFY(QFileInfo::exists(recovery));
         window_.reset(); // no close event: what a crash does
         QVERIFY(QFileInfo::exists(recovery));
 
@@ -1107,23 +1239,38 @@ private Q_SLOTS:
         QVERIFY(window_->document()->isModified()); // recovered, not saved
         QVERIFY(window_->windowTitle().startsWith("trefoil.ovu"));
         QCOMPARE(window_->document()->filePath(), QFileInfo(trefoil).absoluteFilePath());
+        // Offered once: the window that took it keeps it in its own recovery file; no other is offered it.
+        QVERIFY(!QFileInfo::exists(recovery));
+        const QString mine = window_->autosave()->recoveryFile();
+        QVERIFY(QFileInfo::exists(mine));
+        QVERIFY(!anotherWindow()->offerRecovery());
         // Saving it keeps it and leaves nothing to recover.
         QTemporaryDir dir;
         QVERIFY(window_->saveAs(dir.filePath("kept.ovu")));
         QVERIFY(!window_->document()->isModified());
-        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(!QFileInfo::exists(mine));
 
-        // Declined, it is gone; a clean exit leaves none either.
-        window_->autosave()->setInterval(50);
-        window_->document()->undoStack()->push(renameCommand(window_->document(), 0, "Again"));
-        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(recovery), 5000);
+        // Declined, a gone window's file is gone too.
+        QString orphan;
+        {
+            const auto gone = anotherWindow();
+            gone->autosave()->setInterval(50);
+            gone->openFile(trefoil);
+            gone->tasks()->wait();
+            gone->document()->undoStack()->push(renameCommand(gone->document(), 0, "Again"));
+            orphan = gone->autosave()->recoveryFile();
+            QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(orphan), 5000);
+        }
+        QVERIFY(QFileInfo::exists(orphan));
         window_->setRecoveryHandler([](const QString&) { return QMessageBox::No; });
         QVERIFY(!window_->offerRecovery());
-        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(!QFileInfo::exists(orphan));
+        // A clean exit leaves none either.
+        window_->autosave()->setInterval(50);
         window_->document()->undoStack()->push(renameCommand(window_->document(), 0, "Once more"));
-        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(recovery), 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(QFileInfo::exists(mine), 5000);
         QVERIFY(window_->close());
-        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(!QFileInfo::exists(mine));
     }
 
     void aDragKeepsTheSelectionAndItsEntryHoldsOnlyTheDraggedRope() {
