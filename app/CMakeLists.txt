@@ -17,6 +17,7 @@ add_executable(overunder-cli
     cli/CmdSettle.cpp
     cli/CmdSteps.cpp
     cli/CmdSwap.cpp
+    cli/CmdTidy.cpp
     cli/main.cpp
     cli/Cli.h
 )

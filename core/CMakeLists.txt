@@ -27,6 +27,7 @@ add_library(overunder_core STATIC
     knot/Invariants.cpp knot/Invariants.h
     knot/KnotLayout.cpp knot/KnotLayout.h
     knot/KnotTableData.cpp knot/KnotTableData.h
+    knot/Tidy.cpp knot/Tidy.h
     knot/OrthogonalDrawing.cpp knot/OrthogonalDrawing.h
     knot/ReginaLink.h
     layers/ApparentLayers.cpp layers/ApparentLayers.h

@@ -6,6 +6,7 @@
 #include "io/PlaceFixture.h"
 #include "io/SceneFormat.h"
 #include "knot/Codes.h"
+#include "knot/Tidy.h"
 #include "report/JsonReports.h"
 
 #include <QtGui/QGuiApplication>
@@ -361,6 +362,42 @@ line; the crossings the end makes are numbered from 1 along the path, those in `
 rest over; then settle, as `overunder-cli lead` does. Returns laid, crossings (number, with, over, under,
 at, sphere) and settle. Raises OperationError, leaving the scene as it was, when the rope is too short for
 the path or the result would not be physically whole.)")
+        .def(
+            "tidy",
+            [](PyScene& s, const std::optional<std::string>& id, double search, double timeLimit) {
+                if (!(search >= 0) || !(timeLimit > 0)) {
+                    throw FormatError("search is a number of seconds >= 0, time_limit a positive one");
+                }
+                knot::KnotLayoutOptions options;
+                options.searchSeconds = search;
+                options.deadline = physics::deadlineAfter(timeLimit);
+                knot::TidyResult tidy;
+                changeScene(*s.handle, [&](Scene& scene) {
+                    tidy = knot::tidyRope(scene, id, options);
+                    if (tidy.scene) {
+                        scene = std::move(*tidy.scene);
+                    }
+                    return tidy.error.empty();
+                });
+                if (!tidy.error.empty()) {
+                    throw OperationError(tidy.error + "; the scene is unchanged");
+                }
+                const char* minimal = tidy.minimal == knot::KnotLayoutResult::Minimal::Proved ? "proved"
+                                      : tidy.minimal == knot::KnotLayoutResult::Minimal::Searched
+                                          ? "searched"
+                                          : "not known";
+                return toPython(nlohmann::json{{"object", tidy.objectId},
+                                               {"knot", tidy.knot},
+                                               {"crossings", tidy.crossings},
+                                               {"minimal", minimal}});
+            },
+            py::arg("object_id") = py::none(), py::kw_only(), py::arg("search") = 5.0,
+            py::arg("time_limit") = 60.0,
+            R"(Replace the closed rope `object_id` (or the only one) by its knot's simplified diagram, laid out as
+new lays one out, where it lay, as `overunder-cli tidy` does; a rope named after a knot takes the name of the
+knot it shows. Returns object, knot, crossings and minimal ("proved", "searched" or "not known": whether no
+smaller diagram exists). Raises OperationError, leaving the scene as it was, when there is no closed rope to
+tidy or the result would not be whole.)")
         .def(
             "add_post",
             [](PyScene& s, std::pair<double, double> at, double radius, double height,

@@ -18,6 +18,7 @@
 #include "check/SceneCheck.h"
 #include "io/SceneFormat.h"
 #include "knot/KnotLayout.h"
+#include "knot/Tidy.h"
 
 #include <QActionGroup>
 #include <QApplication>
@@ -219,9 +220,9 @@ void MainWindow::createActions() {
     deleteAction->setShortcut(QKeySequence::Delete);
     deleteAction->setShortcutContext(Qt::WindowShortcut);
     edit->addAction(tr("&Tidy Knot"), this, [this] {
-        const QString problem = tidyKnot();
-        statusBar()->showMessage(problem.isEmpty() ? tr("Tidied the knot") : problem,
-                                 problem.isEmpty() ? 4000 : 8000);
+        if (const QString problem = tidyKnot(); !problem.isEmpty()) {
+            statusBar()->showMessage(problem, 8000);
+        }
     });
     pinAction_ = edit->addAction(tr("&Pin or Let Go the Point under the Cursor"), this,
                                  [this] { dragTool_->togglePinAt(viewport_->inputAtCursor()); });
@@ -871,54 +872,39 @@ std::string MainWindow::selectedObjectId() const {
 
 QString MainWindow::tidyKnot() {
     const Scene& scene = document_->scene();
-    std::optional<std::size_t> index;
-    if (const std::string id = selectedObjectId(); !id.empty()) {
-        index = scene.indexOf(id);
-    } else {
-        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-            if (scene.objects[i].isRope() && scene.objects[i].rope().closed) {
-                if (index) {
-                    return tr("Select the rope to tidy in the outliner");
-                }
-                index = i;
-            }
-        }
+    std::optional<std::string> id;
+    if (const std::string selected = selectedObjectId(); !selected.empty()) {
+        id = selected;
     }
-    if (!index || !scene.objects[*index].isRope() || !scene.objects[*index].rope().closed) {
+    // What is refused at once (no closed rope to tidy) is said at once; the tidy itself runs off the
+    // interface thread (Regina's search may take seconds), one undo entry when it is done.
+    const auto index = id ? scene.indexOf(*id) : std::nullopt;
+    const bool anyClosed = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                       [](const SceneObject& o) { return o.isRope() && o.rope().closed; });
+    if ((id && (!index || !scene.objects[*index].isRope() || !scene.objects[*index].rope().closed)) ||
+        (!id && !anyClosed)) {
         return tr("Tidy Knot needs a closed rope: select one in the outliner");
     }
-    const SceneObject& old = scene.objects[*index];
-    Scene alone;
-    alone.objects.push_back(old);
-    alone.objects.back().visible = alone.objects.back().active = true;
-    knot::KnotLayoutOptions options;
-    options.radius = old.rope().radius;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    knot::KnotLayoutResult tidy = knot::tidyKnot(alone, {}, options);
-    QApplication::restoreOverrideCursor();
-    if (!tidy.scene || tidy.scene->objects.size() != 1) {
-        return tidy.scene ? tr("Tidy Knot draws one knot; this rope makes several")
-                          : tr("No tidy diagram: %1").arg(QString::fromStdString(tidy.error));
-    }
-    // In place of the old rope, centred where it was; what else the rope had (name, colour, flags) stays.
-    Vec2 centre = Vec2::Zero();
-    for (const Vec3& p : old.points()) {
-        centre += p.head<2>();
-    }
-    centre /= double(old.pointCount());
-    Scene after = scene.clone();
-    SceneObject& rope = after.objects[*index];
-    rope.shape = std::move(tidy.scene->objects.front().shape);
-    rope.pinned.clear();
-    for (Vec3& p : rope.points()) {
-        p.head<2>() += centre;
-    }
-    if (const check::CheckReport whole = check::checkScene(after); !whole.whole()) {
-        return tr("Not tidied: the tidy knot would not be physically whole where the rope lies (%1)")
-            .arg(QString::fromStdString(whole.problems(after).front()));
-    }
-    document_->undoStack()->push(new ReplaceScene(document_, tr("Tidy Knot"), std::move(after)));
-    return {};
+    auto before = std::make_shared<Scene>(scene.clone());
+    auto tidied = std::make_shared<knot::TidyResult>();
+    const int edits = document_->undoStack()->index();
+    const bool started = tasks_.run(
+        tr("Tidying the knot"),
+        [before, tidied, id](const std::atomic<bool>&) { *tidied = knot::tidyRope(*before, id); },
+        [this, tidied, edits] {
+            if (document_->undoStack()->index() != edits) {
+                return; // the scene changed meanwhile: the tidy was of the one before
+            }
+            if (!tidied->scene) {
+                statusBar()->showMessage(tr("Not tidied: %1").arg(QString::fromStdString(tidied->error)),
+                                         8000);
+                return;
+            }
+            document_->undoStack()->push(
+                new ReplaceScene(document_, tr("Tidy Knot"), std::move(*tidied->scene)));
+            statusBar()->showMessage(tr("Tidied the knot: %1 crossings").arg(tidied->crossings), 4000);
+        });
+    return started ? QString() : tr("Busy: wait for the running task or cancel it");
 }
 
 void MainWindow::deleteSelection() {

@@ -60,8 +60,9 @@ public:
     /// Knot… does with the ropes it made. Returns false when the user kept the open scene.
     bool newSceneFrom(Scene scene);
     /// Edit ▸ Tidy Knot: the selected closed rope (or the only one) replaced by its knot's simplified
-    /// diagram laid out anew (knot::tidyKnot), centred where it was, as one undo entry. Returns why not, or
-    /// an empty string; the scene is unchanged when it refuses.
+    /// diagram laid out anew (knot::tidyRope), centred where it was and renamed after its knot when its name
+    /// was a knot's, as one undo entry, off the interface thread. Returns why it cannot start, or an empty
+    /// string (a refusal found while tidying goes to the status bar); the scene is unchanged when it refuses.
     QString tidyKnot();
 
     Document* document() { return document_; }

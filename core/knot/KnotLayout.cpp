@@ -1688,8 +1688,11 @@ KnotLayoutResult tidyKnot(const Scene& scene, const DiagramOptions& diagram,
         minimal = KnotLayoutResult::Minimal::Proved;
     } else if (link.countComponents() == 1) {
         // As many crossings as the table's knot: nothing to search for.
+        // (Or as many as every table knot its invariants fit: 11n_34 and its mutant 11n_42.)
         const KnotIdentification id = identify(d);
-        if (id.inTable && crossingsInName(id.knot) == int(link.size())) {
+        const auto asMany = [&](const std::string& name) { return crossingsInName(name) == int(link.size()); };
+        if ((id.inTable && asMany(id.knot)) ||
+            (!id.candidates.empty() && std::all_of(id.candidates.begin(), id.candidates.end(), asMany))) {
             minimal = KnotLayoutResult::Minimal::Proved;
         } else if (link.size() <= 12) {
             // The greedy moves stop at a local minimum; a small knot is worth the exhaustive search, for as

@@ -6,6 +6,7 @@
 #include "knot/Diagram.h"
 #include "knot/Identify.h"
 #include "knot/KnotLayout.h"
+#include "knot/Tidy.h"
 
 #include <benchmark/benchmark.h>
 #include <chrono>
@@ -174,5 +175,31 @@ BENCHMARK_CAPTURE(BM_Identify_Cold, 3, "3_1")->Unit(benchmark::kMillisecond)->It
 BENCHMARK_CAPTURE(BM_Identify_Cold, 10, "10_165")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_Identify_Cold, 11, "11n_34")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_Identify_Cold, 12, "12n_242")->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/// BM_Tidy/NAME: Tidy Knot (knot::tidyRope) of the rope `new` lays out for NAME: the diagram simplified,
+/// known minimal or searched (5 s at most), laid out and settled where the rope was.
+void BM_Tidy(benchmark::State& state, const char* name) {
+    const ou::knot::KnotReadResult read = ou::knot::readKnot(ou::knot::KnotSource::Name, name);
+    if (!read.code) {
+        state.SkipWithError("no such knot");
+        return;
+    }
+    const ou::knot::KnotLayoutResult laid = ou::knot::layOutKnot(*read.code);
+    if (!laid.scene) {
+        state.SkipWithError("no layout");
+        return;
+    }
+    int crossings = 0;
+    for (auto _ : state) {
+        const ou::knot::TidyResult tidy = ou::knot::tidyRope(*laid.scene);
+        crossings = tidy.crossings;
+        benchmark::DoNotOptimize(tidy.scene);
+    }
+    state.counters["crossings"] = crossings;
+}
+BENCHMARK_CAPTURE(BM_Tidy, 10_165, "10_165")->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_Tidy, 11n_34, "11n_34")->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_Tidy, 12a_1, "12a_1")->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_Tidy, 12n_242, "12n_242")->Unit(benchmark::kMillisecond)->Iterations(2);
 
 } // namespace

@@ -68,6 +68,29 @@ class TestCliEdits : public QObject {
     Q_OBJECT
 
 private Q_SLOTS:
+    void tidyDrawsTheMinimalDiagramAndSaysItIsMinimal() {
+        // 12n_242 as `new` lays it out is already minimal (the table's 12 crossings): tidy says so without
+        // Regina's exhaustive search (which ran for five minutes), and renames nothing it need not.
+        QTemporaryDir dir;
+        const QString knot = dir.filePath("k.ovu"), tidy = dir.filePath("t.ovu");
+        QCOMPARE(test::runCli({"new", "--knot", "12n_242", "-o", knot}).code, 0);
+        test::CliRun run = test::runCli({"tidy", knot, "--search", "1", "-o", tidy, "--json"});
+        QVERIFY2(run.code == 0, run.err.constData());
+        const QJsonObject j = QJsonDocument::fromJson(run.out).object();
+        QCOMPARE(j["crossings"].toInt(), 12);
+        QCOMPARE(j["minimal"].toString(), QStringLiteral("proved"));
+        QCOMPARE(j["knot"].toString(), QStringLiteral("12n_242"));
+        // Nothing to tidy: an open rope only. Exit 1, nothing written.
+        const QString open = dir.filePath("open.ovu");
+        QVERIFY(test::writeTextFile(
+            open, R"({"format": "overunder-scene", "version": 1, "objects": [{"kind": "rope",
+            "id": "r", "radius": 0.5, "points": [[0, 0, 0.5], [0.25, 0, 0.5], [0.5, 0, 0.5]]}]})"));
+        run = test::runCli({"tidy", open, "-o", dir.filePath("no.ovu")});
+        QCOMPARE(run.code, 1);
+        QVERIFY2(run.err.contains("closed rope"), run.err.constData());
+        QVERIFY(!QFile::exists(dir.filePath("no.ovu")));
+    }
+
     void drawLaysASettledRopeOverWhatItCrosses() {
         QTemporaryDir dir;
         const QString out = dir.filePath("drawn.ovu");

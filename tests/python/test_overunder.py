@@ -428,3 +428,14 @@ def test_save_never_writes_what_load_refuses(tmp_path):
         scene.save(tmp_path / "never.ovu")
     assert not (tmp_path / "never.ovu").exists()
     assert list(tmp_path.iterdir()) == []
+
+
+def test_tidy_draws_the_minimal_diagram_and_names_it():
+    scene = overunder.new(knot="5_1")
+    scene.objects[0].name = "8_17"  # a name the rope no longer deserves
+    report = scene.tidy()
+    assert report["knot"] == "5_1" and report["crossings"] == 5 and report["minimal"] == "proved"
+    assert scene.objects[0].name == "5_1"
+    assert scene.identify()["knot"] == "5_1"
+    with pytest.raises(overunder.OperationError, match="closed rope"):
+        straight_rope_scene((0, 0), (10, 0)).tidy()

@@ -513,6 +513,7 @@ private Q_SLOTS:
         const std::string knotBefore = knot::identify(before).knot;
         const int entries = window_->document()->undoStack()->count();
         QCOMPARE(window_->tidyKnot(), QString());
+        window_->tasks()->wait(); // off the interface thread
         const Scene& after = window_->document()->scene();
         QCOMPARE(knot::buildDiagram(after).crossingCount(), std::size_t(3));
         QCOMPARE(knot::identify(after).knot, knotBefore);
@@ -524,6 +525,17 @@ private Q_SLOTS:
         QVERIFY(window_->newSceneFrom(Scene{}));
         QVERIFY(!window_->tidyKnot().isEmpty());
         QVERIFY(window_->document()->scene().objects.empty());
+        // A rope named after a knot it no longer is (a crossing swapped since) takes the tidy knot's name.
+        knot::KnotLayoutResult five = knot::layOutKnot(*knot::readKnot(knot::KnotSource::Name, "5_1").code);
+        QVERIFY(five.scene);
+        five.scene->objects[0].name = "8_17";
+        QVERIFY(window_->newSceneFrom(std::move(*five.scene)));
+        QCOMPARE(window_->tidyKnot(), QString());
+        window_->tasks()->wait();
+        QCOMPARE(window_->document()->scene().objects[0].name, std::string("5_1"));
+        QCOMPARE(
+            window_->outlinerModel()->data(window_->outlinerModel()->index(0, 0), Qt::DisplayRole).toString(),
+            QStringLiteral("5_1"));
     }
 
     void statusBarNamesTheKnot() {
