@@ -86,6 +86,10 @@ endif()
 add_subdirectory(ui)
 add_subdirectory(app)
 install(TARGETS overunder-cli overunder RUNTIME DESTINATION bin)
+# The desktop: a menu entry, its icon, and the .ovu type that opens in the app.
+install(FILES resources/desktop/io.github.overunder.Overunder.desktop DESTINATION share/applications)
+install(FILES resources/desktop/overunder.svg DESTINATION share/icons/hicolor/scalable/apps)
+install(FILES resources/desktop/overunder-mime.xml DESTINATION share/mime/packages RENAME overunder.xml)
 
 # The Python module (python/): built where pybind11 is found (scripts/setup installs it), not under the
 # sanitizers (Python would need the sanitizer runtime preloaded). Debian's interpreter by default: its

@@ -86,6 +86,11 @@ set_target_properties(fuzz_regressions PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PRO
 overunder_target_defaults(fuzz_regressions)
 add_test(NAME fuzz_regressions COMMAND fuzz_regressions)
 
+# The desktop install: the programs, the menu entry, its icon and the .ovu MIME type (the app builds).
+if(TARGET overunder)
+    add_test(NAME test_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh ${PROJECT_BINARY_DIR})
+endif()
+
 # The Python module's suite (pytest), with the module from this build and Debian's NumPy and Regina.
 if(TARGET overunder_python)
     add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
