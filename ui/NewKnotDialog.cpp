@@ -14,6 +14,7 @@
 #include <QListWidget>
 #include <QPainter>
 #include <QPainterPath>
+#include <QRegularExpression>
 #include <QVBoxLayout>
 
 namespace ou::ui {
@@ -132,16 +133,35 @@ QString NewKnotDialog::errorText() const {
 }
 
 void NewKnotDialog::filter(const QString& text) {
-    // A name or everyday name containing the text; a number alone is a crossing number.
+    // A name or everyday name containing the text; a number alone is a crossing number; a name the list
+    // does not hold but `new` takes (Regina's census to 14 crossings, 12n_242) gets an entry of its own.
     const QString wanted = text.trimmed();
     bool number = false;
     const int crossings = wanted.toInt(&number);
+    if (typed_) {
+        delete list_->takeItem(list_->row(typed_));
+        typed_ = nullptr;
+    }
+    bool listed = false;
+    for (int i = 0; i < list_->count() && !listed; ++i) {
+        listed = list_->item(i)->data(Qt::UserRole).toString() == wanted;
+    }
+    // Only what looks like a table name is looked up (a census search on every letter typed would lag).
+    static const QRegularExpression tableName(QStringLiteral("^[KL]?[0-9]+[a-z]{0,2}_?[0-9]+\\*?$"));
+    if (!wanted.isEmpty() && !number && !listed && tableName.match(wanted).hasMatch() &&
+        knot::readKnot(knot::KnotSource::Name, wanted.toStdString()).code) {
+        typed_ = new QListWidgetItem(tr("%1 (by name)").arg(wanted));
+        typed_->setData(Qt::UserRole, wanted);
+        list_->insertItem(0, typed_);
+        list_->setCurrentItem(typed_);
+    }
     QListWidgetItem* first = nullptr;
     for (int i = 0; i < list_->count(); ++i) {
         QListWidgetItem* item = list_->item(i);
         const QString name = item->data(Qt::UserRole).toString();
-        const bool shown = wanted.isEmpty() || (number ? name.section('_', 0, 0) == QString::number(crossings)
-                                                       : item->text().contains(wanted, Qt::CaseInsensitive));
+        const bool shown = item == typed_ || wanted.isEmpty() ||
+                           (number ? name.section('_', 0, 0) == QString::number(crossings)
+                                   : item->text().contains(wanted, Qt::CaseInsensitive));
         item->setHidden(!shown);
         if (shown && !first) {
             first = item;

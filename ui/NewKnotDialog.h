@@ -13,6 +13,7 @@ class QComboBox;
 class QLabel;
 class QLineEdit;
 class QListWidget;
+class QListWidgetItem;
 
 namespace ou::ui {
 
@@ -44,6 +45,8 @@ private:
     QComboBox* kind_ = nullptr;
     QLineEdit* code_ = nullptr;
     QLabel* error_ = nullptr;
+    /// The entry for a name typed that the list does not hold but `new` takes (a census knot, 12n_242).
+    QListWidgetItem* typed_ = nullptr;
     std::optional<Scene> scene_;
 };
 

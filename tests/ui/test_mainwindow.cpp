@@ -428,6 +428,9 @@ private Q_SLOTS:
             shown += dialog.list()->item(i)->isHidden() ? 0 : 1;
         }
         QCOMPARE(shown, 21);
+        // A census name the table's list does not hold is found by name, as `new` takes it.
+        dialog.searchField()->setText("12n_242");
+        QCOMPARE(dialog.selectedName(), QStringLiteral("12n_242"));
         dialog.searchField()->setText("endless");
         // A bad code is explained and the dialog stays open.
         dialog.codeKind()->setCurrentIndex(1); // PD code
