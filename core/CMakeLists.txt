@@ -15,6 +15,7 @@ add_library(overunder_core STATIC
     export/StepSheet.cpp
     export/StepsPage.cpp
     export/TextFormats.cpp export/TextFormats.h
+    io/Curves.cpp io/Curves.h
     io/MeshImport.cpp io/MeshImport.h
     io/OutputFile.cpp io/OutputFile.h
     io/PlaceFixture.cpp io/PlaceFixture.h

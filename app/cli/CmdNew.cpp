@@ -1,6 +1,8 @@
 // overunder-cli new: a knot or link from its name or a code, laid out as ropes on the ground and settled.
 
 #include "Cli.h"
+#include "check/SceneCheck.h"
+#include "io/Curves.h"
 #include "io/Text.h"
 #include "knot/Identify.h"
 #include "knot/KnotLayout.h"
@@ -10,10 +12,75 @@
 namespace ou::cli {
 namespace {
 
+/// new --curve FILE: ropes along 3D curves from KnotPlot, Ridgerunner or Geomview, settled on the ground.
+int newFromCurves(const Args& args, const std::string& file, const std::string& output) {
+    double radius = 0.5, timeLimit = defaultTimeLimitSeconds;
+    if (!positiveOption("new", args, "radius", radius, maxSceneCoordinate) ||
+        !secondsOption("new", args, "time-limit", timeLimit)) {
+        return BadInput;
+    }
+    const io::CurvesReadResult read = io::loadCurves(file);
+    if (!read.error.empty()) {
+        error("new", read.error);
+        return BadInput;
+    }
+    Scene scene = io::ropesFromCurves(read.curves, radius);
+    std::size_t spheres = 0;
+    for (const SceneObject& o : scene.objects) {
+        spheres += o.pointCount();
+    }
+    if (spheres > SceneLoadOptions{}.maxElements) {
+        error("new", file + ": the curves make " + std::to_string(spheres) + " spheres of radius " +
+                         formatNumber(radius) + ", more than a scene may have: a thicker --radius");
+        return BadInput;
+    }
+    physics::SettleOptions settle;
+    settle.deadline = physics::deadlineAfter(timeLimit);
+    const physics::SettleReport report = physics::settle(scene, settle);
+    if (report.timedOut) {
+        error("new", "the settle took longer than " + formatNumber(timeLimit) + " s; nothing was written");
+        return CannotDo;
+    }
+    if (const check::CheckReport whole = check::checkScene(scene); !whole.whole()) {
+        error("new", file + ": the curves do not come to rest physically whole (" +
+                         whole.problems(scene).front() + "); nothing was written");
+        return CannotDo;
+    }
+    if (const int code = saveOrReport("new", scene, output); code != Success) {
+        return code;
+    }
+    if (args.flag("json")) {
+        printJson({{"output", output},
+                   {"components", scene.objects.size()},
+                   {"spheres", spheres},
+                   {"settle_steps", report.steps},
+                   {"settle_converged", report.converged}});
+    } else {
+        std::cout << scene.objects.size() << (scene.objects.size() == 1 ? " rope" : " ropes") << " of "
+                  << spheres << " spheres from " << file << "; settled in " << report.steps
+                  << " steps; wrote " << output << "\n";
+    }
+    return Success;
+}
+
 int runNew(const Args& args) {
     if (!args.positional.empty()) {
         error("new", "unexpected argument '" + args.positional[0] + "' (see --help)");
         return BadInput;
+    }
+    if (const auto curve = args.option("curve")) {
+        for (const char* name : {"knot", "pd", "dt", "gauss", "braid"}) {
+            if (args.option(name)) {
+                error("new", "give one of --knot, --pd, --dt, --gauss, --braid and --curve, not several");
+                return BadInput;
+            }
+        }
+        const auto output = args.option("output");
+        if (!output) {
+            error("new", "missing -o OUT (see --help)");
+            return BadInput;
+        }
+        return newFromCurves(args, *curve, *output);
     }
     std::optional<knot::KnotSource> source;
     std::string text;
@@ -97,7 +164,8 @@ int runNew(const Args& args) {
 const Registrar newCommand{
     {"new",
      "Make a knot or link from its name or a code: closed ropes laid out from its diagram, settled.",
-     "(--knot NAME | --pd CODE | --dt CODE | --gauss CODE | --braid WORD) [--radius R] [--convention C] "
+     "(--knot NAME | --pd CODE | --dt CODE | --gauss CODE | --braid WORD | --curve FILE) [--radius R] "
+     "[--convention C] "
      "[--time-limit S] -o OUT [--json]",
      {{"knot", true,
        "a name: 7_4, 7_4* (mirror image), 3_1#4_1, 11n_34, 12a_1, trefoil, figure-eight, L2a1, Borromean "
@@ -110,6 +178,11 @@ const Registrar newCommand{
       {"gauss", true, "a Gauss code as export --format gauss writes it, or a knot's classical Gauss code",
        "CODE"},
       {"braid", true, "a braid word: {1,1,1} or 1,-2,1,-2 (i is the positive crossing σ_i)", "WORD"},
+      {"curve", true,
+       "3D curves: plain x y z lines (KnotPlot; a blank line between components) or Geomview VECT "
+       "(Ridgerunner), "
+       "drawn out to the rope's thickness, resampled and settled",
+       "FILE"},
       {"radius", true, "sphere radius of the ropes (default 0.5)", "R"},
       {"convention", true, "which mirror image NAME means: knotatlas (default) or knotinfo", "NAME"},
       {"time-limit", true, "stop a layout that takes longer than this, writing nothing (default 60)",

@@ -4,6 +4,7 @@
 #include "export/Exporter.h"
 #include "export/Picture.h"
 #include "export/TextFormats.h"
+#include "io/Curves.h"
 #include "io/OutputFile.h"
 #include "knot/Drawing.h"
 #include "knot/KnotLayout.h"
@@ -268,6 +269,13 @@ std::unique_ptr<DiagramExporter> createDiagramExporter(const std::string& name) 
     if (name == "obj") {
         return std::make_unique<TextExporter>("obj", "Wavefront OBJ of tubes and cloth (*.obj)", "obj");
     }
+    if (name == "xyz") {
+        return std::make_unique<TextExporter>(
+            "xyz", "3D curve, x y z per line, as KnotPlot reads (*.xyz *.txt)", "xyz");
+    }
+    if (name == "vect") {
+        return std::make_unique<TextExporter>("vect", "3D curve as Geomview VECT (*.vect)", "vect");
+    }
     return nullptr;
 }
 
@@ -290,7 +298,7 @@ bool DiagramExporter::write(const Scene& scene, const std::filesystem::path& fil
 }
 
 std::vector<std::string> diagramExporterNames() {
-    return {"svg", "pdf", "png", "tikz", "pd", "gauss", "dt", "obj"};
+    return {"svg", "pdf", "png", "tikz", "pd", "gauss", "dt", "obj", "xyz", "vect"};
 }
 
 std::string exportText(const std::string& format, const Scene& scene, const ExportOptions& options,
@@ -313,6 +321,12 @@ std::string exportText(const std::string& format, const Scene& scene, const Expo
     }
     if (format == "obj") {
         return detail::objText(scene, options);
+    }
+    if (format == "xyz") {
+        return io::xyzText(scene);
+    }
+    if (format == "vect") {
+        return io::vectText(scene);
     }
     error = "'" + format + "' is not a text format";
     return {};

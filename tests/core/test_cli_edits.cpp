@@ -68,6 +68,49 @@ class TestCliEdits : public QObject {
     Q_OBJECT
 
 private Q_SLOTS:
+    void curvesRoundTripThroughXyzAndVect() {
+        // A knot handed to KnotPlot (x y z) or Geomview and Ridgerunner (VECT) and read back is the same
+        // knot; a curve of its own scale (a torus knot round radius 2) comes in drawn out to the rope.
+        QTemporaryDir dir;
+        const QString knot = dir.filePath("k.ovu");
+        QCOMPARE(test::runCli({"new", "--knot", "5_2", "-o", knot}).code, 0);
+        for (const QString& format : {QStringLiteral("xyz"), QStringLiteral("vect")}) {
+            const QString curve = dir.filePath("k." + format), back = dir.filePath("back-" + format + ".ovu");
+            test::CliRun run = test::runCli({"export", knot, "--format", format, "-o", curve});
+            QVERIFY2(run.code == 0, run.err.constData());
+            run = test::runCli({"new", "--curve", curve, "-o", back});
+            QVERIFY2(run.code == 0, run.err.constData());
+            const SceneLoadResult read = loadScene(back.toStdString());
+            QVERIFY(read.ok());
+            QCOMPARE(QString::fromStdString(knot::identify(*read.scene).knot), QStringLiteral("5_2"));
+            QVERIFY(check::checkScene(*read.scene).whole());
+        }
+        QByteArray torus;
+        for (int i = 0; i < 200; ++i) {
+            const double t = 2 * M_PI * i / 200, r = 2 + std::cos(3 * t);
+            torus += QByteArray::number(r * std::cos(2 * t)) + " " + QByteArray::number(r * std::sin(2 * t)) +
+                     " " + QByteArray::number(-std::sin(3 * t)) + "\n";
+        }
+        QVERIFY(test::writeTextFile(dir.filePath("t.txt"), torus));
+        test::CliRun run =
+            test::runCli({"new", "--curve", dir.filePath("t.txt"), "-o", dir.filePath("t.ovu")});
+        QVERIFY2(run.code == 0, run.err.constData());
+        const SceneLoadResult torusScene = loadScene(dir.filePath("t.ovu").toStdString());
+        QVERIFY(torusScene.ok());
+        QVERIFY(QString::fromStdString(knot::identify(*torusScene.scene).knot).startsWith("3_1"));
+        // Bad curves: a word that is not a number, a VECT whose counts do not add up. Exit 2, nothing
+        // written.
+        QVERIFY(test::writeTextFile(dir.filePath("bad.txt"), "0 0 0\n1 x 0\n"));
+        run = test::runCli({"new", "--curve", dir.filePath("bad.txt"), "-o", dir.filePath("no.ovu")});
+        QCOMPARE(run.code, 2);
+        QVERIFY2(run.err.contains("line 2"), run.err.constData());
+        QVERIFY(test::writeTextFile(dir.filePath("bad.vect"), "VECT\n2 6 0\n-3 2\n0 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n4 0 0\n"));
+        run = test::runCli({"new", "--curve", dir.filePath("bad.vect"), "-o", dir.filePath("no.ovu")});
+        QCOMPARE(run.code, 2);
+        QVERIFY2(run.err.contains("add up"), run.err.constData());
+        QVERIFY(!QFile::exists(dir.filePath("no.ovu")));
+    }
+
     void tidyDrawsTheMinimalDiagramAndSaysItIsMinimal() {
         // 12n_242 as `new` lays it out is already minimal (the table's 12 crossings): tidy says so without
         // Regina's exhaustive search (which ran for five minutes), and renames nothing it need not.
