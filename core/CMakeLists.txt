@@ -17,6 +17,7 @@ add_library(overunder_core STATIC
     export/TextFormats.cpp export/TextFormats.h
     io/Curves.cpp io/Curves.h
     io/MeshImport.cpp io/MeshImport.h
+    io/PLink.cpp io/PLink.h
     io/OutputFile.cpp io/OutputFile.h
     io/PlaceFixture.cpp io/PlaceFixture.h
     io/SceneFormat.cpp io/SceneFormat.h

@@ -3,6 +3,7 @@
 #include "Cli.h"
 #include "check/SceneCheck.h"
 #include "io/Curves.h"
+#include "io/PLink.h"
 #include "io/Text.h"
 #include "knot/Identify.h"
 #include "knot/KnotLayout.h"
@@ -12,19 +13,30 @@
 namespace ou::cli {
 namespace {
 
-/// new --curve FILE: ropes along 3D curves from KnotPlot, Ridgerunner or Geomview, settled on the ground.
-int newFromCurves(const Args& args, const std::string& file, const std::string& output) {
+/// new --curve FILE or --lnk FILE: ropes along 3D curves from KnotPlot, Ridgerunner or Geomview, or along a
+/// PLink projection, settled on the ground.
+int newFromFile(const Args& args, const std::string& file, bool lnk, const std::string& output) {
     double radius = 0.5, timeLimit = defaultTimeLimitSeconds;
     if (!positiveOption("new", args, "radius", radius, maxSceneCoordinate) ||
         !secondsOption("new", args, "time-limit", timeLimit)) {
         return BadInput;
     }
-    const io::CurvesReadResult read = io::loadCurves(file);
-    if (!read.error.empty()) {
-        error("new", read.error);
-        return BadInput;
+    Scene scene;
+    if (lnk) {
+        io::LnkReadResult read = io::loadLnk(file, radius);
+        if (!read.scene) {
+            error("new", read.error);
+            return BadInput;
+        }
+        scene = std::move(*read.scene);
+    } else {
+        const io::CurvesReadResult read = io::loadCurves(file);
+        if (!read.error.empty()) {
+            error("new", read.error);
+            return BadInput;
+        }
+        scene = io::ropesFromCurves(read.curves, radius);
     }
-    Scene scene = io::ropesFromCurves(read.curves, radius);
     std::size_t spheres = 0;
     for (const SceneObject& o : scene.objects) {
         spheres += o.pointCount();
@@ -68,10 +80,12 @@ int runNew(const Args& args) {
         error("new", "unexpected argument '" + args.positional[0] + "' (see --help)");
         return BadInput;
     }
-    if (const auto curve = args.option("curve")) {
+    const auto curve = args.option("curve"), lnk = args.option("lnk");
+    if (curve || lnk) {
         for (const char* name : {"knot", "pd", "dt", "gauss", "braid"}) {
-            if (args.option(name)) {
-                error("new", "give one of --knot, --pd, --dt, --gauss, --braid and --curve, not several");
+            if (args.option(name) || (curve && lnk)) {
+                error("new",
+                      "give one of --knot, --pd, --dt, --gauss, --braid, --curve and --lnk, not several");
                 return BadInput;
             }
         }
@@ -80,7 +94,7 @@ int runNew(const Args& args) {
             error("new", "missing -o OUT (see --help)");
             return BadInput;
         }
-        return newFromCurves(args, *curve, *output);
+        return newFromFile(args, curve ? *curve : *lnk, bool(lnk), *output);
     }
     std::optional<knot::KnotSource> source;
     std::string text;
@@ -164,7 +178,8 @@ int runNew(const Args& args) {
 const Registrar newCommand{
     {"new",
      "Make a knot or link from its name or a code: closed ropes laid out from its diagram, settled.",
-     "(--knot NAME | --pd CODE | --dt CODE | --gauss CODE | --braid WORD | --curve FILE) [--radius R] "
+     "(--knot NAME | --pd CODE | --dt CODE | --gauss CODE | --braid WORD | --curve FILE | --lnk FILE) "
+     "[--radius R] "
      "[--convention C] "
      "[--time-limit S] -o OUT [--json]",
      {{"knot", true,
@@ -183,6 +198,8 @@ const Registrar newCommand{
        "(Ridgerunner), "
        "drawn out to the rope's thickness, resampled and settled",
        "FILE"},
+      {"lnk", true,
+       "a PLink link projection (SnapPy's link editor), laid on the ground over and under as drawn", "FILE"},
       {"radius", true, "sphere radius of the ropes (default 0.5)", "R"},
       {"convention", true, "which mirror image NAME means: knotatlas (default) or knotinfo", "NAME"},
       {"time-limit", true, "stop a layout that takes longer than this, writing nothing (default 60)",

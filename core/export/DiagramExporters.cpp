@@ -6,6 +6,7 @@
 #include "export/TextFormats.h"
 #include "io/Curves.h"
 #include "io/OutputFile.h"
+#include "io/PLink.h"
 #include "knot/Drawing.h"
 #include "knot/KnotLayout.h"
 
@@ -276,6 +277,9 @@ std::unique_ptr<DiagramExporter> createDiagramExporter(const std::string& name) 
     if (name == "vect") {
         return std::make_unique<TextExporter>("vect", "3D curve as Geomview VECT (*.vect)", "vect");
     }
+    if (name == "lnk") {
+        return std::make_unique<TextExporter>("lnk", "PLink link projection, for SnapPy (*.lnk)", "lnk");
+    }
     return nullptr;
 }
 
@@ -298,7 +302,7 @@ bool DiagramExporter::write(const Scene& scene, const std::filesystem::path& fil
 }
 
 std::vector<std::string> diagramExporterNames() {
-    return {"svg", "pdf", "png", "tikz", "pd", "gauss", "dt", "obj", "xyz", "vect"};
+    return {"svg", "pdf", "png", "tikz", "pd", "gauss", "dt", "obj", "xyz", "vect", "lnk"};
 }
 
 std::string exportText(const std::string& format, const Scene& scene, const ExportOptions& options,
@@ -327,6 +331,9 @@ std::string exportText(const std::string& format, const Scene& scene, const Expo
     }
     if (format == "vect") {
         return io::vectText(scene);
+    }
+    if (format == "lnk") {
+        return io::lnkText(scene);
     }
     error = "'" + format + "' is not a text format";
     return {};

@@ -68,6 +68,42 @@ class TestCliEdits : public QObject {
     Q_OBJECT
 
 private Q_SLOTS:
+    void plinkProjectionsRoundTrip() {
+        // A knot or link handed to PLink (SnapPy's link editor) and read back is the same, over and under as
+        // drawn; the projection is as PLink writes it.
+        QTemporaryDir dir;
+        for (const char* name : {"3_1", "8_17", "L6a4"}) {
+            const QString knot = dir.filePath("k.ovu"), lnk = dir.filePath("k.lnk"),
+                          back = dir.filePath("back.ovu");
+            QCOMPARE(test::runCli({"new", "--knot", name, "-o", knot}).code, 0);
+            test::CliRun run = test::runCli({"export", knot, "--format", "lnk", "-o", lnk});
+            QVERIFY2(run.code == 0, run.err.constData());
+            const QStringList lines = test::readTextFile(lnk).split('\n');
+            QCOMPARE(lines.front(), QStringLiteral("% Link Projection"));
+            QCOMPARE(lines[1].toInt(), std::string(name) == "L6a4" ? 3 : 1); // the components
+            run = test::runCli({"new", "--lnk", lnk, "-o", back});
+            QVERIFY2(run.code == 0, run.err.constData());
+            const SceneLoadResult read = loadScene(back.toStdString());
+            QVERIFY(read.ok());
+            QVERIFY(check::checkScene(*read.scene).whole());
+            QCOMPARE(QString::fromStdString(knot::identify(*read.scene).knot), QString::fromLatin1(name));
+        }
+        // Not a projection, or one whose crossing names edges that do not cross: exit 2, nothing written.
+        QVERIFY(test::writeTextFile(dir.filePath("bad.lnk"), "1\n0 0\n"));
+        test::CliRun run =
+            test::runCli({"new", "--lnk", dir.filePath("bad.lnk"), "-o", dir.filePath("no.ovu")});
+        QCOMPARE(run.code, 2);
+        QVERIFY2(run.err.contains("Link Projection"), run.err.constData());
+        QVERIFY(test::writeTextFile(
+            dir.filePath("apart.lnk"),
+            "% Link Projection\n1\n0 0\n4\n0 0\n100 0\n100 100\n0 100\n4\n0 1\n1 2\n2 3\n3 "
+            "0\n1\n0 2\n-1\n"));
+        run = test::runCli({"new", "--lnk", dir.filePath("apart.lnk"), "-o", dir.filePath("no.ovu")});
+        QCOMPARE(run.code, 2);
+        QVERIFY2(run.err.contains("do not"), run.err.constData());
+        QVERIFY(!QFile::exists(dir.filePath("no.ovu")));
+    }
+
     void curvesRoundTripThroughXyzAndVect() {
         // A knot handed to KnotPlot (x y z) or Geomview and Ridgerunner (VECT) and read back is the same
         // knot; a curve of its own scale (a torus knot round radius 2) comes in drawn out to the rope.
@@ -104,7 +140,8 @@ private Q_SLOTS:
         run = test::runCli({"new", "--curve", dir.filePath("bad.txt"), "-o", dir.filePath("no.ovu")});
         QCOMPARE(run.code, 2);
         QVERIFY2(run.err.contains("line 2"), run.err.constData());
-        QVERIFY(test::writeTextFile(dir.filePath("bad.vect"), "VECT\n2 6 0\n-3 2\n0 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n4 0 0\n"));
+        QVERIFY(test::writeTextFile(dir.filePath("bad.vect"),
+                                    "VECT\n2 6 0\n-3 2\n0 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n4 0 0\n"));
         run = test::runCli({"new", "--curve", dir.filePath("bad.vect"), "-o", dir.filePath("no.ovu")});
         QCOMPARE(run.code, 2);
         QVERIFY2(run.err.contains("add up"), run.err.constData());
