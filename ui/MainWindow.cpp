@@ -16,6 +16,8 @@
 #include "Tools.h"
 #include "Viewport.h"
 #include "check/SceneCheck.h"
+#include "io/Curves.h"
+#include "io/PLink.h"
 #include "io/SceneFormat.h"
 #include "knot/KnotLayout.h"
 #include "knot/Tidy.h"
@@ -47,6 +49,11 @@ namespace ou::ui {
 namespace {
 
 const char* const sceneFilter = QT_TRANSLATE_NOOP("ou", "Overunder scenes (*.ovu);;All files (*)");
+/// What File ▸ Open reads: scenes, and the ropes of PLink projections and 3D curves.
+const char* const openFilter = QT_TRANSLATE_NOOP(
+    "ou",
+    "Overunder scenes (*.ovu);;PLink projections (*.lnk);;3D curves, KnotPlot or Geomview (*.xyz *.vect);;"
+    "All files (*)");
 
 /// The file a scene is saved as, asked for: a name typed without a suffix takes `.ovu` (the dialog asks
 /// before replacing that file), so that File ▸ Open lists it. Empty when cancelled.
@@ -155,7 +162,7 @@ void MainWindow::createActions() {
         }
     });
     QAction* openAction = file->addAction(tr("&Open…"), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), {}, tr(sceneFilter));
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), {}, tr(openFilter));
         if (!path.isEmpty()) {
             openFile(path);
         }
@@ -684,9 +691,38 @@ void MainWindow::load(const QString& path, bool asCopy) {
         return;
     }
     auto result = std::make_shared<SceneLoadResult>();
+    // A PLink projection or a 3D curve (KnotPlot, Ridgerunner, Geomview) comes in as ropes, settled, in a new
+    // untitled scene: saving it writes a scene, never over the file it came from.
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    const bool imported = suffix == "lnk" || suffix == "vect" || suffix == "xyz";
+    asCopy = asCopy || imported;
     tasks_.run(
         tr("Loading %1").arg(QFileInfo(path).fileName()),
-        [result, file = path.toStdString()](const std::atomic<bool>&) { *result = loadScene(file); },
+        [result, imported, lnk = suffix == "lnk", file = path.toStdString()](const std::atomic<bool>&) {
+            if (!imported) {
+                *result = loadScene(file);
+                return;
+            }
+            std::optional<Scene> scene;
+            if (lnk) {
+                io::LnkReadResult read = io::loadLnk(file);
+                result->error = read.error;
+                scene = std::move(read.scene);
+            } else if (const io::CurvesReadResult read = io::loadCurves(file); read.error.empty()) {
+                scene = io::ropesFromCurves(read.curves, 0.5);
+            } else {
+                result->error = read.error;
+            }
+            if (scene) {
+                physics::settle(*scene);
+                if (const check::CheckReport whole = check::checkScene(*scene); !whole.whole()) {
+                    result->error = file + ": the ropes do not come to rest physically whole (" +
+                                    whole.problems(*scene).front() + ")";
+                    return;
+                }
+                result->scene = std::move(scene);
+            }
+        },
         [this, result, path, asCopy] {
             if (!result->ok()) {
                 showError(QString::fromStdString(result->error));

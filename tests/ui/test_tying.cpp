@@ -420,6 +420,22 @@ private Q_SLOTS:
                  qPrintable(QStringLiteral("%1 diameters").arg(rope.length() / (2 * rope.radius))));
     }
 
+    void fileOpenReadsAPlinkProjectionAsANewScene() {
+        // A knot drawn in PLink (here written by export --format lnk) opens as ropes in an untitled scene,
+        // settled and whole; saving it never writes over the projection.
+        QTemporaryDir dir;
+        const QString knot = dir.filePath("k.ovu"), lnk = dir.filePath("k.lnk");
+        QCOMPARE(test::runCli({"new", "--knot", "5_2", "-o", knot}).code, 0);
+        QCOMPARE(test::runCli({"export", knot, "--format", "lnk", "-o", lnk}).code, 0);
+        window_->openFile(lnk);
+        window_->tasks()->wait();
+        const Scene& scene = window_->document()->scene();
+        QCOMPARE(int(scene.objects.size()), 1);
+        QVERIFY(window_->document()->filePath().isEmpty());
+        QVERIFY(check::checkScene(scene).whole());
+        QCOMPARE(QString::fromStdString(knot::identify(scene).knot), QStringLiteral("5_2"));
+    }
+
     void aPostThroughARopeIsRefused() {
         Scene start;
         start.objects.push_back(
