@@ -243,8 +243,12 @@ def test_export_writes_what_the_cli_writes(tmp_path):
     scene.export(tmp_path / "t.png", width=200)
     assert (tmp_path / "t.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     with pytest.raises(overunder.FormatError, match="unknown format"):
-        scene.export(tmp_path / "t.xyz")
-    assert not (tmp_path / "t.xyz").exists()
+        scene.export(tmp_path / "t.abc")
+    assert not (tmp_path / "t.abc").exists()
+    # The 3D curve as KnotPlot reads it: x y z lines.
+    scene.export(tmp_path / "t.xyz")
+    rows = [line.split() for line in (tmp_path / "t.xyz").read_text().splitlines() if line and line[0] != "#"]
+    assert len(rows) == len(scene.objects[0]) and all(len(r) == 3 for r in rows)
 
 
 def test_operations_run_on_threads_at_once():
