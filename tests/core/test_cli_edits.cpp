@@ -108,18 +108,21 @@ private Q_SLOTS:
         // A knot handed to KnotPlot (x y z) or Geomview and Ridgerunner (VECT) and read back is the same
         // knot; a curve of its own scale (a torus knot round radius 2) comes in drawn out to the rope.
         QTemporaryDir dir;
-        const QString knot = dir.filePath("k.ovu");
-        QCOMPARE(test::runCli({"new", "--knot", "5_2", "-o", knot}).code, 0);
-        for (const QString& format : {QStringLiteral("xyz"), QStringLiteral("vect")}) {
-            const QString curve = dir.filePath("k." + format), back = dir.filePath("back-" + format + ".ovu");
-            test::CliRun run = test::runCli({"export", knot, "--format", format, "-o", curve});
-            QVERIFY2(run.code == 0, run.err.constData());
-            run = test::runCli({"new", "--curve", curve, "-o", back});
-            QVERIFY2(run.code == 0, run.err.constData());
-            const SceneLoadResult read = loadScene(back.toStdString());
-            QVERIFY(read.ok());
-            QCOMPARE(QString::fromStdString(knot::identify(*read.scene).knot), QStringLiteral("5_2"));
-            QVERIFY(check::checkScene(*read.scene).whole());
+        for (const char* name : {"5_2", "8_17", "L6a4"}) {
+            const QString knot = dir.filePath("k.ovu");
+            QCOMPARE(test::runCli({"new", "--knot", name, "-o", knot}).code, 0);
+            for (const QString& format : {QStringLiteral("xyz"), QStringLiteral("vect")}) {
+                const QString curve = dir.filePath("k." + format),
+                              back = dir.filePath("back-" + format + ".ovu");
+                test::CliRun run = test::runCli({"export", knot, "--format", format, "-o", curve});
+                QVERIFY2(run.code == 0, run.err.constData());
+                run = test::runCli({"new", "--curve", curve, "-o", back});
+                QVERIFY2(run.code == 0, run.err.constData());
+                const SceneLoadResult read = loadScene(back.toStdString());
+                QVERIFY(read.ok());
+                QCOMPARE(QString::fromStdString(knot::identify(*read.scene).knot), QString::fromLatin1(name));
+                QVERIFY(check::checkScene(*read.scene).whole());
+            }
         }
         QByteArray torus;
         for (int i = 0; i < 200; ++i) {
