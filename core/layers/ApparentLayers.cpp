@@ -419,7 +419,10 @@ void ApparentLayers::Impl::collectRope(int object, const Rope& rope) {
         total += (d.centre[(k + 1) % n] - d.centre[k]).norm();
     }
     const double spacing = std::max(total / d.segments, 1e-12);
-    d.gapSegments = std::clamp(int(std::ceil(2.5 * d.radius / spacing)), 1, std::max(1, d.segments / 4));
+    // Clamped as a double: a rope of points all in one place (written through the Python view) has a spacing
+    // far below its radius, and the count would not fit an int.
+    d.gapSegments =
+        int(std::clamp(std::ceil(2.5 * d.radius / spacing), 1.0, double(std::max(1, d.segments / 4))));
     // Unit directions of the segments; a segment seen end-on borrows its neighbour's direction.
     std::vector<Point2> dir(std::size_t(d.segments), Point2::Zero());
     for (int k = 0; k < d.segments; ++k) {

@@ -254,5 +254,5 @@ private Q_SLOTS:
     }
 };
 
-QTEST_MAIN(TestLead)
+QTEST_GUILESS_MAIN(TestLead)
 #include "test_lead.moc"
