@@ -15,6 +15,36 @@
 
 namespace ou::test {
 
+/// Where a path crosses itself: the segments (i < j, their first points), where along each (0 to 1), and how
+/// far along the path from its first point that is.
+struct SelfCrossing {
+    std::size_t first, second;
+    double s, t;
+    double arcFirst, arcSecond;
+};
+
+inline std::vector<SelfCrossing> selfCrossings(const std::vector<Vec2>& path) {
+    std::vector<double> arc(path.size(), 0.0);
+    for (std::size_t i = 1; i < path.size(); ++i) {
+        arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
+    }
+    std::vector<SelfCrossing> out;
+    for (std::size_t a = 0; a + 1 < path.size(); ++a) {
+        for (std::size_t b = a + 2; b + 1 < path.size(); ++b) {
+            const Vec2 r = path[a + 1] - path[a], u = path[b + 1] - path[b], w = path[b] - path[a];
+            const double den = cross2(r, u);
+            if (std::abs(den) < 1e-15) {
+                continue;
+            }
+            const double s = cross2(w, u) / den, t = cross2(w, r) / den;
+            if (s >= 0 && s < 1 && t >= 0 && t < 1) {
+                out.push_back({a, b, s, t, arc[a] + s * r.norm(), arc[b] + t * u.norm()});
+            }
+        }
+    }
+    return out;
+}
+
 /// The crossings a path makes with itself (leaving from its first point), in the order the end reaches them
 /// (each crossing's second passage): where along the path that is, and whether an alternating diagram passes
 /// under there (the passages along the path alternate over, under, over, ...).
@@ -24,30 +54,11 @@ struct PathCrossing {
 };
 
 inline std::vector<PathCrossing> alternatingCrossings(const std::vector<Vec2>& path) {
-    std::vector<double> arc(path.size(), 0.0);
-    for (std::size_t i = 1; i < path.size(); ++i) {
-        arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
-    }
     std::vector<double> passages, second;
-    for (std::size_t a = 0; a + 1 < path.size(); ++a) {
-        for (std::size_t b = a + 2; b + 1 < path.size(); ++b) {
-            const Vec2 p = path[a], r = path[a + 1] - path[a];
-            const Vec2 q = path[b], u = path[b + 1] - path[b];
-            const double den = r.x() * u.y() - r.y() * u.x();
-            if (std::abs(den) < 1e-15) {
-                continue;
-            }
-            const Vec2 qp = q - p;
-            const double s = (qp.x() * u.y() - qp.y() * u.x()) / den;
-            const double t = (qp.x() * r.y() - qp.y() * r.x()) / den;
-            if (s < 0 || s >= 1 || t < 0 || t >= 1) {
-                continue;
-            }
-            const double first = arc[a] + s * r.norm(), then = arc[b] + t * u.norm();
-            passages.push_back(first);
-            passages.push_back(then);
-            second.push_back(then);
-        }
+    for (const SelfCrossing& c : selfCrossings(path)) {
+        passages.push_back(c.arcFirst);
+        passages.push_back(c.arcSecond);
+        second.push_back(c.arcSecond);
     }
     std::sort(passages.begin(), passages.end());
     std::sort(second.begin(), second.end());

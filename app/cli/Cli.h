@@ -97,7 +97,8 @@ bool fractionInRange(const std::string& command, const SceneObject& object, cons
 
 /// "X,Y X,Y ..." (spaces between the points, a comma inside each) as ground points (z = 0), at least
 /// `minPoints` of them, each within the span a scene may have (draw --stroke, lead --path).
-std::optional<std::vector<Vec3>> parseStroke(const std::string& text, std::size_t minPoints, std::string& problem);
+std::optional<std::vector<Vec3>> parseStroke(const std::string& text, std::size_t minPoints,
+                                             std::string& problem);
 
 /// The --time-limit of a long operation (new, settle, swap, drag, draw) when none is given, in seconds: it
 /// bounds all the operation does, its settle too.

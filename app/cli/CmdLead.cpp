@@ -149,7 +149,8 @@ const Registrar leadCommand{
     {"lead",
      "Lead a rope's end along a path: the rope lies where the end has been, passing over what it meets (or "
      "under the crossings named), then settle.",
-     "SCENE --object ID --end first|last --path \"X,Y X,Y ...\" [--under K[,K...]|all] [--time-limit S] -o OUT "
+     "SCENE --object ID --end first|last --path \"X,Y X,Y ...\" [--under K[,K...]|all] [--time-limit S] -o "
+     "OUT "
      "[--json]",
      {{"object", true, "id of the rope", "ID"},
       {"end", true, "which end is led: first or last", "first|last"},

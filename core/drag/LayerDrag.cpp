@@ -19,10 +19,6 @@
 namespace ou::drag {
 namespace {
 
-double cross2(const Vec2& a, const Vec2& b) {
-    return a.x() * b.y() - a.y() * b.x();
-}
-
 bool insideTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c) {
     const double d1 = cross2(b - a, p - a), d2 = cross2(c - b, p - b), d3 = cross2(a - c, p - c);
     return (d1 >= 0 && d2 >= 0 && d3 >= 0) || (d1 <= 0 && d2 <= 0 && d3 <= 0);

@@ -24,10 +24,6 @@ constexpr double kOwnReach = 4.0;
 /// made there still (a trail running on beside a strand it crossed), not a new one.
 constexpr double kRegrip = 8.0;
 
-double cross2(const Vec2& a, const Vec2& b) {
-    return a.x() * b.y() - a.y() * b.x();
-}
-
 Vec2 xy(const Vec3& p) {
     return {p.x(), p.y()};
 }
@@ -451,7 +447,8 @@ physics::SettleReport Lead::finish(std::chrono::steady_clock::time_point deadlin
 }
 
 LeadReport leadAlong(Scene& scene, int object, RopeEnd end, const std::vector<Vec2>& path,
-                     const std::set<int>& under, std::chrono::steady_clock::time_point deadline, DragMode mode) {
+                     const std::set<int>& under, std::chrono::steady_clock::time_point deadline,
+                     DragMode mode) {
     LeadReport report;
     Lead lead(scene, object, end);
     lead.setUnder(under);

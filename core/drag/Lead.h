@@ -141,8 +141,8 @@ struct LeadReport {
 };
 
 /// Lead the `end` of rope `object` along `path` (top view), making the crossings numbered in `under` under
-/// and the rest as `mode` says (over, or all under), then settle and check. The scene is changed only when the
-/// result is whole and the rope reached the end of the path. Throws std::invalid_argument as Lead does.
+/// and the rest as `mode` says (over, or all under), then settle and check. The scene is changed only when
+/// the result is whole and the rope reached the end of the path. Throws std::invalid_argument as Lead does.
 LeadReport
 leadAlong(Scene& scene, int object, RopeEnd end, const std::vector<Vec2>& path,
           const std::set<int>& under = {},

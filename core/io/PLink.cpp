@@ -13,10 +13,6 @@ namespace ou::io {
 
 namespace {
 
-double cross2(const Vec2& a, const Vec2& b) {
-    return a.x() * b.y() - a.y() * b.x();
-}
-
 /// Where segments ab and cd cross: the parameters along each, or none.
 std::optional<std::pair<double, double>> crossing(const Vec2& a, const Vec2& b, const Vec2& c,
                                                   const Vec2& d) {
@@ -30,12 +26,6 @@ std::optional<std::pair<double, double>> crossing(const Vec2& a, const Vec2& b, 
         return std::nullopt;
     }
     return std::pair(t, u);
-}
-
-double distanceToSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
-    const Vec2 d = b - a;
-    const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-    return (a + t * d - p).norm();
 }
 
 } // namespace
@@ -208,8 +198,8 @@ LnkReadResult readLnk(std::string_view text, const std::string& name, double rad
                 return crossed.count({own, int(e)}) > 0;
             });
             if (!near(int(v), a) && !near(int(v), b) && !crossesMine) {
-                nearest = std::min(nearest, distanceToSegment2(vertices[v], vertices[std::size_t(a)],
-                                                               vertices[std::size_t(b)]));
+                nearest = std::min(nearest, distanceToSegment(vertices[v], vertices[std::size_t(a)],
+                                                              vertices[std::size_t(b)]));
             }
         }
     }
@@ -266,8 +256,8 @@ LnkReadResult readLnk(std::string_view text, const std::string& name, double rad
                 const double d = (p.head<2>() - at).norm();
                 // Only near the over edge itself (the same component may pass the place elsewhere).
                 const auto& o = edges[std::size_t(crossings[k].second)];
-                if (distanceToSegment2(p.head<2>(), scale * vertices[std::size_t(o.first)],
-                                       scale * vertices[std::size_t(o.second)]) > 0.5 * radius) {
+                if (distanceToSegment(p.head<2>(), scale * vertices[std::size_t(o.first)],
+                                      scale * vertices[std::size_t(o.second)]) > 0.5 * radius) {
                     continue;
                 }
                 const double lift = d < 1.5 * radius ? 1.0

@@ -1,6 +1,7 @@
 #include "knot/Diagram.h"
 
 #include "model/Fixture.h"
+#include "model/Polyline.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,10 +39,6 @@ namespace {
 
 Vec2 xy(const Vec3& p) {
     return {p.x(), p.y()};
-}
-
-double cross2(const Vec2& a, const Vec2& b) {
-    return a.x() * b.y() - a.y() * b.x();
 }
 
 /// Twice the signed area of (a, b, c). Always called with the same argument order for the same segment, so

@@ -1690,7 +1690,9 @@ KnotLayoutResult tidyKnot(const Scene& scene, const DiagramOptions& diagram,
         // As many crossings as the table's knot: nothing to search for.
         // (Or as many as every table knot its invariants fit: 11n_34 and its mutant 11n_42.)
         const KnotIdentification id = identify(d);
-        const auto asMany = [&](const std::string& name) { return crossingsInName(name) == int(link.size()); };
+        const auto asMany = [&](const std::string& name) {
+            return crossingsInName(name) == int(link.size());
+        };
         if ((id.inTable && asMany(id.knot)) ||
             (!id.candidates.empty() && std::all_of(id.candidates.begin(), id.candidates.end(), asMany))) {
             minimal = KnotLayoutResult::Minimal::Proved;

@@ -8,6 +8,12 @@
 
 namespace ou {
 
+/// The z of the cross product of two vectors in the plane: twice the signed area they span (positive when b
+/// turns counterclockwise from a).
+inline double cross2(const Vec2& a, const Vec2& b) {
+    return a.x() * b.y() - a.y() * b.x();
+}
+
 /// Points at an even spacing along the polyline, the spacing no larger than `maxSpacing` and as close to it
 /// as the length allows. An open polyline keeps its two ends; a closed one keeps its first point.
 std::vector<Vec3> resampleEvenly(const std::vector<Vec3>& points, bool closed, double maxSpacing);

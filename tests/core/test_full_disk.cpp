@@ -29,7 +29,9 @@ class SmallDisk {
 public:
     SmallDisk() {
         if (::geteuid() != 0) {
-            why_ = "mounting a tmpfs needs root (CI runs the tests as root)";
+            why_ =
+                "the full-disk cases need a small tmpfs of their own, and mounting one needs root (CI runs "
+                "the tests as root)";
             return;
         }
         if (::mount("tmpfs", QFile::encodeName(folder_.path()).constData(), "tmpfs", 0, "size=200k") != 0) {

@@ -252,31 +252,21 @@ private Q_SLOTS:
         }
         // Where the end makes a crossing (the second passage), and whether it passes under there.
         std::vector<std::pair<double, bool>> made;
-        std::vector<double> arc(shape.size(), 0.0);
-        for (std::size_t i = 1; i < shape.size(); ++i) {
-            arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
-        }
-        for (std::size_t a = 0; a + 1 < path.size(); ++a) {
-            for (std::size_t b = a + 2; b + 1 < path.size(); ++b) {
-                const Vec2 u = path[a + 1] - path[a], v = path[b + 1] - path[b], w = path[b] - path[a];
-                const double den = u.x() * v.y() - u.y() * v.x();
-                if (std::abs(den) < 1e-15) {
-                    continue;
-                }
-                const double s = (w.x() * v.y() - w.y() * v.x()) / den,
-                             t = (w.x() * u.y() - w.y() * u.x()) / den;
-                if (s >= 0 && s < 1 && t >= 0 && t < 1) {
-                    const double za = shape[a].z() + s * (shape[a + 1].z() - shape[a].z());
-                    const double zb = shape[b].z() + t * (shape[b + 1].z() - shape[b].z());
-                    made.emplace_back(arc[b] + t * v.norm(), zb < za);
-                }
-            }
+        for (const test::SelfCrossing& c : test::selfCrossings(path)) {
+            const Vec3 &a0 = shape[c.first], &a1 = shape[c.first + 1], &b0 = shape[c.second],
+                       &b1 = shape[c.second + 1];
+            made.emplace_back(c.arcSecond,
+                              b0.z() + c.t * (b1.z() - b0.z()) < a0.z() + c.s * (a1.z() - a0.z()));
         }
         std::sort(made.begin(), made.end());
         QVERIFY(made.size() >= 6);
         // The straight rope: its end where the path starts, lying back along the path's first direction.
         const Vec2 start = path.front(), back = (path.front() - path[4]).normalized();
-        const Vec2 far = start + (arc.back() + 40.0) * back;
+        double length = 0;
+        for (std::size_t i = 1; i < path.size(); ++i) {
+            length += (path[i] - path[i - 1]).norm();
+        }
+        const Vec2 far = start + (length + 40.0) * back;
         Scene scene;
         scene.objects.push_back(test::ropeObject(
             "rope",
