@@ -20,6 +20,7 @@ add_library(overunder_core STATIC
     io/PLink.cpp io/PLink.h
     io/OutputFile.cpp io/OutputFile.h
     io/PlaceFixture.cpp io/PlaceFixture.h
+    io/RopeImport.cpp io/RopeImport.h
     io/SceneFormat.cpp io/SceneFormat.h
     io/Text.cpp io/Text.h
     knot/Codes.cpp knot/Codes.h

@@ -16,8 +16,7 @@
 #include "Tools.h"
 #include "Viewport.h"
 #include "check/SceneCheck.h"
-#include "io/Curves.h"
-#include "io/PLink.h"
+#include "io/RopeImport.h"
 #include "io/SceneFormat.h"
 #include "knot/KnotLayout.h"
 #include "knot/Tidy.h"
@@ -693,35 +692,18 @@ void MainWindow::load(const QString& path, bool asCopy) {
     auto result = std::make_shared<SceneLoadResult>();
     // A PLink projection or a 3D curve (KnotPlot, Ridgerunner, Geomview) comes in as ropes, settled, in a new
     // untitled scene: saving it writes a scene, never over the file it came from.
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    const bool imported = suffix == "lnk" || suffix == "vect" || suffix == "xyz";
-    asCopy = asCopy || imported;
+    const std::optional<io::RopeFileKind> kind = io::ropeFileKindOf(path.toStdString());
+    asCopy = asCopy || kind.has_value();
     tasks_.run(
         tr("Loading %1").arg(QFileInfo(path).fileName()),
-        [result, imported, lnk = suffix == "lnk", file = path.toStdString()](const std::atomic<bool>&) {
-            if (!imported) {
+        [result, kind, file = path.toStdString()](const std::atomic<bool>&) {
+            if (!kind) {
                 *result = loadScene(file);
                 return;
             }
-            std::optional<Scene> scene;
-            if (lnk) {
-                io::LnkReadResult read = io::loadLnk(file);
-                result->error = read.error;
-                scene = std::move(read.scene);
-            } else if (const io::CurvesReadResult read = io::loadCurves(file); read.error.empty()) {
-                scene = io::ropesFromCurves(read.curves, 0.5);
-            } else {
-                result->error = read.error;
-            }
-            if (scene) {
-                physics::settle(*scene);
-                if (const check::CheckReport whole = check::checkScene(*scene); !whole.whole()) {
-                    result->error = file + ": the ropes do not come to rest physically whole (" +
-                                    whole.problems(*scene).front() + ")";
-                    return;
-                }
-                result->scene = std::move(scene);
-            }
+            io::RopeImport imported = io::importRopes(file, *kind);
+            result->error = imported.error;
+            result->scene = std::move(imported.scene);
         },
         [this, result, path, asCopy] {
             if (!result->ok()) {

@@ -1,9 +1,7 @@
 // overunder-cli new: a knot or link from its name or a code, laid out as ropes on the ground and settled.
 
 #include "Cli.h"
-#include "check/SceneCheck.h"
-#include "io/Curves.h"
-#include "io/PLink.h"
+#include "io/RopeImport.h"
 #include "io/Text.h"
 #include "knot/Identify.h"
 #include "knot/KnotLayout.h"
@@ -21,43 +19,15 @@ int newFromFile(const Args& args, const std::string& file, bool lnk, const std::
         !secondsOption("new", args, "time-limit", timeLimit)) {
         return BadInput;
     }
-    Scene scene;
-    if (lnk) {
-        io::LnkReadResult read = io::loadLnk(file, radius);
-        if (!read.scene) {
-            error("new", read.error);
-            return BadInput;
-        }
-        scene = std::move(*read.scene);
-    } else {
-        const io::CurvesReadResult read = io::loadCurves(file);
-        if (!read.error.empty()) {
-            error("new", read.error);
-            return BadInput;
-        }
-        scene = io::ropesFromCurves(read.curves, radius);
+    io::RopeImport imported = io::importRopes(file, lnk ? io::RopeFileKind::PLink : io::RopeFileKind::Curves,
+                                              radius, physics::deadlineAfter(timeLimit));
+    if (!imported.scene) {
+        error("new", imported.error + (imported.badFile ? "" : "; nothing was written"));
+        return imported.badFile ? BadInput : CannotDo;
     }
-    std::size_t spheres = 0;
-    for (const SceneObject& o : scene.objects) {
-        spheres += o.pointCount();
-    }
-    if (spheres > SceneLoadOptions{}.maxElements) {
-        error("new", file + ": the curves make " + std::to_string(spheres) + " spheres of radius " +
-                         formatNumber(radius) + ", more than a scene may have: a thicker --radius");
-        return BadInput;
-    }
-    physics::SettleOptions settle;
-    settle.deadline = physics::deadlineAfter(timeLimit);
-    const physics::SettleReport report = physics::settle(scene, settle);
-    if (report.timedOut) {
-        error("new", "the settle took longer than " + formatNumber(timeLimit) + " s; nothing was written");
-        return CannotDo;
-    }
-    if (const check::CheckReport whole = check::checkScene(scene); !whole.whole()) {
-        error("new", file + ": the curves do not come to rest physically whole (" +
-                         whole.problems(scene).front() + "); nothing was written");
-        return CannotDo;
-    }
+    const Scene& scene = *imported.scene;
+    const std::size_t spheres = imported.spheres;
+    const physics::SettleReport& report = imported.settle;
     if (const int code = saveOrReport("new", scene, output); code != Success) {
         return code;
     }
