@@ -47,7 +47,7 @@ overunder_module(physics
         physics/SimulatorParts.h
         physics/SimulatorState.cpp
         physics/Solvers.cpp
-        physics/Tighten.cpp physics/Tighten.h
+        physics/Tighten.cpp physics/Tighten.h physics/PullTight.cpp physics/TightenParts.h
     DEPENDS geometry model)
 overunder_module(check
     SOURCES

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace ou::physics {
 
@@ -155,106 +156,130 @@ std::vector<char> supportedSpheres(const Simulator::State& s) {
     return supported;
 }
 
+namespace {
+
+/// Where a point `p` meets face `f`: the direction it is pushed along and its distance from the face.
+struct FaceContact {
+    Vec3 bary;
+    Vec3 normal;
+    double distance = 0;
+};
+
+/// The normal along which point `p` is pushed off face `f`, or nothing when they do not touch. A point over
+/// the face (or on it) is kept on the side it was on at the start of the step, or on the side `meant` and a
+/// drag under say; a point beside the face is pushed straight away from its closest point.
+std::optional<FaceContact> faceContact(const Simulator::State& s, const DragStep& drag, int p, int f,
+                                       int meant, bool interiorOnly) {
+    const auto& F = s.faces[f];
+    const double minD = s.contact[p] + s.contact[F[0]];
+    bool interior = false;
+    const Vec3 bary = closestOnTriangle(s.x[p], s.x[F[0]], s.x[F[1]], s.x[F[2]], interior);
+    const Vec3 closest = bary[0] * s.x[F[0]] + bary[1] * s.x[F[1]] + bary[2] * s.x[F[2]];
+    const Vec3 diff = s.x[p] - closest;
+    const double len = diff.norm();
+    if (len >= minD && meant == 0) {
+        return std::nullopt;
+    }
+    const Vec3 faceNormal = (s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]);
+    if (interiorOnly && !interior) {
+        // A cloth vertex counts only over the face (or just beside its border): vertices of one flat
+        // sheet are close to the neighbouring faces within the sheet's plane, which is no contact.
+        const double fn = faceNormal.norm();
+        if (!(fn > 0)) {
+            return std::nullopt;
+        }
+        const double across = std::abs(diff.dot(faceNormal)) / fn;
+        const double lateral = std::sqrt(std::max(0.0, len * len - across * across));
+        if (lateral > 0.1 * minD || lateral > across) {
+            return std::nullopt;
+        }
+        interior = true;
+    }
+    if (!interior && len > 1e-9 * minD) {
+        if (len >= minD) {
+            return std::nullopt;
+        }
+        return FaceContact{bary, diff / len, len};
+    }
+    // The side the point was on at the start of the step.
+    const Vec3 prevNormal = (s.prev[F[1]] - s.prev[F[0]]).cross(s.prev[F[2]] - s.prev[F[0]]);
+    const Vec3 prevClosest = bary[0] * s.prev[F[0]] + bary[1] * s.prev[F[1]] + bary[2] * s.prev[F[2]];
+    double side = (s.prev[p] - prevClosest).dot(prevNormal);
+    if (side == 0) {
+        side = diff.dot(faceNormal);
+    }
+    if (meant != 0 && std::abs(faceNormal.z()) > 0.5 * faceNormal.norm()) {
+        // The side the order means, wherever the point is now: above or below the face as it lies.
+        side = faceNormal.z() >= 0 ? meant : -meant;
+    }
+    if (drag.under >= 0 && (s.object[p] == drag.under) != (s.object[F[0]] == drag.under) &&
+        std::abs(diff.dot(faceNormal)) < 0.5 * minD * faceNormal.norm()) {
+        // A drag under: the dragged object's point goes below the other's face, or the other's point
+        // above the dragged object's face; "below" is against the face's upward side.
+        const double up = faceNormal.z() >= 0 ? 1.0 : -1.0;
+        side = (s.object[p] == drag.under ? -1.0 : 1.0) * up;
+    }
+    const double fn = faceNormal.norm();
+    if (!(fn > 0)) {
+        return std::nullopt;
+    }
+    const Vec3 normal = faceNormal / fn * (side < 0 ? -1.0 : 1.0);
+    return FaceContact{bary, normal, diff.dot(normal)};
+}
+
+/// Pushes point `p` and face `f` apart along the contact's normal, in inverse proportion to their masses
+/// (the face not at all with `upperMoves`), and stops their sliding against each other by friction.
+void resolveFaceContact(Simulator::State& s, const SimulationOptions& options, int p, int f,
+                        const FaceContact& contact, bool upperMoves) {
+    const auto& F = s.faces[f];
+    const Vec3& bary = contact.bary;
+    const Vec3& normal = contact.normal;
+    const double minD = s.contact[p] + s.contact[F[0]];
+    const double wp = s.invMass[p];
+    const std::array<double, 3> wf =
+        upperMoves ? std::array<double, 3>{0.0, 0.0, 0.0}
+                   : std::array<double, 3>{s.invMass[F[0]], s.invMass[F[1]], s.invMass[F[2]]};
+    const double w = wp + bary[0] * bary[0] * wf[0] + bary[1] * bary[1] * wf[1] + bary[2] * bary[2] * wf[2];
+    if (!(w > 0)) {
+        return;
+    }
+    const double depth = std::min(minD - contact.distance, collisionLimit(s, options, p, F[0]));
+    const double lambda = depth / w;
+    s.x[p] += normal * (lambda * wp);
+    for (int k = 0; k < 3; ++k) {
+        s.x[F[k]] -= normal * (lambda * bary[k] * wf[std::size_t(k)]);
+    }
+    Vec3 slide = s.x[p] - s.prev[p];
+    for (int k = 0; k < 3; ++k) {
+        slide -= bary[k] * (s.x[F[k]] - s.prev[F[k]]);
+    }
+    const Vec3 tangent = slide - slide.dot(normal) * normal;
+    const double mu = std::max(0.0, options.friction);
+    const Vec3 stop = tangent * (frictionFraction(mu, tangent.norm(), depth) / w);
+    s.x[p] -= stop * wp;
+    for (int k = 0; k < 3; ++k) {
+        s.x[F[k]] += stop * (bary[k] * wf[std::size_t(k)]);
+    }
+}
+
+} // namespace
+
 void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, const DragStep& drag,
                        const std::vector<std::pair<int, int>>& contacts,
                        const std::vector<signed char>& orders, bool interiorOnly, bool upperMoves) {
-    const double mu = std::max(0.0, options.friction);
     for (std::size_t c = 0; c < contacts.size(); ++c) {
         const auto [p, f] = contacts[c];
         const int meant = orders.empty() ? 0 : orders[c];
-        const auto& F = s.faces[f];
-        const double minD = s.contact[p] + s.contact[F[0]];
-        bool interior = false;
-        const Vec3 bary = closestOnTriangle(s.x[p], s.x[F[0]], s.x[F[1]], s.x[F[2]], interior);
-        const Vec3 closest = bary[0] * s.x[F[0]] + bary[1] * s.x[F[1]] + bary[2] * s.x[F[2]];
-        const Vec3 diff = s.x[p] - closest;
-        const double len = diff.norm();
-        if (len >= minD && meant == 0) {
-            continue;
-        }
-        Vec3 normal;
-        double distance;
-        const Vec3 faceNormal = (s.x[F[1]] - s.x[F[0]]).cross(s.x[F[2]] - s.x[F[0]]);
-        if (interiorOnly && !interior) {
-            // A cloth vertex counts only over the face (or just beside its border): vertices of one flat
-            // sheet are close to the neighbouring faces within the sheet's plane, which is no contact.
-            const double fn = faceNormal.norm();
-            if (!(fn > 0)) {
-                continue;
-            }
-            const double across = std::abs(diff.dot(faceNormal)) / fn;
-            const double lateral = std::sqrt(std::max(0.0, len * len - across * across));
-            if (lateral > 0.1 * minD || lateral > across) {
-                continue;
-            }
-            interior = true;
-        }
-        if (interior || len <= 1e-9 * minD) {
-            // The side the point was on at the start of the step.
-            const Vec3 prevNormal = (s.prev[F[1]] - s.prev[F[0]]).cross(s.prev[F[2]] - s.prev[F[0]]);
-            const Vec3 prevClosest = bary[0] * s.prev[F[0]] + bary[1] * s.prev[F[1]] + bary[2] * s.prev[F[2]];
-            double side = (s.prev[p] - prevClosest).dot(prevNormal);
-            if (side == 0) {
-                side = diff.dot(faceNormal);
-            }
-            if (meant != 0 && std::abs(faceNormal.z()) > 0.5 * faceNormal.norm()) {
-                // The side the order means, wherever the point is now: above or below the face as it lies.
-                side = faceNormal.z() >= 0 ? meant : -meant;
-            }
-            if (drag.under >= 0 && (s.object[p] == drag.under) != (s.object[F[0]] == drag.under) &&
-                std::abs(diff.dot(faceNormal)) < 0.5 * minD * faceNormal.norm()) {
-                // A drag under: the dragged object's point goes below the other's face, or the other's point
-                // above the dragged object's face; "below" is against the face's upward side.
-                const double up = faceNormal.z() >= 0 ? 1.0 : -1.0;
-                side = (s.object[p] == drag.under ? -1.0 : 1.0) * up;
-            }
-            const double fn = faceNormal.norm();
-            if (!(fn > 0)) {
-                continue;
-            }
-            normal = faceNormal / fn * (side < 0 ? -1.0 : 1.0);
-            distance = diff.dot(normal);
-        } else {
-            if (len >= minD) {
-                continue;
-            }
-            normal = diff / len;
-            distance = len;
-        }
-        if (distance >= minD) {
+        const std::optional<FaceContact> contact = faceContact(s, drag, p, f, meant, interiorOnly);
+        if (!contact || contact->distance >= s.contact[p] + s.contact[s.faces[f][0]]) {
             continue;
         }
         // With `upperMoves`, a point resting on the face is lifted off it, the face holding; a point under a
         // face is left (lifting the face could lift it into what lies on it).
-        const bool pointAbove = normal.z() >= 0;
-        if (upperMoves && !pointAbove) {
+        if (upperMoves && !(contact->normal.z() >= 0)) {
             continue;
         }
-        const double wp = s.invMass[p];
-        const std::array<double, 3> wf =
-            upperMoves ? std::array<double, 3>{0.0, 0.0, 0.0}
-                       : std::array<double, 3>{s.invMass[F[0]], s.invMass[F[1]], s.invMass[F[2]]};
-        const double w =
-            wp + bary[0] * bary[0] * wf[0] + bary[1] * bary[1] * wf[1] + bary[2] * bary[2] * wf[2];
-        if (!(w > 0)) {
-            continue;
-        }
-        const double depth = std::min(minD - distance, collisionLimit(s, options, p, F[0]));
-        const double lambda = depth / w;
-        s.x[p] += normal * (lambda * wp);
-        for (int k = 0; k < 3; ++k) {
-            s.x[F[k]] -= normal * (lambda * bary[k] * wf[std::size_t(k)]);
-        }
-        Vec3 slide = s.x[p] - s.prev[p];
-        for (int k = 0; k < 3; ++k) {
-            slide -= bary[k] * (s.x[F[k]] - s.prev[F[k]]);
-        }
-        const Vec3 tangent = slide - slide.dot(normal) * normal;
-        const Vec3 stop = tangent * (frictionFraction(mu, tangent.norm(), depth) / w);
-        s.x[p] -= stop * wp;
-        for (int k = 0; k < 3; ++k) {
-            s.x[F[k]] += stop * (bary[k] * wf[std::size_t(k)]);
-        }
+        resolveFaceContact(s, options, p, f, *contact, upperMoves);
     }
 }
 

@@ -4,6 +4,7 @@
 #include "geometry/Closest.h"
 #include "model/Fixture.h"
 #include "model/Polyline.h"
+#include "physics/TightenParts.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -13,6 +14,8 @@
 
 namespace ou::physics {
 
+using detail::secondsSince;
+using detail::touchingSpheres;
 using geometry::Box;
 using geometry::closestOnSegments;
 using geometry::SpatialHash;
@@ -91,10 +94,6 @@ void layOnGround(std::vector<Vec3>& x, const std::vector<double>& radius, const 
     for (Vec3& p : x) {
         p += Vec3(centre.x(), centre.y(), -lowest);
     }
-}
-
-double secondsSince(Clock::time_point start) {
-    return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 /// One rope of the points a TightEnergy moves: where its points start in the whole vector, how many, and
@@ -622,11 +621,12 @@ TightenResult tightenClosed(const Rope& rope, const TightenOptions& options) {
     return result;
 }
 
-namespace {
+namespace detail {
 
-/// For each sphere of each rope: whether it touches another rope, or its own rope more than π r along it
-/// (within 1.1 times their contact), or lies within `nearFixture` of a fixture's surface. Spheres hashed in
-/// cells, so that it takes time in the number of spheres.
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 std::vector<std::vector<bool>> touchingSpheres(const std::vector<Rope>& ropes,
                                                const std::vector<Fixture>& fixtures, double nearFixture) {
     std::vector<Box> boxes;
@@ -678,7 +678,90 @@ std::vector<std::vector<bool>> touchingSpheres(const std::vector<Rope>& ropes,
     return touching;
 }
 
-/// pullTight on ropes whose free tails have been trimmed (see pullTight).
+namespace {
+
+/// Each pulled point's index in the ropes' points laid one after another, and the unit force on it: away
+/// from the knot's centre `centre3`, or for one rope with both ends pulled and far apart, along the line
+/// between its ends. Nothing when a pulled point is not on the ropes.
+std::optional<std::vector<std::pair<int, Vec3>>>
+pullForces(const std::vector<Rope>& ropes, const std::vector<Chain>& chains,
+           const std::vector<Fixture>& fixtures, const std::vector<RopePoint>& pulled, const Vec3& centre3) {
+    std::vector<std::pair<int, Vec3>> pulls;
+    for (const RopePoint& p : pulled) {
+        if (p.rope < 0 || p.rope >= int(ropes.size()) || p.point < 0 ||
+            p.point >= int(ropes[p.rope].points.size())) {
+            return std::nullopt;
+        }
+        const std::vector<Vec3>& x = ropes[p.rope].points;
+        const int n = int(x.size());
+        Vec3 direction = x[p.point] - centre3;
+        const Vec3 across = x.back() - x.front();
+        const bool bothEnds = std::count_if(pulled.begin(), pulled.end(), [&](const RopePoint& q) {
+                                  return q.rope == p.rope && (q.point == 0 || q.point == n - 1);
+                              }) == 2;
+        if (ropes.size() == 1 && fixtures.empty() && bothEnds && across.norm() > 4.0 * ropes[p.rope].radius &&
+            (p.point == 0 || p.point == n - 1)) {
+            direction = p.point == 0 ? Vec3(-across) : across;
+        }
+        direction.z() = 0.0; // pulled along the table
+        if (!(direction.norm() > 1e-9)) {
+            direction = Vec3::UnitX();
+        }
+        if (p.point == 0 || p.point == n - 1 || ropes[p.rope].closed) {
+            pulls.emplace_back(chains[p.rope].first + p.point, direction.normalized());
+        } else {
+            // A bight is pulled as a hand or a hook holds one: over a rope's width, not at a point (a point
+            // load would bend it sharper than the rope can go).
+            const int from = std::max(1, p.point - 2), to = std::min(n - 2, p.point + 2);
+            for (int i = from; i <= to; ++i) {
+                pulls.emplace_back(chains[p.rope].first + i, direction.normalized() / double(to - from + 1));
+            }
+        }
+    }
+    return pulls;
+}
+
+/// The points held still, as indices into the ropes' points laid one after another: those `options` holds,
+/// and of an open rope with only one end pulled, the other end, as a hand holds the standing part.
+std::vector<int> heldPoints(const std::vector<Rope>& ropes, const std::vector<Chain>& chains,
+                            const std::vector<RopePoint>& pulled, const TightenOptions& options) {
+    std::vector<int> held;
+    for (const RopePoint& p : options.held) {
+        if (p.rope >= 0 && p.rope < int(ropes.size()) && p.point >= 0 && p.point < chains[p.rope].count) {
+            held.push_back(chains[p.rope].first + p.point);
+        }
+    }
+    for (int k = 0; k < int(ropes.size()); ++k) {
+        const int n = chains[k].count;
+        if (ropes[k].closed) {
+            continue;
+        }
+        const auto pulls_ = [&](int point) {
+            return std::any_of(pulled.begin(), pulled.end(),
+                               [&](const RopePoint& q) { return q.rope == k && q.point == point; });
+        };
+        if (pulls_(0) != pulls_(n - 1)) {
+            held.push_back(chains[k].first + (pulls_(0) ? n - 1 : 0));
+        }
+    }
+    return held;
+}
+
+/// Where each rope touches itself (more than π r along it) or another: the knot, as the first and last
+/// sphere of it (-1, -1 for a rope that touches nothing); the rest is tail.
+std::vector<std::pair<int, int>> findKnotSpans(const std::vector<Rope>& ropes) {
+    std::vector<std::pair<int, int>> spans;
+    for (const std::vector<bool>& touching : touchingSpheres(ropes, {}, 0.0)) {
+        const auto first = std::find(touching.begin(), touching.end(), true);
+        const auto last = std::find(touching.rbegin(), touching.rend(), true);
+        spans.emplace_back(first == touching.end() ? -1 : int(first - touching.begin()),
+                           first == touching.end() ? -1 : int(touching.rend() - last) - 1);
+    }
+    return spans;
+}
+
+} // namespace
+
 TightenResult pullTogether(const std::vector<Rope>& ropes, const std::vector<Fixture>& fixtures,
                            const TightenOptions& options) {
     TightenResult result;
@@ -722,59 +805,14 @@ TightenResult pullTogether(const std::vector<Rope>& ropes, const std::vector<Fix
             }
         }
     }
-    std::vector<std::pair<int, Vec3>> pulls;
-    for (const RopePoint& p : pulled) {
-        if (p.rope < 0 || p.rope >= int(ropes.size()) || p.point < 0 ||
-            p.point >= int(ropes[p.rope].points.size())) {
-            result.error = "no such point to pull";
-            return result;
-        }
-        const std::vector<Vec3>& x = ropes[p.rope].points;
-        const int n = int(x.size());
-        Vec3 direction = x[p.point] - centre3;
-        const Vec3 across = x.back() - x.front();
-        const bool bothEnds = std::count_if(pulled.begin(), pulled.end(), [&](const RopePoint& q) {
-                                  return q.rope == p.rope && (q.point == 0 || q.point == n - 1);
-                              }) == 2;
-        if (ropes.size() == 1 && fixtures.empty() && bothEnds && across.norm() > 4.0 * ropes[p.rope].radius &&
-            (p.point == 0 || p.point == n - 1)) {
-            direction = p.point == 0 ? Vec3(-across) : across;
-        }
-        direction.z() = 0.0; // pulled along the table
-        if (!(direction.norm() > 1e-9)) {
-            direction = Vec3::UnitX();
-        }
-        if (p.point == 0 || p.point == n - 1 || ropes[p.rope].closed) {
-            pulls.emplace_back(chains[p.rope].first + p.point, direction.normalized());
-        } else {
-            // A bight is pulled as a hand or a hook holds one: over a rope's width, not at a point (a point
-            // load would bend it sharper than the rope can go).
-            const int from = std::max(1, p.point - 2), to = std::min(n - 2, p.point + 2);
-            for (int i = from; i <= to; ++i) {
-                pulls.emplace_back(chains[p.rope].first + i, direction.normalized() / double(to - from + 1));
-            }
-        }
+    const std::optional<std::vector<std::pair<int, Vec3>>> forces =
+        pullForces(ropes, chains, fixtures, pulled, centre3);
+    if (!forces) {
+        result.error = "no such point to pull";
+        return result;
     }
-    std::vector<int> held;
-    for (const RopePoint& p : options.held) {
-        if (p.rope >= 0 && p.rope < int(ropes.size()) && p.point >= 0 && p.point < chains[p.rope].count) {
-            held.push_back(chains[p.rope].first + p.point);
-        }
-    }
-    // An open rope with only one end pulled is held by the other, as a hand holds the standing part.
-    for (int k = 0; k < int(ropes.size()); ++k) {
-        const int n = chains[k].count;
-        if (ropes[k].closed) {
-            continue;
-        }
-        const auto pulls_ = [&](int point) {
-            return std::any_of(pulled.begin(), pulled.end(),
-                               [&](const RopePoint& q) { return q.rope == k && q.point == point; });
-        };
-        if (pulls_(0) != pulls_(n - 1)) {
-            held.push_back(chains[k].first + (pulls_(0) ? n - 1 : 0));
-        }
-    }
+    const std::vector<std::pair<int, Vec3>>& pulls = *forces;
+    const std::vector<int> held = heldPoints(ropes, chains, pulled, options);
     TightEnergy energy(chains, fixtures);
     energy.pull(pulls, held);
     Eigen::VectorXd x = flatten(all);
@@ -805,157 +843,14 @@ TightenResult pullTogether(const std::vector<Rope>& ropes, const std::vector<Fix
         tight.tight = true;
         result.ropes.push_back(std::move(tight));
     }
-    // Where a rope touches itself (more than π r along it) or another is the knot; the rest is tail.
-    for (const std::vector<bool>& touching : touchingSpheres(result.ropes, {}, 0.0)) {
-        const auto first = std::find(touching.begin(), touching.end(), true);
-        const auto last = std::find(touching.rbegin(), touching.rend(), true);
-        result.knotSpans.emplace_back(first == touching.end() ? -1 : int(first - touching.begin()),
-                                      first == touching.end() ? -1 : int(touching.rend() - last) - 1);
-    }
+    result.knotSpans = findKnotSpans(result.ropes);
     result.thickness =
         measureThickness(result.ropes[0].points, result.ropes[0].closed, result.ropes[0].radius);
     result.seconds = secondsSince(start);
     return result;
 }
 
-} // namespace
-
-TightenResult pullTight(const std::vector<Rope>& ropes, const std::vector<Fixture>& fixtures,
-                        const TightenOptions& options) {
-    // A pulled tail that touches nothing only follows its end: it comes out straight along the line of pull.
-    // Drawing it in through the descent costs time in its length (the pull crosses the whole chain of
-    // springs; a stevedore's 450-unit rope took 46 s), so each open rope's free tails are cut to 6 r beyond
-    // the last sphere that touches anything (another part of a rope, or a fixture), pulled without them, and
-    // laid out again straight from the pulled end along its last segment.
-    const auto start = Clock::now();
-    const double margin = 6.0;
-    std::vector<Rope> trimmed = ropes;
-    std::vector<std::pair<int, int>> cut(ropes.size(), {0, 0});
-    // Near a fixture counts as touching (within 6 r of it): the rope may come to wrap it.
-    const std::vector<std::vector<bool>> touching =
-        touchingSpheres(ropes, fixtures, (1.1 + margin) * (ropes.empty() ? 0.5 : ropes[0].radius));
-    for (std::size_t k = 0; k < ropes.size(); ++k) {
-        const Rope& rope = ropes[k];
-        const int n = int(rope.points.size());
-        if (rope.closed || n < 8) {
-            continue;
-        }
-        const double spacing = rope.restSpacing();
-        const std::vector<bool>& touches = touching[k];
-        int lo = 0, hi = n - 1;
-        while (lo < n && !touches[lo]) {
-            ++lo;
-        }
-        while (hi > lo && !touches[hi]) {
-            --hi;
-        }
-        if (lo >= n) {
-            continue; // touches nothing: nothing to cut to
-        }
-        const int keep = int(std::ceil(margin * rope.radius / spacing));
-        int front = std::max(0, lo - keep), back = std::max(0, n - 1 - hi - keep);
-        // What is held or pulled in a tail keeps it.
-        const auto inFront = [&](const RopePoint& p) {
-            return int(p.rope) == int(k) && p.point > 0 && p.point < front;
-        };
-        const auto inBack = [&](const RopePoint& p) {
-            return int(p.rope) == int(k) && p.point >= n - back && p.point < n - 1;
-        };
-        for (const auto* list : {&options.pull, &options.held}) {
-            if (std::any_of(list->begin(), list->end(), inFront)) {
-                front = 0;
-            }
-            if (std::any_of(list->begin(), list->end(), inBack)) {
-                back = 0;
-            }
-        }
-        if (front + back > 0 && n - front - back >= 8) {
-            cut[k] = {front, back};
-            trimmed[k].points.assign(rope.points.begin() + front, rope.points.end() - back);
-        }
-    }
-    // The points pulled and held, on the cut ropes (what names no point is left for pullTogether to refuse).
-    TightenOptions inner = options;
-    for (auto* list : {&inner.pull, &inner.held}) {
-        for (RopePoint& p : *list) {
-            if (p.rope >= 0 && p.rope < int(ropes.size()) && p.point >= 0 &&
-                p.point < int(ropes[p.rope].points.size())) {
-                const int n = int(ropes[p.rope].points.size());
-                const auto [front, back] = cut[p.rope];
-                p.point = p.point == n - 1 ? n - 1 - front - back : std::max(0, p.point - front);
-            }
-        }
-    }
-    if (inner.pull.empty()) {
-        // Every open end, as pullTogether would pull them, now of the cut ropes.
-        for (int k = 0; k < int(trimmed.size()); ++k) {
-            if (!trimmed[k].closed) {
-                inner.pull.push_back({k, 0});
-                inner.pull.push_back({k, int(trimmed[k].points.size()) - 1});
-            }
-        }
-    }
-    TightenResult result = pullTogether(trimmed, fixtures, inner);
-    if (result.ropes.empty()) {
-        return result;
-    }
-    // The tails laid out again, straight on from the ends along their last segments.
-    for (std::size_t k = 0; k < ropes.size(); ++k) {
-        const auto [front, back] = cut[k];
-        if (front + back == 0) {
-            continue;
-        }
-        std::vector<Vec3>& x = result.ropes[k].points;
-        const double spacing = ropes[k].restSpacing();
-        const double r = ropes[k].radius;
-        const auto onward = [&](const Vec3& from, const Vec3& towards, int count) {
-            std::vector<Vec3> tail;
-            const Vec3 direction = (from - towards).normalized();
-            for (int i = 1; i <= count; ++i) {
-                Vec3 p = from + double(i) * spacing * direction;
-                if (!fixtures.empty()) {
-                    p.z() = std::max(p.z(), r); // along the ground round what stands on it
-                }
-                tail.push_back(p);
-            }
-            return tail;
-        };
-        std::vector<Vec3> head = onward(x[0], x[1], front);
-        std::reverse(head.begin(), head.end());
-        const std::vector<Vec3> end = onward(x[x.size() - 1], x[x.size() - 2], back);
-        x.insert(x.begin(), head.begin(), head.end());
-        x.insert(x.end(), end.begin(), end.end());
-        if (k < result.knotSpans.size() && result.knotSpans[k].first >= 0) {
-            result.knotSpans[k].first += front;
-            result.knotSpans[k].second += front;
-        }
-    }
-    if (!fixtures.empty()) {
-        // On the ground, not the hair below it that the ground's penalty leaves.
-        for (Rope& rope : result.ropes) {
-            for (Vec3& p : rope.points) {
-                p.z() = std::max(p.z(), rope.radius);
-            }
-        }
-    } else {
-        // Lifted again, should a tail laid out on its end's slope dip below the ground.
-        double lowest = std::numeric_limits<double>::infinity();
-        for (const Rope& rope : result.ropes) {
-            for (const Vec3& p : rope.points) {
-                lowest = std::min(lowest, p.z() - rope.radius);
-            }
-        }
-        for (Rope& rope : result.ropes) {
-            for (Vec3& p : rope.points) {
-                p.z() -= lowest;
-            }
-        }
-    }
-    result.thickness =
-        measureThickness(result.ropes[0].points, result.ropes[0].closed, result.ropes[0].radius);
-    result.seconds = secondsSince(start);
-    return result;
-}
+} // namespace detail
 
 Bounds viewBounds(const Scene& scene) {
     std::vector<Rope> ropes;
