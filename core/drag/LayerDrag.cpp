@@ -297,69 +297,87 @@ std::vector<int> ProjectedFractions::overlappingTriangle(const Vec2& a, const Ve
 // --- Section 4.2
 // ---------------------------------------------------------------------------------------------
 
-DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected, int object, int point,
-                        const Vec2& from, double depth, const Vec2& target, DragMode mode) {
-    const SceneObject& dragged = scene.objects[object];
-    const bool rope = dragged.isRope();
-    const double half = dragged.halfThickness();
-    const auto& fr = projected.fractions();
+namespace {
 
-    // The dragged fraction: the sphere, or the faces around the vertex; and the fractions of the same object
-    // that belong to it (chain neighbours; faces sharing a vertex with it), which are no layers of it.
-    std::vector<int> ownFaces;
-    int neighbourhood = 0;
-    if (rope) {
-        const Rope& r = dragged.rope();
-        const double spacing =
-            r.segmentCount() > 0 ? r.length() / static_cast<double>(r.segmentCount()) : r.radius;
-        neighbourhood = static_cast<int>(std::ceil(3.0 * r.radius / std::max(spacing, 1e-12 * r.radius)));
-    } else {
-        const auto& faces = dragged.cloth().faces;
-        for (std::size_t f = 0; f < faces.size(); ++f) {
-            if (faces[f][0] == point || faces[f][1] == point || faces[f][2] == point) {
-                ownFaces.push_back(static_cast<int>(f));
+/// The dragged fraction (the sphere, or the faces around the vertex) and what of the same object belongs to
+/// it (chain neighbours; faces sharing a vertex with it), which are no layers of it.
+class DraggedFraction {
+public:
+    DraggedFraction(const Scene& scene, const ProjectedFractions& projected, int object, int point,
+                    const Vec2& from)
+        : projected_(projected), dragged_(scene.objects[object]), object_(object), point_(point),
+          from_(from) {
+        if (dragged_.isRope()) {
+            const Rope& r = dragged_.rope();
+            const double spacing =
+                r.segmentCount() > 0 ? r.length() / static_cast<double>(r.segmentCount()) : r.radius;
+            neighbourhood_ =
+                static_cast<int>(std::ceil(3.0 * r.radius / std::max(spacing, 1e-12 * r.radius)));
+        } else {
+            const auto& faces = dragged_.cloth().faces;
+            for (std::size_t f = 0; f < faces.size(); ++f) {
+                if (faces[f][0] == point || faces[f][1] == point || faces[f][2] == point) {
+                    ownFaces_.push_back(static_cast<int>(f));
+                }
             }
         }
     }
-    auto partOfDragged = [&](const ProjectedFractions::Fraction& f) {
-        if (f.ref.object != object) {
-            return false;
-        }
-        if (rope) {
-            return ropeIndexDistance(dragged.rope(), f.ref.index, point) <= neighbourhood;
-        }
-        const auto& faces = dragged.cloth().faces;
-        for (int g : ownFaces) {
-            if (facesShareVertex(faces[g], faces[f.ref.index])) {
-                return true;
-            }
-        }
-        return false;
-    };
-    // The fractions whose projection overlaps the dragged fraction moved by `shift`.
-    auto layersAt = [&](const Vec2& shift) {
+
+    /// The fractions of other parts whose projection overlaps the dragged fraction moved by `shift`.
+    std::vector<int> layersAt(const Vec2& shift) const {
         std::vector<int> found;
-        if (rope) {
-            found = projected.overlappingDisc(from + shift, half);
+        if (dragged_.isRope()) {
+            found = projected_.overlappingDisc(from_ + shift, dragged_.halfThickness());
         } else {
-            const Cloth& cloth = dragged.cloth();
-            for (int g : ownFaces) {
+            const Cloth& cloth = dragged_.cloth();
+            for (int g : ownFaces_) {
                 const Face& face = cloth.faces[g];
-                const auto part = projected.overlappingTriangle(cloth.vertices[face[0]].head<2>() + shift,
-                                                                cloth.vertices[face[1]].head<2>() + shift,
-                                                                cloth.vertices[face[2]].head<2>() + shift);
+                const auto part = projected_.overlappingTriangle(cloth.vertices[face[0]].head<2>() + shift,
+                                                                 cloth.vertices[face[1]].head<2>() + shift,
+                                                                 cloth.vertices[face[2]].head<2>() + shift);
                 found.insert(found.end(), part.begin(), part.end());
             }
             std::sort(found.begin(), found.end());
             found.erase(std::unique(found.begin(), found.end()), found.end());
         }
-        std::erase_if(found, [&](int i) { return partOfDragged(fr[i]); });
+        std::erase_if(found, [&](int i) { return partOfDragged(projected_.fractions()[i]); });
         return found;
-    };
-    const std::vector<int> here = layersAt(Vec2::Zero());
-    const std::vector<int> there = layersAt(target - from);
+    }
 
-    // L and the fractions above; L′ and its counterpart at the target.
+private:
+    bool partOfDragged(const ProjectedFractions::Fraction& f) const {
+        if (f.ref.object != object_) {
+            return false;
+        }
+        if (dragged_.isRope()) {
+            return ropeIndexDistance(dragged_.rope(), f.ref.index, point_) <= neighbourhood_;
+        }
+        const auto& faces = dragged_.cloth().faces;
+        for (int g : ownFaces_) {
+            if (facesShareVertex(faces[g], faces[f.ref.index])) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    const ProjectedFractions& projected_;
+    const SceneObject& dragged_;
+    int object_;
+    int point_;
+    Vec2 from_;
+    std::vector<int> ownFaces_;
+    int neighbourhood_ = 0;
+};
+
+/// L′ and its counterpart at the target (fractions of `there`, -1 for none): the highest that continues a
+/// layer below the dragged fraction here and the lowest that continues one above, after the mode's
+/// adjustment (pass over, or under, what the dragged fraction newly meets).
+std::pair<int, int> layersAround(const Scene& scene, const ProjectedFractions& projected,
+                                 const std::vector<int>& here, const std::vector<int>& there, double depth,
+                                 DragMode mode) {
+    const auto& fr = projected.fractions();
+    // L and the fractions above.
     std::vector<int> below, above;
     for (int i : here) {
         (fr[i].depth <= depth ? below : above).push_back(i);
@@ -381,7 +399,6 @@ DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected,
             upper = i;
         }
     }
-    // The mode adjustment: pass over (or under) what the dragged fraction newly meets.
     if (mode == DragMode::Over) {
         for (int i : there) {
             if ((upper < 0 || fr[i].depth < fr[upper].depth) &&
@@ -397,6 +414,18 @@ DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected,
             }
         }
     }
+    return {lower, upper};
+}
+
+} // namespace
+
+DepthDecision dragDepth(const Scene& scene, const ProjectedFractions& projected, int object, int point,
+                        const Vec2& from, double depth, const Vec2& target, DragMode mode) {
+    const double half = scene.objects[object].halfThickness();
+    const auto& fr = projected.fractions();
+    const DraggedFraction dragged(scene, projected, object, point, from);
+    const std::vector<int> there = dragged.layersAt(target - from);
+    auto [lower, upper] = layersAround(scene, projected, dragged.layersAt(Vec2::Zero()), there, depth, mode);
 
     DepthDecision decision;
     double z = depth;
@@ -735,6 +764,69 @@ void LayerDrag::setMode(DragMode mode) {
     }
 }
 
+namespace {
+
+/// The advancing front of an object dragged along `dir` (a unit vector) by its point `dragged`: the other
+/// points whose motion leads out of the object's own footprint, in order. Of a rope, the spheres whose
+/// leading edge no neighbour within three covers; of a cloth, the border vertices whose lead leaves every
+/// face round them.
+std::vector<int> advancingFront(const SceneObject& o, int dragged, const Vec2& dir) {
+    std::vector<int> front;
+    const auto& pts = o.points();
+    if (o.isRope()) {
+        const Rope& rope = o.rope();
+        for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
+            const Vec2 lead = pts[i].head<2>() + rope.radius * dir;
+            bool covered = false;
+            for (int j = std::max(0, i - 3); j <= std::min<int>(static_cast<int>(pts.size()) - 1, i + 3);
+                 ++j) {
+                covered = covered || (j != i && (pts[j].head<2>() - lead).norm() < 0.9 * rope.radius);
+            }
+            if (!covered && i != dragged) {
+                front.push_back(i);
+            }
+        }
+        return front;
+    }
+    const Cloth& cloth = o.cloth();
+    std::vector<char> leads(pts.size(), 1);
+    double edge = 0;
+    for (const Face& f : cloth.faces) {
+        edge = std::max(edge, (pts[f[0]] - pts[f[1]]).head<2>().norm());
+    }
+    std::vector<char> boundary(pts.size(), 0);
+    std::vector<std::array<int, 2>> edges;
+    for (const Face& f : cloth.faces) {
+        for (int e = 0; e < 3; ++e) {
+            edges.push_back({std::min(f[e], f[(e + 1) % 3]), std::max(f[e], f[(e + 1) % 3])});
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+        const bool shared =
+            (e > 0 && edges[e] == edges[e - 1]) || (e + 1 < edges.size() && edges[e] == edges[e + 1]);
+        if (!shared) {
+            boundary[edges[e][0]] = boundary[edges[e][1]] = 1;
+        }
+    }
+    for (const Face& f : cloth.faces) {
+        for (int k = 0; k < 3; ++k) {
+            const Vec2 lead = pts[f[k]].head<2>() + 1e-3 * edge * dir;
+            if (insideTriangle(lead, pts[f[0]].head<2>(), pts[f[1]].head<2>(), pts[f[2]].head<2>())) {
+                leads[f[k]] = 0;
+            }
+        }
+    }
+    for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
+        if (boundary[i] && leads[i] && i != dragged) {
+            front.push_back(i);
+        }
+    }
+    return front;
+}
+
+} // namespace
+
 DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
     const SceneObject& o = scene_.objects[object_];
     const Vec3 at = o.points()[point_];
@@ -754,71 +846,14 @@ DepthDecision LayerDrag::moveTo(const Vec2& target, int simulationSteps) {
     drag.passUnder = options_.mode == DragMode::Under;
     drag.overFixtures = overFixtures_;
     std::vector<std::pair<int, DepthDecision>> heldDecisions; // of the advancing front
-    if (options_.intact) {
-        // The advancing front: points whose motion leads out of the object's own footprint.
-        const Vec2 motion = target - at.head<2>();
-        const double step = motion.norm();
-        if (step > 0) {
-            const Vec2 dir = motion / step;
+    const Vec2 motion = target - at.head<2>();
+    if (options_.intact && motion.norm() > 0) {
+        for (int i : advancingFront(o, point_, motion / motion.norm())) {
             const auto& pts = o.points();
-            if (o.isRope()) {
-                const Rope& rope = o.rope();
-                for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
-                    const Vec2 lead = pts[i].head<2>() + rope.radius * dir;
-                    bool covered = false;
-                    for (int j = std::max(0, i - 3);
-                         j <= std::min<int>(static_cast<int>(pts.size()) - 1, i + 3); ++j) {
-                        covered = covered || (j != i && (pts[j].head<2>() - lead).norm() < 0.9 * rope.radius);
-                    }
-                    if (!covered && i != point_) {
-                        const DepthDecision d =
-                            dragDepth(scene_, projected, object_, i, pts[i].head<2>(), pts[i].z(),
-                                      pts[i].head<2>() + motion, options_.mode);
-                        drag.heldDepths.emplace_back(i, d.depth);
-                        heldDecisions.emplace_back(i, d);
-                    }
-                }
-            } else {
-                const Cloth& cloth = o.cloth();
-                std::vector<char> front(pts.size(), 1);
-                double edge = 0;
-                for (const Face& f : cloth.faces) {
-                    edge = std::max(edge, (pts[f[0]] - pts[f[1]]).head<2>().norm());
-                }
-                std::vector<char> boundary(pts.size(), 0);
-                std::vector<std::array<int, 2>> edges;
-                for (const Face& f : cloth.faces) {
-                    for (int e = 0; e < 3; ++e) {
-                        edges.push_back({std::min(f[e], f[(e + 1) % 3]), std::max(f[e], f[(e + 1) % 3])});
-                    }
-                }
-                std::sort(edges.begin(), edges.end());
-                for (std::size_t e = 0; e < edges.size(); ++e) {
-                    const bool shared = (e > 0 && edges[e] == edges[e - 1]) ||
-                                        (e + 1 < edges.size() && edges[e] == edges[e + 1]);
-                    if (!shared) {
-                        boundary[edges[e][0]] = boundary[edges[e][1]] = 1;
-                    }
-                }
-                for (const Face& f : cloth.faces) {
-                    for (int k = 0; k < 3; ++k) {
-                        const Vec2 lead = pts[f[k]].head<2>() + 1e-3 * edge * dir;
-                        if (insideTriangle(lead, pts[f[0]].head<2>(), pts[f[1]].head<2>(),
-                                           pts[f[2]].head<2>())) {
-                            front[f[k]] = 0;
-                        }
-                    }
-                }
-                for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
-                    if (boundary[i] && front[i] && i != point_) {
-                        const DepthDecision d =
-                            dragDepth(scene_, projected, object_, i, pts[i].head<2>(), pts[i].z(),
-                                      pts[i].head<2>() + motion, options_.mode);
-                        drag.heldDepths.emplace_back(i, d.depth);
-                        heldDecisions.emplace_back(i, d);
-                    }
-                }
-            }
+            const DepthDecision d = dragDepth(scene_, projected, object_, i, pts[i].head<2>(), pts[i].z(),
+                                              pts[i].head<2>() + motion, options_.mode);
+            drag.heldDepths.emplace_back(i, d.depth);
+            heldDecisions.emplace_back(i, d);
         }
     }
     if (order_) {

@@ -190,21 +190,22 @@ bool Lead::stepTowards(const Vec2& target) {
     return true;
 }
 
-double Lead::heightAt(const Vec2& p) {
+/// Something under a new trail point: a rope sphere (the led rope's own line beyond the end's neighbourhood),
+/// a cloth or a fixture, with the height at which the point would rest on it.
+struct Lead::UnderItem {
+    int object;
+    /// Where on the strand: the point of the led rope's own line (which does not slide along as the
+    /// spheres do), or the sphere of another rope; -1 for a cloth or a fixture.
+    int key;
+    int sphere;
+    double rest, distance;
+};
+
+std::vector<Lead::UnderItem> Lead::itemsUnder(const Vec2& p, double& fixtures) const {
     const double r = radius_;
     const double ownEnd = arc_.back() - kOwnReach * r;
     const double tail = tailArc();
-    // What lies under p: each rope sphere (the led rope's own line beyond the end's neighbourhood), cloth
-    // and fixture, with the height at which the new point would rest on it.
-    struct Item {
-        int object;
-        /// Where on the strand: the point of the led rope's own line (which does not slide along as the
-        /// spheres do), or the sphere of another rope; -1 for a cloth or a fixture.
-        int key;
-        int sphere;
-        double rest, distance;
-    };
-    std::vector<Item> items;
+    std::vector<UnderItem> items;
     for (std::size_t j = 0; j < line_.size(); ++j) {
         if (arc_[j] < tail - 1e-9 || arc_[j] > ownEnd) {
             continue;
@@ -214,7 +215,7 @@ double Lead::heightAt(const Vec2& p) {
             items.push_back({object_, int(j), sphereAt(arc_[j]), restingHeight(line_[j].z(), r, r, d), d});
         }
     }
-    double fixtures = r; // resting on the fixtures alone (nothing lifts them)
+    fixtures = r;
     for (std::size_t k = 0; k < scene_.objects.size(); ++k) {
         const SceneObject& other = scene_.objects[k];
         if (int(k) == object_ || !other.visible) {
@@ -239,18 +240,22 @@ double Lead::heightAt(const Vec2& p) {
             fixtures = std::max(fixtures, *z);
         }
     }
-    // Each item belongs to a crossing the end is in already, or met within the last few radii of trail (the
-    // same object, near the same place on it: one strand, which a trail running on beside it may leave and
-    // touch again), or starts a new one, counted along the lead.
+    return items;
+}
+
+std::vector<int> Lead::crossingsOf(const std::vector<UnderItem>& items, const Vec2& p) {
+    // The same object near the same place on it is one strand, which a trail running on beside it may
+    // leave and touch again.
+    const double r = radius_;
     const double here = arc_.back();
     const int reach = int(std::ceil(4.0 * r / spacing_)) + 2;
-    const auto sameStrand = [&](const Active& a, const Item& item) {
+    const auto sameStrand = [&](const Active& a, const UnderItem& item) {
         return a.object == item.object &&
                (item.key < 0 || (item.key >= a.lo - reach && item.key <= a.hi + reach));
     };
     std::vector<int> active, itemCrossing(items.size(), -1);
     for (std::size_t m = 0; m < items.size(); ++m) {
-        const Item& item = items[m];
+        const UnderItem& item = items[m];
         int found = -1;
         for (int c = int(crossings_.size()) - 1; c >= 0 && found < 0; --c) {
             const Active& a = activeRanges_[std::size_t(c)];
@@ -285,6 +290,13 @@ double Lead::heightAt(const Vec2& p) {
         }
     }
     active_ = active;
+    return itemCrossing;
+}
+
+double Lead::heightAt(const Vec2& p) {
+    double fixtures = 0;
+    const std::vector<UnderItem> items = itemsUnder(p, fixtures);
+    const std::vector<int> itemCrossing = crossingsOf(items, p);
     // On what it passes over; then what it passes under is lifted over it.
     double z = fixtures;
     bool under = false;

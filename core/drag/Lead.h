@@ -82,6 +82,13 @@ private:
     bool stepTowards(const Vec2& target);
     /// The height for a new trail point at `p`, and the crossings it makes there.
     double heightAt(const Vec2& p);
+    struct UnderItem;
+    /// What lies under a trail point at `p`, with the height it would rest at on each; `fixtures` is set to
+    /// the height at which it rests on the fixtures alone (nothing lifts them).
+    std::vector<UnderItem> itemsUnder(const Vec2& p, double& fixtures) const;
+    /// The crossing (index into crossings_) each item belongs to: one the end is in already, or met within
+    /// the last few radii of trail, or a new one, counted along the lead; active_ becomes those crossings.
+    std::vector<int> crossingsOf(const std::vector<UnderItem>& items, const Vec2& p);
     /// Lift what the crossings `lifted` (indices into crossings_) pass under over a rope point at `p`, height
     /// `z`: the led rope's own line and the other ropes and cloths.
     void liftOver(const Vec2& p, double z, const std::vector<int>& lifted);
