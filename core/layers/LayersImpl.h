@@ -356,9 +356,22 @@ struct ApparentLayers::Impl {
     /// Replace each lap's faces by the connected part of the cloth within the region that holds them.
     void growLapsInRegion(const ClothData& cloth, RegionShape& region, std::span<Layer> laps) const;
     bool faceMeetsRegion(const ClothData& cloth, int face, RegionShape& region) const;
+    /// Every region's edges, and how each of its layers crosses each edge (continues, folds or ends).
     void classifyEdges();
+    /// The input segments that the point m of a map edge lies on, sorted.
+    std::vector<int> segmentsThrough(const Point2& m) const;
     LayerBoundary classifyLocally(const std::vector<Layer>& here, const std::vector<Layer>& there,
                                   std::size_t k, const std::vector<int>& on) const;
+    /// How layer li of a region crosses a map edge to the region `there`, from the input segments `on` that
+    /// the edge lies on and the fractions it shares with the neighbour's layers (where the laps just beside
+    /// the edge do not decide it).
+    LayerBoundary classifyByOwners(const Region& region, std::size_t li, int there,
+                                   const std::vector<int>& on, const PlanarMap::Edge& edge) const;
+    /// The layer of `theirs` (a neighbour's) that shares the most fractions with `layer`; -1: none.
+    int mostSharedLayer(const Layer& layer, const std::vector<Layer>& theirs) const;
+    /// Cloth: the first layer of `theirs` with a vertex on the edge in common with `layer`; -1: none.
+    int layerMeetingOnEdge(const Layer& layer, const std::vector<Layer>& theirs,
+                           const PlanarMap::Edge& edge) const;
 };
 
 } // namespace ou::layers

@@ -96,6 +96,117 @@ LayerBoundary ApparentLayers::Impl::classifyLocally(const std::vector<Layer>& he
     return {};
 }
 
+std::vector<int> ApparentLayers::Impl::segmentsThrough(const Point2& m) const {
+    std::vector<int> on;
+    segmentTree.query(boxOf(m, m), [&](int id) {
+        if (distanceToSegment(m, segments[id].a, segments[id].b) <= tolerance) {
+            on.push_back(id);
+        }
+    });
+    std::sort(on.begin(), on.end());
+    on.erase(std::unique(on.begin(), on.end()), on.end());
+    return on;
+}
+
+int ApparentLayers::Impl::mostSharedLayer(const Layer& layer, const std::vector<Layer>& theirs) const {
+    const bool isRope = ropeOfObject[layer.object] >= 0;
+    int best = -1, bestShared = 0;
+    for (std::size_t lk = 0; lk < theirs.size(); ++lk) {
+        const Layer& other = theirs[lk];
+        if (other.object != layer.object || other.sheet != layer.sheet) {
+            continue;
+        }
+        // A rope's runs on the two sides share the segments that straddle the edge, or at least a sphere
+        // where the edge passes through a sphere's centre.
+        const int shared = isRope ? 2 * sharedCount(layer.segments, other.segments) +
+                                        sharedCount(layer.fractions, other.fractions)
+                                  : sharedCount(layer.fractions, other.fractions);
+        if (shared > bestShared) {
+            bestShared = shared;
+            best = int(lk);
+        }
+    }
+    return best;
+}
+
+int ApparentLayers::Impl::layerMeetingOnEdge(const Layer& layer, const std::vector<Layer>& theirs,
+                                             const PlanarMap::Edge& edge) const {
+    const Point2 m = 0.5 * (edge.a + edge.b);
+    const ClothData& cl = cloths[clothOfObject[layer.object]];
+    std::set<int> vertices;
+    for (int f : layer.fractions) {
+        for (int v : cl.faces[f]) {
+            if ((cl.xy[v] - m).norm() < 1e-6 * (edge.b - edge.a).norm() + tolerance ||
+                distanceToSegment(cl.xy[v], edge.a, edge.b) <= tolerance) {
+                vertices.insert(v);
+            }
+        }
+    }
+    int best = -1;
+    for (std::size_t lk = 0; lk < theirs.size() && best < 0; ++lk) {
+        const Layer& other = theirs[lk];
+        if (other.object != layer.object || other.sheet != layer.sheet) {
+            continue;
+        }
+        for (int f : other.fractions) {
+            for (int v : cl.faces[f]) {
+                if (vertices.contains(v)) {
+                    best = int(lk);
+                }
+            }
+        }
+    }
+    return best;
+}
+
+LayerBoundary ApparentLayers::Impl::classifyByOwners(const Region& region, std::size_t li, int there,
+                                                     const std::vector<int>& on,
+                                                     const PlanarMap::Edge& edge) const {
+    const Layer& layer = region.layers[li];
+    bool ends = false;
+    int foldsInto = -1;
+    const bool isRope = ropeOfObject[layer.object] >= 0;
+    for (int id : on) {
+        const SegmentOwner& o = owners[id];
+        if (o.object != layer.object) {
+            continue;
+        }
+        if (isRope) {
+            ends = ends || std::binary_search(layer.segments.begin(), layer.segments.end(), o.index);
+        } else if (std::binary_search(layer.fractions.begin(), layer.fractions.end(), o.index)) {
+            if (o.other < 0) {
+                ends = true;
+            } else {
+                for (std::size_t lj = 0; lj < region.layers.size(); ++lj) {
+                    const Layer& other = region.layers[lj];
+                    if (lj != li && other.object == layer.object &&
+                        std::binary_search(other.fractions.begin(), other.fractions.end(), o.other)) {
+                        foldsInto = int(lj);
+                    }
+                }
+                if (foldsInto < 0) {
+                    ends = true;
+                }
+            }
+        }
+    }
+    if (foldsInto >= 0) {
+        return {LayerCrossing::Folds, foldsInto};
+    }
+    if (ends || there < 0) {
+        return {};
+    }
+    int best = mostSharedLayer(layer, regions[there].layers);
+    if (best < 0 && !isRope) {
+        // A mesh edge along the boundary: the parts share vertices there, not faces.
+        best = layerMeetingOnEdge(layer, regions[there].layers, edge);
+    }
+    if (best >= 0) {
+        return {LayerCrossing::Continues, best};
+    }
+    return {};
+}
+
 void ApparentLayers::Impl::classifyEdges() {
     for (std::size_t e = 0; e < map.edges.size(); ++e) {
         const PlanarMap::Edge& edge = map.edges[e];
@@ -103,15 +214,7 @@ void ApparentLayers::Impl::classifyEdges() {
             continue;
         }
         const Point2 m = 0.5 * (edge.a + edge.b);
-        // The input segments this edge lies on.
-        std::vector<int> on;
-        segmentTree.query(boxOf(m, m), [&](int id) {
-            if (distanceToSegment(m, segments[id].a, segments[id].b) <= tolerance) {
-                on.push_back(id);
-            }
-        });
-        std::sort(on.begin(), on.end());
-        on.erase(std::unique(on.begin(), on.end()), on.end());
+        const std::vector<int> on = segmentsThrough(m);
         const double length = (edge.b - edge.a).norm();
         const bool usable = length > 10 * tolerance;
         std::vector<Layer> lapsLeft, lapsRight;
@@ -144,92 +247,10 @@ void ApparentLayers::Impl::classifyEdges() {
                 for (std::size_t li = 0; li < lapsHere.size(); ++li) {
                     re.layers.push_back(classifyLocally(lapsHere, lapsThere, li, on));
                 }
-                region.edges.push_back(std::move(re));
-                continue;
-            }
-            for (std::size_t li = 0; li < region.layers.size(); ++li) {
-                const Layer& layer = region.layers[li];
-                LayerBoundary boundary;
-                bool ends = false;
-                int foldsInto = -1;
-                const bool isRope = ropeOfObject[layer.object] >= 0;
-                for (int id : on) {
-                    const SegmentOwner& o = owners[id];
-                    if (o.object != layer.object) {
-                        continue;
-                    }
-                    if (isRope) {
-                        ends =
-                            ends || std::binary_search(layer.segments.begin(), layer.segments.end(), o.index);
-                    } else if (std::binary_search(layer.fractions.begin(), layer.fractions.end(), o.index)) {
-                        if (o.other < 0) {
-                            ends = true;
-                        } else {
-                            for (std::size_t lj = 0; lj < region.layers.size(); ++lj) {
-                                const Layer& other = region.layers[lj];
-                                if (lj != li && other.object == layer.object &&
-                                    std::binary_search(other.fractions.begin(), other.fractions.end(),
-                                                       o.other)) {
-                                    foldsInto = int(lj);
-                                }
-                            }
-                            if (foldsInto < 0) {
-                                ends = true;
-                            }
-                        }
-                    }
+            } else {
+                for (std::size_t li = 0; li < region.layers.size(); ++li) {
+                    re.layers.push_back(classifyByOwners(region, li, there, on, edge));
                 }
-                if (foldsInto >= 0) {
-                    boundary = {LayerCrossing::Folds, foldsInto};
-                } else if (!ends && there >= 0) {
-                    int best = -1, bestShared = 0;
-                    const auto& theirs = regions[there].layers;
-                    for (std::size_t lk = 0; lk < theirs.size(); ++lk) {
-                        const Layer& other = theirs[lk];
-                        if (other.object != layer.object || other.sheet != layer.sheet) {
-                            continue;
-                        }
-                        // A rope's runs on the two sides share the segments that straddle the edge, or
-                        // at least a sphere where the edge passes through a sphere's centre.
-                        const int shared = isRope ? 2 * sharedCount(layer.segments, other.segments) +
-                                                        sharedCount(layer.fractions, other.fractions)
-                                                  : sharedCount(layer.fractions, other.fractions);
-                        if (shared > bestShared) {
-                            bestShared = shared;
-                            best = int(lk);
-                        }
-                    }
-                    if (best < 0 && !isRope) {
-                        // A mesh edge along the boundary: the parts share vertices there, not faces.
-                        const ClothData& cl = cloths[clothOfObject[layer.object]];
-                        std::set<int> vertices;
-                        for (int f : layer.fractions) {
-                            for (int v : cl.faces[f]) {
-                                if ((cl.xy[v] - m).norm() < 1e-6 * (edge.b - edge.a).norm() + tolerance ||
-                                    distanceToSegment(cl.xy[v], edge.a, edge.b) <= tolerance) {
-                                    vertices.insert(v);
-                                }
-                            }
-                        }
-                        for (std::size_t lk = 0; lk < theirs.size() && best < 0; ++lk) {
-                            const Layer& other = theirs[lk];
-                            if (other.object != layer.object || other.sheet != layer.sheet) {
-                                continue;
-                            }
-                            for (int f : other.fractions) {
-                                for (int v : cl.faces[f]) {
-                                    if (vertices.contains(v)) {
-                                        best = int(lk);
-                                    }
-                                }
-                            }
-                        }
-                    }
-                    if (best >= 0) {
-                        boundary = {LayerCrossing::Continues, best};
-                    }
-                }
-                re.layers.push_back(boundary);
             }
             region.edges.push_back(std::move(re));
         }
