@@ -59,32 +59,9 @@ Point2 sampleOf(const std::vector<std::vector<Point2>>& rings) {
     return best;
 }
 
-} // namespace
-
-void ApparentLayers::Impl::collectRope(int object, const Rope& rope) {
-    RopeData d;
-    d.object = object;
-    d.closed = rope.closed && rope.points.size() >= 3;
-    d.radius = rope.radius;
-    for (const Vec3& p : rope.points) {
-        d.centre.emplace_back(p.x(), p.y());
-        d.z.push_back(p.z());
-    }
+/// The unit direction of each segment of a rope; a segment seen end-on borrows its neighbour's direction.
+std::vector<Point2> segmentDirections(const RopeData& d) {
     const int n = int(d.centre.size());
-    if (n < 2) {
-        return;
-    }
-    d.segments = d.closed ? n : n - 1;
-    double total = 0.0;
-    for (int k = 0; k < d.segments; ++k) {
-        total += (d.centre[(k + 1) % n] - d.centre[k]).norm();
-    }
-    const double spacing = std::max(total / d.segments, 1e-12);
-    // Clamped as a double: a rope of points all in one place (written through the Python view) has a spacing
-    // far below its radius, and the count would not fit an int.
-    d.gapSegments =
-        int(std::clamp(std::ceil(2.5 * d.radius / spacing), 1.0, double(std::max(1, d.segments / 4))));
-    // Unit directions of the segments; a segment seen end-on borrows its neighbour's direction.
     std::vector<Point2> dir(std::size_t(d.segments), Point2::Zero());
     for (int k = 0; k < d.segments; ++k) {
         const Point2 v = d.centre[(k + 1) % n] - d.centre[k];
@@ -112,90 +89,133 @@ void ApparentLayers::Impl::collectRope(int object, const Rope& rope) {
             v = Point2(1.0, 0.0);
         }
     }
-    // Offsets at distance r on both sides. At a gentle bend both sides use the bisecting normal; at a sharp
-    // one (more than 60 degrees) the outer side turns round an arc, as the tube does, and the inner side
-    // keeps one point, so that a hairpin's tip is still enclosed.
+    return dir;
+}
+
+} // namespace
+
+void ApparentLayers::Impl::collectRope(int object, const Rope& rope) {
+    RopeData d;
+    d.object = object;
+    d.closed = rope.closed && rope.points.size() >= 3;
+    d.radius = rope.radius;
+    for (const Vec3& p : rope.points) {
+        d.centre.emplace_back(p.x(), p.y());
+        d.z.push_back(p.z());
+    }
+    const int n = int(d.centre.size());
+    if (n < 2) {
+        return;
+    }
+    d.segments = d.closed ? n : n - 1;
+    double total = 0.0;
+    for (int k = 0; k < d.segments; ++k) {
+        total += (d.centre[(k + 1) % n] - d.centre[k]).norm();
+    }
+    const double spacing = std::max(total / d.segments, 1e-12);
+    // Clamped as a double: a rope of points all in one place (written through the Python view) has a spacing
+    // far below its radius, and the count would not fit an int.
+    d.gapSegments =
+        int(std::clamp(std::ceil(2.5 * d.radius / spacing), 1.0, double(std::max(1, d.segments / 4))));
+    offsetRopeSides(d, segmentDirections(d));
+    for (int k = 0; k < d.segments; ++k) {
+        const int j = (k + 1) % n;
+        addOutline(object, k, d.leftOut[k], d.leftIn[j]);
+        addOutline(object, k, d.rightOut[k], d.rightIn[j]);
+    }
+    if (!d.closed) {
+        capRopeEnds(d);
+    }
+    ropeOfObject[object] = int(ropes.size());
+    ropes.push_back(std::move(d));
+}
+
+void ApparentLayers::Impl::addOutline(int object, int segment, const Point2& a, const Point2& b) {
+    segments.push_back({a, b});
+    owners.push_back({object, segment, -1});
+}
+
+void ApparentLayers::Impl::offsetRopeSides(RopeData& d, const std::vector<Point2>& dir) {
+    // At a gentle bend both sides use the bisecting normal; at a sharp one (more than 60 degrees) the outer
+    // side turns round an arc, as the tube does, and the inner side keeps one point, so that a hairpin's tip
+    // is still enclosed.
+    const int n = int(d.centre.size());
     d.leftIn.resize(n);
     d.leftOut.resize(n);
     d.rightIn.resize(n);
     d.rightOut.resize(n);
-    const auto add = [&](const Point2& a, const Point2& b, int segment) {
-        segments.push_back({a, b});
-        owners.push_back({object, segment, -1});
-    };
     for (int i = 0; i < n; ++i) {
         const bool hasPrev = i > 0 || d.closed;
         const bool hasNext = i < d.segments;
         const Point2 in = hasPrev ? dir[(i + d.segments - 1) % d.segments] : dir[i];
         const Point2 out = hasNext ? dir[i % d.segments] : in;
         const double turn = std::atan2(cross(in, out), in.dot(out));
-        const Point2& c = d.centre[i];
         if (std::abs(turn) <= M_PI / 3) {
+            const Point2& c = d.centre[i];
             const Point2 normal = perp((in + out).normalized());
             d.leftIn[i] = d.leftOut[i] = c + d.radius * normal;
             d.rightIn[i] = d.rightOut[i] = c - d.radius * normal;
             continue;
         }
-        const Point2 bisector = in + out;
-        const Point2 inner =
-            bisector.norm() > 1e-6
-                ? Point2(c + d.radius * perp(bisector.normalized()) * (turn > 0 ? 1.0 : -1.0))
-                : c;
-        // The outer normal turns with the tangent.
-        const Point2 outerStart = turn > 0 ? Point2(-perp(in)) : perp(in);
-        const int steps = std::max(2, int(std::ceil(std::abs(turn) / (M_PI / 8))));
-        std::vector<Point2> arc;
-        for (int sIdx = 0; sIdx <= steps; ++sIdx) {
-            const double a = turn * sIdx / steps;
-            const Point2 v(std::cos(a) * outerStart.x() - std::sin(a) * outerStart.y(),
-                           std::sin(a) * outerStart.x() + std::cos(a) * outerStart.y());
-            arc.push_back(c + d.radius * v);
-        }
-        const int segment = hasNext ? i : i - 1;
-        for (std::size_t a = 0; a + 1 < arc.size(); ++a) {
-            add(arc[a], arc[a + 1], segment);
-        }
-        std::vector<Point2> wedge = {c};
-        wedge.insert(wedge.end(), arc.begin(), arc.end());
-        d.wedges.push_back({segment, std::move(wedge)});
-        if (turn > 0) { // left turn: the right side is outside
-            d.rightIn[i] = arc.front();
-            d.rightOut[i] = arc.back();
-            d.leftIn[i] = d.leftOut[i] = inner;
-        } else {
-            d.leftIn[i] = arc.front();
-            d.leftOut[i] = arc.back();
-            d.rightIn[i] = d.rightOut[i] = inner;
-        }
+        roundSharpBend(d, i, in, out, turn, hasNext ? i : i - 1);
     }
-    for (int k = 0; k < d.segments; ++k) {
-        const int j = (k + 1) % n;
-        add(d.leftOut[k], d.leftIn[j], k);
-        add(d.rightOut[k], d.rightIn[j], k);
+}
+
+void ApparentLayers::Impl::roundSharpBend(RopeData& d, int i, const Point2& in, const Point2& out,
+                                          double turn, int segment) {
+    const Point2& c = d.centre[i];
+    const Point2 bisector = in + out;
+    const Point2 inner = bisector.norm() > 1e-6
+                             ? Point2(c + d.radius * perp(bisector.normalized()) * (turn > 0 ? 1.0 : -1.0))
+                             : c;
+    // The outer normal turns with the tangent.
+    const Point2 outerStart = turn > 0 ? Point2(-perp(in)) : perp(in);
+    const int steps = std::max(2, int(std::ceil(std::abs(turn) / (M_PI / 8))));
+    std::vector<Point2> arc;
+    for (int sIdx = 0; sIdx <= steps; ++sIdx) {
+        const double a = turn * sIdx / steps;
+        const Point2 v(std::cos(a) * outerStart.x() - std::sin(a) * outerStart.y(),
+                       std::sin(a) * outerStart.x() + std::cos(a) * outerStart.y());
+        arc.push_back(c + d.radius * v);
     }
-    if (!d.closed) {
-        const int m = std::max(2, options.capSegments);
-        const auto cap = [&](int i, double from, std::vector<Point2>& out) {
-            for (int s = 0; s <= m; ++s) {
-                const double a = from + M_PI * s / m;
-                out.push_back(d.centre[i] + d.radius * Point2(std::cos(a), std::sin(a)));
-            }
-        };
-        const Point2 n0 = (d.leftOut[0] - d.centre[0]) / d.radius;
-        cap(0, std::atan2(n0.y(), n0.x()), d.capStart);
-        d.capStart.front() = d.leftOut[0];
-        d.capStart.back() = d.rightOut[0];
-        const Point2 n1 = (d.leftIn[n - 1] - d.centre[n - 1]) / d.radius;
-        cap(n - 1, std::atan2(n1.y(), n1.x()) + M_PI, d.capEnd);
-        d.capEnd.front() = d.rightIn[n - 1];
-        d.capEnd.back() = d.leftIn[n - 1];
-        for (int s = 0; s < m; ++s) {
-            add(d.capStart[s], d.capStart[s + 1], 0);
-            add(d.capEnd[s], d.capEnd[s + 1], d.segments - 1);
+    for (std::size_t a = 0; a + 1 < arc.size(); ++a) {
+        addOutline(d.object, segment, arc[a], arc[a + 1]);
+    }
+    std::vector<Point2> wedge = {c};
+    wedge.insert(wedge.end(), arc.begin(), arc.end());
+    d.wedges.push_back({segment, std::move(wedge)});
+    if (turn > 0) { // left turn: the right side is outside
+        d.rightIn[i] = arc.front();
+        d.rightOut[i] = arc.back();
+        d.leftIn[i] = d.leftOut[i] = inner;
+    } else {
+        d.leftIn[i] = arc.front();
+        d.leftOut[i] = arc.back();
+        d.rightIn[i] = d.rightOut[i] = inner;
+    }
+}
+
+void ApparentLayers::Impl::capRopeEnds(RopeData& d) {
+    const int n = int(d.centre.size());
+    const int m = std::max(2, options.capSegments);
+    const auto cap = [&](int i, double from, std::vector<Point2>& out) {
+        for (int s = 0; s <= m; ++s) {
+            const double a = from + M_PI * s / m;
+            out.push_back(d.centre[i] + d.radius * Point2(std::cos(a), std::sin(a)));
         }
+    };
+    const Point2 n0 = (d.leftOut[0] - d.centre[0]) / d.radius;
+    cap(0, std::atan2(n0.y(), n0.x()), d.capStart);
+    d.capStart.front() = d.leftOut[0];
+    d.capStart.back() = d.rightOut[0];
+    const Point2 n1 = (d.leftIn[n - 1] - d.centre[n - 1]) / d.radius;
+    cap(n - 1, std::atan2(n1.y(), n1.x()) + M_PI, d.capEnd);
+    d.capEnd.front() = d.rightIn[n - 1];
+    d.capEnd.back() = d.leftIn[n - 1];
+    for (int s = 0; s < m; ++s) {
+        addOutline(d.object, 0, d.capStart[s], d.capStart[s + 1]);
+        addOutline(d.object, d.segments - 1, d.capEnd[s], d.capEnd[s + 1]);
     }
-    ropeOfObject[object] = int(ropes.size());
-    ropes.push_back(std::move(d));
 }
 
 void ApparentLayers::Impl::collectCloth(int object, const Cloth& cloth) {

@@ -329,6 +329,15 @@ struct ApparentLayers::Impl {
     /// Collect the outline segments and coverage data of every active object.
     void collectObjects(const Scene& scene);
     void collectRope(int object, const Rope& rope);
+    /// An input segment of the outline of `object`, owned by its fraction `segment`.
+    void addOutline(int object, int segment, const Point2& a, const Point2& b);
+    /// The rope's outline at distance r on both sides of its centre line (segment directions `dir`).
+    void offsetRopeSides(RopeData& d, const std::vector<Point2>& dir);
+    /// The outline round the outer side of a sharp bend at point i (turning by `turn` from `in` to `out`):
+    /// an arc, and a wedge for the coverage.
+    void roundSharpBend(RopeData& d, int i, const Point2& in, const Point2& out, double turn, int segment);
+    /// The half discs at the two ends of an open rope.
+    void capRopeEnds(RopeData& d);
     void collectCloth(int object, const Cloth& cloth);
     /// The tree over the input segments, for finding the segments a map edge lies on.
     void indexSegments();
