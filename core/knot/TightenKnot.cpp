@@ -24,6 +24,65 @@ std::string knotOf(const Scene& scene, std::string* name) {
     return id.knot + "|" + id.jones + "|" + id.homfly + "|" + std::to_string(id.components) + "|" + turns;
 }
 
+/// The rope and sphere that a pulled point names among the ropes tightened (`objectIds`, `ropes`), in
+/// `resolved`; or why it names none.
+std::string resolvePullPoint(const PullPoint& p, const std::vector<std::string>& objectIds,
+                             const std::vector<Rope>& ropes, physics::RopePoint& resolved) {
+    int rope = 0;
+    if (!p.rope.empty()) {
+        const auto it = std::find(objectIds.begin(), objectIds.end(), p.rope);
+        if (it == objectIds.end()) {
+            return "the pulled point's rope '" + p.rope + "' is not one of the ropes tightened";
+        }
+        rope = int(it - objectIds.begin());
+    } else if (ropes.size() > 1) {
+        return "name the rope of each pulled point (ID:first, ID:last, ID:SPHERE) when several ropes "
+               "are pulled";
+    }
+    const int n = int(ropes[rope].points.size());
+    int point = -1;
+    if (p.point == "first") {
+        point = 0;
+    } else if (p.point == "last") {
+        point = n - 1;
+    } else {
+        const auto [end, ec] = std::from_chars(p.point.data(), p.point.data() + p.point.size(), point);
+        if (ec != std::errc() || end != p.point.data() + p.point.size() || point < 0 || point >= n) {
+            return "a pulled point is first, last or a sphere from 0 to " + std::to_string(n - 1) +
+                   ", not '" + p.point + "'";
+        }
+    }
+    if (ropes[rope].closed && (p.point == "first" || p.point == "last")) {
+        return "'" + objectIds[rope] + "' is closed: it has no ends to pull";
+    }
+    resolved = {rope, point};
+    return {};
+}
+
+/// Why the tight ropes (`after`) would not stay round the fixtures of `alone`, or empty. A hitch held only by
+/// friction (a cow hitch, linking its ring 0 times) comes off when pulled without it, and identify cannot
+/// tell: a rope that lay against a fixture must still.
+std::string slideOffError(const Scene& scene, const Scene& after, const Scene& alone,
+                          const std::vector<std::size_t>& chosen, const std::vector<std::string>& objectIds) {
+    for (const SceneObject& f : alone.objects) {
+        if (!f.isFixed()) {
+            continue;
+        }
+        const auto against = [&](const SceneObject& rope) {
+            return std::any_of(rope.points().begin(), rope.points().end(), [&](const Vec3& p) {
+                return fixtureDistance(f.fixture(), p).distance < 1.5 * rope.rope().radius;
+            });
+        };
+        for (std::size_t k = 0; k < chosen.size(); ++k) {
+            if (against(scene.objects[chosen[k]]) && !against(after.objects[chosen[k]])) {
+                return "'" + objectIds[k] + "' would slide off '" + f.id +
+                       "' (a hitch that only friction holds): pull it by its standing part alone, or not";
+            }
+        }
+    }
+    return {};
+}
+
 } // namespace
 
 std::vector<std::size_t> ropesToTighten(const Scene& scene, const std::vector<std::string>& objectIds,
@@ -82,39 +141,12 @@ TightenKnotResult tightenRope(const Scene& scene, const std::vector<std::string>
     // The points pulled and held, by rope and sphere.
     physics::TightenOptions tighten = options.tighten;
     for (const PullPoint& p : options.pull) {
-        int rope = 0;
-        if (!p.rope.empty()) {
-            const auto it = std::find(result.objectIds.begin(), result.objectIds.end(), p.rope);
-            if (it == result.objectIds.end()) {
-                result.error = "the pulled point's rope '" + p.rope + "' is not one of the ropes tightened";
-                return result;
-            }
-            rope = int(it - result.objectIds.begin());
-        } else if (ropes.size() > 1) {
-            result.error =
-                "name the rope of each pulled point (ID:first, ID:last, ID:SPHERE) when several ropes "
-                "are pulled";
+        physics::RopePoint pulled;
+        result.error = resolvePullPoint(p, result.objectIds, ropes, pulled);
+        if (!result.error.empty()) {
             return result;
         }
-        const int n = int(ropes[rope].points.size());
-        int point = -1;
-        if (p.point == "first") {
-            point = 0;
-        } else if (p.point == "last") {
-            point = n - 1;
-        } else {
-            const auto [end, ec] = std::from_chars(p.point.data(), p.point.data() + p.point.size(), point);
-            if (ec != std::errc() || end != p.point.data() + p.point.size() || point < 0 || point >= n) {
-                result.error = "a pulled point is first, last or a sphere from 0 to " +
-                               std::to_string(n - 1) + ", not '" + p.point + "'";
-                return result;
-            }
-        }
-        if (ropes[rope].closed && (p.point == "first" || p.point == "last")) {
-            result.error = "'" + result.objectIds[rope] + "' is closed: it has no ends to pull";
-            return result;
-        }
-        tighten.pull.push_back({rope, point});
+        tighten.pull.push_back(pulled);
     }
     for (std::size_t k = 0; k < chosen.size(); ++k) {
         for (const int pin : scene.objects[chosen[k]].pinned) {
@@ -149,25 +181,9 @@ TightenKnotResult tightenRope(const Scene& scene, const std::vector<std::string>
     }
     tight.ropes.clear();
     result.details = std::move(tight);
-    // A hitch held only by friction (a cow hitch, linking its ring 0 times) comes off when pulled without
-    // it, and identify cannot tell: a rope that lay against a fixture must still.
-    for (const SceneObject& f : alone.objects) {
-        if (!f.isFixed()) {
-            continue;
-        }
-        const auto against = [&](const SceneObject& rope) {
-            return std::any_of(rope.points().begin(), rope.points().end(), [&](const Vec3& p) {
-                return fixtureDistance(f.fixture(), p).distance < 1.5 * rope.rope().radius;
-            });
-        };
-        for (std::size_t k = 0; k < chosen.size(); ++k) {
-            if (against(scene.objects[chosen[k]]) && !against(after.objects[chosen[k]])) {
-                result.error =
-                    "'" + result.objectIds[k] + "' would slide off '" + f.id +
-                    "' (a hitch that only friction holds): pull it by its standing part alone, or not";
-                return result;
-            }
-        }
+    result.error = slideOffError(scene, after, alone, chosen, result.objectIds);
+    if (!result.error.empty()) {
+        return result;
     }
     if (knotOf(shown, nullptr) != before) {
         result.error =
