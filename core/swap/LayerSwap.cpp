@@ -501,6 +501,123 @@ void applyLayerDepths(Scene& scene, const layers::ApparentLayers& apparent, cons
     }
 }
 
+namespace {
+
+/// The search's options for a swap: its time limit, cut to what is left before the swap's deadline, and its
+/// cancel flag.
+SearchOptions searchOptionsFor(const SwapOptions& options) {
+    SearchOptions searchOptions;
+    searchOptions.timeLimitSeconds = options.timeLimitSeconds;
+    if (options.deadline != Clock::time_point::max()) {
+        searchOptions.timeLimitSeconds =
+            std::min(searchOptions.timeLimitSeconds,
+                     std::max(1e-9, std::chrono::duration<double>(options.deadline - Clock::now()).count()));
+    }
+    searchOptions.cancel = options.cancel;
+    return searchOptions;
+}
+
+/// Section 4.1.2: the best valid orders (or the alternative asked for) by the solver asked for; with
+/// `countCombinations`, the number of valid combinations goes in `result`.
+SearchResult searchOrders(const LayerProblem& problem, const SwapOptions& options,
+                          const SearchOptions& searchOptions, SwapResult& result) {
+    SearchResult found;
+    if (options.solver == Solver::Exact) {
+        found = solveExact(problem, options.alternative, searchOptions);
+    } else {
+        bool timedOut = false;
+        const std::vector<SearchResult> all = enumerateExhaustive(problem, searchOptions, &timedOut);
+        if (timedOut) {
+            found.status = SearchStatus::TimedOut;
+        } else if (!all.empty()) {
+            found = all[std::size_t(std::max(0, options.alternative)) % all.size()];
+        }
+        if (options.countCombinations && !timedOut) {
+            result.validCombinations = std::int64_t(all.size());
+        }
+    }
+    if (options.countCombinations && options.solver == Solver::Exact) {
+        SearchOptions countOptions = searchOptions;
+        countOptions.timeLimitSeconds =
+            std::min(searchOptions.timeLimitSeconds, options.countTimeLimitSeconds);
+        result.validCombinations = countValidCombinations(problem, countOptions);
+    }
+    return found;
+}
+
+/// Why the search gave no orders to swap to, in words for the user; empty when it found some.
+std::string searchFailure(const SearchResult& found, const LayerProblem& problem, const SwapOptions& options,
+                          const SearchOptions& searchOptions) {
+    if (found.status == SearchStatus::TimedOut && options.cancel != nullptr && options.cancel->load()) {
+        return "the swap was cancelled; nothing changed";
+    }
+    if (found.status == SearchStatus::TimedOut) {
+        return "the search took longer than " + std::to_string(searchOptions.timeLimitSeconds) +
+               " s and was stopped; nothing changed (deactivate objects to make it smaller)";
+    }
+    if (found.status != SearchStatus::Found) {
+        std::string message = "no valid layer order brings the second layer above the top one here";
+        // Say why when it is the folds: with them free to come round each other there would be one.
+        LayerProblem free = problem;
+        free.foldsKeepHowTheyLie = false;
+        if (solveExact(free, 0, searchOptions).status == SearchStatus::Found) {
+            message += ": it would bring one fold round another at the same line (or turn a nested "
+                       "fold inside out), which passes cloth through cloth";
+        }
+        return message;
+    }
+    return {};
+}
+
+/// Section 4.1.3: a copy of the scene with the layers of the problem at the depths of the new orders.
+Scene withLayerDepths(const Scene& scene, const layers::ApparentLayers& apparent, const LayerProblem& problem,
+                      const LayerOrders& orders) {
+    Scene changed = scene.clone();
+    // The depths are solved over the searched regions and the regions of one cloth layer joined to them
+    // (directly or through others of one layer): those have no order to keep, and held where they were they
+    // would hold a cloth at its old depths round the regions whose order changed (a spiral turned over
+    // stayed between its old depths, its laps a third of a thickness apart and crossing).
+    LayerProblem depthProblem = problem;
+    LayerOrders depthOrders = orders;
+    for (const int follower : clothFollowers(scene, apparent, problem)) {
+        depthProblem.regions.push_back({follower, apparent.regions()[std::size_t(follower)].area, 1});
+        depthOrders.push_back({0});
+    }
+    const auto depths = solveLayerDepths(scene, apparent, depthProblem, depthOrders);
+    applyLayerDepths(changed, apparent, depthProblem, depths);
+    return changed;
+}
+
+/// Why the changed scene is refused, in words for the user; empty when it is not. The request must hold at
+/// the point with no layers interpenetrating, and a settled result must be physically whole.
+std::string resultFailure(const Scene& changed, const Scene& scene, const Vec2& at,
+                          const layers::ApparentLayers& apparent, int region, const LayerProblem& problem,
+                          const SwapOptions& options) {
+    const auto& clicked = apparent.regions()[region];
+    std::set<int> searched;
+    for (const auto& r : problem.regions) {
+        searched.insert(r.source);
+    }
+    const std::string problemFound = checkResult(changed, at, clicked.layers[0], clicked.layers[1],
+                                                 options.layerOptions, apparent, searched);
+    if (!problemFound.empty()) {
+        return "the swap failed and nothing changed: " + problemFound;
+    }
+    if (options.settle) {
+        // The whole scene as a person sees it: a result that is not physically whole (a kink, strands or
+        // cloth passing through each other, a stretched rope or cloth) is refused, unless the scene was not
+        // whole before either.
+        if (const auto problems = check::problemsIntroduced(changed, scene, options.wording);
+            !problems.empty()) {
+            return "the swap failed and nothing changed: the result would not be physically whole (" +
+                   problems.front() + ")";
+        }
+    }
+    return {};
+}
+
+} // namespace
+
 SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
     SwapResult result;
     if (!std::isfinite(at.x()) || !std::isfinite(at.y())) {
@@ -523,54 +640,11 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
     }
 
     start = Clock::now();
-    SearchOptions searchOptions;
-    searchOptions.timeLimitSeconds = options.timeLimitSeconds;
-    if (options.deadline != Clock::time_point::max()) {
-        searchOptions.timeLimitSeconds =
-            std::min(searchOptions.timeLimitSeconds,
-                     std::max(1e-9, std::chrono::duration<double>(options.deadline - Clock::now()).count()));
-    }
-    searchOptions.cancel = options.cancel;
-    SearchResult found;
-    if (options.solver == Solver::Exact) {
-        found = solveExact(problem, options.alternative, searchOptions);
-    } else {
-        bool timedOut = false;
-        const std::vector<SearchResult> all = enumerateExhaustive(problem, searchOptions, &timedOut);
-        if (timedOut) {
-            found.status = SearchStatus::TimedOut;
-        } else if (!all.empty()) {
-            found = all[std::size_t(std::max(0, options.alternative)) % all.size()];
-        }
-        if (options.countCombinations && !timedOut) {
-            result.validCombinations = std::int64_t(all.size());
-        }
-    }
-    if (options.countCombinations && options.solver == Solver::Exact) {
-        SearchOptions countOptions = searchOptions;
-        countOptions.timeLimitSeconds =
-            std::min(searchOptions.timeLimitSeconds, options.countTimeLimitSeconds);
-        result.validCombinations = countValidCombinations(problem, countOptions);
-    }
+    const SearchOptions searchOptions = searchOptionsFor(options);
+    const SearchResult found = searchOrders(problem, options, searchOptions, result);
     result.timing.searchMs = msSince(start);
-    if (found.status == SearchStatus::TimedOut && options.cancel != nullptr && options.cancel->load()) {
-        result.message = "the swap was cancelled; nothing changed";
-        return result;
-    }
-    if (found.status == SearchStatus::TimedOut) {
-        result.message = "the search took longer than " + std::to_string(searchOptions.timeLimitSeconds) +
-                         " s and was stopped; nothing changed (deactivate objects to make it smaller)";
-        return result;
-    }
-    if (found.status != SearchStatus::Found) {
-        result.message = "no valid layer order brings the second layer above the top one here";
-        // Say why when it is the folds: with them free to come round each other there would be one.
-        LayerProblem free = problem;
-        free.foldsKeepHowTheyLie = false;
-        if (solveExact(free, 0, searchOptions).status == SearchStatus::Found) {
-            result.message += ": it would bring one fold round another at the same line (or turn a nested "
-                              "fold inside out), which passes cloth through cloth";
-        }
+    result.message = searchFailure(found, problem, options, searchOptions);
+    if (!result.message.empty()) {
         return result;
     }
     result.score = found.score;
@@ -578,19 +652,7 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
     result.orders = found.orders;
 
     start = Clock::now();
-    Scene changed = scene.clone();
-    // The depths are solved over the searched regions and the regions of one cloth layer joined to them
-    // (directly or through others of one layer): those have no order to keep, and held where they were they
-    // would hold a cloth at its old depths round the regions whose order changed (a spiral turned over
-    // stayed between its old depths, its laps a third of a thickness apart and crossing).
-    LayerProblem depthProblem = problem;
-    LayerOrders depthOrders = found.orders;
-    for (const int follower : clothFollowers(scene, apparent, problem)) {
-        depthProblem.regions.push_back({follower, apparent.regions()[std::size_t(follower)].area, 1});
-        depthOrders.push_back({0});
-    }
-    const auto depths = solveLayerDepths(scene, apparent, depthProblem, depthOrders);
-    applyLayerDepths(changed, apparent, depthProblem, depths);
+    Scene changed = withLayerDepths(scene, apparent, problem, found.orders);
     result.timing.depthMs = msSince(start);
 
     if (options.settle) {
@@ -609,28 +671,9 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
             return result;
         }
     }
-    const auto& clicked = apparent.regions()[region];
-    std::set<int> searched;
-    for (const auto& r : problem.regions) {
-        searched.insert(r.source);
-    }
-    const std::string problemFound = checkResult(changed, at, clicked.layers[0], clicked.layers[1],
-                                                 options.layerOptions, apparent, searched);
-    if (!problemFound.empty()) {
-        result.message = "the swap failed and nothing changed: " + problemFound;
+    result.message = resultFailure(changed, scene, at, apparent, region, problem, options);
+    if (!result.message.empty()) {
         return result;
-    }
-    if (options.settle) {
-        // The whole scene as a person sees it: a result that is not physically whole (a kink, strands or
-        // cloth passing through each other, a stretched rope or cloth) is refused, unless the scene was not
-        // whole before either.
-        if (const auto problems = check::problemsIntroduced(changed, scene, options.wording);
-            !problems.empty()) {
-            result.message =
-                "the swap failed and nothing changed: the result would not be physically whole (" +
-                problems.front() + ")";
-            return result;
-        }
     }
     scene = std::move(changed);
     result.ok = true;
