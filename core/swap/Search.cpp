@@ -131,7 +131,30 @@ struct ExactSearch::Impl {
         parity[rx] = want;
     }
 
+    /// DESIGN.md "The search": the pair variables and their classes, the constraints that remain between
+    /// the classes, and the root of the search tree.
     void setUp() {
+        numberPairs();
+        // Equalities: type I across boundaries, taco-tortilla at fold lines.
+        uniteContinuing();
+        for (const auto& line : problem.foldLines) {
+            uniteTacoTortilla(line);
+            if (problem.foldsKeepHowTheyLie) {
+                keepFoldsAsTheyLie(line);
+            }
+        }
+        numberClasses();
+        addTransitivity();
+        addTacoTaco();
+        indexConstraints();
+        if (infeasible || requested < 0) {
+            return;
+        }
+        pushRoot();
+    }
+
+    /// One variable per pair of layers of each region ("a above b"), each its own class to begin with.
+    void numberPairs() {
         base.resize(problem.regions.size());
         for (std::size_t r = 0; r < problem.regions.size(); ++r) {
             base[r] = pairs;
@@ -141,7 +164,10 @@ struct ExactSearch::Impl {
         parent.resize(pairs);
         std::iota(parent.begin(), parent.end(), 0);
         parity.assign(pairs, 0);
-        // Equalities: type I across boundaries, taco-tortilla at fold lines.
+    }
+
+    /// Type I: two layers that continue together across a boundary keep their order on both sides.
+    void uniteContinuing() {
         for (const auto& b : problem.boundaries) {
             for (std::size_t i = 0; i < b.continuing.size(); ++i) {
                 for (std::size_t j = i + 1; j < b.continuing.size(); ++j) {
@@ -153,38 +179,44 @@ struct ExactSearch::Impl {
                 }
             }
         }
-        for (const auto& line : problem.foldLines) {
-            for (const auto& [f1, f2] : line.folds) {
-                for (int c : line.continuing) {
-                    if (c != f1 && c != f2) {
-                        unite(literal(line.region, f1, c), literal(line.region, f2, c));
-                    }
-                }
-            }
-            // Folds at one line keep how they lie: a depth change cannot bring one crease round another at
-            // the same place. Nested folds keep their nesting (each layer of the inner fold stays between the
-            // two of the outer one: the outer two lie on opposite sides of it); disjoint ones stay apart
-            // (the four pairs of their layers all one way).
-            for (const auto& outer : line.folds) {
-                for (const auto& inner : line.folds) {
-                    if (!problem.foldsKeepHowTheyLie) {
-                        break;
-                    }
-                    if (foldNestedIn(inner, outer)) {
-                        for (const int c : {inner.first, inner.second}) {
-                            auto opposite = literal(line.region, outer.second, c);
-                            opposite.second ^= 1;
-                            unite(literal(line.region, outer.first, c), opposite);
-                        }
-                    } else if (outer < inner && foldsDisjoint(outer, inner)) {
-                        const auto one = literal(line.region, outer.first, inner.first);
-                        unite(one, literal(line.region, outer.first, inner.second));
-                        unite(one, literal(line.region, outer.second, inner.first));
-                        unite(one, literal(line.region, outer.second, inner.second));
-                    }
+    }
+
+    /// Taco-tortilla: no layer that continues across a fold line lies between the two layers of a fold there.
+    void uniteTacoTortilla(const LayerProblem::FoldLine& line) {
+        for (const auto& [f1, f2] : line.folds) {
+            for (int c : line.continuing) {
+                if (c != f1 && c != f2) {
+                    unite(literal(line.region, f1, c), literal(line.region, f2, c));
                 }
             }
         }
+    }
+
+    /// Folds at one line keep how they lie: a depth change cannot bring one crease round another at the same
+    /// place. Nested folds keep their nesting (each layer of the inner fold stays between the two of the
+    /// outer one: the outer two lie on opposite sides of it); disjoint ones stay apart (the four pairs of
+    /// their layers all one way).
+    void keepFoldsAsTheyLie(const LayerProblem::FoldLine& line) {
+        for (const auto& outer : line.folds) {
+            for (const auto& inner : line.folds) {
+                if (foldNestedIn(inner, outer)) {
+                    for (const int c : {inner.first, inner.second}) {
+                        auto opposite = literal(line.region, outer.second, c);
+                        opposite.second ^= 1;
+                        unite(literal(line.region, outer.first, c), opposite);
+                    }
+                } else if (outer < inner && foldsDisjoint(outer, inner)) {
+                    const auto one = literal(line.region, outer.first, inner.first);
+                    unite(one, literal(line.region, outer.first, inner.second));
+                    unite(one, literal(line.region, outer.second, inner.first));
+                    unite(one, literal(line.region, outer.second, inner.second));
+                }
+            }
+        }
+    }
+
+    /// The classes of the united variables, their weights (the area they cover) and the requested class.
+    void numberClasses() {
         classOf.assign(pairs, -1);
         std::vector<int> classOfRoot(pairs, -1);
         for (int v = 0; v < pairs; ++v) {
@@ -205,7 +237,10 @@ struct ExactSearch::Impl {
             requested =
                 classOf[base[problem.clicked] + pairIndex(problem.regions[problem.clicked].layers, 0, 1)];
         }
-        // Transitivity within each region.
+    }
+
+    /// Transitivity within each region: one constraint per triple of layers whose classes could break it.
+    void addTransitivity() {
         for (std::size_t r = 0; r < problem.regions.size(); ++r) {
             const int n = problem.regions[r].layers;
             for (int i = 0; i < n; ++i) {
@@ -228,7 +263,10 @@ struct ExactSearch::Impl {
                 }
             }
         }
-        // Taco-taco: two folds at one line nest or are disjoint.
+    }
+
+    /// Taco-taco: two folds at one line nest or are disjoint (the xor of the classes of their pairs is 0).
+    void addTacoTaco() {
         for (const auto& line : problem.foldLines) {
             for (std::size_t i = 0; i < line.folds.size(); ++i) {
                 for (std::size_t j = i + 1; j < line.folds.size(); ++j) {
@@ -264,6 +302,10 @@ struct ExactSearch::Impl {
                 }
             }
         }
+    }
+
+    /// The constraints without repeats, the constraints of each class, and the search's marks.
+    void indexConstraints() {
         std::sort(constraints.begin(), constraints.end(), [](const Constraint& p, const Constraint& q) {
             return std::tie(p.triple, p.n, p.v[0], p.v[1], p.v[2], p.v[3]) <
                    std::tie(q.triple, q.n, q.v[0], q.v[1], q.v[2], q.v[3]);
@@ -286,10 +328,10 @@ struct ExactSearch::Impl {
         stamp.assign(classes, -1);
         value.assign(classes, 0);
         constraintStamp.assign(constraints.size(), -1);
+    }
 
-        if (infeasible || requested < 0) {
-            return;
-        }
+    /// The root of the search: the requested class flipped, and what that forces.
+    void pushRoot() {
         auto root = std::make_shared<Node>();
         current = 0;
         ++current;
@@ -581,43 +623,38 @@ std::int64_t countValidCombinations(const LayerProblem& problem, const SearchOpt
 // ---------------------------------------------------------------------------------------------------------
 // The reference: section 4.1.2 as the paper does it.
 
-std::vector<SearchResult> enumerateExhaustive(const LayerProblem& problem, const SearchOptions& options,
-                                              bool* timedOut) {
-    const Deadline deadline(options);
-    if (timedOut) {
-        *timedOut = false;
-    }
-    const int R = int(problem.regions.size());
-    std::vector<SearchResult> out;
-    if (R == 0) {
-        return out;
-    }
-    // All permutations of each region, without type II violations; in the clicked region, only those that
-    // meet the request. Sorted by the number of swaps.
-    std::vector<std::vector<std::vector<int>>> perms(R);
-    for (int r = 0; r < R; ++r) {
-        std::vector<int> order(problem.regions[r].layers);
-        std::iota(order.begin(), order.end(), 0);
-        std::vector<std::pair<int, std::vector<int>>> valid;
-        do {
-            if (r == problem.clicked) {
-                const auto p0 = std::find(order.begin(), order.end(), 0);
-                const auto p1 = std::find(order.begin(), order.end(), 1);
-                if (p1 > p0) {
-                    continue;
-                }
+namespace {
+
+/// The permutations of region r without type II violations, by the number of pairs they reverse; in the
+/// clicked region, only those that meet the request.
+std::vector<std::vector<int>> validPermutations(const LayerProblem& problem, int r) {
+    std::vector<int> order(problem.regions[r].layers);
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<std::pair<int, std::vector<int>>> valid;
+    do {
+        if (r == problem.clicked) {
+            const auto p0 = std::find(order.begin(), order.end(), 0);
+            const auto p1 = std::find(order.begin(), order.end(), 1);
+            if (p1 > p0) {
+                continue;
             }
-            if (regionOrderValid(problem, r, order)) {
-                valid.push_back({flippedPairs(problem, {order}), order});
-            }
-        } while (std::next_permutation(order.begin(), order.end()));
-        std::stable_sort(valid.begin(), valid.end(),
-                         [](const auto& a, const auto& b) { return a.first < b.first; });
-        for (auto& v : valid) {
-            perms[r].push_back(std::move(v.second));
         }
+        if (regionOrderValid(problem, r, order)) {
+            valid.push_back({flippedPairs(problem, {order}), order});
+        }
+    } while (std::next_permutation(order.begin(), order.end()));
+    std::stable_sort(valid.begin(), valid.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<std::vector<int>> perms;
+    for (auto& v : valid) {
+        perms.push_back(std::move(v.second));
     }
-    // Visit the regions breadth-first from the clicked one.
+    return perms;
+}
+
+/// The regions breadth-first from the clicked one (then from each region not yet reached, in order).
+std::vector<int> breadthFirstFromClicked(const LayerProblem& problem) {
+    const int R = int(problem.regions.size());
     std::vector<std::vector<int>> adjacent(R);
     for (const auto& b : problem.boundaries) {
         adjacent[b.a].push_back(b.b);
@@ -642,6 +679,50 @@ std::vector<SearchResult> enumerateExhaustive(const LayerProblem& problem, const
             }
         }
     }
+    return visit;
+}
+
+/// Type I at one boundary: the layers that continue across it are in the same order in `orderA` (of its
+/// region a) and in `orderB` (of region b).
+bool orderKeptAcross(const LayerProblem::Boundary& b, const std::vector<int>& orderA,
+                     const std::vector<int>& orderB) {
+    std::vector<int> posA(orderA.size()), posB(orderB.size());
+    for (std::size_t i = 0; i < orderA.size(); ++i) {
+        posA[orderA[i]] = int(i);
+    }
+    for (std::size_t i = 0; i < orderB.size(); ++i) {
+        posB[orderB[i]] = int(i);
+    }
+    for (std::size_t i = 0; i < b.continuing.size(); ++i) {
+        for (std::size_t j = i + 1; j < b.continuing.size(); ++j) {
+            const auto [ia, ib] = b.continuing[i];
+            const auto [ja, jb] = b.continuing[j];
+            if (ia != ja && ib != jb && (posA[ia] < posA[ja]) != (posB[ib] < posB[jb])) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+std::vector<SearchResult> enumerateExhaustive(const LayerProblem& problem, const SearchOptions& options,
+                                              bool* timedOut) {
+    const Deadline deadline(options);
+    if (timedOut) {
+        *timedOut = false;
+    }
+    const int R = int(problem.regions.size());
+    std::vector<SearchResult> out;
+    if (R == 0) {
+        return out;
+    }
+    std::vector<std::vector<std::vector<int>>> perms(R);
+    for (int r = 0; r < R; ++r) {
+        perms[r] = validPermutations(problem, r);
+    }
+    const std::vector<int> visit = breadthFirstFromClicked(problem);
     std::vector<int> rank(R);
     for (int k = 0; k < R; ++k) {
         rank[visit[k]] = k;
@@ -666,30 +747,12 @@ std::vector<SearchResult> enumerateExhaustive(const LayerProblem& problem, const
                     }
                     return {};
                 }
-                bool ok = true;
-                for (const auto* b : checks) {
-                    const auto& orderA = b->a == r ? perms[r][p] : perms[b->a][combo[rank[b->a]]];
-                    const auto& orderB = b->b == r ? perms[r][p] : perms[b->b][combo[rank[b->b]]];
-                    std::vector<int> posA(orderA.size()), posB(orderB.size());
-                    for (std::size_t i = 0; i < orderA.size(); ++i) {
-                        posA[orderA[i]] = int(i);
-                    }
-                    for (std::size_t i = 0; i < orderB.size(); ++i) {
-                        posB[orderB[i]] = int(i);
-                    }
-                    for (std::size_t i = 0; i < b->continuing.size() && ok; ++i) {
-                        for (std::size_t j = i + 1; j < b->continuing.size() && ok; ++j) {
-                            const auto [ia, ib] = b->continuing[i];
-                            const auto [ja, jb] = b->continuing[j];
-                            if (ia != ja && ib != jb && (posA[ia] < posA[ja]) != (posB[ib] < posB[jb])) {
-                                ok = false;
-                            }
-                        }
-                    }
-                    if (!ok) {
-                        break;
-                    }
-                }
+                const bool ok =
+                    std::all_of(checks.begin(), checks.end(), [&](const LayerProblem::Boundary* b) {
+                        const auto& orderA = b->a == r ? perms[r][p] : perms[b->a][combo[rank[b->a]]];
+                        const auto& orderB = b->b == r ? perms[r][p] : perms[b->b][combo[rank[b->b]]];
+                        return orderKeptAcross(*b, orderA, orderB);
+                    });
                 if (ok) {
                     std::vector<int> next = combo;
                     next.push_back(p);
