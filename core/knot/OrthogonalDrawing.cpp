@@ -408,16 +408,10 @@ bool compactOnce(std::vector<Vec2>& points, const std::vector<std::array<int, 2>
     return changed;
 }
 
-/// The drawing round one outer face.
-std::optional<OrthogonalDrawing> drawRound(const PlaneRotation& g, const std::vector<int>& slot,
-                                           const std::vector<std::vector<int>>& faces, int outer,
-                                           int& bendCount) {
-    const auto turns = bendsOf(g, faces, outer);
-    if (!turns) {
-        return std::nullopt;
-    }
-    // The direction every dart leaves its vertex in: the vertex's darts counterclockwise a right angle apart,
-    // and an edge arriving as its turns take it.
+/// The direction every dart leaves its vertex in: the vertex's darts counterclockwise a right angle apart,
+/// and an edge arriving as its turns take it. None when the turns round a vertex do not agree.
+std::optional<std::vector<int>> dartDirections(const PlaneRotation& g, const std::vector<int>& slot,
+                                               const std::vector<std::vector<int>>& turns) {
     std::vector<int> leaves(2 * g.edges.size(), -1), base(std::size_t(g.vertices), -1);
     std::vector<int> stack = {0};
     base[0] = 0;
@@ -429,7 +423,7 @@ std::optional<OrthogonalDrawing> drawRound(const PlaneRotation& g, const std::ve
             const int d = r[s];
             leaves[std::size_t(d)] = turned(base[std::size_t(v)], int(s));
             int arrives = leaves[std::size_t(d)];
-            for (const int t : (*turns)[std::size_t(d / 2)]) {
+            for (const int t : turns[std::size_t(d / 2)]) {
                 arrives += d % 2 == 0 ? t : -t;
             }
             const int w = headOf(g, d), wBase = turned(arrives + 2, -slot[std::size_t(d ^ 1)]);
@@ -441,36 +435,57 @@ std::optional<OrthogonalDrawing> drawRound(const PlaneRotation& g, const std::ve
             }
         }
     }
-    // The grid graph: the vertices, a vertex at every bend, the segments between them.
+    return leaves;
+}
+
+/// The grid graph of an orthogonal representation: the graph's vertices, a vertex at every bend, the
+/// segments between them.
+struct BentGrid {
     GridGraph grid;
+    /// Per edge, the grid vertices of its bends from its tail.
+    std::vector<std::vector<int>> bendVertices;
+    /// Per edge, the half-edges of its first and its last segment, from its tail.
+    std::vector<int> firstHalf, lastHalf;
+    int bends = 0;
+};
+
+/// The grid graph of the edges' turns, leaving their vertices in the directions `leaves`; none when two
+/// segments would leave a vertex the same way or an edge would not arrive as its head expects.
+std::optional<BentGrid> bentGrid(const PlaneRotation& g, const std::vector<std::vector<int>>& turns,
+                                 const std::vector<int>& leaves) {
+    BentGrid bent;
+    GridGraph& grid = bent.grid;
     for (int v = 0; v < g.vertices; ++v) {
         grid.addVertex();
     }
-    std::vector<std::vector<int>> bendVertices(g.edges.size());
-    std::vector<int> firstHalf(g.edges.size()), lastHalf(g.edges.size());
-    bendCount = 0;
+    bent.bendVertices.resize(g.edges.size());
+    bent.firstHalf.resize(g.edges.size());
+    bent.lastHalf.resize(g.edges.size());
     for (std::size_t e = 0; e < g.edges.size(); ++e) {
         int at = g.edges[e][0], heading = leaves[2 * e];
-        firstHalf[e] = grid.halfCount();
-        for (const int t : (*turns)[e]) {
+        bent.firstHalf[e] = grid.halfCount();
+        for (const int t : turns[e]) {
             const int b = grid.addVertex();
             if (!grid.addSegment(at, b, heading)) {
                 return std::nullopt;
             }
-            bendVertices[e].push_back(b);
+            bent.bendVertices[e].push_back(b);
             heading = turned(heading, t);
             at = b;
-            ++bendCount;
+            ++bent.bends;
         }
-        lastHalf[e] = grid.halfCount();
+        bent.lastHalf[e] = grid.halfCount();
         if (heading != turned(leaves[2 * e + 1], 2) || !grid.addSegment(at, g.edges[e][1], heading)) {
             return std::nullopt;
         }
     }
-    // The outer face joined to a box round the drawing: from one of its reflex corners (it has four more
-    // right turns than left), straight on to the box.
-    const int d0 = faces[std::size_t(outer)].front();
-    const int start = d0 % 2 == 0 ? firstHalf[std::size_t(d0 / 2)] : lastHalf[std::size_t(d0 / 2)] ^ 1;
+    return bent;
+}
+
+/// Joins the outer face (the face left of half-edge `start`) to a box round the drawing: from one of its
+/// reflex corners (it has four more right turns than left), straight on to the box. Returns the outside's
+/// half-edge (the box's first side walked clockwise, from its corner back to the joint), or -1.
+int joinToBox(GridGraph& grid, int start) {
     int reflex = -1;
     for (const int h : grid.face(start)) {
         if (grid.turn(h) == -1) {
@@ -479,7 +494,7 @@ std::optional<OrthogonalDrawing> drawRound(const PlaneRotation& g, const std::ve
         }
     }
     if (reflex == -1) {
-        return std::nullopt;
+        return -1;
     }
     const int heading = grid.direction(reflex), corner = grid.to(reflex);
     const int w = grid.addVertex();
@@ -487,55 +502,58 @@ std::optional<OrthogonalDrawing> drawRound(const PlaneRotation& g, const std::ve
     for (int& c : box) {
         c = grid.addVertex();
     }
-    const int outside =
-        grid.halfCount() + 3; // the box's first side walked clockwise, from its corner back to w
+    const int outside = grid.halfCount() + 3;
     if (!grid.addSegment(corner, w, heading) || !grid.addSegment(w, box[0], turned(heading, 1)) ||
         !grid.addSegment(box[0], box[1], turned(heading, 2)) ||
         !grid.addSegment(box[1], box[2], turned(heading, 3)) || !grid.addSegment(box[2], box[3], heading) ||
         !grid.addSegment(box[3], w, turned(heading, 1))) {
-        return std::nullopt;
+        return -1;
     }
-    if (!cutIntoRectangles(grid, outside)) {
-        return std::nullopt;
-    }
-    const auto x = compact(grid, 0), y = compact(grid, 1);
-    if (!x || !y) {
-        return std::nullopt;
-    }
-    // The drawing's own points (its vertices, then its bends) and segments, the cuts and the box left out,
-    // compacted along each axis in turn until neither moves.
+    return outside;
+}
+
+/// A drawing's own points (its vertices, then its bends), the segments between them, and each edge as the
+/// chain of its points from its tail to its head.
+struct GridPoints {
     std::vector<Vec2> points;
-    for (int v = 0; v < g.vertices; ++v) {
-        points.emplace_back((*x)[std::size_t(v)], (*y)[std::size_t(v)]);
-    }
     std::vector<std::array<int, 2>> segments;
-    std::vector<std::vector<int>> chain(g.edges.size());
+    std::vector<std::vector<int>> chain;
+};
+
+/// The drawing's own points at the grid coordinates x and y, the cuts and the box left out.
+GridPoints ownPoints(const PlaneRotation& g, const std::vector<std::vector<int>>& bendVertices,
+                     const std::vector<double>& x, const std::vector<double>& y) {
+    GridPoints own;
+    for (int v = 0; v < g.vertices; ++v) {
+        own.points.emplace_back(x[std::size_t(v)], y[std::size_t(v)]);
+    }
+    own.chain.resize(g.edges.size());
     for (std::size_t e = 0; e < g.edges.size(); ++e) {
-        chain[e].push_back(g.edges[e][0]);
+        std::vector<int>& chain = own.chain[e];
+        chain.push_back(g.edges[e][0]);
         for (const int b : bendVertices[e]) {
-            chain[e].push_back(int(points.size()));
-            points.emplace_back((*x)[std::size_t(b)], (*y)[std::size_t(b)]);
+            chain.push_back(int(own.points.size()));
+            own.points.emplace_back(x[std::size_t(b)], y[std::size_t(b)]);
         }
-        chain[e].push_back(g.edges[e][1]);
-        for (std::size_t i = 0; i + 1 < chain[e].size(); ++i) {
-            segments.push_back({chain[e][i], chain[e][i + 1]});
-        }
-    }
-    for (int pass = 0; pass < 20; ++pass) {
-        const bool movedX = compactOnce(points, segments, 0), movedY = compactOnce(points, segments, 1);
-        if (!movedX && !movedY) {
-            break;
+        chain.push_back(g.edges[e][1]);
+        for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+            own.segments.push_back({chain[i], chain[i + 1]});
         }
     }
+    return own;
+}
+
+/// The drawing of the points (the first `vertices` of them the graph's), moved to start at 0 on each axis.
+OrthogonalDrawing drawingOf(int vertices, const GridPoints& own) {
     OrthogonalDrawing drawing;
     Vec2 low = Vec2::Constant(INFINITY), high = Vec2::Constant(-INFINITY);
-    for (int v = 0; v < g.vertices; ++v) {
-        drawing.vertex.push_back(points[std::size_t(v)]);
+    for (int v = 0; v < vertices; ++v) {
+        drawing.vertex.push_back(own.points[std::size_t(v)]);
     }
-    for (std::size_t e = 0; e < g.edges.size(); ++e) {
+    for (const std::vector<int>& chain : own.chain) {
         drawing.bends.emplace_back();
-        for (std::size_t i = 1; i + 1 < chain[e].size(); ++i) {
-            drawing.bends.back().push_back(points[std::size_t(chain[e][i])]);
+        for (std::size_t i = 1; i + 1 < chain.size(); ++i) {
+            drawing.bends.back().push_back(own.points[std::size_t(chain[i])]);
         }
     }
     for (const Vec2& p : drawing.vertex) {
@@ -559,6 +577,47 @@ std::optional<OrthogonalDrawing> drawRound(const PlaneRotation& g, const std::ve
     drawing.width = high.x() - low.x();
     drawing.height = high.y() - low.y();
     return drawing;
+}
+
+/// The drawing round one outer face.
+std::optional<OrthogonalDrawing> drawRound(const PlaneRotation& g, const std::vector<int>& slot,
+                                           const std::vector<std::vector<int>>& faces, int outer,
+                                           int& bendCount) {
+    const auto turns = bendsOf(g, faces, outer);
+    if (!turns) {
+        return std::nullopt;
+    }
+    const auto leaves = dartDirections(g, slot, *turns);
+    if (!leaves) {
+        return std::nullopt;
+    }
+    std::optional<BentGrid> bent = bentGrid(g, *turns, *leaves);
+    if (!bent) {
+        return std::nullopt;
+    }
+    bendCount = bent->bends;
+    GridGraph& grid = bent->grid;
+    const int d0 = faces[std::size_t(outer)].front();
+    const int start =
+        d0 % 2 == 0 ? bent->firstHalf[std::size_t(d0 / 2)] : bent->lastHalf[std::size_t(d0 / 2)] ^ 1;
+    const int outside = joinToBox(grid, start);
+    if (outside == -1 || !cutIntoRectangles(grid, outside)) {
+        return std::nullopt;
+    }
+    const auto x = compact(grid, 0), y = compact(grid, 1);
+    if (!x || !y) {
+        return std::nullopt;
+    }
+    // The drawing's own points compacted along each axis in turn until neither moves.
+    GridPoints own = ownPoints(g, bent->bendVertices, *x, *y);
+    for (int pass = 0; pass < 20; ++pass) {
+        const bool movedX = compactOnce(own.points, own.segments, 0),
+                   movedY = compactOnce(own.points, own.segments, 1);
+        if (!movedX && !movedY) {
+            break;
+        }
+    }
+    return drawingOf(g.vertices, own);
 }
 
 } // namespace
