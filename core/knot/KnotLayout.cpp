@@ -637,113 +637,98 @@ namespace {
 /// least, or as it is), or as the packing that shows its symmetry (drawPieceSymmetrically).
 enum class Drawer { Orthogonal, PackingMoved, Packing, Symmetric };
 
-/// The layout at `enlarge` times the smallest scale tried, of a code that layOutKnot has checked.
-KnotLayoutResult layOutAt(const KnotCode& code, const KnotLayoutOptions& options, double enlarge,
-                          Drawer drawer, double alpha = 1.0) {
-    KnotLayoutResult result;
-    const double radius = options.radius;
-    const PlaneGraph g = planeGraph(code);
-    if (std::string e = planarityError(g, code.crossingCount()); !e.empty()) {
-        result.error = e;
-        return result;
-    }
-    std::vector<std::vector<Vec3>> ropes(code.components.size());
-    double right = 0.0; // where the next piece goes, left to right
-    for (const auto& piece : piecesOf(g, code.crossingCount())) {
-        std::optional<PieceDrawing> drawing;
-        if (drawer == Drawer::Orthogonal) {
-            drawing = drawPieceOrthogonally(g, piece);
-            if (!drawing) {
-                result.error = "the diagram has no grid drawing";
-            }
-        } else if (drawer == Drawer::Symmetric) {
-            drawing = drawPieceSymmetrically(g, piece, alpha);
-            if (!drawing) {
-                result.error = "the diagram has no symmetric drawing";
-            }
-        } else {
-            drawing = drawPiece(g, piece, drawer == Drawer::PackingMoved, result.error);
-        }
+/// The drawing of one piece by the drawer asked for; none, with `error` saying why, when it has none.
+std::optional<PieceDrawing> drawPieceWith(const PlaneGraph& g, const std::vector<int>& piece, Drawer drawer,
+                                          double alpha, std::string& error) {
+    std::optional<PieceDrawing> drawing;
+    if (drawer == Drawer::Orthogonal) {
+        drawing = drawPieceOrthogonally(g, piece);
         if (!drawing) {
-            return result;
+            error = "the diagram has no grid drawing";
         }
-        const auto directions = crossingDirections(code, g, *drawing);
-        std::vector<int> components;
-        std::vector<Curve> curves;
-        for (std::size_t c = 0; c < code.components.size(); ++c) {
-            const auto& p = code.components[c];
-            if (!p.empty() && std::count(piece.begin(), piece.end(), std::abs(p[0]) - 1) > 0) {
-                components.push_back(int(c));
-                curves.push_back(curveOf(code, g, *drawing, directions, int(c)));
+    } else if (drawer == Drawer::Symmetric) {
+        drawing = drawPieceSymmetrically(g, piece, alpha);
+        if (!drawing) {
+            error = "the diagram has no symmetric drawing";
+        }
+    } else {
+        drawing = drawPiece(g, piece, drawer == Drawer::PackingMoved, error);
+    }
+    return drawing;
+}
+
+/// The length of each stretch of the curves from one passage to the next, in the drawing's units.
+std::vector<double> stretchLengths(const std::vector<Curve>& curves) {
+    std::vector<double> stretches;
+    for (const Curve& curve : curves) {
+        for (std::size_t j = 0; j < curve.passages.size(); ++j) {
+            const int from = curve.passages[j].first;
+            const int to =
+                j + 1 < curve.passages.size() ? curve.passages[j + 1].first : int(curve.points.size());
+            double length = 0.0;
+            for (int i = from; i < to; ++i) {
+                length += (curve.points[std::size_t((i + 1) % curve.points.size())] - curve.points[i]).norm();
             }
+            stretches.push_back(length);
         }
-        // The smallest scale, in steps of 4% (10% for a circle packing) from one where the typical (median)
-        // stretch between two crossings is as long as a ramp up and down, at which no two spheres
-        // interpenetrate and no bend is sharper than k·r 0.45 (a rope laid out tighter than the simulation's
-        // bend limit with room to spare is kinked by its first settle where it also bends over a crossing).
-        std::vector<double> stretches;
-        Vec2 low = Vec2::Constant(INFINITY), high = Vec2::Constant(-INFINITY);
+    }
+    return stretches;
+}
+
+/// The length of all the curves at `scale`, in radii.
+double lengthInRadii(const std::vector<Curve>& curves, double scale, double radius) {
+    double length = 0.0;
+    for (const Curve& curve : curves) {
+        for (std::size_t i = 0; i < curve.points.size(); ++i) {
+            length += scale / radius * (curve.points[(i + 1) % curve.points.size()] - curve.points[i]).norm();
+        }
+    }
+    return length;
+}
+
+/// The ropes of one piece's curves at the smallest scale that works, placed from `right` on (which moves
+/// past them); none when no scale tried keeps them apart. The scale grows in steps of 4% (10% for a circle
+/// packing) from one where the typical (median) stretch between two crossings is as long as a ramp up and
+/// down, until no two spheres interpenetrate and no bend is sharper than k·r 0.45 (a rope laid out tighter
+/// than the simulation's bend limit with room to spare is kinked by its first settle where it also bends
+/// over a crossing).
+std::optional<std::vector<std::vector<Vec3>>> ropesOfPiece(const std::vector<Curve>& curves,
+                                                           const PieceDrawing& drawing, double enlarge,
+                                                           double radius, double& right) {
+    std::vector<double> stretches = stretchLengths(curves);
+    Vec2 low = Vec2::Constant(INFINITY), high = Vec2::Constant(-INFINITY);
+    for (const Curve& curve : curves) {
+        for (const Vec2& p : curve.points) {
+            low = low.cwiseMin(p);
+            high = high.cwiseMax(p);
+        }
+    }
+    std::nth_element(stretches.begin(), stretches.begin() + stretches.size() / 2, stretches.end());
+    double scale = drawing.unit > 0
+                       ? enlarge * 5.0 * radius / drawing.unit
+                       : enlarge * 12.0 * radius / std::max(stretches[stretches.size() / 2], 1e-9);
+    std::vector<std::vector<Vec3>> pieceRopes;
+    const double growth = drawing.unit > 0 ? 1.04 : 1.1;
+    for (int attempt = 0; attempt < 60; ++attempt, scale *= growth) {
+        const Vec2 offset(right - scale * low.x() + radius, -scale * 0.5 * (low.y() + high.y()));
+        pieceRopes.clear();
+        if (!(lengthInRadii(curves, scale, radius) < 2.0 * maxLayoutSpheres)) {
+            break; // a drawing this uneven would need more spheres than any scene holds
+        }
         for (const Curve& curve : curves) {
-            for (std::size_t j = 0; j < curve.passages.size(); ++j) {
-                const int from = curve.passages[j].first;
-                const int to =
-                    j + 1 < curve.passages.size() ? curve.passages[j + 1].first : int(curve.points.size());
-                double length = 0.0;
-                for (int i = from; i < to; ++i) {
-                    length +=
-                        (curve.points[std::size_t((i + 1) % curve.points.size())] - curve.points[i]).norm();
-                }
-                stretches.push_back(length);
-            }
-            for (const Vec2& p : curve.points) {
-                low = low.cwiseMin(p);
-                high = high.cwiseMax(p);
-            }
+            pieceRopes.push_back(spheresAlong(curve, scale, offset, radius));
+            roundBends(pieceRopes.back(), radius, 0.45);
         }
-        std::nth_element(stretches.begin(), stretches.begin() + stretches.size() / 2, stretches.end());
-        double scale = drawing->unit > 0
-                           ? enlarge * 5.0 * radius / drawing->unit
-                           : enlarge * 12.0 * radius / std::max(stretches[stretches.size() / 2], 1e-9);
-        bool apart = false;
-        std::vector<std::vector<Vec3>> pieceRopes;
-        const double growth = drawing->unit > 0 ? 1.04 : 1.1;
-        for (int attempt = 0; attempt < 60 && !apart; ++attempt, scale *= growth) {
-            const Vec2 offset(right - scale * low.x() + radius, -scale * 0.5 * (low.y() + high.y()));
-            pieceRopes.clear();
-            double length = 0.0; // of all the ropes at this scale, in radii
-            for (const Curve& curve : curves) {
-                for (std::size_t i = 0; i < curve.points.size(); ++i) {
-                    length += scale / radius *
-                              (curve.points[(i + 1) % curve.points.size()] - curve.points[i]).norm();
-                }
-            }
-            if (!(length < 2.0 * maxLayoutSpheres)) {
-                break; // a drawing this uneven would need more spheres than any scene holds
-            }
-            for (const Curve& curve : curves) {
-                pieceRopes.push_back(spheresAlong(curve, scale, offset, radius));
-                roundBends(pieceRopes.back(), radius, 0.45);
-            }
-            apart = !interpenetrate(pieceRopes, radius) && sharpestBend(pieceRopes, radius) <= 0.46;
-            if (apart) {
-                right += scale * (high.x() - low.x()) + 6.0 * radius;
-            }
-        }
-        if (!apart) {
-            result.error = "the diagram could not be laid out without its ropes passing through each other";
-            return result;
-        }
-        for (std::size_t i = 0; i < components.size(); ++i) {
-            ropes[std::size_t(components[i])] = std::move(pieceRopes[i]);
+        if (!interpenetrate(pieceRopes, radius) && sharpestBend(pieceRopes, radius) <= 0.46) {
+            right += scale * (high.x() - low.x()) + 6.0 * radius;
+            return pieceRopes;
         }
     }
-    for (std::size_t c = 0; c < code.components.size(); ++c) {
-        if (code.components[c].empty()) {
-            ropes[c] = circleOfSpheres(Vec2(right + 4.0 * radius, 0.0), radius);
-            right += 10.0 * radius;
-        }
-    }
-    // Centred on the origin.
+    return std::nullopt;
+}
+
+/// The scene of closed ropes of the given spheres, centred on the origin, named after `name`.
+Scene sceneOfRopes(const std::vector<std::vector<Vec3>>& ropes, double radius, const std::string& name) {
     Vec2 low = Vec2::Constant(INFINITY), high = Vec2::Constant(-INFINITY);
     for (const auto& rope : ropes) {
         for (const Vec3& p : rope) {
@@ -753,7 +738,6 @@ KnotLayoutResult layOutAt(const KnotCode& code, const KnotLayoutOptions& options
     }
     const Vec2 centre = 0.5 * (low + high);
     Scene scene;
-    const std::string name = options.name.empty() ? "Knot" : options.name;
     for (std::size_t c = 0; c < ropes.size(); ++c) {
         SceneObject o;
         o.id = "rope-" + std::to_string(c + 1);
@@ -768,12 +752,19 @@ KnotLayoutResult layOutAt(const KnotCode& code, const KnotLayoutOptions& options
         o.shape = std::move(rope);
         scene.objects.push_back(std::move(o));
     }
+    return scene;
+}
+
+/// Check that the laid-out scene shows the code's diagram and, with `settle`, settle it and check that it
+/// is whole; false, with the error (and failure) in `result`, when it is not.
+bool settleAndCheck(Scene& scene, const KnotCode& code, const KnotLayoutOptions& options,
+                    KnotLayoutResult& result) {
     // What was laid out is the code's diagram: as many crossings seen from above (a stray crossing of two
     // spans that no sphere overlap caught would change the knot).
     if (const std::size_t seen = buildDiagram(scene).crossingCount(); int(seen) != code.crossingCount()) {
         result.error = "the layout came out with " + std::to_string(seen) + " crossings instead of " +
                        std::to_string(code.crossingCount());
-        return result;
+        return false;
     }
     if (options.settle) {
         physics::SettleOptions settle;
@@ -781,14 +772,64 @@ KnotLayoutResult layOutAt(const KnotCode& code, const KnotLayoutOptions& options
         result.settle = physics::settle(scene, settle);
         if (result.settle.timedOut) {
             result.error = "the layout took longer than its time limit while the ropes settled";
-            return result;
+            return false;
         }
         const check::CheckReport whole = check::checkScene(scene);
         if (!whole.whole()) {
             result.error = "the laid-out ropes did not settle whole (" + whole.problems(scene).front() + ")";
             result.failure = KnotLayoutResult::Failure::NotWhole;
+            return false;
+        }
+    }
+    return true;
+}
+
+/// The layout at `enlarge` times the smallest scale tried, of a code that layOutKnot has checked.
+KnotLayoutResult layOutAt(const KnotCode& code, const KnotLayoutOptions& options, double enlarge,
+                          Drawer drawer, double alpha = 1.0) {
+    KnotLayoutResult result;
+    const double radius = options.radius;
+    const PlaneGraph g = planeGraph(code);
+    if (std::string e = planarityError(g, code.crossingCount()); !e.empty()) {
+        result.error = e;
+        return result;
+    }
+    std::vector<std::vector<Vec3>> ropes(code.components.size());
+    double right = 0.0; // where the next piece goes, left to right
+    for (const auto& piece : piecesOf(g, code.crossingCount())) {
+        const std::optional<PieceDrawing> drawing = drawPieceWith(g, piece, drawer, alpha, result.error);
+        if (!drawing) {
             return result;
         }
+        const auto directions = crossingDirections(code, g, *drawing);
+        std::vector<int> components;
+        std::vector<Curve> curves;
+        for (std::size_t c = 0; c < code.components.size(); ++c) {
+            const auto& p = code.components[c];
+            if (!p.empty() && std::count(piece.begin(), piece.end(), std::abs(p[0]) - 1) > 0) {
+                components.push_back(int(c));
+                curves.push_back(curveOf(code, g, *drawing, directions, int(c)));
+            }
+        }
+        std::optional<std::vector<std::vector<Vec3>>> pieceRopes =
+            ropesOfPiece(curves, *drawing, enlarge, radius, right);
+        if (!pieceRopes) {
+            result.error = "the diagram could not be laid out without its ropes passing through each other";
+            return result;
+        }
+        for (std::size_t i = 0; i < components.size(); ++i) {
+            ropes[std::size_t(components[i])] = std::move((*pieceRopes)[i]);
+        }
+    }
+    for (std::size_t c = 0; c < code.components.size(); ++c) {
+        if (code.components[c].empty()) {
+            ropes[c] = circleOfSpheres(Vec2(right + 4.0 * radius, 0.0), radius);
+            right += 10.0 * radius;
+        }
+    }
+    Scene scene = sceneOfRopes(ropes, radius, options.name.empty() ? "Knot" : options.name);
+    if (!settleAndCheck(scene, code, options, result)) {
+        return result;
     }
     result.scene = std::move(scene);
     return result;
