@@ -500,6 +500,80 @@ bool decideByComplement(std::vector<Candidate>& found, const regina::Link& link)
     return true;
 }
 
+/// The knots with these invariants: the table's primes and sums of two, and from 11 crossings the census.
+std::vector<Candidate> candidatesFor(const Poly& jones, const Poly2* homfly, int n,
+                                     const IdentifyOptions& options, std::string& censusNote) {
+    std::vector<Candidate> found = primeCandidates(jones, homfly, n);
+    const auto composite = compositeCandidates(jones, homfly, n);
+    found.insert(found.end(), composite.begin(), composite.end());
+    // The census also where a sum fits: a prime census knot can share every polynomial with one (KnotInfo's
+    // 12n_500 and 3_1*#7_5), and the complement or its volume then decides, or both are candidates.
+    const bool sumFits = std::any_of(
+        found.begin(), found.end(), [](const Candidate& c) { return c.knot.find('#') != std::string::npos; });
+    if ((found.empty() || sumFits) && n >= 11 && options.useCensus) {
+        const auto census = censusCandidates(options, std::min(n, 14), jones, homfly, censusNote);
+        found.insert(found.end(), census.begin(), census.end());
+    }
+    return found;
+}
+
+/// Name the knot as the one candidate found; `ruledOut`, the others that the complement or volume ruled out.
+void nameAs(KnotIdentification& r, const Candidate& c, const regina::Link& link,
+            const std::vector<std::string>& ruledOut) {
+    r.knot = c.knot;
+    r.mirror = c.mirror;
+    r.inTable = true;
+    if (r.knot.find('#') != std::string::npos) {
+        nameComposite(r);
+        r.note =
+            "a composite knot: the invariants are those of " + r.knot + " and of no prime knot in the table";
+    } else {
+        r.name = commonName(r.knot.back() == '*' ? r.knot.substr(0, r.knot.size() - 1) : r.knot);
+        r.chiralityKnown = c.chiralityKnown;
+        if (int(link.size()) <= detail::maxTorusCrossings) {
+            if (std::string torus = detail::torusName(link); !torus.empty()) {
+                r.alsoNamed.push_back(std::move(torus));
+            }
+        }
+        if (!c.chiralityKnown) {
+            r.note = "the invariants cannot tell " + r.knot + " from its mirror image";
+        }
+    }
+    if (r.knot == "0_1") {
+        r.name = "unknot";
+    }
+    if (!ruledOut.empty()) {
+        r.note += std::string(r.note.empty() ? "" : "; ") + "the polynomials also fit " +
+                  joinNames(ruledOut) + ", but only the complement of " + r.knot +
+                  " is the knot's (Regina's triangulations)";
+    }
+}
+
+/// Name a knot (n crossings) that no table has: a torus knot by its invariants, or say what was searched.
+void nameUntabled(KnotIdentification& r, const regina::Link& link, int n, const IdentifyOptions& options,
+                  const std::string& censusNote) {
+    if (const std::string torus = detail::torusName(link); !torus.empty()) {
+        r.knot = torus;
+        r.inTable = true;
+        r.note =
+            "named by its invariants: no knot of the tables has them, and the torus knot " + torus + " does";
+        return;
+    }
+    r.note = "not in the table: no knot of the Rolfsen table (up to 10 crossings), nor a sum of two, has "
+             "these invariants";
+    if (n >= 11 && !options.useCensus) {
+        r.note += "; Regina's census of 11 to 14 crossings was not searched";
+    } else if (n >= 11 && !censusNote.empty()) {
+        r.note += "; " + censusNote;
+    } else if (n >= 11) {
+        r.note +=
+            ", and no knot of Regina's census of 11 to " + std::to_string(std::min(n, 14)) + " crossings";
+    }
+    if (n > 14) {
+        r.note += "; the diagram still has " + std::to_string(n) + " crossings after simplification";
+    }
+}
+
 void identifyKnot(KnotIdentification& r, regina::Link& link, const IdentifyOptions& options) {
     const Poly& jones = link.jones();
     std::optional<Poly2> homflyValue;
@@ -508,30 +582,14 @@ void identifyKnot(KnotIdentification& r, regina::Link& link, const IdentifyOptio
     }
     const Poly2* homfly = homflyValue ? &*homflyValue : nullptr;
     int n = int(link.size());
-    std::vector<Candidate> found;
     std::string censusNote;
-    const auto search = [&] {
-        found = primeCandidates(jones, homfly, n);
-        const auto composite = compositeCandidates(jones, homfly, n);
-        found.insert(found.end(), composite.begin(), composite.end());
-        // The census also where a sum fits: a prime census knot can share every polynomial with one
-        // (KnotInfo's 12n_500 and 3_1*#7_5), and the complement or its volume then decides, or both are
-        // candidates.
-        const bool sumFits = std::any_of(found.begin(), found.end(), [](const Candidate& c) {
-            return c.knot.find('#') != std::string::npos;
-        });
-        if ((found.empty() || sumFits) && n >= 11 && options.useCensus) {
-            const auto census = censusCandidates(options, std::min(n, 14), jones, homfly, censusNote);
-            found.insert(found.end(), census.begin(), census.end());
-        }
-    };
-    search();
+    std::vector<Candidate> found = candidatesFor(jones, homfly, n, options, censusNote);
     if (found.size() != 1 && n > 0 && n <= options.exhaustiveSimplifyUpTo) {
         regina::Link copy(link, false);
         if (copy.simplifyExhaustive(1)) {
             n = int(copy.size());
             r.simplifiedCrossings = n;
-            search();
+            found = candidatesFor(jones, homfly, n, options, censusNote);
         }
     }
     std::vector<std::string> ruledOut;
@@ -546,57 +604,11 @@ void identifyKnot(KnotIdentification& r, regina::Link& link, const IdentifyOptio
         }
     }
     if (found.size() == 1) {
-        const Candidate& c = found.front();
-        r.knot = c.knot;
-        r.mirror = c.mirror;
-        r.inTable = true;
-        if (r.knot.find('#') != std::string::npos) {
-            nameComposite(r);
-            r.note = "a composite knot: the invariants are those of " + r.knot +
-                     " and of no prime knot in the table";
-        } else {
-            r.name = commonName(r.knot.back() == '*' ? r.knot.substr(0, r.knot.size() - 1) : r.knot);
-            r.chiralityKnown = c.chiralityKnown;
-            if (int(link.size()) <= detail::maxTorusCrossings) {
-                if (std::string torus = detail::torusName(link); !torus.empty()) {
-                    r.alsoNamed.push_back(std::move(torus));
-                }
-            }
-            if (!c.chiralityKnown) {
-                r.note = "the invariants cannot tell " + r.knot + " from its mirror image";
-            }
-        }
-        if (r.knot == "0_1") {
-            r.name = "unknot";
-        }
-        if (!ruledOut.empty()) {
-            r.note += std::string(r.note.empty() ? "" : "; ") + "the polynomials also fit " +
-                      joinNames(ruledOut) + ", but only the complement of " + r.knot +
-                      " is the knot's (Regina's triangulations)";
-        }
+        nameAs(r, found.front(), link, ruledOut);
         return;
     }
     if (found.empty()) {
-        if (const std::string torus = detail::torusName(link); !torus.empty()) {
-            r.knot = torus;
-            r.inTable = true;
-            r.note = "named by its invariants: no knot of the tables has them, and the torus knot " + torus +
-                     " does";
-            return;
-        }
-        r.note = "not in the table: no knot of the Rolfsen table (up to 10 crossings), nor a sum of two, has "
-                 "these invariants";
-        if (n >= 11 && !options.useCensus) {
-            r.note += "; Regina's census of 11 to 14 crossings was not searched";
-        } else if (n >= 11 && !censusNote.empty()) {
-            r.note += "; " + censusNote;
-        } else if (n >= 11) {
-            r.note +=
-                ", and no knot of Regina's census of 11 to " + std::to_string(std::min(n, 14)) + " crossings";
-        }
-        if (n > 14) {
-            r.note += "; the diagram still has " + std::to_string(n) + " crossings after simplification";
-        }
+        nameUntabled(r, link, n, options, censusNote);
         return;
     }
     for (const Candidate& c : found) {
