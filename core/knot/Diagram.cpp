@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 
 namespace ou::knot {
 
@@ -144,6 +145,105 @@ int countComponents(int ropes, const std::map<EndRef, EndRef>& partner) {
     return count;
 }
 
+/// A segment of a component of the diagram: its index along the component, its ends in the plane and their
+/// heights.
+struct ProjectedSegment {
+    int component;
+    int index;
+    Vec2 a, b;
+    double za, zb;
+};
+
+/// Every segment of every component (a closed chain's last segment joins its last point to its first), and
+/// the box of their points in `box`.
+std::vector<ProjectedSegment> projectedSegments(const std::vector<DiagramComponent>& components,
+                                                Bounds& box) {
+    std::vector<ProjectedSegment> segments;
+    for (std::size_t ci = 0; ci < components.size(); ++ci) {
+        const auto& pts = components[ci].points;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const Vec3& a = pts[i];
+            const Vec3& b = pts[(i + 1) % pts.size()];
+            segments.push_back({int(ci), int(i), xy(a), xy(b), a.z(), b.z()});
+            box.add(a);
+        }
+    }
+    return segments;
+}
+
+/// The broad phase of the crossing test: a uniform grid over the segments' box with about one segment per
+/// cell; each cell lists the segments whose boxes meet it.
+struct SegmentGrid {
+    double x0 = 0.0, y0 = 0.0;
+    double cell = 1.0;
+    int gx = 1, gy = 1;
+    std::vector<std::vector<int>> cells;
+
+    std::pair<int, int> cellOf(double x, double y) const {
+        const int cx = std::clamp(int((x - x0) / cell), 0, gx - 1);
+        const int cy = std::clamp(int((y - y0) / cell), 0, gy - 1);
+        return std::pair{cx, cy};
+    }
+    const std::vector<int>& at(int x, int y) const { return cells[std::size_t(y) * gx + x]; }
+};
+
+SegmentGrid segmentGrid(const std::vector<ProjectedSegment>& segments, const Bounds& box, double width,
+                        double height, double scale) {
+    double total = 0.0;
+    for (const ProjectedSegment& s : segments) {
+        total += (s.b - s.a).norm();
+    }
+    SegmentGrid grid;
+    grid.x0 = box.min.x();
+    grid.y0 = box.min.y();
+    grid.cell = std::max(2.0 * total / double(segments.size()), scale / 2048.0);
+    grid.cell = std::max(grid.cell, std::sqrt(width * height / (4.0 * double(segments.size()))));
+    grid.gx = int(width / grid.cell) + 1;
+    grid.gy = int(height / grid.cell) + 1;
+    grid.cells.resize(std::size_t(grid.gx) * std::size_t(grid.gy));
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+        const ProjectedSegment& s = segments[k];
+        const auto [x0, y0] = grid.cellOf(std::min(s.a.x(), s.b.x()), std::min(s.a.y(), s.b.y()));
+        const auto [x1, y1] = grid.cellOf(std::max(s.a.x(), s.b.x()), std::max(s.a.y(), s.b.y()));
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                grid.cells[std::size_t(y) * grid.gx + x].push_back(int(k));
+            }
+        }
+    }
+    return grid;
+}
+
+/// The crossing of two segments, if their projections cross: which is over (heights within `tieEps` are a
+/// tie, broken by strand order) and its sign. Not onClosure, which needs the components.
+std::optional<Crossing> crossingOf(const ProjectedSegment& p, const ProjectedSegment& q, double tieEps) {
+    const double pq0 = orient(p.a, p.b, q.a), pq1 = orient(p.a, p.b, q.b);
+    const double qp0 = orient(q.a, q.b, p.a), qp1 = orient(q.a, q.b, p.b);
+    if (leftOf(pq0) == leftOf(pq1) || leftOf(qp0) == leftOf(qp1)) {
+        return std::nullopt;
+    }
+    const double t = std::clamp(qp0 / (qp0 - qp1), 0.0, 1.0);
+    const double u = std::clamp(pq0 / (pq0 - pq1), 0.0, 1.0);
+    const double zp = p.za + t * (p.zb - p.za);
+    const double zq = q.za + u * (q.zb - q.za);
+    Crossing c;
+    c.point = p.a + t * (p.b - p.a);
+    const StrandPoint sp{p.component, p.index, t}, sq{q.component, q.index, u};
+    bool pOver = zp > zq;
+    if (std::abs(zp - zq) <= tieEps) {
+        c.tie = true;
+        pOver = std::pair(p.component, p.index) < std::pair(q.component, q.index);
+    }
+    c.over = pOver ? sp : sq;
+    c.under = pOver ? sq : sp;
+    c.overZ = pOver ? zp : zq;
+    c.underZ = pOver ? zq : zp;
+    const Vec2 dOver = pOver ? Vec2(p.b - p.a) : Vec2(q.b - q.a);
+    const Vec2 dUnder = pOver ? Vec2(q.b - q.a) : Vec2(p.b - p.a);
+    c.sign = cross2(dOver, dUnder) > 0.0 ? 1 : -1;
+    return c;
+}
+
 class DiagramBuilder {
 public:
     Diagram diagram;
@@ -158,28 +258,16 @@ public:
         diagram.components.push_back(std::move(c));
     }
 
+    /// The crossings of the components' projections, over and under by height.
     void findCrossings();
+    /// Warn of the crossings whose strands were at one height.
+    void warnOfTies();
     void orderPassages();
 };
 
 void DiagramBuilder::findCrossings() {
-    struct Segment {
-        int component;
-        int index;
-        Vec2 a, b;
-        double za, zb;
-    };
-    std::vector<Segment> segments;
     Bounds box;
-    for (std::size_t ci = 0; ci < diagram.components.size(); ++ci) {
-        const auto& pts = diagram.components[ci].points;
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-            const Vec3& a = pts[i];
-            const Vec3& b = pts[(i + 1) % pts.size()];
-            segments.push_back({int(ci), int(i), xy(a), xy(b), a.z(), b.z()});
-            box.add(a);
-        }
-    }
+    const std::vector<ProjectedSegment> segments = projectedSegments(diagram.components, box);
     if (segments.size() < 2) {
         return;
     }
@@ -187,34 +275,9 @@ void DiagramBuilder::findCrossings() {
     const double height = std::max(box.max.y() - box.min.y(), 1e-12);
     const double scale = std::max(width, height);
     const double tieEps = 1e-12 * std::max(scale, box.max.z() - box.min.z());
+    const SegmentGrid grid = segmentGrid(segments, box, width, height, scale);
 
-    // Broad phase: a uniform grid with about one segment per cell.
-    double total = 0.0;
-    for (const Segment& s : segments) {
-        total += (s.b - s.a).norm();
-    }
-    double cell = std::max(2.0 * total / double(segments.size()), scale / 2048.0);
-    cell = std::max(cell, std::sqrt(width * height / (4.0 * double(segments.size()))));
-    const int gx = int(width / cell) + 1;
-    const int gy = int(height / cell) + 1;
-    std::vector<std::vector<int>> grid(std::size_t(gx) * std::size_t(gy));
-    const auto cellOf = [&](double x, double y) {
-        const int cx = std::clamp(int((x - box.min.x()) / cell), 0, gx - 1);
-        const int cy = std::clamp(int((y - box.min.y()) / cell), 0, gy - 1);
-        return std::pair{cx, cy};
-    };
-    for (std::size_t k = 0; k < segments.size(); ++k) {
-        const Segment& s = segments[k];
-        const auto [x0, y0] = cellOf(std::min(s.a.x(), s.b.x()), std::min(s.a.y(), s.b.y()));
-        const auto [x1, y1] = cellOf(std::max(s.a.x(), s.b.x()), std::max(s.a.y(), s.b.y()));
-        for (int y = y0; y <= y1; ++y) {
-            for (int x = x0; x <= x1; ++x) {
-                grid[std::size_t(y) * gx + x].push_back(int(k));
-            }
-        }
-    }
-
-    const auto adjacent = [&](const Segment& p, const Segment& q) {
+    const auto adjacent = [&](const ProjectedSegment& p, const ProjectedSegment& q) {
         if (p.component != q.component) {
             return false;
         }
@@ -223,52 +286,36 @@ void DiagramBuilder::findCrossings() {
         return d <= 1 || d == n - 1;
     };
 
-    for (int y = 0; y < gy; ++y) {
-        for (int x = 0; x < gx; ++x) {
-            const auto& list = grid[std::size_t(y) * gx + x];
+    for (int y = 0; y < grid.gy; ++y) {
+        for (int x = 0; x < grid.gx; ++x) {
+            const auto& list = grid.at(x, y);
             for (std::size_t i = 0; i < list.size(); ++i) {
                 for (std::size_t j = i + 1; j < list.size(); ++j) {
-                    const Segment& p = segments[list[i]];
-                    const Segment& q = segments[list[j]];
+                    const ProjectedSegment& p = segments[list[i]];
+                    const ProjectedSegment& q = segments[list[j]];
                     // Test each pair once: in the cell holding the low corner of the overlap of the boxes.
                     const auto [ox, oy] =
-                        cellOf(std::max(std::min(p.a.x(), p.b.x()), std::min(q.a.x(), q.b.x())),
-                               std::max(std::min(p.a.y(), p.b.y()), std::min(q.a.y(), q.b.y())));
+                        grid.cellOf(std::max(std::min(p.a.x(), p.b.x()), std::min(q.a.x(), q.b.x())),
+                                    std::max(std::min(p.a.y(), p.b.y()), std::min(q.a.y(), q.b.y())));
                     if (ox != x || oy != y || adjacent(p, q)) {
                         continue;
                     }
-                    const double pq0 = orient(p.a, p.b, q.a), pq1 = orient(p.a, p.b, q.b);
-                    const double qp0 = orient(q.a, q.b, p.a), qp1 = orient(q.a, q.b, p.b);
-                    if (leftOf(pq0) == leftOf(pq1) || leftOf(qp0) == leftOf(qp1)) {
+                    std::optional<Crossing> c = crossingOf(p, q, tieEps);
+                    if (!c) {
                         continue;
                     }
-                    const double t = std::clamp(qp0 / (qp0 - qp1), 0.0, 1.0);
-                    const double u = std::clamp(pq0 / (pq0 - pq1), 0.0, 1.0);
-                    const double zp = p.za + t * (p.zb - p.za);
-                    const double zq = q.za + u * (q.zb - q.za);
-                    Crossing c;
-                    c.point = p.a + t * (p.b - p.a);
-                    const StrandPoint sp{p.component, p.index, t}, sq{q.component, q.index, u};
-                    bool pOver = zp > zq;
-                    if (std::abs(zp - zq) <= tieEps) {
-                        c.tie = true;
-                        pOver = std::pair(p.component, p.index) < std::pair(q.component, q.index);
-                    }
-                    c.over = pOver ? sp : sq;
-                    c.under = pOver ? sq : sp;
-                    c.overZ = pOver ? zp : zq;
-                    c.underZ = pOver ? zq : zp;
-                    const Vec2 dOver = pOver ? Vec2(p.b - p.a) : Vec2(q.b - q.a);
-                    const Vec2 dUnder = pOver ? Vec2(q.b - q.a) : Vec2(p.b - p.a);
-                    c.sign = cross2(dOver, dUnder) > 0.0 ? 1 : -1;
                     const auto& cp = diagram.components[p.component];
                     const auto& cq = diagram.components[q.component];
-                    c.onClosure = cp.isClosingSegment(p.index) || cq.isClosingSegment(q.index);
-                    diagram.crossings.push_back(c);
+                    c->onClosure = cp.isClosingSegment(p.index) || cq.isClosingSegment(q.index);
+                    diagram.crossings.push_back(*c);
                 }
             }
         }
     }
+    warnOfTies();
+}
+
+void DiagramBuilder::warnOfTies() {
     int ties = 0;
     for (const Crossing& c : diagram.crossings) {
         ties += c.tie ? 1 : 0;
@@ -584,101 +631,119 @@ void closeOpenRopes(const Scene& scene, const DiagramOptions& options, const Rop
     addClosedOpenRopes(scene, open, partnersOf(pairs), arcs, circle, eps, builder);
 }
 
-/// A fixture as a component, closed far outside the picture so that a hitch is a link: a ring as its tube's
-/// centre circle; a rod as its axis, continued level beyond both ends past everything and closed below
-/// everything; a post as its axis continued down below everything and closed from its top round the outside.
+/// A fixture's component as it is laid down: its own points (numbered along the fixture) and the closing
+/// ones, far outside the picture (at `far` from the closing circle's centre).
+struct FixtureChain {
+    int object = -1;
+    Vec2 centre;
+    double far = 0.0;
+    std::vector<Vec3> pts;
+    std::vector<PointSource> src;
+
+    void own(const Vec3& p) {
+        src.push_back({object, int(pts.size())});
+        pts.push_back(p);
+    }
+    void closing(const Vec3& p) {
+        pts.push_back(p);
+        src.push_back({-1, -1});
+    }
+    double angle(const Vec2& p) const { return std::atan2(p.y() - centre.y(), p.x() - centre.x()); }
+    /// Round the outside at height z, from angle a to angle b counterclockwise.
+    void roundOutside(double a, double b, double z) {
+        while (b <= a) {
+            b += 2.0 * std::numbers::pi;
+        }
+        const int n = std::max(4, int(std::ceil(48.0 * (b - a) / (2.0 * std::numbers::pi))));
+        for (int i = 1; i < n; ++i) {
+            const double t = a + (b - a) * i / n;
+            closing(Vec3(centre.x() + far * std::cos(t), centre.y() + far * std::sin(t), z));
+        }
+    }
+};
+
+/// A ring as its tube's centre circle. A ring seen edge on projects to a segment: tilted within its tube
+/// (the core circle moves less than half the tube, through nothing), it projects to a thin ellipse.
+void addRing(Fixture f, FixtureChain& chain) {
+    const double least = std::min(0.5, 0.5 * f.tube / f.radius);
+    Vec3 n = f.normal.normalized();
+    if (std::abs(n.z()) < least) {
+        const Vec2 h = n.head<2>().normalized();
+        n = Vec3(h.x() * std::sqrt(1.0 - least * least), h.y() * std::sqrt(1.0 - least * least),
+                 n.z() < 0 ? -least : least);
+    }
+    f.normal = n;
+    for (const Vec3& p : fixtureAxis(f, 0.5 * f.tube)) {
+        chain.own(p);
+    }
+}
+
+/// A rod as its axis, continued level beyond both ends past everything and closed at height `below`.
+void addRod(const Fixture& f, double step, double below, FixtureChain& chain) {
+    const Vec3 &from = f.points[0], &to = f.points[1];
+    const Vec2 u = (to - from).head<2>().normalized();
+    for (const Vec3& p : fixtureAxis(f, f.radius)) {
+        chain.own(p);
+    }
+    const Vec2 endB = to.head<2>() + chain.far * u, endA = from.head<2>() - chain.far * u;
+    chain.closing(Vec3(endB.x(), endB.y(), to.z()));
+    const Vec2 outB = endB + step * u, outA = endA - step * u;
+    chain.closing(Vec3(outB.x(), outB.y(), below));
+    chain.roundOutside(chain.angle(outB), chain.angle(outA), below);
+    chain.closing(Vec3(outA.x(), outA.y(), below));
+    chain.closing(Vec3(endA.x(), endA.y(), from.z()));
+}
+
+/// A post, or a rod standing upright: its axis continued down through the ground, and from its top a
+/// closing arc level with the top out to beyond everything, down below everything (to `below`) and back in
+/// under the post's foot. The arc is drawn slanted across the post's inside so that the axis does not
+/// project to a point. The ropes' own closing arcs run above the top and pass over it: a rope's closure does
+/// not count as a turn round the post, only what lies round it below its top does.
+void addPost(const Fixture& f, double step, double below, FixtureChain& chain) {
+    const Vec2& centre = chain.centre;
+    const Vec2 c = f.points[0].head<2>();
+    const Vec2 d(1.0, 0.0);
+    const double inside = 0.5 * f.tubeRadius();
+    const double top = f.kind == FixtureKind::Post ? f.height : std::max(f.points[0].z(), f.points[1].z());
+    chain.own(Vec3(c.x() - inside, c.y(), below));
+    chain.own(Vec3(c.x() + inside, c.y(), top));
+    const Vec2 toward = c + (chain.far - (c - centre).dot(d)) * d;
+    chain.closing(Vec3(toward.x(), toward.y(), top));
+    const Vec2 back = c - (chain.far + (c - centre).dot(d)) * d;
+    chain.roundOutside(chain.angle(toward), chain.angle(back), top);
+    chain.closing(Vec3(back.x(), back.y(), top));
+    const Vec2 down = back - step * d;
+    chain.closing(Vec3(down.x(), down.y(), below));
+}
+
+/// A fixture as a component, closed far outside the picture so that a hitch is a link: a ring, a rod or a
+/// post (addRing, addRod, addPost).
 void addFixtures(const Scene& scene, const DiagramOptions& options, const RopeBox& box, double eps,
                  DiagramBuilder& builder) {
     const ClosingCircle circle = closingCircle(box);
     const double far = 4.0 * circle.radius + circle.extent;
     const double below = -1000.0 * circle.extent;
-    const Vec2& centre = circle.centre;
     for (std::size_t oi = 0; oi < scene.objects.size(); ++oi) {
         const SceneObject& o = scene.objects[oi];
         if (!o.isFixed() || leftOut(o, options)) {
             continue;
         }
-        Fixture f = o.fixture();
-        std::vector<Vec3> pts;
-        std::vector<PointSource> src;
-        const auto own = [&](const Vec3& p) {
-            src.push_back({int(oi), int(pts.size())});
-            pts.push_back(p);
-        };
-        const auto closing = [&](const Vec3& p) {
-            pts.push_back(p);
-            src.push_back({-1, -1});
-        };
-        // Round the outside at height z, from angle a to angle b counterclockwise.
-        const auto roundOutside = [&](double a, double b, double z) {
-            while (b <= a) {
-                b += 2.0 * std::numbers::pi;
-            }
-            const int n = std::max(4, int(std::ceil(48.0 * (b - a) / (2.0 * std::numbers::pi))));
-            for (int i = 1; i < n; ++i) {
-                const double t = a + (b - a) * i / n;
-                closing(Vec3(centre.x() + far * std::cos(t), centre.y() + far * std::sin(t), z));
-            }
-        };
+        const Fixture f = o.fixture();
+        FixtureChain chain;
+        chain.object = int(oi);
+        chain.centre = circle.centre;
+        chain.far = far;
         if (f.kind == FixtureKind::Ring) {
-            // A ring seen edge on projects to a segment: tilted within its tube (the core circle moves less
-            // than half the tube, through nothing), it projects to a thin ellipse.
-            const double least = std::min(0.5, 0.5 * f.tube / f.radius);
-            Vec3 n = f.normal.normalized();
-            if (std::abs(n.z()) < least) {
-                const Vec2 h = n.head<2>().normalized();
-                n = Vec3(h.x() * std::sqrt(1.0 - least * least), h.y() * std::sqrt(1.0 - least * least),
-                         n.z() < 0 ? -least : least);
-            }
-            f.normal = n;
-            for (const Vec3& p : fixtureAxis(f, 0.5 * f.tube)) {
-                own(p);
-            }
+            addRing(f, chain);
         } else if (f.kind == FixtureKind::Rod &&
                    (f.points[1] - f.points[0]).head<2>().norm() > 1e-9 * circle.extent) {
-            const Vec3 &from = f.points[0], &to = f.points[1];
-            const Vec2 u = (to - from).head<2>().normalized();
-            for (const Vec3& p : fixtureAxis(f, f.radius)) {
-                own(p);
-            }
-            const Vec2 endB = to.head<2>() + far * u, endA = from.head<2>() - far * u;
-            closing(Vec3(endB.x(), endB.y(), to.z()));
-            const Vec2 outB = endB + circle.step * u, outA = endA - circle.step * u;
-            closing(Vec3(outB.x(), outB.y(), below));
-            const auto angle = [&](const Vec2& p) {
-                return std::atan2(p.y() - centre.y(), p.x() - centre.x());
-            };
-            roundOutside(angle(outB), angle(outA), below);
-            closing(Vec3(outA.x(), outA.y(), below));
-            closing(Vec3(endA.x(), endA.y(), from.z()));
+            addRod(f, circle.step, below, chain);
         } else {
-            // A post, or a rod standing upright: its axis continued down through the ground, and from its top
-            // a closing arc level with the top out to beyond everything, down below everything and back in
-            // under the post's foot. The arc is drawn slanted across the post's inside so that the axis does
-            // not project to a point. The ropes' own closing arcs run above the top and pass over it: a
-            // rope's closure does not count as a turn round the post, only what lies round it below its top
-            // does.
-            const Vec2 c = f.points[0].head<2>();
-            const Vec2 d(1.0, 0.0);
-            const double inside = 0.5 * f.tubeRadius();
-            const double top =
-                f.kind == FixtureKind::Post ? f.height : std::max(f.points[0].z(), f.points[1].z());
-            own(Vec3(c.x() - inside, c.y(), below));
-            own(Vec3(c.x() + inside, c.y(), top));
-            const Vec2 toward = c + (far - (c - centre).dot(d)) * d;
-            closing(Vec3(toward.x(), toward.y(), top));
-            const auto angle = [&](const Vec2& p) {
-                return std::atan2(p.y() - centre.y(), p.x() - centre.x());
-            };
-            const Vec2 back = c - (far + (c - centre).dot(d)) * d;
-            roundOutside(angle(toward), angle(back), top);
-            closing(Vec3(back.x(), back.y(), top));
-            const Vec2 down = back - circle.step * d;
-            closing(Vec3(down.x(), down.y(), below));
+            addPost(f, circle.step, below, chain);
         }
-        dropProjectedDuplicates(pts, src, eps, true);
-        if (pts.size() >= 3) {
-            builder.addClosedChain(std::move(pts), std::move(src), o.id, o.color);
+        dropProjectedDuplicates(chain.pts, chain.src, eps, true);
+        if (chain.pts.size() >= 3) {
+            builder.addClosedChain(std::move(chain.pts), std::move(chain.src), o.id, o.color);
         }
     }
 }
