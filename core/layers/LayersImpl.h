@@ -329,6 +329,15 @@ struct ApparentLayers::Impl {
     /// Collect the outline segments and coverage data of every active object.
     void collectObjects(const Scene& scene);
     void collectRope(int object, const Rope& rope);
+    /// An input segment of the outline of `object`, owned by its fraction `segment`.
+    void addOutline(int object, int segment, const Point2& a, const Point2& b);
+    /// The rope's outline at distance r on both sides of its centre line (segment directions `dir`).
+    void offsetRopeSides(RopeData& d, const std::vector<Point2>& dir);
+    /// The outline round the outer side of a sharp bend at point i (turning by `turn` from `in` to `out`):
+    /// an arc, and a wedge for the coverage.
+    void roundSharpBend(RopeData& d, int i, const Point2& in, const Point2& out, double turn, int segment);
+    /// The half discs at the two ends of an open rope.
+    void capRopeEnds(RopeData& d);
     void collectCloth(int object, const Cloth& cloth);
     /// The tree over the input segments, for finding the segments a map edge lies on.
     void indexSegments();
@@ -356,9 +365,22 @@ struct ApparentLayers::Impl {
     /// Replace each lap's faces by the connected part of the cloth within the region that holds them.
     void growLapsInRegion(const ClothData& cloth, RegionShape& region, std::span<Layer> laps) const;
     bool faceMeetsRegion(const ClothData& cloth, int face, RegionShape& region) const;
+    /// Every region's edges, and how each of its layers crosses each edge (continues, folds or ends).
     void classifyEdges();
+    /// The input segments that the point m of a map edge lies on, sorted.
+    std::vector<int> segmentsThrough(const Point2& m) const;
     LayerBoundary classifyLocally(const std::vector<Layer>& here, const std::vector<Layer>& there,
                                   std::size_t k, const std::vector<int>& on) const;
+    /// How layer li of a region crosses a map edge to the region `there`, from the input segments `on` that
+    /// the edge lies on and the fractions it shares with the neighbour's layers (where the laps just beside
+    /// the edge do not decide it).
+    LayerBoundary classifyByOwners(const Region& region, std::size_t li, int there,
+                                   const std::vector<int>& on, const PlanarMap::Edge& edge) const;
+    /// The layer of `theirs` (a neighbour's) that shares the most fractions with `layer`; -1: none.
+    int mostSharedLayer(const Layer& layer, const std::vector<Layer>& theirs) const;
+    /// Cloth: the first layer of `theirs` with a vertex on the edge in common with `layer`; -1: none.
+    int layerMeetingOnEdge(const Layer& layer, const std::vector<Layer>& theirs,
+                           const PlanarMap::Edge& edge) const;
 };
 
 } // namespace ou::layers
