@@ -28,18 +28,64 @@ std::optional<std::pair<double, double>> crossing(const Vec2& a, const Vec2& b, 
     return std::pair(t, u);
 }
 
-} // namespace
+/// A projection's records after the header, each checked as it is read.
+struct Projection {
+    std::vector<std::pair<long long, long long>> ends; ///< each component's first and last vertex
+    std::vector<Vec2> vertices;                        ///< y up (PLink's y runs down the screen)
+    std::vector<std::pair<int, int>> edges;            ///< start vertex, end vertex
+    std::map<int, int> leaving;                        ///< vertex -> the edge that starts there
+    std::vector<std::pair<int, int>> crossings;        ///< under edge, over edge
+};
 
-LnkReadResult readLnk(std::string_view text, const std::string& name, double radius) {
-    LnkReadResult result;
+/// Each component's vertices in order, from its first vertex along the edges.
+struct ComponentPaths {
+    std::vector<std::vector<int>> paths;
+    std::vector<bool> closed;
+    std::vector<int> edgeComponent; ///< the component each edge belongs to, -1 for none
+};
+
+constexpr long long most = 1'000'000;
+
+/// The whole numbers of a projection, taken in order and checked against their ranges; the first failure
+/// leaves "<name>: what is wrong" in the error.
+class NumberStream {
+public:
+    NumberStream(std::vector<long long> numbers, const std::string& name, std::string& error)
+        : numbers_(std::move(numbers)), name_(name), error_(error) {}
+
+    /// The next number, `what` in the message, in [lo, hi]; nullopt when it is missing or out of range.
+    std::optional<long long> next(const char* what, long long lo, long long hi) {
+        if (at_ >= numbers_.size()) {
+            refuse(std::string("the projection ends early (expected ") + what + ")");
+            return std::nullopt;
+        }
+        const long long v = numbers_[at_++];
+        if (v < lo || v > hi) {
+            refuse(std::string(what) + " " + std::to_string(v) + " is out of range");
+            return std::nullopt;
+        }
+        return v;
+    }
+    void refuse(const std::string& what) { error_ = name_ + ": " + what; }
+
+private:
+    std::vector<long long> numbers_;
+    std::size_t at_ = 0;
+    const std::string& name_;
+    std::string& error_;
+};
+
+/// The whole numbers after the header line (PLink writes one record a line, whitespace between them), or
+/// nullopt with the error set when the header or a number is wrong.
+std::optional<std::vector<long long>> projectionNumbers(std::string_view text, const std::string& name,
+                                                        std::string& error) {
     std::istringstream in{std::string(text)};
     std::string header;
     std::getline(in, header);
     if (header.rfind("% Link Projection", 0) != 0) {
-        result.error = name + ": not a PLink projection (its first line is not \"% Link Projection\")";
-        return result;
+        error = name + ": not a PLink projection (its first line is not \"% Link Projection\")";
+        return std::nullopt;
     }
-    // The rest is whitespace-separated whole numbers (PLink writes one record a line).
     std::vector<long long> n;
     std::string word;
     while (in >> word) {
@@ -51,103 +97,106 @@ LnkReadResult readLnk(std::string_view text, const std::string& name, double rad
             }
             n.push_back(v);
         } catch (const std::exception&) {
-            result.error = name + ": expected a whole number, got \"" + word + "\"";
-            return result;
+            error = name + ": expected a whole number, got \"" + word + "\"";
+            return std::nullopt;
         }
     }
-    std::size_t at = 0;
-    const auto next = [&](const char* what, long long lo, long long hi) -> std::optional<long long> {
-        if (at >= n.size()) {
-            result.error = name + ": the projection ends early (expected " + what + ")";
-            return std::nullopt;
-        }
-        const long long v = n[at++];
-        if (v < lo || v > hi) {
-            result.error = name + ": " + what + " " + std::to_string(v) + " is out of range";
-            return std::nullopt;
-        }
-        return v;
-    };
-    constexpr long long most = 1'000'000;
-    const auto components = next("the number of components", 1, most);
+    return n;
+}
+
+bool readComponents(NumberStream& in, Projection& p) {
+    const auto components = in.next("the number of components", 1, most);
     if (!components) {
-        return result;
+        return false;
     }
-    std::vector<std::pair<long long, long long>> ends;
     for (long long i = 0; i < *components; ++i) {
-        const auto first = next("a component's first vertex", 0, most),
-                   last = next("its last vertex", 0, most);
+        const auto first = in.next("a component's first vertex", 0, most),
+                   last = in.next("its last vertex", 0, most);
         if (!first || !last) {
-            return result;
+            return false;
         }
-        ends.emplace_back(*first, *last);
+        p.ends.emplace_back(*first, *last);
     }
-    const auto vertexCount = next("the number of vertices", 2, most);
+    return true;
+}
+
+bool readVertices(NumberStream& in, Projection& p) {
+    const auto vertexCount = in.next("the number of vertices", 2, most);
     if (!vertexCount) {
-        return result;
+        return false;
     }
-    std::vector<Vec2> vertices;
     for (long long i = 0; i < *vertexCount; ++i) {
-        const auto x = next("a vertex's x", -most, most), y = next("a vertex's y", -most, most);
+        const auto x = in.next("a vertex's x", -most, most), y = in.next("a vertex's y", -most, most);
         if (!x || !y) {
-            return result;
+            return false;
         }
-        vertices.emplace_back(double(*x), -double(*y)); // PLink's y runs down the screen
+        p.vertices.emplace_back(double(*x), -double(*y)); // PLink's y runs down the screen
     }
-    const long long lastVertex = *vertexCount - 1;
-    const auto edgeCount = next("the number of edges", 1, most);
+    return true;
+}
+
+/// The edges, each from a vertex to another, at most one leaving each vertex.
+bool readEdges(NumberStream& in, Projection& p) {
+    const long long lastVertex = static_cast<long long>(p.vertices.size()) - 1;
+    const auto edgeCount = in.next("the number of edges", 1, most);
     if (!edgeCount) {
-        return result;
+        return false;
     }
-    std::vector<std::pair<int, int>> edges;
-    std::map<int, int> leaving; // vertex -> the edge that starts there
     for (long long i = 0; i < *edgeCount; ++i) {
-        const auto a = next("an edge's start vertex", 0, lastVertex),
-                   b = next("an edge's end vertex", 0, lastVertex);
+        const auto a = in.next("an edge's start vertex", 0, lastVertex),
+                   b = in.next("an edge's end vertex", 0, lastVertex);
         if (!a || !b) {
-            return result;
+            return false;
         }
-        if (*a == *b || leaving.count(int(*a))) {
-            result.error =
-                name + ": edge " + std::to_string(i) + " " +
-                (*a == *b ? "starts and ends at one vertex" : "leaves a vertex another edge leaves");
-            return result;
+        if (*a == *b || p.leaving.count(int(*a))) {
+            in.refuse("edge " + std::to_string(i) + " " +
+                      (*a == *b ? "starts and ends at one vertex" : "leaves a vertex another edge leaves"));
+            return false;
         }
-        leaving[int(*a)] = int(edges.size());
-        edges.emplace_back(int(*a), int(*b));
+        p.leaving[int(*a)] = int(p.edges.size());
+        p.edges.emplace_back(int(*a), int(*b));
     }
-    const auto crossingCount = next("the number of crossings", 0, most);
+    return true;
+}
+
+bool readCrossings(NumberStream& in, Projection& p) {
+    const auto crossingCount = in.next("the number of crossings", 0, most);
     if (!crossingCount) {
-        return result;
+        return false;
     }
-    const long long lastEdge = *edgeCount - 1;
-    std::vector<std::pair<int, int>> crossings; // under edge, over edge
+    const long long lastEdge = static_cast<long long>(p.edges.size()) - 1;
     for (long long i = 0; i < *crossingCount; ++i) {
-        const auto under = next("a crossing's under edge", 0, lastEdge),
-                   over = next("its over edge", 0, lastEdge);
+        const auto under = in.next("a crossing's under edge", 0, lastEdge),
+                   over = in.next("its over edge", 0, lastEdge);
         if (!under || !over) {
-            return result;
+            return false;
         }
-        crossings.emplace_back(int(*under), int(*over));
+        p.crossings.emplace_back(int(*under), int(*over));
     }
-    // Each component's vertices in order, from its first vertex along the edges.
-    std::vector<std::vector<int>> paths;
-    std::vector<bool> closed;
-    std::vector<int> edgeComponent(edges.size(), -1);
-    for (const auto& [first, last] : ends) {
+    return true;
+}
+
+/// Each component followed from its first vertex along the edges that leave each vertex, to its last
+/// vertex or round to its first; nullopt with the error set when the edges do not lead there.
+std::optional<ComponentPaths> traceComponents(const Projection& p, const std::string& name,
+                                              std::string& error) {
+    const long long lastVertex = static_cast<long long>(p.vertices.size()) - 1;
+    ComponentPaths c;
+    c.edgeComponent.assign(p.edges.size(), -1);
+    for (const auto& [first, last] : p.ends) {
         if (first > lastVertex || last > lastVertex) {
-            result.error = name + ": a component names a vertex it does not have";
-            return result;
+            error = name + ": a component names a vertex it does not have";
+            return std::nullopt;
         }
         std::vector<int> path{int(first)};
         int v = int(first);
-        for (std::size_t guard = 0; guard <= edges.size(); ++guard) {
-            const auto e = leaving.find(v);
-            if (e == leaving.end()) {
+        for (std::size_t guard = 0; guard <= p.edges.size(); ++guard) {
+            const auto e = p.leaving.find(v);
+            if (e == p.leaving.end()) {
                 break;
             }
-            edgeComponent[std::size_t(e->second)] = int(paths.size());
-            v = edges[std::size_t(e->second)].second;
+            c.edgeComponent[std::size_t(e->second)] = int(c.paths.size());
+            v = p.edges[std::size_t(e->second)].second;
             if (v == int(first)) {
                 break; // round a closed component
             }
@@ -155,18 +204,23 @@ LnkReadResult readLnk(std::string_view text, const std::string& name, double rad
         }
         const bool isClosed = v == int(first) && path.size() >= 3;
         if (!isClosed && path.back() != int(last)) {
-            result.error = name + ": a component's edges do not lead from its first vertex to its last";
-            return result;
+            error = name + ": a component's edges do not lead from its first vertex to its last";
+            return std::nullopt;
         }
-        paths.push_back(std::move(path));
-        closed.push_back(isClosed);
+        c.paths.push_back(std::move(path));
+        c.closed.push_back(isClosed);
     }
-    // Room for the rope: the vertices far enough from the edges that pass them, the crossings from each
-    // other. (Edges within three of the vertex along its own component are its own line's bends.)
-    std::vector<std::pair<int, int>> place(vertices.size(), {-1, 0}); // component, position along it
-    for (std::size_t c = 0; c < paths.size(); ++c) {
-        for (std::size_t i = 0; i < paths[c].size(); ++i) {
-            place[std::size_t(paths[c][i])] = {int(c), int(i)};
+    return c;
+}
+
+/// The least distance from a vertex to an edge that passes it: not its own line's bends (edges within three
+/// of the vertex along its own component), nor an edge that crosses one of the vertex's own edges (it
+/// passes the vertex at a crossing). Infinite when there is none.
+double nearestPassingEdge(const Projection& p, const ComponentPaths& c) {
+    std::vector<std::pair<int, int>> place(p.vertices.size(), {-1, 0}); // component, position along it
+    for (std::size_t k = 0; k < c.paths.size(); ++k) {
+        for (std::size_t i = 0; i < c.paths[k].size(); ++i) {
+            place[std::size_t(c.paths[k][i])] = {int(k), int(i)};
         }
     }
     const auto near = [&](int v, int w) {
@@ -175,59 +229,68 @@ LnkReadResult readLnk(std::string_view text, const std::string& name, double rad
         if (cv != cw || cv < 0) {
             return false;
         }
-        const int size = int(paths[std::size_t(cv)].size());
+        const int size = int(c.paths[std::size_t(cv)].size());
         const int d = std::abs(pv - pw);
-        return std::min(d, closed[std::size_t(cv)] ? size - d : d) <= 3;
+        return std::min(d, c.closed[std::size_t(cv)] ? size - d : d) <= 3;
     };
-    // (Nor an edge that crosses one of the vertex's own edges: it passes the vertex at a crossing.)
     std::set<std::pair<int, int>> crossed;
-    for (const auto& [under, over] : crossings) {
+    for (const auto& [under, over] : p.crossings) {
         crossed.insert({under, over});
         crossed.insert({over, under});
     }
-    std::vector<std::vector<int>> incident(vertices.size());
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-        incident[std::size_t(edges[e].first)].push_back(int(e));
-        incident[std::size_t(edges[e].second)].push_back(int(e));
+    std::vector<std::vector<int>> incident(p.vertices.size());
+    for (std::size_t e = 0; e < p.edges.size(); ++e) {
+        incident[std::size_t(p.edges[e].first)].push_back(int(e));
+        incident[std::size_t(p.edges[e].second)].push_back(int(e));
     }
     double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t v = 0; v < vertices.size(); ++v) {
-        for (std::size_t e = 0; e < edges.size(); ++e) {
-            const auto [a, b] = edges[e];
+    for (std::size_t v = 0; v < p.vertices.size(); ++v) {
+        for (std::size_t e = 0; e < p.edges.size(); ++e) {
+            const auto [a, b] = p.edges[e];
             const bool crossesMine = std::any_of(incident[v].begin(), incident[v].end(), [&](int own) {
                 return crossed.count({own, int(e)}) > 0;
             });
             if (!near(int(v), a) && !near(int(v), b) && !crossesMine) {
-                nearest = std::min(nearest, distanceToSegment(vertices[v], vertices[std::size_t(a)],
-                                                              vertices[std::size_t(b)]));
+                nearest = std::min(nearest, distanceToSegment(p.vertices[v], p.vertices[std::size_t(a)],
+                                                              p.vertices[std::size_t(b)]));
             }
         }
     }
-    std::vector<Vec2> points; // where each crossing lies
-    for (const auto& [under, over] : crossings) {
-        const auto& u = edges[std::size_t(under)];
-        const auto& o = edges[std::size_t(over)];
-        const auto hit = crossing(vertices[std::size_t(u.first)], vertices[std::size_t(u.second)],
-                                  vertices[std::size_t(o.first)], vertices[std::size_t(o.second)]);
+    return nearest;
+}
+
+/// Where each crossing lies, on its under edge; nullopt with the error set when its edges do not cross.
+std::optional<std::vector<Vec2>> crossingPoints(const Projection& p, const std::string& name,
+                                                std::string& error) {
+    std::vector<Vec2> points;
+    for (const auto& [under, over] : p.crossings) {
+        const auto& u = p.edges[std::size_t(under)];
+        const auto& o = p.edges[std::size_t(over)];
+        const auto hit = crossing(p.vertices[std::size_t(u.first)], p.vertices[std::size_t(u.second)],
+                                  p.vertices[std::size_t(o.first)], p.vertices[std::size_t(o.second)]);
         if (!hit) {
-            result.error = name + ": edges " + std::to_string(under) + " and " + std::to_string(over) +
-                           " are said to cross but do not";
-            return result;
+            error = name + ": edges " + std::to_string(under) + " and " + std::to_string(over) +
+                    " are said to cross but do not";
+            return std::nullopt;
         }
-        points.push_back(vertices[std::size_t(u.first)] +
-                         hit->first * (vertices[std::size_t(u.second)] - vertices[std::size_t(u.first)]));
+        points.push_back(p.vertices[std::size_t(u.first)] +
+                         hit->first * (p.vertices[std::size_t(u.second)] - p.vertices[std::size_t(u.first)]));
     }
+    return points;
+}
+
+/// The factor that draws the projection out until the rope has room: a strand 3 r from another's centreline
+/// clears it; two crossings 6 r apart leave room to go from over one to under the next.
+double roomScale(double nearestEdge, const std::vector<Vec2>& points, double radius) {
     double nearestCrossings = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < points.size(); ++i) {
         for (std::size_t j = i + 1; j < points.size(); ++j) {
             nearestCrossings = std::min(nearestCrossings, (points[i] - points[j]).norm());
         }
     }
-    // A strand 3 r from another's centreline clears it; two crossings 6 r apart leave room to go from over
-    // one to under the next.
     double scale = 0.0;
-    if (std::isfinite(nearest) && nearest > 0) {
-        scale = std::max(scale, 3.0 * radius / nearest);
+    if (std::isfinite(nearestEdge) && nearestEdge > 0) {
+        scale = std::max(scale, 3.0 * radius / nearestEdge);
     }
     if (std::isfinite(nearestCrossings) && nearestCrossings > 0) {
         scale = std::max(scale, 6.0 * radius / nearestCrossings);
@@ -235,46 +298,83 @@ LnkReadResult readLnk(std::string_view text, const std::string& name, double rad
     if (!(scale > 0)) {
         scale = 1.0;
     }
+    return scale;
+}
+
+/// Component `c`'s points raised where it passes over a crossing: 2 r higher for 1.5 r either side, with a
+/// cosine step down over 3 r more.
+void liftOverCrossings(Rope& rope, int c, const Projection& p, const ComponentPaths& paths,
+                       const std::vector<Vec2>& points, double scale, double radius) {
+    for (Vec3& q : rope.points) {
+        for (std::size_t k = 0; k < p.crossings.size(); ++k) {
+            if (paths.edgeComponent[std::size_t(p.crossings[k].second)] != c) {
+                continue;
+            }
+            const Vec2 at = scale * points[k];
+            const double d = (q.head<2>() - at).norm();
+            // Only near the over edge itself (the same component may pass the place elsewhere).
+            const auto& o = p.edges[std::size_t(p.crossings[k].second)];
+            if (distanceToSegment(q.head<2>(), scale * p.vertices[std::size_t(o.first)],
+                                  scale * p.vertices[std::size_t(o.second)]) > 0.5 * radius) {
+                continue;
+            }
+            const double lift = d < 1.5 * radius ? 1.0
+                                : d < 4.5 * radius
+                                    ? 0.5 * (1.0 + std::cos(M_PI * (d - 1.5 * radius) / (3.0 * radius)))
+                                    : 0.0;
+            q.z() = std::max(q.z(), radius + 2.0 * radius * lift);
+        }
+    }
+}
+
+/// One rope per component, on the ground drawn out by `scale`, lifted over its crossings.
+Scene ropeScene(const Projection& p, const ComponentPaths& paths, const std::vector<Vec2>& points,
+                double scale, double radius) {
     Scene scene;
-    for (std::size_t c = 0; c < paths.size(); ++c) {
+    for (std::size_t c = 0; c < paths.paths.size(); ++c) {
         std::vector<Vec3> line;
-        for (const int v : paths[c]) {
-            line.emplace_back(scale * vertices[std::size_t(v)].x(), scale * vertices[std::size_t(v)].y(),
+        for (const int v : paths.paths[c]) {
+            line.emplace_back(scale * p.vertices[std::size_t(v)].x(), scale * p.vertices[std::size_t(v)].y(),
                               radius);
         }
         Rope rope;
         rope.radius = radius;
-        rope.closed = closed[c];
+        rope.closed = paths.closed[c];
         rope.points = resampleEvenly(line, rope.closed, 0.5 * radius);
-        // Over a crossing, 2 r higher, for 1.5 r either side, with a cosine step down over 3 r more.
-        for (Vec3& p : rope.points) {
-            for (std::size_t k = 0; k < crossings.size(); ++k) {
-                if (edgeComponent[std::size_t(crossings[k].second)] != int(c)) {
-                    continue;
-                }
-                const Vec2 at = scale * points[k];
-                const double d = (p.head<2>() - at).norm();
-                // Only near the over edge itself (the same component may pass the place elsewhere).
-                const auto& o = edges[std::size_t(crossings[k].second)];
-                if (distanceToSegment(p.head<2>(), scale * vertices[std::size_t(o.first)],
-                                      scale * vertices[std::size_t(o.second)]) > 0.5 * radius) {
-                    continue;
-                }
-                const double lift = d < 1.5 * radius ? 1.0
-                                    : d < 4.5 * radius
-                                        ? 0.5 * (1.0 + std::cos(M_PI * (d - 1.5 * radius) / (3.0 * radius)))
-                                        : 0.0;
-                p.z() = std::max(p.z(), radius + 2.0 * radius * lift);
-            }
-        }
+        liftOverCrossings(rope, int(c), p, paths, points, scale, radius);
         SceneObject o;
         o.id = "component-" + std::to_string(c + 1);
-        o.name = paths.size() == 1 ? "Knot" : "Component " + std::to_string(c + 1);
+        o.name = paths.paths.size() == 1 ? "Knot" : "Component " + std::to_string(c + 1);
         o.color = Scene::paletteColor(c);
         o.shape = std::move(rope);
         scene.objects.push_back(std::move(o));
     }
-    result.scene = std::move(scene);
+    return scene;
+}
+
+} // namespace
+
+LnkReadResult readLnk(std::string_view text, const std::string& name, double radius) {
+    LnkReadResult result;
+    auto numbers = projectionNumbers(text, name, result.error);
+    if (!numbers) {
+        return result;
+    }
+    NumberStream in(std::move(*numbers), name, result.error);
+    Projection p;
+    if (!readComponents(in, p) || !readVertices(in, p) || !readEdges(in, p) || !readCrossings(in, p)) {
+        return result;
+    }
+    const auto paths = traceComponents(p, name, result.error);
+    if (!paths) {
+        return result;
+    }
+    const double nearestEdge = nearestPassingEdge(p, *paths);
+    const auto points = crossingPoints(p, name, result.error);
+    if (!points) {
+        return result;
+    }
+    result.scene = ropeScene(p, *paths, *points, roomScale(nearestEdge, *points, radius), radius);
     return result;
 }
 
@@ -288,9 +388,22 @@ LnkReadResult loadLnk(const std::filesystem::path& file, double radius) {
     return readLnk(text.str(), file.string(), radius);
 }
 
-std::string lnkText(const Scene& scene) {
-    // The ropes' top view, a vertex every few spheres (at least eight a rope), on a canvas about 500 pixels
-    // across with a margin.
+namespace {
+
+/// The ropes' top view as a PLink projection draws it, before its crossings are found.
+struct TopView {
+    struct Component {
+        int first = 0, last = 0;
+    };
+    std::vector<Component> components;
+    std::vector<std::pair<long, long>> vertices; ///< canvas pixels, y down
+    std::vector<Vec3> at;                        ///< each vertex's scene point (for heights)
+    std::vector<std::pair<int, int>> edges;
+};
+
+/// The ropes' top view, a vertex every few spheres (at least eight a rope), on a canvas about 500 pixels
+/// across with a margin.
+TopView topView(const Scene& scene) {
     Bounds bounds;
     for (const SceneObject& o : scene.objects) {
         if (o.isRope()) {
@@ -300,57 +413,61 @@ std::string lnkText(const Scene& scene) {
     const double extent =
         bounds.empty() ? 1.0 : std::max(bounds.max.x() - bounds.min.x(), bounds.max.y() - bounds.min.y());
     const double scale = 500.0 / std::max(extent, 1e-9);
-    struct Component {
-        int first = 0, last = 0;
+    const auto pixel = [&](const Vec3& p) {
+        return std::pair<long, long>{std::lround(40.0 + scale * (p.x() - bounds.min.x())),
+                                     std::lround(40.0 + scale * (bounds.max.y() - p.y()))};
     };
-    std::vector<Component> components;
-    std::vector<std::pair<long, long>> vertices;
-    std::vector<Vec3> at; // each vertex's scene point (for heights)
-    std::vector<std::pair<int, int>> edges;
+    TopView view;
     for (const SceneObject& o : scene.objects) {
         if (!o.isRope() || o.rope().points.size() < 2) {
             continue;
         }
         const Rope& rope = o.rope();
         const std::size_t stride = std::max<std::size_t>(1, std::min<std::size_t>(4, rope.points.size() / 8));
-        Component c;
-        c.first = int(vertices.size());
+        TopView::Component c;
+        c.first = int(view.vertices.size());
         for (std::size_t i = 0; i < rope.points.size(); i += stride) {
             const Vec3& p = rope.points[i];
-            const std::pair<long, long> v{std::lround(40.0 + scale * (p.x() - bounds.min.x())),
-                                          std::lround(40.0 + scale * (bounds.max.y() - p.y()))};
-            if (vertices.size() > std::size_t(c.first) && vertices.back() == v) {
+            const std::pair<long, long> v = pixel(p);
+            if (view.vertices.size() > std::size_t(c.first) && view.vertices.back() == v) {
                 continue;
             }
-            vertices.push_back(v);
-            at.push_back(p);
+            view.vertices.push_back(v);
+            view.at.push_back(p);
         }
         if (!rope.closed && (rope.points.size() - 1) % stride != 0) {
             const Vec3& p = rope.points.back();
-            vertices.emplace_back(std::lround(40.0 + scale * (p.x() - bounds.min.x())),
-                                  std::lround(40.0 + scale * (bounds.max.y() - p.y())));
-            at.push_back(p);
+            view.vertices.push_back(pixel(p));
+            view.at.push_back(p);
         }
-        const int n = int(vertices.size()) - c.first;
+        const int n = int(view.vertices.size()) - c.first;
         for (int i = 0; i + 1 < n; ++i) {
-            edges.emplace_back(c.first + i, c.first + i + 1);
+            view.edges.emplace_back(c.first + i, c.first + i + 1);
         }
         if (rope.closed) {
-            edges.emplace_back(c.first + n - 1, c.first);
+            view.edges.emplace_back(c.first + n - 1, c.first);
             c.last = c.first;
         } else {
             c.last = c.first + n - 1;
         }
-        components.push_back(c);
+        view.components.push_back(c);
     }
+    return view;
+}
+
+/// Where the top view's edges cross, each as its lower edge then its upper one (by the heights of the scene
+/// points there).
+std::vector<std::pair<int, int>> topViewCrossings(const TopView& view) {
     const auto point = [&](int v) {
-        return Vec2(double(vertices[std::size_t(v)].first), double(vertices[std::size_t(v)].second));
+        return Vec2(double(view.vertices[std::size_t(v)].first),
+                    double(view.vertices[std::size_t(v)].second));
     };
+    const auto& at = view.at;
     std::vector<std::pair<int, int>> crossings; // under, over
-    for (std::size_t a = 0; a < edges.size(); ++a) {
-        for (std::size_t b = a + 1; b < edges.size(); ++b) {
-            const auto& e = edges[a];
-            const auto& f = edges[b];
+    for (std::size_t a = 0; a < view.edges.size(); ++a) {
+        for (std::size_t b = a + 1; b < view.edges.size(); ++b) {
+            const auto& e = view.edges[a];
+            const auto& f = view.edges[b];
             if (e.first == f.first || e.first == f.second || e.second == f.first || e.second == f.second) {
                 continue;
             }
@@ -366,16 +483,24 @@ std::string lnkText(const Scene& scene) {
             crossings.emplace_back(za < zb ? int(a) : int(b), za < zb ? int(b) : int(a));
         }
     }
-    std::string out = "% Link Projection\n" + std::to_string(components.size()) + "\n";
-    for (const Component& c : components) {
+    return crossings;
+}
+
+} // namespace
+
+std::string lnkText(const Scene& scene) {
+    const TopView view = topView(scene);
+    const std::vector<std::pair<int, int>> crossings = topViewCrossings(view);
+    std::string out = "% Link Projection\n" + std::to_string(view.components.size()) + "\n";
+    for (const TopView::Component& c : view.components) {
         out += std::to_string(c.first) + " " + std::to_string(c.last) + "\n";
     }
-    out += std::to_string(vertices.size()) + "\n";
-    for (const auto& [x, y] : vertices) {
+    out += std::to_string(view.vertices.size()) + "\n";
+    for (const auto& [x, y] : view.vertices) {
         out += std::to_string(x) + " " + std::to_string(y) + "\n";
     }
-    out += std::to_string(edges.size()) + "\n";
-    for (const auto& [a, b] : edges) {
+    out += std::to_string(view.edges.size()) + "\n";
+    for (const auto& [a, b] : view.edges) {
         out += std::to_string(a) + " " + std::to_string(b) + "\n";
     }
     out += std::to_string(crossings.size()) + "\n";
