@@ -399,14 +399,40 @@ private:
     bool big_;
 };
 
-ImportedMesh readPly(std::string_view text, std::size_t limit) {
-    Lines lines(text);
+/// What a PLY header says: how the data is written and the elements in it.
+struct PlyHeader {
+    bool ascii = false;
+    bool bigEndian = false;
+    std::vector<PlyElement> elements;
+};
+
+/// A header's "property TYPE NAME" or "property list COUNTTYPE ITEMTYPE NAME" line, split into tokens.
+PlyProperty plyProperty(const std::vector<std::string_view>& t, const std::string& where) {
+    if (t.size() == 5 && t[1] == "list") {
+        const auto count = plyType(t[2]), item = plyType(t[3]);
+        if (!count || !item || *count == PlyType::Float32 || *count == PlyType::Float64) {
+            refuse(where + ": a list property is \"property list COUNTTYPE ITEMTYPE NAME\"");
+        }
+        return {std::string(t[4]), *item, true, *count};
+    }
+    if (t.size() == 3) {
+        const auto type = plyType(t[1]);
+        if (!type) {
+            refuse(where + ": unknown property type '" + std::string(t[1]) + "'");
+        }
+        return {std::string(t[2]), *type, false, PlyType::Uint8};
+    }
+    refuse(where + ": a property is \"property TYPE NAME\" or \"property list ...\"");
+}
+
+/// The header from "ply" to "end_header", its element counts checked against the limit.
+PlyHeader readPlyHeader(Lines& lines, std::size_t limit) {
     const auto magic = lines.next();
     if (!magic || *magic != "ply") {
         refuse("line 1: a PLY file starts with \"ply\"");
     }
-    bool ascii = false, big = false, formatSeen = false;
-    std::vector<PlyElement> elements;
+    PlyHeader header;
+    bool formatSeen = false;
     bool ended = false;
     while (const auto line = lines.next()) {
         const auto t = tokens(*line);
@@ -423,8 +449,8 @@ ImportedMesh readPly(std::string_view text, std::size_t limit) {
                 (t[1] != "ascii" && t[1] != "binary_little_endian" && t[1] != "binary_big_endian")) {
                 refuse(where + ": the format is ascii, binary_little_endian or binary_big_endian");
             }
-            ascii = t[1] == "ascii";
-            big = t[1] == "binary_big_endian";
+            header.ascii = t[1] == "ascii";
+            header.bigEndian = t[1] == "binary_big_endian";
             formatSeen = true;
         } else if (t[0] == "element") {
             const auto count = t.size() == 3 ? whole(t[2]) : std::nullopt;
@@ -432,28 +458,12 @@ ImportedMesh readPly(std::string_view text, std::size_t limit) {
                 refuse(where + ": an element is \"element NAME COUNT\"");
             }
             checkCount(*count, limit, where + ": the number of " + std::string(t[1]));
-            elements.push_back({std::string(t[1]), *count, {}});
+            header.elements.push_back({std::string(t[1]), *count, {}});
         } else if (t[0] == "property") {
-            if (elements.empty()) {
+            if (header.elements.empty()) {
                 refuse(where + ": a property before any element");
             }
-            PlyProperty p;
-            if (t.size() == 5 && t[1] == "list") {
-                const auto count = plyType(t[2]), item = plyType(t[3]);
-                if (!count || !item || *count == PlyType::Float32 || *count == PlyType::Float64) {
-                    refuse(where + ": a list property is \"property list COUNTTYPE ITEMTYPE NAME\"");
-                }
-                p = {std::string(t[4]), *item, true, *count};
-            } else if (t.size() == 3) {
-                const auto type = plyType(t[1]);
-                if (!type) {
-                    refuse(where + ": unknown property type '" + std::string(t[1]) + "'");
-                }
-                p = {std::string(t[2]), *type, false, PlyType::Uint8};
-            } else {
-                refuse(where + ": a property is \"property TYPE NAME\" or \"property list ...\"");
-            }
-            elements.back().properties.push_back(p);
+            header.elements.back().properties.push_back(plyProperty(t, where));
         } else {
             refuse(where + ": '" + std::string(t[0]) + "' has no place in a PLY header");
         }
@@ -465,82 +475,111 @@ ImportedMesh readPly(std::string_view text, std::size_t limit) {
         refuse("the header has no format line");
     }
     long long total = 0;
-    for (const PlyElement& e : elements) {
+    for (const PlyElement& e : header.elements) {
         total += e.count;
     }
     checkCount(total, limit, "the elements together");
+    return header;
+}
 
+/// Which of an element's properties the mesh takes: a vertex's x, y and z, a face's vertex index list
+/// (-1 where there is none).
+struct PlyColumns {
+    std::array<int, 3> xyz = {-1, -1, -1};
+    int indices = -1;
+};
+
+PlyColumns plyColumns(const PlyElement& e) {
+    const bool isVertex = e.name == "vertex", isFace = e.name == "face";
+    PlyColumns columns;
+    for (std::size_t k = 0; k < e.properties.size(); ++k) {
+        const std::string& n = e.properties[k].name;
+        if (isVertex && !e.properties[k].list && (n == "x" || n == "y" || n == "z")) {
+            columns.xyz[std::size_t(n[0] - 'x')] = int(k);
+        }
+        if (isFace && e.properties[k].list && (n == "vertex_indices" || n == "vertex_index")) {
+            columns.indices = int(k);
+        }
+    }
+    if (isVertex && (columns.xyz[0] < 0 || columns.xyz[1] < 0 || columns.xyz[2] < 0)) {
+        refuse("the vertex element has no x, y and z");
+    }
+    if (isFace && columns.indices < 0) {
+        refuse("the face element has no vertex_indices list");
+    }
+    return columns;
+}
+
+/// One vertex or face of the data: its point (for a vertex) and its corners (for a face).
+struct PlyItem {
+    std::array<double, 3> point{};
+    std::vector<long long> corners;
+};
+
+/// The next item of element `e` from the data; `where` names it ("vertex 12").
+PlyItem readPlyItem(const PlyElement& e, const std::string& where, const PlyColumns& columns,
+                    PlyValues& values) {
+    PlyItem item;
+    for (std::size_t k = 0; k < e.properties.size(); ++k) {
+        const PlyProperty& prop = e.properties[k];
+        const auto endOfData = [&] {
+            refuse("the data ends inside " + where + " of " + std::to_string(e.count));
+        };
+        if (prop.list) {
+            const auto n = values.next(prop.countType);
+            if (!n) {
+                endOfData();
+            }
+            if (!(*n >= 0 && *n <= 1000) || *n != std::floor(*n)) {
+                refuse(where + ": a list of " + std::to_string(*n) + " items (at most 1000)");
+            }
+            for (int c = 0; c < int(*n); ++c) {
+                const auto v = values.next(prop.type);
+                if (!v) {
+                    endOfData();
+                }
+                if (int(k) == columns.indices) {
+                    if (*v != std::floor(*v)) {
+                        refuse(where + ": a vertex index is not a whole number");
+                    }
+                    item.corners.push_back(static_cast<long long>(std::clamp(*v, -1.0, 1e18)));
+                }
+            }
+        } else {
+            const auto v = values.next(prop.type);
+            if (!v) {
+                endOfData();
+            }
+            for (int a = 0; a < 3; ++a) {
+                if (int(k) == columns.xyz[std::size_t(a)]) {
+                    item.point[std::size_t(a)] = *v;
+                }
+            }
+        }
+    }
+    return item;
+}
+
+ImportedMesh readPly(std::string_view text, std::size_t limit) {
+    Lines lines(text);
+    const PlyHeader header = readPlyHeader(lines, limit);
     ImportedMesh mesh;
-    PlyValues values(text.substr(lines.offset()), ascii, big);
+    PlyValues values(text.substr(lines.offset()), header.ascii, header.bigEndian);
     bool sawVertices = false;
-    for (const PlyElement& e : elements) {
+    for (const PlyElement& e : header.elements) {
         const bool isVertex = e.name == "vertex", isFace = e.name == "face";
-        std::array<int, 3> xyz = {-1, -1, -1};
-        int indices = -1;
-        for (std::size_t k = 0; k < e.properties.size(); ++k) {
-            const std::string& n = e.properties[k].name;
-            if (isVertex && !e.properties[k].list && (n == "x" || n == "y" || n == "z")) {
-                xyz[std::size_t(n[0] - 'x')] = int(k);
-            }
-            if (isFace && e.properties[k].list && (n == "vertex_indices" || n == "vertex_index")) {
-                indices = int(k);
-            }
-        }
-        if (isVertex && (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)) {
-            refuse("the vertex element has no x, y and z");
-        }
-        if (isFace && indices < 0) {
-            refuse("the face element has no vertex_indices list");
-        }
+        const PlyColumns columns = plyColumns(e);
         if (isFace && !sawVertices) {
             refuse("the faces come before the vertices");
         }
         sawVertices = sawVertices || isVertex;
         for (long long i = 0; i < e.count; ++i) {
             const std::string where = e.name + " " + std::to_string(i);
-            std::array<double, 3> p{};
-            std::vector<long long> corners;
-            for (std::size_t k = 0; k < e.properties.size(); ++k) {
-                const PlyProperty& prop = e.properties[k];
-                const auto endOfData = [&] {
-                    refuse("the data ends inside " + where + " of " + std::to_string(e.count));
-                };
-                if (prop.list) {
-                    const auto n = values.next(prop.countType);
-                    if (!n) {
-                        endOfData();
-                    }
-                    if (!(*n >= 0 && *n <= 1000) || *n != std::floor(*n)) {
-                        refuse(where + ": a list of " + std::to_string(*n) + " items (at most 1000)");
-                    }
-                    for (int c = 0; c < int(*n); ++c) {
-                        const auto v = values.next(prop.type);
-                        if (!v) {
-                            endOfData();
-                        }
-                        if (int(k) == indices) {
-                            if (*v != std::floor(*v)) {
-                                refuse(where + ": a vertex index is not a whole number");
-                            }
-                            corners.push_back(static_cast<long long>(std::clamp(*v, -1.0, 1e18)));
-                        }
-                    }
-                } else {
-                    const auto v = values.next(prop.type);
-                    if (!v) {
-                        endOfData();
-                    }
-                    for (int a = 0; a < 3; ++a) {
-                        if (int(k) == xyz[std::size_t(a)]) {
-                            p[std::size_t(a)] = *v;
-                        }
-                    }
-                }
-            }
+            const PlyItem item = readPlyItem(e, where, columns, values);
             if (isVertex) {
-                mesh.vertices.push_back(checkedVertex(p[0], p[1], p[2], where));
+                mesh.vertices.push_back(checkedVertex(item.point[0], item.point[1], item.point[2], where));
             } else if (isFace) {
-                addPolygon(mesh, corners, mesh.vertices.size(), where);
+                addPolygon(mesh, item.corners, mesh.vertices.size(), where);
             }
         }
     }
