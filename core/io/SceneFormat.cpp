@@ -386,22 +386,26 @@ std::vector<int> movePins(const std::vector<int>& pinned, const std::vector<Vec3
     return moved;
 }
 
-SceneObject readObject(const Json& object, const std::string& path, const std::filesystem::path& sceneFile,
-                       std::size_t ordinal, int version, ElementBudget& budget,
-                       std::vector<std::string>& warnings) {
-    if (!object.is_object()) {
-        fail(path, "expected an object, got " + typeName(object));
+/// An optional true-or-false member: `value` is left as it is when the object does not have it.
+void readFlag(const Json& object, const std::string& key, const std::string& path, bool& value) {
+    if (const auto it = object.find(key); it != object.end()) {
+        if (!it->is_boolean()) {
+            fail(member(path, key), "expected true or false, got " + typeName(*it));
+        }
+        value = it->get<bool>();
     }
-    SceneObject result;
+}
+
+/// The object's "kind", one this version of the format has.
+std::string readKind(const Json& object, const std::string& path, int version) {
     const auto kind = object.find("kind");
     const char* const kinds = "\"rope\", \"cloth\", \"post\", \"rod\" or \"ring\"";
     if (kind == object.end()) {
         fail(path, std::string("missing \"kind\" (") + kinds + ")");
     }
     const std::string kindName = kind->is_string() ? kind->get<std::string>() : std::string();
-    const bool isRope = kindName == "rope", isCloth = kindName == "cloth";
     const bool isFixture = kindName == "post" || kindName == "rod" || kindName == "ring";
-    if (!isRope && !isCloth && !isFixture) {
+    if (kindName != "rope" && kindName != "cloth" && !isFixture) {
         fail(member(path, "kind"), "unknown kind " + kind->dump() + " (expected " + kinds + ")");
     }
     if (isFixture && version < 2) {
@@ -409,7 +413,11 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
                                        " needs format version 2 (\"version\": 2); this file says version " +
                                        std::to_string(version));
     }
+    return kindName;
+}
 
+/// What every kind of object has: its id, name, colour (by default the palette's `ordinal`th) and flags.
+void readCommonFields(const Json& object, const std::string& path, std::size_t ordinal, SceneObject& result) {
     const auto id = object.find("id");
     if (id == object.end()) {
         fail(path, "missing \"id\"");
@@ -435,109 +443,126 @@ SceneObject readObject(const Json& object, const std::string& path, const std::f
         }
         result.color = it->get<std::string>();
     }
-    for (const char* flag : {"visible", "active"}) {
-        if (const auto it = object.find(flag); it != object.end()) {
-            if (!it->is_boolean()) {
-                fail(member(path, flag), "expected true or false, got " + typeName(*it));
-            }
-            (std::string(flag) == "visible" ? result.visible : result.active) = it->get<bool>();
-        }
-    }
-    const std::set<std::string>& keys = isRope               ? ropeKeys
-                                        : isCloth            ? clothKeys
-                                        : kindName == "post" ? postKeys
-                                        : kindName == "rod"  ? rodKeys
-                                                             : ringKeys;
+    readFlag(object, "visible", path, result.visible);
+    readFlag(object, "active", path, result.active);
+}
+
+/// A warning for each key the object's kind does not have.
+void warnUnknownKeys(const Json& object, const std::string& path, const std::string& kindName,
+                     std::vector<std::string>& warnings) {
+    const std::set<std::string>& keys = kindName == "rope"    ? ropeKeys
+                                        : kindName == "cloth" ? clothKeys
+                                        : kindName == "post"  ? postKeys
+                                        : kindName == "rod"   ? rodKeys
+                                                              : ringKeys;
     for (const auto& [key, value] : object.items()) {
         if (!keys.contains(key)) {
             warnings.push_back(member(path, key) + ": unknown key, ignored");
         }
     }
+}
 
-    if (isFixture) {
+/// A rope and its pins, normalized as "Scene format v1" says (the pins follow the points it moves).
+void readRopeObject(const Json& object, const std::string& path, ElementBudget& budget,
+                    std::vector<std::string>& warnings, SceneObject& result) {
+    Rope rope;
+    if (!object.contains("radius")) {
+        fail(path, "missing \"radius\"");
+    }
+    rope.radius = positiveNumber(object["radius"], member(path, "radius"));
+    readFlag(object, "closed", path, rope.closed);
+    readFlag(object, "tight", path, rope.tight);
+    const Json& points = array(object, "points", path);
+    const std::string ppath = member(path, "points");
+    budget.take(points.size(), ppath);
+    const std::size_t minimum = rope.closed ? 3 : 2;
+    if (points.size() < minimum) {
+        fail(ppath, std::string(rope.closed ? "a closed" : "an open") + " rope needs at least " +
+                        std::to_string(minimum) + " points, got " + std::to_string(points.size()));
+    }
+    rope.points.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        rope.points.push_back(point(points[i], index(ppath, i)));
+    }
+    if (const auto it = object.find("spacing"); it != object.end()) {
+        rope.spacing = positiveNumber(*it, member(path, "spacing"));
+    }
+    const std::vector<Vec3> read = rope.points;
+    normalizeRope(rope, path, budget, warnings);
+    if (rope.points != read) {
+        rope.spacing = 0.0; // resampled: made of other segments now
+    }
+    result.pinned = readPinned(object, path, read.size());
+    if (rope.points != read) {
+        result.pinned = movePins(result.pinned, read, rope.points, path, warnings);
+    }
+    result.shape = std::move(rope);
+}
+
+/// The optional "restVertices": one rest point per vertex, no edge of no length between them.
+void readRestVertices(const Json& object, const std::string& path, Cloth& cloth, ElementBudget& budget) {
+    if (!object.contains("restVertices")) {
+        return;
+    }
+    const Json& rest = array(object, "restVertices", path);
+    const std::string rpath = member(path, "restVertices");
+    if (rest.size() != cloth.vertices.size()) {
+        fail(rpath, "expected one rest point per vertex (" + std::to_string(cloth.vertices.size()) +
+                        "), got " + std::to_string(rest.size()));
+    }
+    budget.take(rest.size(), rpath);
+    cloth.restVertices.reserve(rest.size());
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+        cloth.restVertices.push_back(point(rest[i], index(rpath, i)));
+    }
+    for (const Face& f : cloth.faces) {
+        for (int e = 0; e < 3; ++e) {
+            const int a = f[e], b = f[(e + 1) % 3];
+            if (!((cloth.restVertices[std::size_t(a)] - cloth.restVertices[std::size_t(b)]).norm() > 0)) {
+                fail(index(rpath, std::size_t(std::max(a, b))),
+                     "the rest points of vertices " + std::to_string(std::min(a, b)) + " and " +
+                         std::to_string(std::max(a, b)) + " coincide: an edge of no length");
+            }
+        }
+    }
+}
+
+/// A cloth, its mesh inline or from a file beside the scene, and its pins.
+void readClothObject(const Json& object, const std::string& path, const std::filesystem::path& sceneFile,
+                     ElementBudget& budget, SceneObject& result) {
+    Cloth cloth;
+    if (!object.contains("thickness")) {
+        fail(path, "missing \"thickness\"");
+    }
+    cloth.thickness = positiveNumber(object["thickness"], member(path, "thickness"));
+    readCloth(object, path, sceneFile, cloth, budget);
+    if (const std::string problem = clothThicknessProblem(cloth, cloth.thickness); !problem.empty()) {
+        fail(member(path, "thickness"), problem);
+    }
+    readRestVertices(object, path, cloth, budget);
+    result.pinned = readPinned(object, path, cloth.vertices.size());
+    result.shape = std::move(cloth);
+}
+
+SceneObject readObject(const Json& object, const std::string& path, const std::filesystem::path& sceneFile,
+                       std::size_t ordinal, int version, ElementBudget& budget,
+                       std::vector<std::string>& warnings) {
+    if (!object.is_object()) {
+        fail(path, "expected an object, got " + typeName(object));
+    }
+    const std::string kindName = readKind(object, path, version);
+    SceneObject result;
+    readCommonFields(object, path, ordinal, result);
+    warnUnknownKeys(object, path, kindName, warnings);
+    if (kindName == "rope") {
+        readRopeObject(object, path, budget, warnings, result);
+    } else if (kindName == "cloth") {
+        readClothObject(object, path, sceneFile, budget, result);
+    } else {
         result.shape = readFixture(object, path, kindName);
         if (!object.contains("color")) {
             result.color = "#9a9a9a"; // fixtures are grey unless the file says otherwise
         }
-    } else if (isRope) {
-        Rope rope;
-        if (!object.contains("radius")) {
-            fail(path, "missing \"radius\"");
-        }
-        rope.radius = positiveNumber(object["radius"], member(path, "radius"));
-        if (const auto it = object.find("closed"); it != object.end()) {
-            if (!it->is_boolean()) {
-                fail(member(path, "closed"), "expected true or false, got " + typeName(*it));
-            }
-            rope.closed = it->get<bool>();
-        }
-        if (const auto it = object.find("tight"); it != object.end()) {
-            if (!it->is_boolean()) {
-                fail(member(path, "tight"), "expected true or false, got " + typeName(*it));
-            }
-            rope.tight = it->get<bool>();
-        }
-        const Json& points = array(object, "points", path);
-        const std::string ppath = member(path, "points");
-        budget.take(points.size(), ppath);
-        const std::size_t minimum = rope.closed ? 3 : 2;
-        if (points.size() < minimum) {
-            fail(ppath, std::string(rope.closed ? "a closed" : "an open") + " rope needs at least " +
-                            std::to_string(minimum) + " points, got " + std::to_string(points.size()));
-        }
-        rope.points.reserve(points.size());
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            rope.points.push_back(point(points[i], index(ppath, i)));
-        }
-        if (const auto it = object.find("spacing"); it != object.end()) {
-            rope.spacing = positiveNumber(*it, member(path, "spacing"));
-        }
-        const std::vector<Vec3> read = rope.points;
-        normalizeRope(rope, path, budget, warnings);
-        if (rope.points != read) {
-            rope.spacing = 0.0; // resampled: made of other segments now
-        }
-        result.pinned = readPinned(object, path, read.size());
-        if (rope.points != read) {
-            result.pinned = movePins(result.pinned, read, rope.points, path, warnings);
-        }
-        result.shape = std::move(rope);
-    } else {
-        Cloth cloth;
-        if (!object.contains("thickness")) {
-            fail(path, "missing \"thickness\"");
-        }
-        cloth.thickness = positiveNumber(object["thickness"], member(path, "thickness"));
-        readCloth(object, path, sceneFile, cloth, budget);
-        if (const std::string problem = clothThicknessProblem(cloth, cloth.thickness); !problem.empty()) {
-            fail(member(path, "thickness"), problem);
-        }
-        if (object.contains("restVertices")) {
-            const Json& rest = array(object, "restVertices", path);
-            const std::string rpath = member(path, "restVertices");
-            if (rest.size() != cloth.vertices.size()) {
-                fail(rpath, "expected one rest point per vertex (" + std::to_string(cloth.vertices.size()) +
-                                "), got " + std::to_string(rest.size()));
-            }
-            budget.take(rest.size(), rpath);
-            cloth.restVertices.reserve(rest.size());
-            for (std::size_t i = 0; i < rest.size(); ++i) {
-                cloth.restVertices.push_back(point(rest[i], index(rpath, i)));
-            }
-            for (const Face& f : cloth.faces) {
-                for (int e = 0; e < 3; ++e) {
-                    const int a = f[e], b = f[(e + 1) % 3];
-                    if (!((cloth.restVertices[std::size_t(a)] - cloth.restVertices[std::size_t(b)]).norm() >
-                          0)) {
-                        fail(index(rpath, std::size_t(std::max(a, b))),
-                             "the rest points of vertices " + std::to_string(std::min(a, b)) + " and " +
-                                 std::to_string(std::max(a, b)) + " coincide: an edge of no length");
-                    }
-                }
-            }
-        }
-        result.pinned = readPinned(object, path, cloth.vertices.size());
-        result.shape = std::move(cloth);
     }
     return result;
 }
@@ -640,6 +665,101 @@ struct TooDeep {
     std::size_t offset;
 };
 
+/// The JSON of a scene file, nested no deeper than `maxDepth` (refused while parsing, before anything deep
+/// is built); nullopt with `problem` set when it is not valid JSON, a syntax error named by line and column.
+std::optional<Json> parseJson(std::string_view text, int maxDepth, std::string& problem) {
+    try {
+        int deepest = 0;
+        return Json::parse(text.begin(), text.end(), [&](int depth, Json::parse_event_t, Json&) {
+            deepest = std::max(deepest, depth);
+            if (depth > maxDepth) {
+                throw TooDeep{0};
+            }
+            return true;
+        });
+    } catch (const TooDeep&) {
+        problem = "the JSON is nested deeper than " + std::to_string(maxDepth) + " levels";
+    } catch (const Json::parse_error& e) {
+        const bool atEnd = e.byte >= text.size();
+        std::string what = e.what();
+        // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error
+        // ...".
+        if (const auto colon = what.find(": ", what.find("parse error")); colon != std::string::npos) {
+            what = what.substr(colon + 2);
+        }
+        problem = atEnd
+                      ? "not valid JSON: the file ends too early (truncated?) at " + lineColumn(text, e.byte)
+                      : "not valid JSON at " + lineColumn(text, e.byte > 0 ? e.byte - 1 : 0) + ": " + what;
+    } catch (const Json::exception& e) {
+        problem = std::string("not valid JSON: ") + e.what();
+    }
+    return std::nullopt;
+}
+
+/// The top's "format" and "version": an Overunder scene of a version this reads.
+int formatVersion(const Json& root) {
+    if (!root.is_object()) {
+        fail("", "expected a JSON object at the top, got " + typeName(root));
+    }
+    const auto format = root.find("format");
+    if (format == root.end()) {
+        fail("", "missing \"format\": this is not an Overunder scene");
+    }
+    if (*format != "overunder-scene") {
+        fail("format",
+             "expected \"overunder-scene\", got " + format->dump() + ": this is not an Overunder scene");
+    }
+    const auto version = root.find("version");
+    if (version == root.end()) {
+        fail("", "missing \"version\"");
+    }
+    if (!version->is_number_integer() || version->get<std::int64_t>() < 1) {
+        fail("version", "expected a positive integer, got " + version->dump());
+    }
+    if (version->get<std::int64_t>() > sceneFormatVersion) {
+        fail("version", "the file has format version " + version->dump() +
+                            ", newer than this Overunder reads (" + std::to_string(sceneFormatVersion) +
+                            "); please update Overunder");
+    }
+    return int(version->get<std::int64_t>());
+}
+
+/// The optional "steps": each a caption and the objects as they lie at that step.
+std::vector<TyingStep> readSteps(const Json& root, const std::filesystem::path& sceneFile, int version,
+                                 ElementBudget& budget, std::vector<std::string>& warnings) {
+    std::vector<TyingStep> result;
+    const auto steps = root.find("steps");
+    if (steps == root.end()) {
+        return result;
+    }
+    if (!steps->is_array()) {
+        fail("steps", "expected an array of steps, got " + typeName(*steps));
+    }
+    for (std::size_t i = 0; i < steps->size(); ++i) {
+        const Json& step = (*steps)[i];
+        const std::string path = index("steps", i);
+        if (!step.is_object()) {
+            fail(path, "expected a step {\"caption\", \"objects\"}, got " + typeName(step));
+        }
+        TyingStep parsed;
+        if (const auto caption = step.find("caption"); caption != step.end()) {
+            if (!caption->is_string()) {
+                fail(member(path, "caption"), "expected a string, got " + typeName(*caption));
+            }
+            parsed.caption = caption->get<std::string>();
+        }
+        parsed.objects = readObjects(array(step, "objects", path), member(path, "objects"), sceneFile,
+                                     version, budget, warnings);
+        for (const auto& [key, value] : step.items()) {
+            if (key != "caption" && key != "objects") {
+                warnings.push_back(member(path, key) + ": unknown key, ignored");
+            }
+        }
+        result.push_back(std::move(parsed));
+    }
+    return result;
+}
+
 } // namespace
 
 SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& file,
@@ -668,95 +788,20 @@ SceneLoadResult parseScene(std::string_view text, const std::filesystem::path& f
         return error("", "the scene has more than " + std::to_string(options.maxElements) +
                              " elements (points, vertices, faces): it holds " + std::to_string(triples));
     }
-    Json root;
-    try {
-        // Refuse deep nesting while parsing, before anything deep is built.
-        int deepest = 0;
-        const int maxDepth = options.maxDepth;
-        root = Json::parse(text.begin(), text.end(), [&](int depth, Json::parse_event_t, Json&) {
-            deepest = std::max(deepest, depth);
-            if (depth > maxDepth) {
-                throw TooDeep{0};
-            }
-            return true;
-        });
-    } catch (const TooDeep&) {
-        return error("", "the JSON is nested deeper than " + std::to_string(options.maxDepth) + " levels");
-
-    } catch (const Json::parse_error& e) {
-        const bool atEnd = e.byte >= text.size();
-        std::string what = e.what();
-        // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error
-        // ...".
-        if (const auto colon = what.find(": ", what.find("parse error")); colon != std::string::npos) {
-            what = what.substr(colon + 2);
-        }
-        if (atEnd) {
-            return error("", "not valid JSON: the file ends too early (truncated?) at " +
-                                 lineColumn(text, e.byte));
-        }
-        return error("", "not valid JSON at " + lineColumn(text, e.byte > 0 ? e.byte - 1 : 0) + ": " + what);
-    } catch (const Json::exception& e) {
-        return error("", std::string("not valid JSON: ") + e.what());
+    std::string problem;
+    const std::optional<Json> root = parseJson(text, options.maxDepth, problem);
+    if (!root) {
+        return error("", problem);
     }
 
     try {
-        if (!root.is_object()) {
-            fail("", "expected a JSON object at the top, got " + typeName(root));
-        }
-        const auto format = root.find("format");
-        if (format == root.end()) {
-            fail("", "missing \"format\": this is not an Overunder scene");
-        }
-        if (*format != "overunder-scene") {
-            fail("format",
-                 "expected \"overunder-scene\", got " + format->dump() + ": this is not an Overunder scene");
-        }
-        const auto version = root.find("version");
-        if (version == root.end()) {
-            fail("", "missing \"version\"");
-        }
-        if (!version->is_number_integer() || version->get<std::int64_t>() < 1) {
-            fail("version", "expected a positive integer, got " + version->dump());
-        }
-        if (version->get<std::int64_t>() > sceneFormatVersion) {
-            fail("version", "the file has format version " + version->dump() +
-                                ", newer than this Overunder reads (" + std::to_string(sceneFormatVersion) +
-                                "); please update Overunder");
-        }
-        const int fileVersion = int(version->get<std::int64_t>());
+        const int fileVersion = formatVersion(*root);
         ElementBudget budget{0, options.maxElements};
         Scene scene;
         scene.objects =
-            readObjects(array(root, "objects", ""), "objects", file, fileVersion, budget, result.warnings);
-        if (const auto steps = root.find("steps"); steps != root.end()) {
-            if (!steps->is_array()) {
-                fail("steps", "expected an array of steps, got " + typeName(*steps));
-            }
-            for (std::size_t i = 0; i < steps->size(); ++i) {
-                const Json& step = (*steps)[i];
-                const std::string path = index("steps", i);
-                if (!step.is_object()) {
-                    fail(path, "expected a step {\"caption\", \"objects\"}, got " + typeName(step));
-                }
-                TyingStep parsed;
-                if (const auto caption = step.find("caption"); caption != step.end()) {
-                    if (!caption->is_string()) {
-                        fail(member(path, "caption"), "expected a string, got " + typeName(*caption));
-                    }
-                    parsed.caption = caption->get<std::string>();
-                }
-                parsed.objects = readObjects(array(step, "objects", path), member(path, "objects"), file,
-                                             fileVersion, budget, result.warnings);
-                for (const auto& [key, value] : step.items()) {
-                    if (key != "caption" && key != "objects") {
-                        result.warnings.push_back(member(path, key) + ": unknown key, ignored");
-                    }
-                }
-                scene.steps.push_back(std::move(parsed));
-            }
-        }
-        for (const auto& [key, value] : root.items()) {
+            readObjects(array(*root, "objects", ""), "objects", file, fileVersion, budget, result.warnings);
+        scene.steps = readSteps(*root, file, fileVersion, budget, result.warnings);
+        for (const auto& [key, value] : root->items()) {
             if (key != "format" && key != "version" && key != "objects" && key != "steps") {
                 result.warnings.push_back(key + ": unknown key, ignored");
             }
