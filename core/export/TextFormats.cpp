@@ -203,31 +203,134 @@ std::optional<std::string> dtFileText(const Scene& scene, const ExportOptions& o
     return *knot::dtCode(d) + "\n";
 }
 
+namespace {
+
+/// An OBJ text as it is written: the vertices are counted from 1 across all its objects.
+class ObjWriter {
+public:
+    explicit ObjWriter(std::string header) : text_(std::move(header)) {}
+
+    void object(const std::string& id) { text_ += "o " + id + "\n"; }
+    void vertex(const Vec3& v) {
+        text_ += "v " + general(v.x()) + " " + general(v.y()) + " " + general(v.z()) + "\n";
+    }
+    void face(std::size_t a, std::size_t b, std::size_t c) {
+        text_ += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + "\n";
+    }
+    /// The number of the current object's first vertex.
+    std::size_t base() const { return base_; }
+    /// The next object's vertices are numbered after the current object's `count`.
+    void advance(std::size_t count) { base_ += count; }
+    const std::string& text() const { return text_; }
+
+private:
+    std::string text_;
+    std::size_t base_ = 1; // OBJ counts vertices from 1
+};
+
+/// The unit vector nearest `hint` perpendicular to the unit `t` (the x or y axis where `hint` is along it).
+Vec3 perpendicularTo(const Vec3& t, const Vec3& hint) {
+    Vec3 v = hint - hint.dot(t) * t;
+    if (v.norm() < 1e-6) {
+        v = Vec3::UnitX() - t.x() * t;
+        if (v.norm() < 1e-6) {
+            v = Vec3::UnitY() - t.y() * t;
+        }
+    }
+    return Vec3(v.normalized());
+}
+
+/// A tube's frame at each of its points.
+struct TubeFrames {
+    std::vector<Vec3> tangent, normal;
+};
+
+/// The tube's frames along the points: unit tangents, and normals by parallel transport (a closed rope's
+/// leftover twist spread along it).
+TubeFrames tubeFrames(const std::vector<Vec3>& points, bool closed) {
+    const std::size_t n = points.size();
+    TubeFrames frames{std::vector<Vec3>(n), std::vector<Vec3>(n)};
+    std::vector<Vec3>& tangent = frames.tangent;
+    std::vector<Vec3>& normal = frames.normal;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3& prev = closed ? points[(i + n - 1) % n] : points[i == 0 ? 0 : i - 1];
+        const Vec3& next = closed ? points[(i + 1) % n] : points[std::min(i + 1, n - 1)];
+        Vec3 t = next - prev;
+        tangent[i] = t.norm() > 0.0 ? t.normalized() : Vec3::UnitX();
+    }
+    normal[0] = perpendicularTo(tangent[0], Vec3::UnitZ());
+    for (std::size_t i = 1; i < n; ++i) {
+        normal[i] = perpendicularTo(tangent[i], normal[i - 1]);
+    }
+    if (closed) {
+        const Vec3 back = perpendicularTo(tangent[0], normal[n - 1]);
+        const double twist = std::atan2(tangent[0].dot(normal[0].cross(back)), normal[0].dot(back));
+        for (std::size_t i = 1; i < n; ++i) {
+            const double a = -twist * double(i) / double(n);
+            const Vec3 b = tangent[i].cross(normal[i]);
+            normal[i] = std::cos(a) * normal[i] + std::sin(a) * b;
+        }
+    }
+    return frames;
+}
+
+/// A rope (of at least two points) as the tube of `sides` round its sphere centres, an open one capped by a
+/// fan at each end.
+void writeTube(ObjWriter& obj, const std::string& id, const Rope& rope, int sides) {
+    const std::size_t n = rope.points.size();
+    const bool closed = rope.closed && n >= 3;
+    obj.object(id);
+    const auto [tangent, normal] = tubeFrames(rope.points, closed);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 b = tangent[i].cross(normal[i]);
+        for (int j = 0; j < sides; ++j) {
+            const double a = 2.0 * std::numbers::pi * double(j) / double(sides);
+            obj.vertex(rope.points[i] + rope.radius * (std::cos(a) * normal[i] + std::sin(a) * b));
+        }
+    }
+    const std::size_t base = obj.base();
+    const auto ring = [&](std::size_t i, int j) { return base + (i % n) * sides + std::size_t(j % sides); };
+    const std::size_t segments = closed ? n : n - 1;
+    for (std::size_t i = 0; i < segments; ++i) {
+        for (int j = 0; j < sides; ++j) {
+            obj.face(ring(i, j), ring(i, j + 1), ring(i + 1, j + 1));
+            obj.face(ring(i, j), ring(i + 1, j + 1), ring(i + 1, j));
+        }
+    }
+    std::size_t count = n * sides;
+    if (!closed) {
+        obj.vertex(rope.points.front());
+        obj.vertex(rope.points.back());
+        const std::size_t c0 = base + count, c1 = base + count + 1;
+        for (int j = 0; j < sides; ++j) {
+            obj.face(c0, ring(0, j + 1), ring(0, j));
+            obj.face(c1, ring(n - 1, j), ring(n - 1, j + 1));
+        }
+        count += 2;
+    }
+    obj.advance(count);
+}
+
+} // namespace
+
 std::string objText(const Scene& scene, const ExportOptions& options) {
     const int sides = std::max(3, options.tubeSides);
-    std::string s = "# Exported by Overunder: ropes as tubes around their sphere centres, cloths as their "
-                    "mid-surface. z is up.\n";
-    std::size_t base = 1; // OBJ counts vertices from 1
-    const auto vertex = [&](const Vec3& v) {
-        s += "v " + general(v.x()) + " " + general(v.y()) + " " + general(v.z()) + "\n";
-    };
-    const auto face = [&](std::size_t a, std::size_t b, std::size_t c) {
-        s += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + "\n";
-    };
+    ObjWriter obj("# Exported by Overunder: ropes as tubes around their sphere centres, cloths as their "
+                  "mid-surface. z is up.\n");
     for (const SceneObject& o : scene.objects) {
         if (!o.visible) {
             continue;
         }
         if (o.isCloth()) {
             const Cloth& cloth = o.cloth();
-            s += "o " + o.id + "\n";
+            obj.object(o.id);
             for (const Vec3& v : cloth.vertices) {
-                vertex(v);
+                obj.vertex(v);
             }
             for (const Face& f : cloth.faces) {
-                face(base + f[0], base + f[1], base + f[2]);
+                obj.face(obj.base() + f[0], obj.base() + f[1], obj.base() + f[2]);
             }
-            base += cloth.vertices.size();
+            obj.advance(cloth.vertices.size());
             continue;
         }
         // A rod or ring as the tube of the spheres that stand for it, a post as the tube up its axis.
@@ -238,74 +341,11 @@ std::string objText(const Scene& scene, const ExportOptions& options) {
                                                   : fixtureAsRope(f);
         }
         const Rope& rope = o.isFixed() ? standIn : o.rope();
-        const std::size_t n = rope.points.size();
-        if (n < 2) {
-            continue;
+        if (rope.points.size() >= 2) {
+            writeTube(obj, o.id, rope, sides);
         }
-        const bool closed = rope.closed && n >= 3;
-        s += "o " + o.id + "\n";
-        // Tangents, then frames by parallel transport (a closed rope's leftover twist spread along it).
-        std::vector<Vec3> tangent(n), normal(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const Vec3& prev = closed ? rope.points[(i + n - 1) % n] : rope.points[i == 0 ? 0 : i - 1];
-            const Vec3& next = closed ? rope.points[(i + 1) % n] : rope.points[std::min(i + 1, n - 1)];
-            Vec3 t = next - prev;
-            tangent[i] = t.norm() > 0.0 ? t.normalized() : Vec3::UnitX();
-        }
-        const auto perpendicular = [](const Vec3& t, const Vec3& hint) {
-            Vec3 v = hint - hint.dot(t) * t;
-            if (v.norm() < 1e-6) {
-                v = Vec3::UnitX() - t.x() * t;
-                if (v.norm() < 1e-6) {
-                    v = Vec3::UnitY() - t.y() * t;
-                }
-            }
-            return Vec3(v.normalized());
-        };
-        normal[0] = perpendicular(tangent[0], Vec3::UnitZ());
-        for (std::size_t i = 1; i < n; ++i) {
-            normal[i] = perpendicular(tangent[i], normal[i - 1]);
-        }
-        if (closed) {
-            const Vec3 back = perpendicular(tangent[0], normal[n - 1]);
-            const double twist = std::atan2(tangent[0].dot(normal[0].cross(back)), normal[0].dot(back));
-            for (std::size_t i = 1; i < n; ++i) {
-                const double a = -twist * double(i) / double(n);
-                const Vec3 b = tangent[i].cross(normal[i]);
-                normal[i] = std::cos(a) * normal[i] + std::sin(a) * b;
-            }
-        }
-        for (std::size_t i = 0; i < n; ++i) {
-            const Vec3 b = tangent[i].cross(normal[i]);
-            for (int j = 0; j < sides; ++j) {
-                const double a = 2.0 * std::numbers::pi * double(j) / double(sides);
-                vertex(rope.points[i] + rope.radius * (std::cos(a) * normal[i] + std::sin(a) * b));
-            }
-        }
-        const auto ring = [&](std::size_t i, int j) {
-            return base + (i % n) * sides + std::size_t(j % sides);
-        };
-        const std::size_t segments = closed ? n : n - 1;
-        for (std::size_t i = 0; i < segments; ++i) {
-            for (int j = 0; j < sides; ++j) {
-                face(ring(i, j), ring(i, j + 1), ring(i + 1, j + 1));
-                face(ring(i, j), ring(i + 1, j + 1), ring(i + 1, j));
-            }
-        }
-        std::size_t count = n * sides;
-        if (!closed) {
-            vertex(rope.points.front());
-            vertex(rope.points.back());
-            const std::size_t c0 = base + count, c1 = base + count + 1;
-            for (int j = 0; j < sides; ++j) {
-                face(c0, ring(0, j + 1), ring(0, j));
-                face(c1, ring(n - 1, j), ring(n - 1, j + 1));
-            }
-            count += 2;
-        }
-        base += count;
     }
-    return s;
+    return obj.text();
 }
 
 } // namespace ou::exporters::detail
