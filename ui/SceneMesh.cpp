@@ -69,6 +69,116 @@ std::vector<Vec3> smoothCurve(const std::vector<Vec3>& points, bool closed, int 
     return out;
 }
 
+namespace {
+
+/// The curve a tube follows, with a frame at each of its points.
+struct FramedCurve {
+    std::vector<Vec3> points;
+    std::vector<Vec3> tangents; ///< unit
+    std::vector<Vec3> normals;  ///< unit, perpendicular to the tangents
+};
+
+/// Tangents by central differences; a lone sphere gets an arbitrary axis.
+std::vector<Vec3> centralTangents(const std::vector<Vec3>& curve, bool closed) {
+    const std::size_t m = curve.size();
+    std::vector<Vec3> tangents(m, Vec3::UnitX());
+    for (std::size_t i = 0; i < m && m > 1; ++i) {
+        const std::size_t prev = i > 0 ? i - 1 : (closed ? m - 1 : 0);
+        const std::size_t next = i + 1 < m ? i + 1 : (closed ? 0 : m - 1);
+        const Vec3 d = curve[next] - curve[prev];
+        tangents[i] = d.norm() > 1e-12 ? d.normalized() : (i > 0 ? tangents[i - 1] : Vec3::UnitX());
+    }
+    return tangents;
+}
+
+/// Parallel transport of the normal along the curve; round a closed curve, once more across the seam and the
+/// remaining twist spread evenly along it.
+std::vector<Vec3> transportedNormals(const std::vector<Vec3>& tangents, bool closed) {
+    const std::size_t m = tangents.size();
+    std::vector<Vec3> normals(m);
+    normals[0] = anyPerpendicular(tangents[0]);
+    for (std::size_t i = 1; i < m; ++i) {
+        Vec3 n = normals[i - 1] - tangents[i] * tangents[i].dot(normals[i - 1]);
+        normals[i] = n.norm() > 1e-9 ? n.normalized() : anyPerpendicular(tangents[i]);
+    }
+    if (closed && m > 2) {
+        Vec3 n = normals[m - 1] - tangents[0] * tangents[0].dot(normals[m - 1]);
+        n.normalize();
+        const double twist = std::atan2(tangents[0].dot(n.cross(normals[0])), n.dot(normals[0]));
+        for (std::size_t i = 0; i < m; ++i) {
+            normals[i] = rotate(normals[i], tangents[i], twist * double(i) / double(m));
+        }
+    }
+    return normals;
+}
+
+/// The tube's side: a ring of `sides` vertices round each point of the curve, joined ring to ring (the last
+/// to the first when closed). A vertex's param is its point's index over `sub`.
+void addTubeSide(TriangleMesh& mesh, const FramedCurve& c, bool closed, int sides, double r, int sub) {
+    const std::size_t m = c.points.size();
+    for (std::size_t i = 0; i < m; ++i) {
+        const Vec3 b = c.tangents[i].cross(c.normals[i]);
+        for (int k = 0; k < sides; ++k) {
+            const double a = 2.0 * std::numbers::pi * k / sides;
+            const Vec3 dir = std::cos(a) * c.normals[i] + std::sin(a) * b;
+            addVertex(mesh, c.points[i] + r * dir, dir, double(i) / sub);
+        }
+    }
+    const std::size_t rings = closed ? m : m - 1;
+    for (std::size_t i = 0; i < rings; ++i) {
+        const auto a = std::uint32_t(i * sides), c1 = std::uint32_t(((i + 1) % m) * sides);
+        for (int k = 0; k < sides; ++k) {
+            const auto k1 = std::uint32_t((k + 1) % sides), k0 = std::uint32_t(k);
+            addTriangle(mesh, a + k0, a + k1, c1 + k1);
+            addTriangle(mesh, a + k0, c1 + k1, c1 + k0);
+        }
+    }
+}
+
+/// A hemispherical cap on the curve's first point (`last` false) or its last: `capRings` rings shrinking
+/// towards a pole beyond the end, faces turned outwards. The vertices' param is the end point's index over
+/// `sub`.
+void addCap(TriangleMesh& mesh, const FramedCurve& c, bool last, int sides, int capRings, double r, int sub) {
+    const std::size_t i = last ? c.points.size() - 1 : 0;
+    const double param = double(i) / sub;
+    const Vec3 axis = last ? Vec3(c.tangents[i]) : Vec3(-c.tangents[i]);
+    const Vec3 b = c.tangents[i].cross(c.normals[i]);
+    auto previous = std::uint32_t(i * sides);
+    for (int ring = 1; ring <= capRings; ++ring) {
+        const double phi = 0.5 * std::numbers::pi * ring / (capRings + 1);
+        const auto first = std::uint32_t(mesh.vertices.size());
+        for (int k = 0; k < sides; ++k) {
+            const double a = 2.0 * std::numbers::pi * k / sides;
+            const Vec3 dir =
+                std::cos(phi) * (std::cos(a) * c.normals[i] + std::sin(a) * b) + std::sin(phi) * axis;
+            addVertex(mesh, c.points[i] + r * dir, dir, param);
+        }
+        for (int k = 0; k < sides; ++k) {
+            const auto k0 = std::uint32_t(k), k1 = std::uint32_t((k + 1) % sides);
+            if (last) {
+                addTriangle(mesh, previous + k0, previous + k1, first + k1);
+                addTriangle(mesh, previous + k0, first + k1, first + k0);
+            } else {
+                addTriangle(mesh, previous + k0, first + k1, previous + k1);
+                addTriangle(mesh, previous + k0, first + k0, first + k1);
+            }
+        }
+        previous = first;
+    }
+    const auto pole = std::uint32_t(mesh.vertices.size());
+    addVertex(mesh, c.points[i] + r * axis, axis, param);
+    for (int k = 0; k < sides; ++k) {
+        const auto k0 = std::uint32_t(k), k1 = std::uint32_t((k + 1) % sides);
+        if (last) {
+            addTriangle(mesh, previous + k0, previous + k1, pole);
+        } else {
+            addTriangle(mesh, previous + k0, pole, previous + k1);
+        }
+    }
+}
+
+} // namespace
+
 TriangleMesh buildRopeMesh(const Rope& rope, const TubeOptions& options) {
     TriangleMesh mesh;
     if (rope.points.empty()) {
@@ -82,96 +192,19 @@ TriangleMesh buildRopeMesh(const Rope& rope, const TubeOptions& options) {
         longest = std::max(longest, (rope.points[(i + 1) % rope.points.size()] - rope.points[i]).norm());
     }
     const int sub = std::clamp(int(std::ceil(longest / (options.maxSampleSpacing * r))), 1, 8);
-    std::vector<Vec3> curve =
+    FramedCurve curve;
+    curve.points =
         rope.points.size() >= 2 ? smoothCurve(rope.points, closed, sub) : std::vector<Vec3>{rope.points[0]};
-    const std::size_t m = curve.size();
-
-    // Tangents by central differences; a lone sphere gets an arbitrary axis.
-    std::vector<Vec3> tangents(m, Vec3::UnitX());
-    for (std::size_t i = 0; i < m && m > 1; ++i) {
-        const std::size_t prev = i > 0 ? i - 1 : (closed ? m - 1 : 0);
-        const std::size_t next = i + 1 < m ? i + 1 : (closed ? 0 : m - 1);
-        const Vec3 d = curve[next] - curve[prev];
-        tangents[i] = d.norm() > 1e-12 ? d.normalized() : (i > 0 ? tangents[i - 1] : Vec3::UnitX());
-    }
-
-    // Parallel transport of the normal along the curve.
-    std::vector<Vec3> normals(m);
-    normals[0] = anyPerpendicular(tangents[0]);
-    for (std::size_t i = 1; i < m; ++i) {
-        Vec3 n = normals[i - 1] - tangents[i] * tangents[i].dot(normals[i - 1]);
-        normals[i] = n.norm() > 1e-9 ? n.normalized() : anyPerpendicular(tangents[i]);
-    }
-    if (closed && m > 2) {
-        // Transport once more across the seam and spread the remaining twist evenly along the rope.
-        Vec3 n = normals[m - 1] - tangents[0] * tangents[0].dot(normals[m - 1]);
-        n.normalize();
-        const double twist = std::atan2(tangents[0].dot(n.cross(normals[0])), n.dot(normals[0]));
-        for (std::size_t i = 0; i < m; ++i) {
-            normals[i] = rotate(normals[i], tangents[i], twist * double(i) / double(m));
-        }
-    }
-
-    auto param = [&](std::size_t i) { return double(i) / sub; };
-    for (std::size_t i = 0; i < m; ++i) {
-        const Vec3 b = tangents[i].cross(normals[i]);
-        for (int k = 0; k < sides; ++k) {
-            const double a = 2.0 * std::numbers::pi * k / sides;
-            const Vec3 dir = std::cos(a) * normals[i] + std::sin(a) * b;
-            addVertex(mesh, curve[i] + r * dir, dir, param(i));
-        }
-    }
-    const std::size_t rings = closed ? m : m - 1;
-    for (std::size_t i = 0; i < rings; ++i) {
-        const auto a = std::uint32_t(i * sides), c = std::uint32_t(((i + 1) % m) * sides);
-        for (int k = 0; k < sides; ++k) {
-            const auto k1 = std::uint32_t((k + 1) % sides), k0 = std::uint32_t(k);
-            addTriangle(mesh, a + k0, a + k1, c + k1);
-            addTriangle(mesh, a + k0, c + k1, c + k0);
-        }
-    }
+    curve.tangents = centralTangents(curve.points, closed);
+    curve.normals = transportedNormals(curve.tangents, closed);
+    addTubeSide(mesh, curve, closed, sides, r, sub);
     if (closed) {
         return mesh;
     }
-    // Hemispherical caps: rings shrinking towards a pole beyond each end.
+    // Hemispherical caps on the open ends.
     const int capRings = std::max(1, options.capRings);
-    for (int end = 0; end < 2; ++end) {
-        const std::size_t i = end == 0 ? 0 : m - 1;
-        const Vec3 axis = end == 0 ? Vec3(-tangents[i]) : Vec3(tangents[i]);
-        const Vec3 b = tangents[i].cross(normals[i]);
-        auto previous = std::uint32_t(i * sides);
-        for (int ring = 1; ring <= capRings; ++ring) {
-            const double phi = 0.5 * std::numbers::pi * ring / (capRings + 1);
-            const auto first = std::uint32_t(mesh.vertices.size());
-            for (int k = 0; k < sides; ++k) {
-                const double a = 2.0 * std::numbers::pi * k / sides;
-                const Vec3 dir =
-                    std::cos(phi) * (std::cos(a) * normals[i] + std::sin(a) * b) + std::sin(phi) * axis;
-                addVertex(mesh, curve[i] + r * dir, dir, param(i));
-            }
-            for (int k = 0; k < sides; ++k) {
-                const auto k0 = std::uint32_t(k), k1 = std::uint32_t((k + 1) % sides);
-                if (end == 1) {
-                    addTriangle(mesh, previous + k0, previous + k1, first + k1);
-                    addTriangle(mesh, previous + k0, first + k1, first + k0);
-                } else {
-                    addTriangle(mesh, previous + k0, first + k1, previous + k1);
-                    addTriangle(mesh, previous + k0, first + k0, first + k1);
-                }
-            }
-            previous = first;
-        }
-        const auto pole = std::uint32_t(mesh.vertices.size());
-        addVertex(mesh, curve[i] + r * axis, axis, param(i));
-        for (int k = 0; k < sides; ++k) {
-            const auto k0 = std::uint32_t(k), k1 = std::uint32_t((k + 1) % sides);
-            if (end == 1) {
-                addTriangle(mesh, previous + k0, previous + k1, pole);
-            } else {
-                addTriangle(mesh, previous + k0, pole, previous + k1);
-            }
-        }
-    }
+    addCap(mesh, curve, false, sides, capRings, r, sub);
+    addCap(mesh, curve, true, sides, capRings, r, sub);
     return mesh;
 }
 
