@@ -131,46 +131,7 @@ void SwapTool::startNext() {
                 }
                 outcome->settled = swapLayersAt(*base, target, alternative, cancel, SwapStage::Settled);
             },
-            [this, base, outcome, target, alternative] {
-                swapping_ = false;
-                SwapOutcome& result = outcome->settled;
-                if (!(document_->scene() == *base)) {
-                    // Undone or edited meanwhile: the result belongs to a scene that is gone.
-                    result.scene.reset();
-                    result.message = "the scene changed while the swap ran; nothing was swapped";
-                }
-                if (!result.scene) {
-                    followed_.reset();
-                    Q_EMIT interimChanged(std::nullopt);
-                    Q_EMIT message(tr("Not swapped: %1").arg(QString::fromStdString(result.message)));
-                    lastCommand_ = nullptr;
-                    lastWasSwap_ = false;
-                    results_ = -1;
-                    startNext();
-                    return;
-                }
-                auto* command = new ReplaceScene(
-                    document_,
-                    alternative == 0 ? tr("Swap layers") : tr("Swap layers (%1)").arg(alternative + 1),
-                    std::move(*result.scene));
-                document_->undoStack()->push(command);
-                followed_ = knot::followCrossing(*base, target, document_->scene(), followReach(*base));
-                if (outcome->interim) {
-                    Q_EMIT settledFrom(*outcome->interim);
-                }
-                lastCommand_ = command;
-                lastWasSwap_ = true;
-                results_ = result.results;
-                Q_EMIT operationFinished(command->text());
-                // The layers as they were count as the last result of a cycle.
-                Q_EMIT message(results_ == 1 ? tr("Swapped; click again to swap back")
-                               : results_ >= 0
-                                   ? tr("Swapped: result %1 of %2; click again for the next")
-                                         .arg(alternative + 1)
-                                         .arg(results_ + 1)
-                                   : tr("Swapped: result %1; click again for the next").arg(alternative + 1));
-                startNext();
-            });
+            [this, base, outcome, target, alternative] { finishSwap(*base, *outcome, target, alternative); });
         if (!started) {
             // Another task runs (a drag's settle): the click waits for it (runnerFinished).
             if (cycle) {
@@ -185,6 +146,45 @@ void SwapTool::startNext() {
         alternative_ = alternative;
         lastPoint_ = point;
     }
+}
+
+void SwapTool::finishSwap(const Scene& base, QueuedSwap& outcome, const Vec2& target, int alternative) {
+    swapping_ = false;
+    SwapOutcome& result = outcome.settled;
+    if (!(document_->scene() == base)) {
+        // Undone or edited meanwhile: the result belongs to a scene that is gone.
+        result.scene.reset();
+        result.message = "the scene changed while the swap ran; nothing was swapped";
+    }
+    if (!result.scene) {
+        followed_.reset();
+        Q_EMIT interimChanged(std::nullopt);
+        Q_EMIT message(tr("Not swapped: %1").arg(QString::fromStdString(result.message)));
+        lastCommand_ = nullptr;
+        lastWasSwap_ = false;
+        results_ = -1;
+        startNext();
+        return;
+    }
+    auto* command = new ReplaceScene(
+        document_, alternative == 0 ? tr("Swap layers") : tr("Swap layers (%1)").arg(alternative + 1),
+        std::move(*result.scene));
+    document_->undoStack()->push(command);
+    followed_ = knot::followCrossing(base, target, document_->scene(), followReach(base));
+    if (outcome.interim) {
+        Q_EMIT settledFrom(*outcome.interim);
+    }
+    lastCommand_ = command;
+    lastWasSwap_ = true;
+    results_ = result.results;
+    Q_EMIT operationFinished(command->text());
+    // The layers as they were count as the last result of a cycle.
+    Q_EMIT message(
+        results_ == 1 ? tr("Swapped; click again to swap back")
+        : results_ >= 0
+            ? tr("Swapped: result %1 of %2; click again for the next").arg(alternative + 1).arg(results_ + 1)
+            : tr("Swapped: result %1; click again for the next").arg(alternative + 1));
+    startNext();
 }
 
 // --- Drag -------------------------------------------------------------------------------------------------

@@ -104,6 +104,9 @@ public:
 private:
     /// Start the swap of the first click waiting, unless one runs.
     void startNext();
+    /// A swap of `base` at `target` has settled (back on the UI thread): its result becomes one undo entry,
+    /// or the message says why there is none; then the next click waiting starts.
+    void finishSwap(const Scene& base, QueuedSwap& outcome, const Vec2& target, int alternative);
     /// The swap whose settle waits for the view to show its new layers.
     std::weak_ptr<QueuedSwap> waiting_;
 
