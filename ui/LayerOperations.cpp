@@ -10,16 +10,18 @@
 namespace ou::ui {
 
 SwapOutcome swapLayersAt(const Scene& scene, const Vec2& point, int alternative,
-                         const std::atomic<bool>& cancel, SwapStage stage) {
+                         const std::atomic<bool>& cancel, std::function<void(const Scene&)> onDepths,
+                         std::function<void(const Scene&)> onSettleStep) {
     Scene changed = scene.clone();
     swap::SwapOptions options;
     options.alternative = alternative;
     options.cancel = &cancel;
-    options.settle = stage == SwapStage::Settled;
     options.wording = check::Wording::Plain;
+    options.onDepths = std::move(onDepths);
+    options.onSettleStep = std::move(onSettleStep);
     // For "result 2 of 3", and to know when the cycle is back at the start; a count that takes longer than
     // a fifth of a second is left unknown (the cycle then wraps from the last to the best).
-    options.countCombinations = stage == SwapStage::Settled;
+    options.countCombinations = true;
     options.countTimeLimitSeconds = 0.2;
     const swap::SwapResult result = swap::layerSwap(changed, point, options);
     if (!result.ok || cancel.load()) {

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,20 +24,15 @@ struct SwapOutcome {
     std::int64_t results = -1;
 };
 
-/// How far a swap goes.
-enum class SwapStage {
-    /// The layers at their new depths (section 4.1.3's least squares), not settled and not counted: what
-    /// the view shows at once, while the settle runs.
-    Depths,
-    /// Settled, checked as a whole, its valid results counted: the undo entry's result.
-    Settled,
-};
-
 /// Section 4.1: swap the two top layers at the ground point `point`; `alternative` = 0 for the best
-/// result, 1, 2, ... for the next ones (a repeated click cycles them). May take long: runs off the UI
-/// thread and stops early when `cancel` becomes true.
+/// result, 1, 2, ... for the next ones (a repeated click cycles them). The result is settled, checked as a
+/// whole and its valid results counted: the undo entry's result. `onDepths`, when given, is called with
+/// the layers at their new depths (section 4.1.3's least squares) before the settle, and `onSettleStep`
+/// with the scene after each step of the settle, on the swap's thread: what the view shows while the swap
+/// runs. May take long: runs off the UI thread and stops early when `cancel` becomes true.
 SwapOutcome swapLayersAt(const Scene& scene, const Vec2& point, int alternative,
-                         const std::atomic<bool>& cancel, SwapStage stage = SwapStage::Settled);
+                         const std::atomic<bool>& cancel, std::function<void(const Scene&)> onDepths = {},
+                         std::function<void(const Scene&)> onSettleStep = {});
 
 /// One drag of one object, from the press to the release (core/drag's LayerDrag with the simulation).
 class DragSession {

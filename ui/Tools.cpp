@@ -7,7 +7,7 @@
 #include "knot/Drawing.h"
 #include "model/RopeSketch.h"
 
-#include <QSemaphore>
+#include <atomic>
 
 namespace ou::ui {
 
@@ -43,19 +43,20 @@ void SwapTool::runnerFinished(bool cancelled) {
     startNext();
 }
 
-/// What a swap's worker hands back: the layers at their new depths (shown at once), then the settled result.
+/// What a swap's worker hands the view as it goes: the layers at their new depths at once, then the settle
+/// as it runs (a picture whenever the view has drawn the last one), then the settled result.
 struct QueuedSwap {
-    std::optional<std::vector<SceneObject>> interim;
     SwapOutcome settled;
-    /// Released once the view has shown the interim: the settle waits for it (at most a moment), so that on
-    /// a software renderer that frame is drawn with every core rather than against the settle.
-    QSemaphore shown;
+    /// Whether the view has drawn the last picture handed to it (or none was handed yet): the worker hands
+    /// the next only then, so that pictures never queue up behind a slow renderer.
+    std::atomic<bool> viewReady{true};
 };
 
 namespace {
 
-/// How long the settle waits for the view to show the new layers, in milliseconds.
-constexpr int interimWaitMs = 250;
+/// How long after a swap starts the view shows it going (its new layers, its settle as it runs), unless
+/// it is done by then.
+constexpr std::chrono::milliseconds kSwapShownAfter{55};
 
 /// How far from a click the crossing it swapped may lie: two of the thickest rope's radii.
 double followReach(const Scene& scene) {
@@ -72,7 +73,7 @@ double followReach(const Scene& scene) {
 
 void SwapTool::interimDrawn() {
     if (auto waiting = waiting_.lock()) {
-        waiting->shown.release();
+        waiting->viewReady = true;
     }
     waiting_.reset();
 }
@@ -112,24 +113,29 @@ void SwapTool::startNext() {
         const bool started = runner_(
             tr("Swapping layers"),
             [this, base, outcome, target, alternative, job](const std::atomic<bool>& cancel) {
-                // The new layers first, to show at once; then the whole swap, settled and checked, from the
-                // same scene (the result is the core's, bit for bit, as `overunder-cli swap` gives it).
-                SwapOutcome depths = swapLayersAt(*base, target, alternative, cancel, SwapStage::Depths);
-                if (depths.scene) {
-                    outcome->interim = depths.scene->objects;
+                // One swap, as `overunder-cli swap` makes it (the result is the core's, bit for bit). The
+                // view shows it as it goes: the swapped layers and the settle as it runs, from a moment after
+                // the click on, a picture whenever the view has drawn the last. A settle done by then is
+                // shown at once as it ended, in one picture: a frame drawn against the settle would delay
+                // both.
+                const auto started = std::chrono::steady_clock::now();
+                const auto show = [this, outcome, job, started](const Scene& now) {
+                    if (std::chrono::steady_clock::now() - started < kSwapShownAfter ||
+                        !outcome->viewReady.exchange(false)) {
+                        return;
+                    }
                     std::weak_ptr<QueuedSwap> waiting = outcome;
                     QMetaObject::invokeMethod(
                         this,
-                        [this, job, waiting, objects = std::move(depths.scene->objects)] {
+                        [this, job, waiting, objects = now.objects] {
                             if (swapping_ && job == job_) {
                                 waiting_ = waiting;
                                 Q_EMIT interimChanged(objects);
                             }
                         },
                         Qt::QueuedConnection);
-                    outcome->shown.tryAcquire(1, interimWaitMs);
-                }
-                outcome->settled = swapLayersAt(*base, target, alternative, cancel, SwapStage::Settled);
+                };
+                outcome->settled = swapLayersAt(*base, target, alternative, cancel, show, show);
             },
             [this, base, outcome, target, alternative] { finishSwap(*base, *outcome, target, alternative); });
         if (!started) {
@@ -171,9 +177,6 @@ void SwapTool::finishSwap(const Scene& base, QueuedSwap& outcome, const Vec2& ta
         std::move(*result.scene));
     document_->undoStack()->push(command);
     followed_ = knot::followCrossing(base, target, document_->scene(), followReach(base));
-    if (outcome.interim) {
-        Q_EMIT settledFrom(*outcome.interim);
-    }
     lastCommand_ = command;
     lastWasSwap_ = true;
     results_ = result.results;

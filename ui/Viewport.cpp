@@ -154,6 +154,20 @@ void Viewport::easeFrom(std::vector<SceneObject> from, int durationMs) {
     if (!same) {
         return;
     }
+    // A change the eye would not follow (no point moves two pixels on the screen; from above, a strand
+    // settling down onto another) is shown at once: the motion would only hold back the settled picture.
+    double moved = 0.0;
+    for (std::size_t i = 0; i < from.size(); ++i) {
+        const std::vector<Vec3>& a = from[i].points();
+        const std::vector<Vec3>& b = to[i].points();
+        for (std::size_t k = 0; k < a.size(); ++k) {
+            const QPointF d = camera_.project(a[k]) - camera_.project(b[k]);
+            moved = std::max(moved, std::hypot(d.x(), d.y()));
+        }
+    }
+    if (moved < kLeastEasedPixels) {
+        return;
+    }
     easeFrom_ = std::move(from);
     easeMs_ = durationMs;
     easeClock_.start();

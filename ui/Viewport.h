@@ -56,8 +56,9 @@ public:
     void setInterim(const std::optional<std::vector<SceneObject>>& objects);
     /// The scene has just changed from `from` (the same objects, moved: a settle's result): draw it moving
     /// there over `durationMs`, as the paper's prototype showed the physics live. Any other change of the
-    /// scene ends it.
+    /// scene ends it. A change whose points move less than kLeastEasedPixels on the screen is drawn at once.
     void easeFrom(std::vector<SceneObject> from, int durationMs);
+    static constexpr double kLeastEasedPixels = 2.0;
     /// True while the view is drawing a change moving (easeFrom).
     bool isEasing() const { return easing_; }
     /// What the view shows: the step previewed, or the scene. View ▸ Top, Orbit and Fit frame it.

@@ -393,6 +393,9 @@ SettleReport settle(Scene& scene, const SettleOptions& options, const Scene* res
         }
         sim.step();
         ++report.steps;
+        if (options.onStep) {
+            options.onStep(scene);
+        }
         report.finalMotion = sim.lastMotion();
         dampAtEnergyPeak(sim, energy, options.kineticDamping);
         std::vector<Vec3>& then = history[std::size_t(report.steps % window)];

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -238,6 +239,9 @@ struct SettleOptions {
     double kineticDamping = 1.0;
     /// The order contacts are resolved towards (see ContactOrder), or null. Not owned.
     const ContactOrder* order = nullptr;
+    /// Called after each step with the scene as the step left it, so that a view can show the settle as it
+    /// runs (as the paper's prototype ran the physics live). It must not change the scene.
+    std::function<void(const Scene&)> onStep;
 };
 
 struct SettleReport {

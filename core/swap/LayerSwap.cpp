@@ -32,10 +32,12 @@ double thicknessOf(const Scene& scene, int object) {
 /// The one place where the simulation is called after a swap: the scene as it was before is the rest shape,
 /// and contacts are resolved towards the new order.
 physics::SettleReport settleScene(Scene& scene, const Scene& before, const physics::ContactOrder& order,
-                                  Clock::time_point deadline) {
+                                  Clock::time_point deadline,
+                                  const std::function<void(const Scene&)>& onStep) {
     physics::SettleOptions options;
     options.order = &order;
     options.deadline = deadline;
+    options.onStep = onStep;
     return physics::settle(scene, options, &before);
 }
 
@@ -518,7 +520,7 @@ SearchOptions searchOptionsFor(const SwapOptions& options) {
 }
 
 /// Section 4.1.2: the best valid orders (or the alternative asked for) by the solver asked for; with
-/// `countCombinations`, the number of valid combinations goes in `result`.
+/// `countCombinations` and the exhaustive solver, the number of valid combinations goes in `result`.
 SearchResult searchOrders(const LayerProblem& problem, const SwapOptions& options,
                           const SearchOptions& searchOptions, SwapResult& result) {
     SearchResult found;
@@ -536,13 +538,19 @@ SearchResult searchOrders(const LayerProblem& problem, const SwapOptions& option
             result.validCombinations = std::int64_t(all.size());
         }
     }
+    return found;
+}
+
+/// With `countCombinations` and the exact solver, the number of valid combinations, in `result` (the
+/// exhaustive search counts them as it goes).
+void countCombinations(const LayerProblem& problem, const SwapOptions& options,
+                       const SearchOptions& searchOptions, SwapResult& result) {
     if (options.countCombinations && options.solver == Solver::Exact) {
         SearchOptions countOptions = searchOptions;
         countOptions.timeLimitSeconds =
             std::min(searchOptions.timeLimitSeconds, options.countTimeLimitSeconds);
         result.validCombinations = countValidCombinations(problem, countOptions);
     }
-    return found;
 }
 
 /// Why the search gave no orders to swap to, in words for the user; empty when it found some.
@@ -654,6 +662,11 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
     start = Clock::now();
     Scene changed = withLayerDepths(scene, apparent, problem, found.orders);
     result.timing.depthMs = msSince(start);
+    if (options.onDepths) {
+        options.onDepths(changed);
+    }
+    // Counted once the new layers can be shown: the count does not hold them back.
+    countCombinations(problem, options, searchOptions, result);
 
     if (options.settle) {
         start = Clock::now();
@@ -662,7 +675,7 @@ SwapResult layerSwap(Scene& scene, const Vec2& at, const SwapOptions& options) {
             newOrders[problem.regions[k].source] = found.orders[k];
         }
         const LayerOrder order(scene, apparent, newOrders);
-        result.settle = settleScene(changed, scene, order, options.deadline);
+        result.settle = settleScene(changed, scene, order, options.deadline, options.onSettleStep);
         result.settled = true;
         result.timing.settleMs = msSince(start);
         if (result.settle.timedOut) {

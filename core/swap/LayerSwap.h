@@ -14,6 +14,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace ou::swap {
@@ -40,6 +41,11 @@ struct SwapOptions {
     const std::atomic<bool>* cancel = nullptr;
     /// Let the simulation settle the result.
     bool settle = true;
+    /// Called with the layers at their new depths, before the settle (on the thread the swap runs on), so
+    /// that a view can show them at once while the settle runs; not called when the search finds nothing.
+    std::function<void(const Scene&)> onDepths;
+    /// Called after each step of the settle with the scene as it stands (physics::SettleOptions::onStep).
+    std::function<void(const Scene&)> onSettleStep;
     layers::LayerOptions layerOptions;
     /// How a result that is not physically whole is told in the message: with its figures (the CLI) or in a
     /// user's words (the app).

@@ -23,6 +23,7 @@
 #include "io/SceneFormat.h"
 #include "knot/Identify.h"
 #include "knot/KnotLayout.h"
+#include "layers/ApparentLayers.h"
 #include "swap/LayerSwap.h"
 
 #include <QApplication>
@@ -153,6 +154,27 @@ private:
     }
 
     QPointF screenOf(const Vec3& world) { return window_->viewport()->camera().project(world); }
+
+    /// The frames the view draws while a click at `point` swaps the shown scene, with the undo entries
+    /// there were at each, until the swap is done and shown.
+    struct SwapFrame {
+        std::vector<SceneObject> objects;
+        int entries;
+    };
+    std::vector<SwapFrame> framesOfSwapAt(const Vec2& point) {
+        QUndoStack* stack = window_->document()->undoStack();
+        std::vector<SwapFrame> frames;
+        Viewport* view = window_->viewport();
+        const auto connection = connect(view, &QOpenGLWidget::frameSwapped, this, [&] {
+            frames.push_back({view->drawnObjects(), stack->count()});
+        });
+        QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier,
+                          screenOf(Vec3(point.x(), point.y(), 0)).toPoint());
+        waitForSwaps();
+        QTest::qWait(100);
+        disconnect(connection);
+        return frames;
+    }
 
     /// Until no swap is queued or running and the view has finished showing the last settle.
     void waitForSwaps() {
@@ -309,50 +331,55 @@ private Q_SLOTS:
     }
 
     void theFirstFrameAfterAClickShowsTheSwappedLayers() {
-        // The view shows the swap at once, the layers at their new depths, and the settle after: the first
-        // frame that differs from the scene before shows the crossing swapped while the swap's entry (its
-        // settled result) is not yet on the undo stack, and a later frame shows the settled result.
+        // The view shows the swap within a moment of the click. A swap done by then is shown as it ended, in
+        // one frame (8_17 on this machine; a slower one shows its settle going, as below): the first frame
+        // that differs from the scene before shows the crossing swapped, and the last one the settled result.
         Scene knot = knotNamed("8_17");
         const Vec2 point = test::crossings(knot).front().point;
         QVERIFY(window_->newSceneFrom(std::move(knot)));
         QTest::qWait(100);
         const Scene original = window_->document()->scene().clone();
-        QUndoStack* stack = window_->document()->undoStack();
-        struct Frame {
-            std::vector<SceneObject> objects;
-            int entries;
-        };
-        std::vector<Frame> frames;
-        Viewport* view = window_->viewport();
-        const auto connection = connect(view, &QOpenGLWidget::frameSwapped, this, [&] {
-            frames.push_back({view->drawnObjects(), stack->count()});
-        });
-        QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier,
-                          screenOf(Vec3(point.x(), point.y(), 0)).toPoint());
-        if (!qEnvironmentVariableIsEmpty("OVERUNDER_TEST_IMAGES")) {
-            // To look at: the window as the swap shows (the new layers, or the settle moving).
-            QTRY_VERIFY(std::any_of(frames.begin(), frames.end(),
-                                    [&](const Frame& f) { return !(f.objects == original.objects); }));
-            keepWindow(window_.get(), "swap-first-frame");
-        }
-        waitForSwaps();
-        QTest::qWait(100);
-        disconnect(connection);
-        QCOMPARE(stack->count(), 1);
+        std::vector<SwapFrame> frames = framesOfSwapAt(point);
+        QCOMPARE(window_->document()->undoStack()->count(), 1);
         const Scene& settled = window_->document()->scene();
-        const auto first = std::find_if(frames.begin(), frames.end(),
-                                        [&](const Frame& f) { return !(f.objects == original.objects); });
+        auto first = std::find_if(frames.begin(), frames.end(),
+                                  [&](const SwapFrame& f) { return !(f.objects == original.objects); });
         QVERIFY(first != frames.end());
         Scene shown;
         shown.objects = first->objects;
         QVERIFY(!sameHandsAt(shown, original, point));
         QVERIFY(sameHandsAt(shown, settled, point));
-        QCOMPARE(first->entries, 0);
-        QVERIFY(!(first->objects == settled.objects));
-        QVERIFY(
-            std::any_of(first, frames.end(), [&](const Frame& f) { return f.objects == settled.objects; }));
+        QVERIFY(first->entries == 0 || first->objects == settled.objects);
         QVERIFY(frames.back().objects == settled.objects);
         keepWindow(window_.get(), "swap-settled");
+
+        // A settle that takes longer (the napkin folded twice, some 300 steps) is shown as it runs: the new
+        // layers before the swap's entry is on the undo stack, then pictures of the settle on its way, each
+        // different, then the settled result.
+        openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/napkin.ovu"));
+        const Scene napkin = window_->document()->scene().clone();
+        const layers::ApparentLayers apparent(napkin);
+        const layers::Region* most = nullptr;
+        for (const layers::Region& r : apparent.regions()) {
+            if (most == nullptr || r.layers.size() > most->layers.size() ||
+                (r.layers.size() == most->layers.size() && r.area > most->area)) {
+                most = &r;
+            }
+        }
+        QVERIFY(most != nullptr && most->layers.size() >= 2);
+        frames = framesOfSwapAt(most->sample);
+        const Scene& folded = window_->document()->scene();
+        QVERIFY(!(folded == napkin));
+        first = std::find_if(frames.begin(), frames.end(),
+                             [&](const SwapFrame& f) { return !(f.objects == napkin.objects); });
+        QVERIFY(first != frames.end());
+        QCOMPARE(first->entries, 0);
+        QVERIFY(!(first->objects == folded.objects));
+        const auto going = std::count_if(first, frames.end(), [&](const SwapFrame& f) {
+            return f.entries == 0 && !(f.objects == napkin.objects) && !(f.objects == folded.objects);
+        });
+        QVERIFY2(going >= 2, qPrintable(QStringLiteral("%1 frame(s) of the settle going").arg(going)));
+        QVERIFY(frames.back().objects == folded.objects);
     }
 
     void aRefusedSwapSaysSoAndChangesNothing() {
