@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <limits>
 #include <numbers>
+#include <thread>
 
 // Shaders live in resources/resources.qrc, compiled into this static library; register them once.
 static void initOverunderResources() {
@@ -401,18 +402,39 @@ float SceneRenderer::occlusionAt(const Vec3& p) const {
     return float(occlusion / taps);
 }
 
+namespace {
+
+/// `work(from, to)` over [0, n) in two halves at once, one on a thread of its own: the bake is the part of a
+/// changed frame that the processor does alone (the software renderer waits for it), and it is the same
+/// sum on any number of threads.
+template <class Work>
+void inTwo(int n, const Work& work) {
+    if (n < 64) {
+        work(0, n);
+        return;
+    }
+    std::thread other([&] { work(n / 2, n); });
+    work(0, n / 2);
+    other.join();
+}
+
+} // namespace
+
 void SceneRenderer::bakeShadows() {
     heights_.assign(std::size_t(heightMapSize_) * std::size_t(heightMapSize_), 1.0f);
     glBindFramebuffer(GL_FRAMEBUFFER, heightFbo_);
     glReadPixels(0, 0, heightMapSize_, heightMapSize_, GL_DEPTH_COMPONENT, GL_FLOAT, heights_.data());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     for (std::size_t i = 0; i < meshes_.size(); ++i) {
-        std::vector<float> occlusion;
-        occlusion.reserve(cpuMeshes_[i].vertices.size());
-        for (const MeshVertex& vertex : cpuMeshes_[i].vertices) {
-            const Vec3 p = Vec3(vertex.position[0], vertex.position[1], vertex.position[2]);
-            occlusion.push_back(occlusionAt(p));
-        }
+        const std::vector<MeshVertex>& vertices = cpuMeshes_[i].vertices;
+        std::vector<float> occlusion(vertices.size());
+        inTwo(int(vertices.size()), [&](int from, int to) {
+            for (int k = from; k < to; ++k) {
+                const MeshVertex& vertex = vertices[std::size_t(k)];
+                occlusion[std::size_t(k)] =
+                    occlusionAt(Vec3(vertex.position[0], vertex.position[1], vertex.position[2]));
+            }
+        });
         glBindBuffer(GL_ARRAY_BUFFER, meshes_[i].occlusionVbo);
         glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(occlusion.size() * sizeof(float)), occlusion.data());
     }
@@ -440,19 +462,22 @@ void SceneRenderer::bakeShadows() {
         return int(std::ceil(1.5 * shadowSoftness_ * 0.5 * std::abs(heightMapMatrix_(axis, axis)) * m)) + 2;
     };
     const int reachI = reachAlong(0), reachJ = reachAlong(1);
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-            const int ci = int((i + 0.5) * m / n), cj = int((j + 0.5) * m / n);
-            const int i0 = std::clamp(ci - reachI, 0, m), i1 = std::clamp(ci + reachI + 1, 0, m);
-            const int j0 = std::clamp(cj - reachJ, 0, m), j1 = std::clamp(cj + reachJ + 1, 0, m);
-            if (sat(i1, j1) - sat(i0, j1) - sat(i1, j0) + sat(i0, j0) == 0) {
-                continue;
+    inTwo(n, [&](int fromRow, int toRow) {
+        for (int j = fromRow; j < toRow; ++j) {
+            for (int i = 0; i < n; ++i) {
+                const int ci = int((i + 0.5) * m / n), cj = int((j + 0.5) * m / n);
+                const int i0 = std::clamp(ci - reachI, 0, m), i1 = std::clamp(ci + reachI + 1, 0, m);
+                const int j0 = std::clamp(cj - reachJ, 0, m), j1 = std::clamp(cj + reachJ + 1, 0, m);
+                if (sat(i1, j1) - sat(i0, j1) - sat(i1, j0) + sat(i0, j0) == 0) {
+                    continue;
+                }
+                const QVector4D w = inverse * QVector4D(float(2.0 * (i + 0.5) / n - 1.0),
+                                                        float(2.0 * (j + 0.5) / n - 1.0), 0, 1);
+                ground[std::size_t(j) * std::size_t(n) + std::size_t(i)] =
+                    occlusionAt(Vec3(w.x(), w.y(), 0.0));
             }
-            const QVector4D w =
-                inverse * QVector4D(float(2.0 * (i + 0.5) / n - 1.0), float(2.0 * (j + 0.5) / n - 1.0), 0, 1);
-            ground[std::size_t(j) * std::size_t(n) + std::size_t(i)] = occlusionAt(Vec3(w.x(), w.y(), 0.0));
         }
-    }
+    });
     glBindTexture(GL_TEXTURE_2D, groundShadowTexture_);
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, n, n, GL_RED, GL_FLOAT, ground.data());
     glBindTexture(GL_TEXTURE_2D, 0);
