@@ -25,10 +25,15 @@ namespace ou::exporters {
 
 namespace {
 
+/// How a text format writes a scene: the text, or an empty text and the reason in `error`.
+using TextWriter = std::string (*)(const Scene& scene, const ExportOptions& options, std::string& error);
+
+/// A format written as text by its TextWriter; an SVG in the band style is painted as the PNG is.
 class TextExporter : public DiagramExporter {
 public:
-    TextExporter(std::string name, std::string filter, std::string suffix)
-        : name_(std::move(name)), filter_(std::move(filter)), suffix_(std::move(suffix)) {}
+    TextExporter(std::string name, std::string filter, std::string suffix, TextWriter text, bool paintsBands)
+        : name_(std::move(name)), filter_(std::move(filter)), suffix_(std::move(suffix)), text_(text),
+          paintsBands_(paintsBands) {}
 
     std::string name() const override { return name_; }
     std::string fileFilter() const override { return filter_; }
@@ -37,11 +42,11 @@ public:
 protected:
     bool writeDrawn(const Scene& scene, const std::filesystem::path& file,
                     const ExportOptions& options) override {
-        if (name_ == "svg" && options.style == DrawingStyle::Band) {
+        if (paintsBands_ && options.style == DrawingStyle::Band) {
             return writeBandSvg(scene, file, options);
         }
         std::string reason;
-        const std::string text = exportText(name_, scene, options, reason);
+        const std::string text = text_(scene, options, reason);
         if (!reason.empty()) {
             error_ = reason;
             return false;
@@ -55,6 +60,8 @@ private:
     bool writeBandSvg(const Scene& scene, const std::filesystem::path& file, const ExportOptions& options);
 
     std::string name_, filter_, suffix_;
+    TextWriter text_;
+    bool paintsBands_;
 };
 
 /// The strands as bands of the rope's width (DrawingStyle::Band).
@@ -284,32 +291,65 @@ std::unique_ptr<QGuiApplication> applicationForPainting(const char* name) {
 namespace {
 
 /// Every diagram format, in the order the CLI's help, the app's Export dialog and the Python module list
-/// them: its name and how its exporter is made.
+/// them: its name, how its exporter is made, and for a text format how it writes its text.
 struct DiagramFormat {
     const char* name;
     std::function<std::unique_ptr<DiagramExporter>()> make;
+    TextWriter text = nullptr;
 };
 
-DiagramFormat textFormat(const char* name, const char* filter, const char* suffix) {
-    return {name, [=]() -> std::unique_ptr<DiagramExporter> {
-                return std::make_unique<TextExporter>(name, filter, suffix);
-            }};
+DiagramFormat textFormat(const char* name, const char* filter, const char* suffix, TextWriter text,
+                         bool paintsBands = false) {
+    return {name,
+            [=]() -> std::unique_ptr<DiagramExporter> {
+                return std::make_unique<TextExporter>(name, filter, suffix, text, paintsBands);
+            },
+            text};
+}
+
+// The text formats' writers, as TextWriters.
+std::string svgWriter(const Scene& scene, const ExportOptions& options, std::string&) {
+    return detail::svgText(scene, options);
+}
+std::string tikzWriter(const Scene& scene, const ExportOptions& options, std::string&) {
+    return detail::tikzText(scene, options);
+}
+std::string pdWriter(const Scene& scene, const ExportOptions& options, std::string&) {
+    return detail::pdFileText(scene, options);
+}
+std::string gaussWriter(const Scene& scene, const ExportOptions& options, std::string&) {
+    return detail::gaussFileText(scene, options);
+}
+std::string dtWriter(const Scene& scene, const ExportOptions& options, std::string& error) {
+    return detail::dtFileText(scene, options, error).value_or(std::string());
+}
+std::string objWriter(const Scene& scene, const ExportOptions& options, std::string&) {
+    return detail::objText(scene, options);
+}
+std::string xyzWriter(const Scene& scene, const ExportOptions&, std::string&) {
+    return io::xyzText(scene);
+}
+std::string vectWriter(const Scene& scene, const ExportOptions&, std::string&) {
+    return io::vectText(scene);
+}
+std::string lnkWriter(const Scene& scene, const ExportOptions&, std::string&) {
+    return io::lnkText(scene);
 }
 
 const std::vector<DiagramFormat>& diagramFormats() {
     static const std::vector<DiagramFormat> formats = {
-        textFormat("svg", "SVG knot diagram (*.svg)", "svg"),
+        textFormat("svg", "SVG knot diagram (*.svg)", "svg", svgWriter, true),
         {"pdf", [] { return std::unique_ptr<DiagramExporter>(std::make_unique<PainterExporter>(true)); }},
         {"png", [] { return std::unique_ptr<DiagramExporter>(std::make_unique<PainterExporter>(false)); }},
-        textFormat("tikz", "TikZ picture for LaTeX (*.tikz *.tex)", "tikz"),
+        textFormat("tikz", "TikZ picture for LaTeX (*.tikz *.tex)", "tikz", tikzWriter),
         // Each code its own suffix (all three were .txt, and one export replaced another's file).
-        textFormat("pd", "PD code (*.pd *.txt)", "pd"),
-        textFormat("gauss", "Gauss code (*.gauss *.txt)", "gauss"),
-        textFormat("dt", "DT code (*.dt *.txt)", "dt"),
-        textFormat("obj", "Wavefront OBJ of tubes and cloth (*.obj)", "obj"),
-        textFormat("xyz", "3D curve, x y z per line, as KnotPlot reads (*.xyz *.txt)", "xyz"),
-        textFormat("vect", "3D curve as Geomview VECT (*.vect)", "vect"),
-        textFormat("lnk", "PLink link projection, for SnapPy (*.lnk)", "lnk"),
+        textFormat("pd", "PD code (*.pd *.txt)", "pd", pdWriter),
+        textFormat("gauss", "Gauss code (*.gauss *.txt)", "gauss", gaussWriter),
+        textFormat("dt", "DT code (*.dt *.txt)", "dt", dtWriter),
+        textFormat("obj", "Wavefront OBJ of tubes and cloth (*.obj)", "obj", objWriter),
+        textFormat("xyz", "3D curve, x y z per line, as KnotPlot reads (*.xyz *.txt)", "xyz", xyzWriter),
+        textFormat("vect", "3D curve as Geomview VECT (*.vect)", "vect", vectWriter),
+        textFormat("lnk", "PLink link projection, for SnapPy (*.lnk)", "lnk", lnkWriter),
     };
     return formats;
 }
@@ -354,32 +394,10 @@ std::vector<std::string> diagramExporterNames() {
 std::string exportText(const std::string& format, const Scene& scene, const ExportOptions& options,
                        std::string& error) {
     error.clear();
-    if (format == "svg") {
-        return detail::svgText(scene, options);
-    }
-    if (format == "tikz") {
-        return detail::tikzText(scene, options);
-    }
-    if (format == "pd") {
-        return detail::pdFileText(scene, options);
-    }
-    if (format == "gauss") {
-        return detail::gaussFileText(scene, options);
-    }
-    if (format == "dt") {
-        return detail::dtFileText(scene, options, error).value_or(std::string());
-    }
-    if (format == "obj") {
-        return detail::objText(scene, options);
-    }
-    if (format == "xyz") {
-        return io::xyzText(scene);
-    }
-    if (format == "vect") {
-        return io::vectText(scene);
-    }
-    if (format == "lnk") {
-        return io::lnkText(scene);
+    for (const DiagramFormat& f : diagramFormats()) {
+        if (format == f.name && f.text != nullptr) {
+            return f.text(scene, options, error);
+        }
     }
     error = "'" + format + "' is not a text format";
     return {};
