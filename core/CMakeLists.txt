@@ -73,6 +73,7 @@ overunder_module(io
         io/OutputFile.cpp io/OutputFile.h
         io/PlaceFixture.cpp io/PlaceFixture.h
         io/RopeImport.cpp io/RopeImport.h
+        io/FileFormat.h
         io/SceneFormat.cpp io/SceneFormat.h
         io/SceneWrite.cpp
         io/Text.cpp io/Text.h

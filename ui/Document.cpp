@@ -24,9 +24,9 @@ void Document::reset(Scene scene, const QString& filePath) {
 }
 
 QString Document::saveAs(const QString& filePath) {
-    const std::string error = saveScene(scene_, filePath.toStdString());
-    if (!error.empty()) {
-        return QString::fromStdString(error);
+    SceneFileFormat format;
+    if (!format.write(scene_, filePath.toStdString())) {
+        return QString::fromStdString(format.errorString());
     }
     filePath_ = filePath;
     recovered_ = false;

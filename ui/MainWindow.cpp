@@ -49,7 +49,6 @@ namespace ou::ui {
 
 namespace {
 
-const char* const sceneFilter = QT_TRANSLATE_NOOP("ou", "Overunder scenes (*.ovu);;All files (*)");
 /// What File ▸ Open reads: scenes, and the ropes of PLink projections and 3D curves.
 const char* const openFilter = QT_TRANSLATE_NOOP(
     "ou",
@@ -59,9 +58,11 @@ const char* const openFilter = QT_TRANSLATE_NOOP(
 /// The file a scene is saved as, asked for: a name typed without a suffix takes `.ovu` (the dialog asks
 /// before replacing that file), so that File ▸ Open lists it. Empty when cancelled.
 QString askSceneFile(QWidget* parent, const QString& title, const QString& start) {
-    QFileDialog dialog(parent, title, start, QObject::tr(sceneFilter));
+    const SceneFileFormat format;
+    QFileDialog dialog(parent, title, start,
+                       QString::fromStdString(format.fileFilter()) + QObject::tr(";;All files (*)"));
     dialog.setAcceptMode(QFileDialog::AcceptSave);
-    dialog.setDefaultSuffix(QStringLiteral("ovu"));
+    dialog.setDefaultSuffix(QString::fromStdString(format.suffix()));
     if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) {
         return {};
     }

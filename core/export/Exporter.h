@@ -10,6 +10,7 @@
 // the reason in errorString() (the old file then untouched, as every writer replaces a file only when the
 // whole file is written).
 
+#include "io/FileFormat.h"
 #include "knot/Diagram.h"
 #include "knot/Identify.h"
 #include "model/Scene.h"
@@ -101,21 +102,7 @@ struct SheetGrid {
 SheetGrid automaticGrid(std::size_t steps, double aspect);
 
 /// What every format has: its name, how a file dialog offers it, and why the last write failed.
-class FileFormat {
-public:
-    virtual ~FileFormat() = default;
-    /// The format's short name, as `overunder-cli export --format` and `steps --format` take it ("svg").
-    virtual std::string name() const = 0;
-    /// For a file dialog: "SVG knot diagram (*.svg)".
-    virtual std::string fileFilter() const = 0;
-    /// The file suffix, without the dot ("svg").
-    virtual std::string suffix() const = 0;
-    /// Why the last write failed (empty after a success).
-    std::string errorString() const { return error_; }
-
-protected:
-    std::string error_;
-};
+using io::FileFormat;
 
 /// A format for the knot diagram (or, for OBJ, the 3D scene).
 class DiagramExporter : public FileFormat {

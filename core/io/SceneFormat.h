@@ -3,6 +3,7 @@
 // The scene format (`.ovu`, JSON; version 1, and version 2 with fixed objects). See README.md "Scene format"
 // for the schema.
 
+#include "io/FileFormat.h"
 #include "model/Scene.h"
 
 #include <filesystem>
@@ -76,5 +77,23 @@ std::string saveScene(const Scene& scene, const std::filesystem::path& file);
 /// The newest format version this reads; files with a newer version are refused. Version 2 adds the fixed
 /// objects (posts, rods, rings); a scene without them is written as version 1.
 inline constexpr int sceneFormatVersion = 2;
+
+/// The scene format among the others (io::FileFormat): its name, file filter and suffix, and loadScene and
+/// saveScene behind them, for whatever lists or writes formats by that interface.
+class SceneFileFormat final : public io::FileFormat {
+public:
+    std::string name() const override { return "ovu"; }
+    std::string fileFilter() const override { return "Overunder scenes (*.ovu)"; }
+    std::string suffix() const override { return "ovu"; }
+    /// saveScene: false with the reason in errorString(), the old file untouched.
+    bool write(const Scene& scene, const std::filesystem::path& file) {
+        error_ = saveScene(scene, file);
+        return error_.empty();
+    }
+    /// loadScene.
+    SceneLoadResult read(const std::filesystem::path& file, const SceneLoadOptions& options = {}) const {
+        return loadScene(file, options);
+    }
+};
 
 } // namespace ou

@@ -210,6 +210,29 @@ private Q_SLOTS:
             !saveScene(*big.scene, std::filesystem::path(dir.path().toStdString()) / "no" / "x.ovu").empty());
     }
 
+    void sceneFormatIsAFileFormat() {
+        // The scene format behind the interface the exports have: its filter and suffix as a file dialog
+        // offers them, a write that reads back bit for bit, and a failed write that says why and keeps the
+        // old file.
+        SceneFileFormat format;
+        const io::FileFormat& asFormat = format;
+        QCOMPARE(asFormat.suffix(), std::string("ovu"));
+        QVERIFY(asFormat.fileFilter().find("(*.ovu)") != std::string::npos);
+        QTemporaryDir dir;
+        const std::filesystem::path file = dir.filePath("scene.ovu").toStdString();
+        const auto loaded = format.read(std::filesystem::path(OVERUNDER_EXAMPLES_DIR) / "trefoil.ovu");
+        QVERIFY2(loaded.ok(), loaded.error.c_str());
+        QVERIFY2(format.write(*loaded.scene, file), format.errorString().c_str());
+        QVERIFY(format.errorString().empty());
+        const auto back = format.read(file);
+        QVERIFY2(back.ok(), back.error.c_str());
+        QVERIFY(sameBits(*back.scene, *loaded.scene));
+        const std::string before = readFile(file);
+        QVERIFY(!format.write(Scene{}, std::filesystem::path(dir.path().toStdString()) / "no" / "x.ovu"));
+        QVERIFY(!format.errorString().empty());
+        QCOMPARE(readFile(file), before);
+    }
+
     void badInput_data() {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("where");
