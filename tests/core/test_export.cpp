@@ -27,6 +27,114 @@ void compareGolden(const std::string& actual, const QString& name) {
     ou::test::compareGolden(actual, "knot", name);
 }
 
+/// An SVG as the golden comparison reads it: each element in order, its name, its attributes that are not
+/// geometry, its text, and its geometry as numbers (a path's points, a coordinate or size).
+struct SvgElement {
+    QString name;
+    QMap<QString, QString> attributes; ///< all but the geometric ones
+    QMap<QString, double> numbers;     ///< x, y, width, height, viewBox's size, font-size, stroke-width...
+    QList<QPointF> points;             ///< a path's points, in order
+    QString text;
+};
+
+QList<SvgElement> readSvg(const QString& svg, QString& error) {
+    QList<SvgElement> out;
+    QXmlStreamReader xml(svg);
+    static const QStringList geometric = {"x",     "y",      "cx",        "cy",          "r",
+                                          "width", "height", "font-size", "stroke-width"};
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (xml.isStartElement()) {
+            SvgElement e;
+            e.name = xml.name().toString();
+            for (const QXmlStreamAttribute& a : xml.attributes()) {
+                const QString key = a.name().toString(), value = a.value().toString();
+                bool number = false;
+                const double v = value.toDouble(&number);
+                if (key == "d") {
+                    const QStringList tokens = value.split(' ', Qt::SkipEmptyParts);
+                    for (int i = 0; i + 2 < tokens.size(); i += 3) {
+                        e.points.push_back({tokens[i + 1].toDouble(), tokens[i + 2].toDouble()});
+                    }
+                    if (value.endsWith('Z')) {
+                        e.attributes["closed"] = "Z";
+                    }
+                } else if (key == "viewBox") {
+                    const QStringList box = value.split(' ', Qt::SkipEmptyParts);
+                    for (int i = 0; i < box.size(); ++i) {
+                        e.numbers["viewBox" + QString::number(i)] = box[i].toDouble();
+                    }
+                } else if (geometric.contains(key) && number) {
+                    e.numbers[key] = v;
+                } else {
+                    e.attributes[key] = value;
+                }
+            }
+            out.push_back(e);
+        } else if (xml.isCharacters() && !xml.isWhitespace() && !out.isEmpty()) {
+            out.back().text += xml.text().toString();
+        }
+    }
+    if (xml.hasError()) {
+        error = xml.errorString();
+    }
+    return out;
+}
+
+double polylineLength(const QList<QPointF>& points) {
+    double length = 0;
+    for (int i = 1; i < points.size(); ++i) {
+        length += QLineF(points[i - 1], points[i]).length();
+    }
+    return length;
+}
+
+/// Compare an SVG with its golden file by structure, not by its coordinates' digits: the same elements in
+/// the same order with the same classes, colours and texts, every number within `tolerance` pixels (a
+/// size within 2%), and each path starting and ending within `tolerance` of the golden one's ends with a
+/// length within 2% of it, however many points either has (a change of resampling moves the points, not
+/// the drawing). OVERUNDER_UPDATE_GOLDEN=1 rewrites the file.
+void compareSvgGolden(const std::string& actual, const QString& name, double tolerance = 1.5) {
+    const QString path = ou::test::goldenPath("knot", name);
+    if (qEnvironmentVariableIsSet("OVERUNDER_UPDATE_GOLDEN")) {
+        ou::test::compareGolden(actual, "knot", name);
+        return;
+    }
+    QString error;
+    const QList<SvgElement> want = readSvg(ou::test::readTextFile(path), error);
+    QVERIFY2(error.isEmpty() && !want.isEmpty(), qPrintable(path + ": " + error));
+    const QList<SvgElement> got = readSvg(QString::fromStdString(actual), error);
+    QVERIFY2(error.isEmpty(), qPrintable("not well-formed: " + error));
+    QCOMPARE(got.size(), want.size());
+    for (int i = 0; i < want.size(); ++i) {
+        const SvgElement &g = got[i], &w = want[i];
+        const QString where = QStringLiteral("%1: element %2 <%3>").arg(name).arg(i).arg(w.name);
+        QCOMPARE(g.name, w.name);
+        QVERIFY2(g.attributes == w.attributes, qPrintable(where + ": attributes differ"));
+        QCOMPARE(g.text, w.text);
+        QCOMPARE(g.numbers.keys(), w.numbers.keys());
+        for (auto it = w.numbers.begin(); it != w.numbers.end(); ++it) {
+            const double allowed = std::max(tolerance, 0.02 * std::abs(it.value()));
+            QVERIFY2(std::abs(g.numbers[it.key()] - it.value()) <= allowed,
+                     qPrintable(where + QStringLiteral(": %1 is %2, not %3")
+                                            .arg(it.key())
+                                            .arg(g.numbers[it.key()])
+                                            .arg(it.value())));
+        }
+        QCOMPARE(g.points.isEmpty(), w.points.isEmpty());
+        if (!w.points.isEmpty()) {
+            QVERIFY2(QLineF(g.points.front(), w.points.front()).length() <= tolerance &&
+                         QLineF(g.points.back(), w.points.back()).length() <= tolerance,
+                     qPrintable(where + ": the path's ends moved"));
+            const double length = polylineLength(w.points);
+            QVERIFY2(std::abs(polylineLength(g.points) - length) <= std::max(tolerance, 0.02 * length),
+                     qPrintable(where + QStringLiteral(": the path is %1 long, not %2")
+                                            .arg(polylineLength(g.points))
+                                            .arg(length)));
+        }
+    }
+}
+
 struct SvgStrands {
     int strands = 0;
     QList<QPointF> ends; ///< both end points of every strand path
@@ -224,10 +332,11 @@ private Q_SLOTS:
     void svgMatchesGoldenFile() {
         std::string error;
         exporters::ExportOptions options;
-        compareGolden(exporters::exportText("svg", torusKnotScene(3, false), options, error),
-                      "trefoil-right.svg");
+        compareSvgGolden(exporters::exportText("svg", torusKnotScene(3, false), options, error),
+                         "trefoil-right.svg");
         options.crossingNumbers = options.orientationArrows = true;
-        compareGolden(exporters::exportText("svg", hopfScene(), options, error), "hopf-numbers-arrows.svg");
+        compareSvgGolden(exporters::exportText("svg", hopfScene(), options, error),
+                         "hopf-numbers-arrows.svg");
     }
 
     void svgHasOneGapPerCrossing_data() {
