@@ -7,6 +7,7 @@ add_library(overunder_ui STATIC
     Camera.cpp Camera.h
     CommandIds.h
     Document.cpp Document.h
+    DocumentFiles.cpp DocumentFiles.h
     ExampleDialog.cpp ExampleDialog.h
     ExportDialogs.cpp ExportDialogs.h
     HelpDialogs.cpp HelpDialogs.h

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "Autosave.h"
+#include "DocumentFiles.h"
 #include "ExampleDialog.h"
 #include "ExportDialogs.h"
 #include "HelpDialogs.h"
@@ -55,20 +56,6 @@ const char* const openFilter = QT_TRANSLATE_NOOP(
     "Overunder scenes (*.ovu);;PLink projections (*.lnk);;3D curves, KnotPlot or Geomview (*.xyz *.vect);;"
     "All files (*)");
 
-/// The file a scene is saved as, asked for: a name typed without a suffix takes `.ovu` (the dialog asks
-/// before replacing that file), so that File ▸ Open lists it. Empty when cancelled.
-QString askSceneFile(QWidget* parent, const QString& title, const QString& start) {
-    const SceneFileFormat format;
-    QFileDialog dialog(parent, title, start,
-                       QString::fromStdString(format.fileFilter()) + QObject::tr(";;All files (*)"));
-    dialog.setAcceptMode(QFileDialog::AcceptSave);
-    dialog.setDefaultSuffix(QString::fromStdString(format.suffix()));
-    if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) {
-        return {};
-    }
-    return dialog.selectedFiles().front();
-}
-constexpr int maxRecentFiles = 8;
 /// How long the view takes to show a settle's result moving into place, in milliseconds.
 constexpr int settleShownMs = 200;
 
@@ -108,6 +95,26 @@ MainWindow::MainWindow(QWidget* parent)
     connect(&tasks_, &BackgroundTask::finished, swapTool_, &SwapTool::runnerFinished);
     connect(viewport_, &Viewport::interimDrawn, swapTool_, &SwapTool::interimDrawn);
 
+    autosave_ =
+        new Autosave(document_, QStandardPaths::writableLocation(QStandardPaths::AppDataLocation), this);
+    files_ = new DocumentFiles(document_, &tasks_, autosave_, this);
+    connect(files_, &DocumentFiles::aboutToReplace, this, [this] { selectedIds_.clear(); });
+    connect(files_, &DocumentFiles::loaded, this, &MainWindow::fileLoaded);
+    connect(files_, &DocumentFiles::failed, this, &MainWindow::showError);
+    connect(files_, &DocumentFiles::busy, this,
+            [this] { statusBar()->showMessage(tr("Busy: wait for the running task or cancel it"), 4000); });
+    connect(files_, &DocumentFiles::recentFilesChanged, this, &MainWindow::updateRecentMenu);
+    connect(files_, &DocumentFiles::saved, this, [this](const QString& path) {
+        updateTitle();
+        statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+    });
+    connect(files_, &DocumentFiles::recovered, this, [this](const QString& name) {
+        viewport_->viewTop();
+        updateTitle();
+        statusBar()->showMessage(tr("Restored the unsaved changes to %1; save them to keep them").arg(name),
+                                 8000);
+    });
+
     layerMap_ = new LayerMapOverlay(document_, this);
     layerIndex_ = new LayerIndex(document_, this);
     viewport_->setLayerIndex(layerIndex_);
@@ -131,8 +138,6 @@ MainWindow::MainWindow(QWidget* parent)
     qApp->installEventFilter(this);
     setTool(swapTool_);
     updateTitle();
-    autosave_ =
-        new Autosave(document_, QStandardPaths::writableLocation(QStandardPaths::AppDataLocation), this);
     connect(document_->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateTitle);
     // The window's size and its docks as the user left them.
     QSettings settings;
@@ -156,10 +161,7 @@ void MainWindow::openAsked() {
 }
 
 void MainWindow::saveAsAsked() {
-    const QString path = askSceneFile(this, tr("Save scene as"), document_->filePath());
-    if (!path.isEmpty()) {
-        saveAs(path);
-    }
+    files_->saveAsAsked();
 }
 
 QList<ShortcutEntry> MainWindow::shortcuts() const {
@@ -458,19 +460,7 @@ void MainWindow::updateTitle() {
 }
 
 bool MainWindow::maybeSave() {
-    if (!document_->isModified()) {
-        return true;
-    }
-    QMessageBox::StandardButton answer =
-        unsavedChangesHandler_
-            ? unsavedChangesHandler_()
-            : QMessageBox::question(
-                  this, tr("Unsaved changes"), tr("The scene has unsaved changes. Save them first?"),
-                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Save) {
-        return save();
-    }
-    return answer == QMessageBox::Discard;
+    return files_->maybeSave();
 }
 
 void MainWindow::newScene() {
@@ -502,79 +492,34 @@ void MainWindow::openExample(const QString& path) {
 }
 
 void MainWindow::load(const QString& path, bool asCopy) {
-    if (tasks_.isRunning()) {
-        statusBar()->showMessage(tr("Busy: wait for the running task or cancel it"), 4000);
-        return;
+    files_->load(path, asCopy);
+}
+
+void MainWindow::fileLoaded(const QString& path, bool asCopy, const QStringList& warnings) {
+    lastError_.clear();
+    viewport_->viewTop();
+    if (asCopy) {
+        viewport_->viewFit();
     }
-    if (!maybeSave()) {
-        return;
+    if (!document_->scene().steps.empty()) {
+        stepsDockWidget_->show(); // a tying sequence: show its steps, even if the dock was closed
+        stepsDockWidget_->raise();
     }
-    auto result = std::make_shared<SceneLoadResult>();
-    // A PLink projection or a 3D curve (KnotPlot, Ridgerunner, Geomview) comes in as ropes, settled, in a new
-    // untitled scene: saving it writes a scene, never over the file it came from.
-    const std::optional<io::RopeFileKind> kind = io::ropeFileKindOf(path.toStdString());
-    asCopy = asCopy || kind.has_value();
-    tasks_.run(
-        tr("Loading %1").arg(QFileInfo(path).fileName()),
-        [result, kind, file = path.toStdString()](const std::atomic<bool>&) {
-            if (!kind) {
-                *result = loadScene(file);
-                return;
-            }
-            io::RopeImport imported = io::importRopes(file, *kind);
-            result->error = imported.error;
-            result->scene = std::move(imported.scene);
-        },
-        [this, result, path, asCopy] {
-            if (!result->ok()) {
-                showError(QString::fromStdString(result->error));
-                return;
-            }
-            lastError_.clear();
-            selectedIds_.clear();
-            document_->reset(std::move(*result->scene),
-                             asCopy ? QString() : QFileInfo(path).absoluteFilePath());
-            viewport_->viewTop();
-            if (asCopy) {
-                viewport_->viewFit();
-            }
-            if (!document_->scene().steps.empty()) {
-                stepsDockWidget_->show(); // a tying sequence: show its steps, even if the dock was closed
-                stepsDockWidget_->raise();
-            }
-            if (!asCopy) {
-                addRecentFile(QFileInfo(path).absoluteFilePath());
-            }
-            if (!result->warnings.empty()) {
-                statusBar()->showMessage(QString::fromStdString(result->warnings.front()) +
-                                             (result->warnings.size() > 1
-                                                  ? tr(" (and %1 more)").arg(result->warnings.size() - 1)
-                                                  : QString()),
-                                         8000);
-            }
-            Q_EMIT fileOpened(path);
-        });
+    if (!warnings.empty()) {
+        statusBar()->showMessage(warnings.front() + (warnings.size() > 1
+                                                         ? tr(" (and %1 more)").arg(warnings.size() - 1)
+                                                         : QString()),
+                                 8000);
+    }
+    Q_EMIT fileOpened(path);
 }
 
 bool MainWindow::save() {
-    if (document_->filePath().isEmpty()) {
-        const QString path = askSceneFile(this, tr("Save scene"), {});
-        return !path.isEmpty() && saveAs(path);
-    }
-    return saveAs(document_->filePath());
+    return files_->save();
 }
 
 bool MainWindow::saveAs(const QString& path) {
-    const QString error = document_->saveAs(path);
-    if (!error.isEmpty()) {
-        showError(error);
-        return false;
-    }
-    addRecentFile(QFileInfo(path).absoluteFilePath());
-    autosave_->discard();
-    updateTitle();
-    statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
-    return true;
+    return files_->saveAs(path);
 }
 
 bool MainWindow::mayReplace(const std::vector<std::filesystem::path>& files) {
@@ -616,21 +561,9 @@ void MainWindow::showError(const QString& message) {
     }
 }
 
-void MainWindow::addRecentFile(const QString& path) {
-    QSettings settings;
-    QStringList files = settings.value("recentFiles").toStringList();
-    files.removeAll(path);
-    files.prepend(path);
-    while (files.size() > maxRecentFiles) {
-        files.removeLast();
-    }
-    settings.setValue("recentFiles", files);
-    updateRecentMenu();
-}
-
 void MainWindow::updateRecentMenu() {
     recentMenu_->clear();
-    const QStringList files = QSettings().value("recentFiles").toStringList();
+    const QStringList files = files_->recentFiles();
     for (const QString& file : files) {
         recentMenu_->addAction(QFileInfo(file).fileName(), this, [this, file] { openFile(file); })
             ->setToolTip(file);
@@ -638,41 +571,22 @@ void MainWindow::updateRecentMenu() {
     recentMenu_->setEnabled(!files.isEmpty());
 }
 
+void MainWindow::setUnsavedChangesHandler(std::function<QMessageBox::StandardButton()> handler) {
+    files_->setUnsavedChangesHandler(std::move(handler));
+}
+
+void MainWindow::setRecoveryHandler(
+    std::function<QMessageBox::StandardButton(const QString& question)> handler) {
+    files_->setRecoveryHandler(std::move(handler));
+}
+
 bool MainWindow::offerRecovery() {
-    // Only a file whose window is gone, claimed by this one: no other window is offered it.
-    std::optional<Autosave::Recovered> recovered = autosave_->claim();
-    if (!recovered) {
-        return false;
-    }
-    const QString name = recovered->originalPath.isEmpty() ? tr("an untitled scene")
-                                                           : QFileInfo(recovered->originalPath).fileName();
-    const QString question = tr("Overunder did not close properly. Restore the unsaved changes to %1, "
-                                "autosaved at %2?")
-                                 .arg(name, recovered->savedAt);
-    const QMessageBox::StandardButton answer =
-        recoveryHandler_ ? recoveryHandler_(question)
-                         : QMessageBox::question(this, tr("Restore unsaved changes"), question,
-                                                 QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-    if (answer != QMessageBox::Yes) {
-        autosave_->releaseClaim();
-        return false;
-    }
-    selectedIds_.clear();
-    document_->restore(std::move(recovered->scene), recovered->originalPath);
-    // The restored work is this window's to protect now: its own recovery file first, then the claimed one
-    // goes.
-    autosave_->saveNow();
-    autosave_->releaseClaim();
-    viewport_->viewTop();
-    updateTitle();
-    statusBar()->showMessage(tr("Restored the unsaved changes to %1; save them to keep them").arg(name),
-                             8000);
-    return true;
+    return files_->offerRecovery();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (maybeSave()) {
-        autosave_->discard(); // a clean exit leaves nothing to recover
+        files_->closed();
         QSettings settings;
         settings.setValue("window/geometry", saveGeometry());
         settings.setValue("window/state", saveState());

@@ -27,6 +27,7 @@ class QUndoView;
 namespace ou::ui {
 
 class Autosave;
+class DocumentFiles;
 class DragTool;
 class DrawRopeTool;
 class InsertFixtureTool;
@@ -100,16 +101,12 @@ public:
     QString lastError() const { return lastError_; }
     /// When set, used instead of the modal "unsaved changes" question (tests); returns Save, Discard or
     /// Cancel.
-    void setUnsavedChangesHandler(std::function<QMessageBox::StandardButton()> handler) {
-        unsavedChangesHandler_ = std::move(handler);
-    }
+    void setUnsavedChangesHandler(std::function<QMessageBox::StandardButton()> handler);
     /// After a window that did not end cleanly (a crash, a kill): offer the scene its autosave kept (Restore
     /// or Discard, or what the recovery handler answers: Yes restores). Only a window that is gone is
     /// offered, and only to one window, once (Autosave::claim). Returns true when it was restored.
     bool offerRecovery();
-    void setRecoveryHandler(std::function<QMessageBox::StandardButton(const QString& question)> handler) {
-        recoveryHandler_ = std::move(handler);
-    }
+    void setRecoveryHandler(std::function<QMessageBox::StandardButton(const QString& question)> handler);
     Autosave* autosave() { return autosave_; }
     /// When set, used instead of the question an export asks before it replaces files that exist (tests);
     /// Yes replaces them, any other answer leaves them as they are and exports nothing.
@@ -160,7 +157,8 @@ private:
     /// Ask before an export replaces `files` that exist; true when none exists or the user says Yes.
     bool mayReplace(const std::vector<std::filesystem::path>& files);
     void showError(const QString& message);
-    void addRecentFile(const QString& path);
+    /// What the window shows of a file loaded into the document (DocumentFiles::loaded).
+    void fileLoaded(const QString& path, bool asCopy, const QStringList& warnings);
     void updateRecentMenu();
     void updateTitle();
     void updateToolStatus();
@@ -213,10 +211,9 @@ private:
     bool restoringSelection_ = false;
     QString lastError_;
     bool errorDialogs_ = true;
-    std::function<QMessageBox::StandardButton()> unsavedChangesHandler_;
-    std::function<QMessageBox::StandardButton(const QString&)> recoveryHandler_;
     std::function<QMessageBox::StandardButton(const QString&)> replaceHandler_;
     Autosave* autosave_ = nullptr;
+    DocumentFiles* files_ = nullptr;
 };
 
 } // namespace ou::ui

@@ -433,6 +433,34 @@ private Q_SLOTS:
         QCOMPARE(window_->outlinerModel()->rowCount(), 1);
     }
 
+    void openRecentListsWhatWasOpenedAndSaved() {
+        // File ▸ Open Recent: the files opened and saved, the latest first and each once; choosing one
+        // opens it.
+        QMenu* recent = nullptr;
+        for (QMenu* menu : window_->findChildren<QMenu*>()) {
+            recent = menu->title().remove('&') == QStringLiteral("Open Recent") ? menu : recent;
+        }
+        QVERIFY(recent != nullptr);
+        openAndWait(trefoil);
+        QTemporaryDir dir;
+        const QString copy = dir.filePath("copy.ovu");
+        QVERIFY(window_->saveAs(copy));
+        openAndWait(trefoil);
+        const QList<QAction*> items = recent->actions();
+        QVERIFY(items.size() >= 2);
+        QCOMPARE(items[0]->toolTip(), QFileInfo(trefoil).absoluteFilePath());
+        QCOMPARE(items[1]->toolTip(), QFileInfo(copy).absoluteFilePath());
+        QCOMPARE(
+            std::count_if(items.begin(), items.end(),
+                          [&](QAction* a) { return a->toolTip() == QFileInfo(trefoil).absoluteFilePath(); }),
+            1);
+        QSignalSpy opened(window_.get(), &MainWindow::fileOpened);
+        items[1]->trigger();
+        window_->tasks()->wait();
+        QCOMPARE(opened.count(), 1);
+        QCOMPARE(window_->document()->filePath(), QFileInfo(copy).absoluteFilePath());
+    }
+
     void newFromKnotOpensTheKnotAsAnUntitledScene() {
         // File ▸ New from Knot…: type part of an everyday name, see the diagram, OK: the knot indicator names
         // the knot of the new, untitled scene.
