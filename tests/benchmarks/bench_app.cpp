@@ -6,7 +6,8 @@
 // `overunder-cli new --knot NAME` lays it (or on the napkin's largest region of two layers or more), timed
 // from the click to the first frame the view swaps that shows the swap (any change from the scene before),
 // and to the first frame that shows the settled result (the scene the undo entry holds). Counters: the
-// medians, swapped_ms and settled_ms (the view shows the settle moving for 200 ms, included), and entry_ms
+// medians, swapped_ms and settled_ms (the settle shown as it runs, or a swap done within 55 ms shown at once
+// as it ended, so that the two are then one frame), and entry_ms
 // (the settled result on the undo stack), over the iterations (each starts from the scene as it was: the swap
 // is undone between them, with the knot indicator and the layer index left to finish).
 //
