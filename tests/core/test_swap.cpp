@@ -324,6 +324,48 @@ private Q_SLOTS:
         }
     }
 
+    void hooksSeeTheSwapAsItGoes() {
+        // What a view is handed while a swap runs (SwapOptions::onDepths, onSettleStep): the layers at their
+        // new depths once, as a swap without the settle leaves them, then the scene after each step of the
+        // settle, the last of them the result; and the result is the same, bit for bit, as without them.
+        const Scene original = loadExample("trefoil.ovu");
+        const layers::ApparentLayers al(original);
+        Vec2 point;
+        for (const auto& r : al.regions()) {
+            if (r.layers.size() == 2) {
+                point = r.sample;
+            }
+        }
+        Scene plain = original.clone();
+        const SwapResult without = layerSwap(plain, point, {});
+        QVERIFY2(without.ok, without.message.c_str());
+        Scene depthsOnly = original.clone();
+        SwapOptions unsettled;
+        unsettled.settle = false;
+        QVERIFY(layerSwap(depthsOnly, point, unsettled).ok);
+
+        std::vector<Scene> depths, steps;
+        SwapOptions options;
+        options.onDepths = [&](const Scene& s) { depths.push_back(s.clone()); };
+        options.onSettleStep = [&](const Scene& s) { steps.push_back(s.clone()); };
+        Scene hooked = original.clone();
+        const SwapResult with = layerSwap(hooked, point, options);
+        QVERIFY2(with.ok, with.message.c_str());
+        QVERIFY(hooked == plain);
+        QCOMPARE(int(depths.size()), 1);
+        QVERIFY(depths.front() == depthsOnly);
+        QCOMPARE(int(steps.size()), with.settle.steps);
+        QVERIFY(with.settle.steps > 1);
+        QVERIFY(!(steps.front() == steps.back()));
+        QVERIFY(steps.back() == hooked);
+
+        // Nothing to swap: no depths are handed over.
+        depths.clear();
+        Scene empty = original.clone();
+        QVERIFY(!layerSwap(empty, Vec2(1e3, 1e3), options).ok);
+        QVERIFY(depths.empty());
+    }
+
     void clothSwaps_data() {
         QTest::addColumn<QString>("file");
         for (const char* f :
