@@ -118,9 +118,9 @@ void SwapTool::startNext() {
                 // the click on, a picture whenever the view has drawn the last. A settle done by then is
                 // shown at once as it ended, in one picture: a frame drawn against the settle would delay
                 // both.
-                const auto started = std::chrono::steady_clock::now();
-                const auto show = [this, outcome, job, started](const Scene& now) {
-                    if (std::chrono::steady_clock::now() - started < kSwapShownAfter ||
+                const auto begun = std::chrono::steady_clock::now();
+                const auto show = [this, outcome, job, begun](const Scene& now) {
+                    if (std::chrono::steady_clock::now() - begun < kSwapShownAfter ||
                         !outcome->viewReady.exchange(false)) {
                         return;
                     }
