@@ -7,7 +7,11 @@
 #include "knot/Drawing.h"
 #include "model/RopeSketch.h"
 
+#include <QElapsedTimer>
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 
 namespace ou::ui {
 
@@ -253,13 +257,113 @@ void DragTool::press(const ViewInput& input) {
     Q_EMIT hintChanged();
 }
 
+namespace {
+
+/// A mouse move that takes longer than this moves the drag's later moves to a thread of their own.
+constexpr qint64 kSlowMoveMs = 30;
+
+} // namespace
+
+/// The moves of a drag whose moves take longer than a frame (a long rope), on a thread of their own: the
+/// view draws the last one while the next is made, and moves that come meanwhile fold into the newest, as
+/// the window system folds mouse moves while the UI thread is busy.
+class DragTool::Worker {
+public:
+    Worker(DragTool* tool, DragSession* session, int generation)
+        : tool_(tool), session_(session), generation_(generation), thread_([this] { run(); }) {}
+    /// Waits for the move under way; the moves not yet begun are dropped.
+    ~Worker() {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            quit_ = true;
+        }
+        wake_.notify_one();
+        thread_.join();
+    }
+    Worker(const Worker&) = delete;
+    Worker& operator=(const Worker&) = delete;
+
+    void moveTo(const Vec2& target, bool under) {
+        {
+            const std::lock_guard<std::mutex> lock(mutex_);
+            pending_ = std::make_pair(target, under);
+        }
+        wake_.notify_one();
+    }
+
+private:
+    void run() {
+        for (;;) {
+            std::pair<Vec2, bool> move;
+            {
+                std::unique_lock<std::mutex> lock(mutex_);
+                wake_.wait(lock, [this] { return quit_ || pending_.has_value(); });
+                if (quit_) {
+                    return;
+                }
+                move = *pending_;
+                pending_.reset();
+            }
+            Scene dragged = session_->moveTo(move.first, move.second);
+            QMetaObject::invokeMethod(
+                tool_,
+                [tool = tool_, generation = generation_, dragged = std::move(dragged)]() mutable {
+                    tool->moveDone(generation, std::move(dragged));
+                },
+                Qt::QueuedConnection);
+        }
+    }
+
+    DragTool* tool_;
+    DragSession* session_;
+    int generation_;
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::optional<std::pair<Vec2, bool>> pending_;
+    bool quit_ = false;
+    std::thread thread_; // last: it starts once the rest is set
+};
+
+DragTool::~DragTool() {
+    worker_.reset();
+}
+
 void DragTool::apply(const Vec2& target) {
     last_ = target;
+    if (worker_) {
+        worker_->moveTo(target, under_);
+        return;
+    }
     // Shown as a preview, not yet in the document: the drag becomes one undo entry at release, so that a
     // cancelled drag leaves the document and the undo stack as they were (a push here cleared the Redo of an
     // undone drag, and Escape could not bring it back).
+    QElapsedTimer clock;
+    clock.start();
     dragged_ = session_->moveTo(target, under_);
     Q_EMIT interimChanged(dragged_.objects);
+    moved_ = true;
+    if (clock.elapsed() > kSlowMoveMs) {
+        worker_ = std::make_unique<Worker>(this, session_.get(), ++generation_);
+    }
+}
+
+void DragTool::moveDone(int generation, Scene dragged) {
+    if (generation != generation_ || !worker_) {
+        return;
+    }
+    dragged_ = std::move(dragged);
+    moved_ = true;
+    Q_EMIT interimChanged(dragged_.objects);
+}
+
+void DragTool::stopWorker() {
+    if (!worker_) {
+        return;
+    }
+    worker_.reset();
+    ++generation_; // what it posted and is not yet shown is older than what comes now
+    // The session has every move the worker made: the last one again (a step of no length) hands it over.
+    dragged_ = session_->moveTo(last_, under_);
     moved_ = true;
 }
 
@@ -285,6 +389,7 @@ void DragTool::release(const ViewInput& input) {
     if (!session_) {
         return;
     }
+    stopWorker();
     if (input.ground) {
         under_ = input.modifiers & Qt::ShiftModifier;
         const Vec2 target(input.ground->x(), input.ground->y());
@@ -353,6 +458,8 @@ bool DragTool::cancel() {
     if (!session_) {
         return false;
     }
+    worker_.reset();
+    ++generation_;
     session_.reset();
     if (moved_) {
         // Nothing of the drag is in the document or on the undo stack: the preview goes.

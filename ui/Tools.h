@@ -146,11 +146,21 @@ public:
     /// Shift changed while dragging: redo the last move with the new mode.
     void setUnder(bool under);
 
+    ~DragTool() override;
+
 private:
+    class Worker;
     void apply(const Vec2& target);
+    /// A move the worker made: shown, unless it belongs to a drag that has ended (`generation`).
+    void moveDone(int generation, Scene dragged);
+    /// The worker's moves stopped and what it has made taken up: the session is the UI thread's again.
+    void stopWorker();
 
     BackgroundRunner runner_;
     std::unique_ptr<DragSession> session_;
+    /// Once a move takes longer than a frame, the moves run on a thread of their own (Worker).
+    std::unique_ptr<Worker> worker_;
+    int generation_ = 0;
     Vec2 last_ = Vec2::Zero();
     bool under_ = false;
     bool moved_ = false; ///< the view shows the drag as a preview (not yet in the document)

@@ -1547,6 +1547,57 @@ private Q_SLOTS:
         QVERIFY(window_->document()->scene() == dragged);
     }
 
+    void aLongRopeDraggedKeepsUpAndEndsWhereLetGo() {
+        // A rope of 2,401 spheres (the figure-eight loop, tied) pulled by its end: its moves take longer
+        // than a frame, so they run on a thread of their own while the view draws the last. The document
+        // stays as it was while the drag goes, the view shows it going, and the release makes one undo entry
+        // with the end where the mouse let go (every move the worker made is kept). Escape in the middle of
+        // another such drag leaves the scene and the undo stack as they were.
+        const Scene rope = test::loadExample("figure-eight-loop-steps.ovu");
+        showScene(rope.clone());
+        window_->viewport()->viewFit();
+        QCoreApplication::processEvents();
+        window_->setTool(window_->dragTool());
+        QWidget* view = window_->viewport();
+        QUndoStack* stack = window_->document()->undoStack();
+        const Scene before = window_->document()->scene().clone();
+        const Rope& r = before.objects[0].rope();
+        const Vec3 end = r.points.back();
+        // Moves of seven radii, as a fast hand makes them: each takes tens of steps of the whole rope.
+        const Vec3 to = end + Vec3(24.0 * r.radius, 18.0 * r.radius, 0.0);
+        const std::vector<QPointF> path = line(screenOf(end), screenOf(to), 4);
+        sendMouse(view, QEvent::MouseButtonPress, path.front(), Qt::LeftButton, Qt::LeftButton);
+        for (std::size_t i = 1; i < path.size(); ++i) {
+            sendMouse(view, QEvent::MouseMove, path[i], Qt::NoButton, Qt::LeftButton);
+            QCoreApplication::processEvents();
+        }
+        QTRY_VERIFY(!(window_->viewport()->shownScene().objects == before.objects));
+        QVERIFY(window_->document()->scene() == before);
+        sendMouse(view, QEvent::MouseButtonRelease, path.back(), Qt::LeftButton, Qt::NoButton);
+        window_->tasks()->wait();
+        QCOMPARE(stack->count(), 1);
+        const Vec3 last = window_->document()->scene().objects[0].rope().points.back();
+        QVERIFY2((last.head<2>() - to.head<2>()).norm() < 2.0 * r.radius,
+                 qPrintable(QStringLiteral("the end is %1 from where it was let go")
+                                .arg((last.head<2>() - to.head<2>()).norm())));
+        stack->undo();
+        QVERIFY(window_->document()->scene() == before);
+
+        sendMouse(view, QEvent::MouseButtonPress, path.front(), Qt::LeftButton, Qt::LeftButton);
+        for (std::size_t i = 1; i < path.size(); ++i) {
+            sendMouse(view, QEvent::MouseMove, path[i], Qt::NoButton, Qt::LeftButton);
+            QCoreApplication::processEvents();
+        }
+        QTest::keyClick(view, Qt::Key_Escape);
+        QCoreApplication::processEvents();
+        QVERIFY(window_->document()->scene() == before);
+        QVERIFY(window_->viewport()->shownScene().objects == before.objects);
+        sendMouse(view, QEvent::MouseButtonRelease, path.back(), Qt::LeftButton, Qt::NoButton);
+        QVERIFY(window_->document()->scene() == before);
+        QCOMPARE(stack->index(), 0);
+        QVERIFY(stack->canRedo());
+    }
+
     void tyingAnOverhandByMouseRecordsTheSteps() {
         // A teacher ties the overhand knot in the app: the straight rope of the example's first step, its
         // working end dragged by the mouse through the example's six moves (the fifth with Shift, under), a
