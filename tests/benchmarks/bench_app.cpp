@@ -15,7 +15,7 @@
 // swapped): what any picture costs at least; counter frame_ms, the median.
 //
 // BM_AppDragFollow/<example>: the Drag tool pulls the example's rope (overhand: 405 spheres;
-// figure-eight-loop-steps: 2,201) by its end, onwards, by
+// figure-eight-loop-steps: 2,401) by its end, onwards, by
 // synthesized mouse moves at 330 px/s (a move every 10 ms, or as soon as the event loop is free); counters:
 // the lag, in pixels, between the cursor and the dragged sphere as each frame shows it (lag_px the median,
 // lag_max_px the largest, over the frames after the first tenth of a second), frames and moves a second.
