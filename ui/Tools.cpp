@@ -246,6 +246,10 @@ void DragTool::press(const ViewInput& input) {
     }
     const bool intact = (input.modifiers & Qt::ControlModifier) ||
                         (object.isCloth() && !isBoundaryFace(object.cloth(), hit->fraction));
+    // A press without the release of the drag before (the window system lost it): that drag's moves stop
+    // before its session goes.
+    worker_.reset();
+    ++generation_;
     session_ = beginDrag(scene, *hit, intact);
     if (!session_) {
         return;
