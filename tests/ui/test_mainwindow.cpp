@@ -1596,6 +1596,22 @@ private Q_SLOTS:
         QVERIFY(window_->document()->scene() == before);
         QCOMPARE(stack->index(), 0);
         QVERIFY(stack->canRedo());
+
+        // A press that comes without the release of the drag before (the window system lost it) starts a
+        // drag of its own: the one before stops, and the release of the new one is one entry.
+        sendMouse(view, QEvent::MouseButtonPress, path.front(), Qt::LeftButton, Qt::LeftButton);
+        for (std::size_t i = 1; i < path.size(); ++i) {
+            sendMouse(view, QEvent::MouseMove, path[i], Qt::NoButton, Qt::LeftButton);
+        }
+        sendMouse(view, QEvent::MouseButtonPress, path.front(), Qt::LeftButton, Qt::LeftButton);
+        for (std::size_t i = 1; i < path.size(); ++i) {
+            sendMouse(view, QEvent::MouseMove, path[i], Qt::NoButton, Qt::LeftButton);
+            QCoreApplication::processEvents();
+        }
+        sendMouse(view, QEvent::MouseButtonRelease, path.back(), Qt::LeftButton, Qt::NoButton);
+        window_->tasks()->wait();
+        QCOMPARE(stack->index(), 1);
+        QVERIFY(!(window_->document()->scene() == before));
     }
 
     void tyingAnOverhandByMouseRecordsTheSteps() {
