@@ -58,10 +58,6 @@ struct QueuedSwap {
 
 namespace {
 
-/// How long after a swap starts the view shows it going (its new layers, its settle as it runs), unless
-/// it is done by then.
-constexpr std::chrono::milliseconds kSwapShownAfter{55};
-
 /// How far from a click the crossing it swapped may lie: two of the thickest rope's radii.
 double followReach(const Scene& scene) {
     double radius = 0.0;
@@ -123,8 +119,8 @@ void SwapTool::startNext() {
                 // shown at once as it ended, in one picture: a frame drawn against the settle would delay
                 // both.
                 const auto begun = std::chrono::steady_clock::now();
-                const auto show = [this, outcome, job, begun](const Scene& now) {
-                    if (std::chrono::steady_clock::now() - begun < kSwapShownAfter ||
+                const auto show = [this, outcome, job, begun, after = shownAfter_](const Scene& now) {
+                    if (std::chrono::steady_clock::now() - begun < after ||
                         !outcome->viewReady.exchange(false)) {
                         return;
                     }

@@ -10,6 +10,7 @@
 
 #include <QObject>
 #include <QPointF>
+#include <chrono>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -98,8 +99,11 @@ public:
     /// The runner ended a task: when the user cancelled this tool's swap, the clicks waiting are dropped;
     /// otherwise a click that waited for another task starts.
     void runnerFinished(bool cancelled);
-    /// The view has drawn the interim objects (the new layers): the settle may go on.
+    /// The view has drawn the last picture of the swap going: the worker may hand it the next.
     void interimDrawn();
+    /// How long after a swap starts the view shows it going, unless it is done by then (55 ms; the tests
+    /// take 0 to see it going on any machine).
+    void setShownAfter(std::chrono::milliseconds delay) { shownAfter_ = delay; }
 
 private:
     /// Start the swap of the first click waiting, unless one runs.
@@ -107,8 +111,9 @@ private:
     /// A swap of `base` at `target` has settled (back on the UI thread): its result becomes one undo entry,
     /// or the message says why there is none; then the next click waiting starts.
     void finishSwap(const Scene& base, QueuedSwap& outcome, const Vec2& target, int alternative);
-    /// The swap whose settle waits for the view to show its new layers.
+    /// The swap whose last picture the view is to draw.
     std::weak_ptr<QueuedSwap> waiting_;
+    std::chrono::milliseconds shownAfter_{55};
 
     BackgroundRunner runner_;
     /// Ground points of the clicks not yet started, oldest first.

@@ -353,9 +353,11 @@ private Q_SLOTS:
         QVERIFY(frames.back().objects == settled.objects);
         keepWindow(window_.get(), "swap-settled");
 
-        // A settle that takes longer (the napkin folded twice, some 300 steps) is shown as it runs: the new
-        // layers before the swap's entry is on the undo stack, then pictures of the settle on its way, each
-        // different, then the settled result.
+        // Shown going from the start (as a swap that outlasts the moment is on any machine), a longer settle
+        // (the napkin folded twice, some 300 steps) is shown as it runs: the new layers before the swap's
+        // entry is on the undo stack, then pictures of the settle on its way, each different, then the
+        // settled result.
+        window_->swapTool()->setShownAfter(std::chrono::milliseconds(0));
         openAndWait(QStringLiteral(OVERUNDER_EXAMPLES_DIR "/napkin.ovu"));
         const Scene napkin = window_->document()->scene().clone();
         const layers::ApparentLayers apparent(napkin);
@@ -380,6 +382,7 @@ private Q_SLOTS:
         });
         QVERIFY2(going >= 2, qPrintable(QStringLiteral("%1 frame(s) of the settle going").arg(going)));
         QVERIFY(frames.back().objects == folded.objects);
+        window_->swapTool()->setShownAfter(std::chrono::milliseconds(55));
     }
 
     void aRefusedSwapSaysSoAndChangesNothing() {
