@@ -158,11 +158,12 @@ std::vector<char> supportedSpheres(const Simulator::State& s) {
 
 namespace {
 
-/// Where a point `p` meets face `f`: the direction it is pushed along and its distance from the face.
+/// Where a point `p` meets face `f`: the direction it is pushed along and how far it lies within their
+/// contact distance.
 struct FaceContact {
     Vec3 bary;
     Vec3 normal;
-    double distance = 0;
+    double depth = 0;
 };
 
 /// The normal along which point `p` is pushed off face `f`, or nothing when they do not touch. A point over
@@ -199,7 +200,7 @@ std::optional<FaceContact> faceContact(const Simulator::State& s, const DragStep
         if (len >= minD) {
             return std::nullopt;
         }
-        return FaceContact{bary, diff / len, len};
+        return FaceContact{bary, diff / len, minD - len};
     }
     // The side the point was on at the start of the step.
     const Vec3 prevNormal = (s.prev[F[1]] - s.prev[F[0]]).cross(s.prev[F[2]] - s.prev[F[0]]);
@@ -224,7 +225,11 @@ std::optional<FaceContact> faceContact(const Simulator::State& s, const DragStep
         return std::nullopt;
     }
     const Vec3 normal = faceNormal / fn * (side < 0 ? -1.0 : 1.0);
-    return FaceContact{bary, normal, diff.dot(normal)};
+    const double distance = diff.dot(normal);
+    if (distance >= minD) {
+        return std::nullopt;
+    }
+    return FaceContact{bary, normal, minD - distance};
 }
 
 /// Pushes point `p` and face `f` apart along the contact's normal, in inverse proportion to their masses
@@ -234,7 +239,6 @@ void resolveFaceContact(Simulator::State& s, const SimulationOptions& options, i
     const auto& F = s.faces[f];
     const Vec3& bary = contact.bary;
     const Vec3& normal = contact.normal;
-    const double minD = s.contact[p] + s.contact[F[0]];
     const double wp = s.invMass[p];
     const std::array<double, 3> wf =
         upperMoves ? std::array<double, 3>{0.0, 0.0, 0.0}
@@ -243,7 +247,7 @@ void resolveFaceContact(Simulator::State& s, const SimulationOptions& options, i
     if (!(w > 0)) {
         return;
     }
-    const double depth = std::min(minD - contact.distance, collisionLimit(s, options, p, F[0]));
+    const double depth = std::min(contact.depth, collisionLimit(s, options, p, F[0]));
     const double lambda = depth / w;
     s.x[p] += normal * (lambda * wp);
     for (int k = 0; k < 3; ++k) {
@@ -271,7 +275,7 @@ void solveFaceContacts(Simulator::State& s, const SimulationOptions& options, co
         const auto [p, f] = contacts[c];
         const int meant = orders.empty() ? 0 : orders[c];
         const std::optional<FaceContact> contact = faceContact(s, drag, p, f, meant, interiorOnly);
-        if (!contact || contact->distance >= s.contact[p] + s.contact[s.faces[f][0]]) {
+        if (!contact) {
             continue;
         }
         // With `upperMoves`, a point resting on the face is lifted off it, the face holding; a point under a
