@@ -867,7 +867,7 @@ Bounds viewBounds(const Scene& scene) {
     if (tight.empty()) {
         return scene.bounds();
     }
-    const std::vector<std::vector<bool>> touching = touchingSpheres(ropes, {}, 0.0);
+    const std::vector<std::pair<int, int>> knots = detail::findKnotSpans(ropes);
     Bounds out;
     std::size_t rope = 0; // the place of object k among the ropes
     for (std::size_t k = 0; k < scene.objects.size(); ++k) {
@@ -876,17 +876,15 @@ Bounds viewBounds(const Scene& scene) {
             out.add(objectBounds(o));
             continue;
         }
-        const std::vector<bool>& touches = touching[rope++];
-        const auto first = std::find(touches.begin(), touches.end(), true);
-        if (std::find(tight.begin(), tight.end(), k) == tight.end() || first == touches.end()) {
+        const auto [first, last] = knots[rope++];
+        if (std::find(tight.begin(), tight.end(), k) == tight.end() || first < 0) {
             out.add(objectBounds(o));
             continue;
         }
         // A rope pulled tight: its knot, and four diameters of each tail.
         const Rope& r = o.rope();
         const int reach = int(std::ceil(8.0 * r.radius / std::max(r.restSpacing(), 1e-9)));
-        const int last = int(touches.rend() - std::find(touches.rbegin(), touches.rend(), true)) - 1;
-        const int lo = std::max(0, int(first - touches.begin()) - reach);
+        const int lo = std::max(0, first - reach);
         const int hi = std::min(int(r.points.size()) - 1, last + reach);
         for (int i = lo; i <= hi; ++i) {
             out.add(r.points[i] - Vec3::Constant(r.radius));
