@@ -56,9 +56,6 @@ const char* const openFilter = QT_TRANSLATE_NOOP(
     "Overunder scenes (*.ovu);;PLink projections (*.lnk);;3D curves, KnotPlot or Geomview (*.xyz *.vect);;"
     "All files (*)");
 
-/// How long the view takes to show a settle's result moving into place, in milliseconds.
-constexpr int settleShownMs = 200;
-
 } // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -89,8 +86,6 @@ MainWindow::MainWindow(QWidget* parent)
         connect(tool, &Tool::message, this,
                 [this](const QString& text) { statusBar()->showMessage(text, 6000); });
         connect(tool, &Tool::interimChanged, viewport_, &Viewport::setInterim);
-        connect(tool, &Tool::settledFrom, viewport_,
-                [this](const std::vector<SceneObject>& from) { viewport_->easeFrom(from, settleShownMs); });
     }
     connect(&tasks_, &BackgroundTask::finished, swapTool_, &SwapTool::runnerFinished);
     connect(viewport_, &Viewport::interimDrawn, swapTool_, &SwapTool::interimDrawn);

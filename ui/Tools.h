@@ -66,8 +66,6 @@ Q_SIGNALS:
     /// Objects for the view to draw in place of the scene's until the scene changes (an operation's result
     /// before it is done); nullopt: the scene again.
     void interimChanged(const std::optional<std::vector<SceneObject>>& objects);
-    /// The scene has just been changed by a settle from these objects: the view shows it moving.
-    void settledFrom(const std::vector<SceneObject>& from);
 
 protected:
     /// A new number for the undo entries of one edit that merge (the edit and its settled result).

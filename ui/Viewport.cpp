@@ -137,62 +137,12 @@ const Scene& Viewport::shownScene() const {
 }
 
 void Viewport::setInterim(const std::optional<std::vector<SceneObject>>& objects) {
-    easing_ = false;
     if (!replaceOverlay(transient_, objects)) {
         return;
     }
     sceneDirty_ = true;
     update();
 }
-
-void Viewport::easeFrom(std::vector<SceneObject> from, int durationMs) {
-    const std::vector<SceneObject>& to = document_->scene().objects;
-    bool same = sameObjects(from, to) && durationMs > 0;
-    for (std::size_t i = 0; same && i < from.size(); ++i) {
-        same = from[i].pointCount() == to[i].pointCount();
-    }
-    if (!same) {
-        return;
-    }
-    // A change the eye would not follow (no point moves two pixels on the screen; from above, a strand
-    // settling down onto another) is shown at once: the motion would only hold back the settled picture.
-    double moved = 0.0;
-    for (std::size_t i = 0; i < from.size(); ++i) {
-        const std::vector<Vec3>& a = from[i].points();
-        const std::vector<Vec3>& b = to[i].points();
-        for (std::size_t k = 0; k < a.size(); ++k) {
-            const QPointF d = camera_.project(a[k]) - camera_.project(b[k]);
-            moved = std::max(moved, std::hypot(d.x(), d.y()));
-        }
-    }
-    if (moved < kLeastEasedPixels) {
-        return;
-    }
-    easeFrom_ = std::move(from);
-    easeMs_ = durationMs;
-    easeClock_.start();
-    easing_ = true;
-    sceneDirty_ = true;
-    update();
-}
-
-namespace {
-
-/// The objects `to` with their points `s` of the way from where they were in `from` (0: there, 1: `to`).
-Scene between(const std::vector<SceneObject>& from, const std::vector<SceneObject>& to, double s) {
-    Scene scene;
-    scene.objects = to;
-    for (std::size_t i = 0; i < to.size(); ++i) {
-        std::vector<Vec3>& points = scene.objects[i].points();
-        const std::vector<Vec3>& start = from[i].points();
-        for (std::size_t k = 0; k < points.size(); ++k) {
-            points[k] = start[k] + s * (points[k] - start[k]);
-        }
-    }
-    return scene;
-}
-
-} // namespace
 
 void Viewport::viewTop() {
     camera_.setTopView(physics::viewBounds(shownScene()));
@@ -220,7 +170,6 @@ void Viewport::setLayerMap(const QImage& image, const QRectF& area) {
 void Viewport::sceneChanged() {
     // The scene itself from now on: what was shown in its place belonged to the scene before.
     transient_.reset();
-    easing_ = false;
     if (!stepPreview_) {
         drawn_ = &document_->scene().objects;
     }
@@ -255,24 +204,11 @@ void Viewport::paintGL() {
         camera_.setTopView(physics::viewBounds(document_->scene()));
         fitPending_ = false;
     }
-    if (easing_) {
-        // Smoothstep: the motion starts and ends at rest.
-        const double t = std::min(1.0, double(easeClock_.elapsed()) / easeMs_);
-        if (t < 1.0) {
-            transient_ = between(easeFrom_, document_->scene().objects, t * t * (3.0 - 2.0 * t));
-            update(); // the next frame of the motion
-        } else {
-            transient_.reset();
-            easing_ = false;
-            easeFrom_.clear();
-        }
-        sceneDirty_ = true;
-    }
     if (sceneDirty_) {
         renderer_.setScene(shownScene());
         drawn_ = &shownScene().objects;
         sceneDirty_ = false;
-        interimPainted_ = transient_ && !easing_ && !stepPreview_;
+        interimPainted_ = transient_ && !stepPreview_;
     }
     if (previewDirty_) {
         const std::optional<Rope> preview = tool_ != nullptr ? tool_->preview() : std::nullopt;

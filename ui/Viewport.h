@@ -9,7 +9,6 @@
 #include "SceneRenderer.h"
 #include "Tools.h"
 
-#include <QElapsedTimer>
 #include <QOpenGLWidget>
 
 namespace ou::ui {
@@ -54,13 +53,6 @@ public:
     /// An operation's result shown before it is done (a swap's layers at their new depths while the settle
     /// runs): drawn in place of the scene's objects until the scene changes; nullopt shows the scene again.
     void setInterim(const std::optional<std::vector<SceneObject>>& objects);
-    /// The scene has just changed from `from` (the same objects, moved: a settle's result): draw it moving
-    /// there over `durationMs`, as the paper's prototype showed the physics live. Any other change of the
-    /// scene ends it. A change whose points move less than kLeastEasedPixels on the screen is drawn at once.
-    void easeFrom(std::vector<SceneObject> from, int durationMs);
-    static constexpr double kLeastEasedPixels = 2.0;
-    /// True while the view is drawing a change moving (easeFrom).
-    bool isEasing() const { return easing_; }
     /// What the view shows: the step previewed, or the scene. View ▸ Top, Orbit and Fit frame it.
     const Scene& shownScene() const;
 
@@ -112,13 +104,8 @@ private:
     Camera camera_;
     SceneRenderer renderer_;
     std::optional<Scene> stepPreview_;
-    /// What the view draws in place of the scene between an operation's click and its result (setInterim),
-    /// or a frame of the scene moving to its new shape (easeFrom).
+    /// What the view draws in place of the scene between an operation's click and its result (setInterim).
     std::optional<Scene> transient_;
-    std::vector<SceneObject> easeFrom_;
-    QElapsedTimer easeClock_;
-    int easeMs_ = 0;
-    bool easing_ = false;
     bool interimPainted_ = false; ///< the last frame drew the interim objects
     bool sceneDirty_ = true;
     bool previewDirty_ = true;

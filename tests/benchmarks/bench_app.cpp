@@ -111,13 +111,10 @@ public:
     ui::MainWindow& window() { return *window_; }
     ui::Viewport& view() { return *window_->viewport(); }
 
-    /// Nothing under way: no task, no queued swap, no settle shown moving, the indicator and the index made,
-    /// and a frame drawn of what is there.
+    /// Nothing under way: no task, no queued swap, the indicator and the index made, and a frame drawn of
+    /// what is there.
     void settle() {
-        const auto busy = [this] {
-            return window_->tasks()->isRunning() || !window_->swapTool()->isIdle() ||
-                   window_->viewport()->isEasing();
-        };
+        const auto busy = [this] { return window_->tasks()->isRunning() || !window_->swapTool()->isIdle(); };
         QElapsedTimer clock;
         clock.start();
         while (busy() && clock.elapsed() < 10000) {

@@ -176,11 +176,9 @@ private:
         return frames;
     }
 
-    /// Until no swap is queued or running and the view has finished showing the last settle.
+    /// Until no swap is queued or running.
     void waitForSwaps() {
-        QTRY_VERIFY_WITH_TIMEOUT(window_->swapTool()->isIdle() && !window_->tasks()->isRunning() &&
-                                     !window_->viewport()->isEasing(),
-                                 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(window_->swapTool()->isIdle() && !window_->tasks()->isRunning(), 30000);
         QCoreApplication::processEvents();
     }
 
